@@ -1,0 +1,61 @@
+# cac: connectionist actor-critic simulation suite (Johard & Ruffaldi, ICRA 2014).
+cmake_minimum_required(VERSION 3.20)
+project(cac VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CAC_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(CAC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CAC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CAC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(CAC_WITH_RENDER "Build the OSMesa renderer (needs libosmesa6-dev)" ON)
+
+# Warnings for our own targets only (not for third-party headers).
+add_library(cac_warnings INTERFACE)
+target_compile_options(cac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CAC_WERROR)
+  target_compile_options(cac_warnings INTERFACE -Werror)
+endif()
+if(CAC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+# Bullet in double precision: only the pkg-config module reaches the float64 build
+# (it also defines BT_USE_DOUBLE_PRECISION). See docs/platform.md.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+if(CAC_WITH_RENDER)
+  find_package(PNG REQUIRED)
+  # Never link libGL next to OSMesa: it yields a NULL GL_RENDERER and black frames.
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(tasks)
+if(CAC_WITH_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(apps)
+
+if(CAC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(CAC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

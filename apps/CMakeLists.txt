@@ -1,0 +1,11 @@
+# apps: the `cac` command-line binary. One cmd_*.cpp per subcommand, each self-registering.
+file(GLOB CAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+if(NOT CAC_WITH_RENDER)
+  list(FILTER CAC_COMMAND_SOURCES EXCLUDE REGEX "cmd_render\\.cpp$")
+endif()
+add_executable(cac main.cpp cli_util.cpp ${CAC_COMMAND_SOURCES})
+target_compile_definitions(cac PRIVATE CAC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(cac PRIVATE cac_tasks cac_sim cac_core CLI11::CLI11 Threads::Threads cac_warnings)
+if(CAC_WITH_RENDER)
+  target_link_libraries(cac PRIVATE cac_render)
+endif()

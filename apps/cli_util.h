@@ -1,0 +1,42 @@
+// Small helpers shared by the subcommands: strict number parsing with errors that name the
+// flag, and a progress line on stderr that shows only when stderr is a terminal.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cac::app {
+
+// Parses a finite double; throws UsageError "FLAG: 'TEXT' is not a finite number".
+double parse_double(std::string_view flag, std::string_view text);
+// Parses an integer; throws UsageError naming the flag.
+long long parse_int(std::string_view flag, std::string_view text);
+// Parses "a,b,c" into finite doubles; `expected` > 0 requires exactly that many.
+std::vector<double> parse_double_list(std::string_view flag, std::string_view text,
+                                      std::size_t expected = 0);
+// Splits "a,b,c" into non-empty strings.
+std::vector<std::string> parse_string_list(std::string_view flag, std::string_view text);
+
+// Rewrites one status line on stderr at most every `interval` seconds, if stderr is a tty
+// and not quiet. finish() ends the line.
+class Progress {
+ public:
+  explicit Progress(bool quiet, double interval_s = 0.25);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  bool due();  // true when an update should be printed now (rate-limited)
+  void print(const std::string& line);
+  void finish();
+  bool enabled() const { return enabled_; }
+
+ private:
+  bool enabled_;
+  double interval_s_;
+  std::chrono::steady_clock::time_point last_{};
+  bool printed_ = false;
+};
+
+}  // namespace cac::app

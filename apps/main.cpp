@@ -1,0 +1,69 @@
+// Entry point of the `cac` binary: parses the subcommand, maps errors to exit codes
+// (0 done, 1 runtime failure, 2 bad usage or input) and prints them as one stderr line.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "core/error.h"
+
+namespace cac::app {
+
+std::vector<CommandEntry>& command_registry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+
+}  // namespace cac::app
+
+namespace {
+
+// CLI11 messages can span lines; the contract is one stderr line.
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "cac: connectionist actor-critic with local learning rules (Johard & Ruffaldi, ICRA 2014).\n"
+      "Cart-pole balancing on Bullet, two-cue conditioning, off-screen rendering."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("cac ") + CAC_VERSION);
+  auto& registry = cac::app::command_registry();
+  std::sort(registry.begin(), registry.end(),
+            [](const auto& a, const auto& b) { return a.order < b.order; });
+  for (auto& entry : registry) entry.setup(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cac: error: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const cac::UsageError& e) {
+    std::cerr << "cac: error: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const cac::RuntimeFailure& e) {
+    std::cerr << "cac: failure: " << one_line(e.what()) << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "cac: failure: " << one_line(e.what()) << "\n";
+    return 1;
+  }
+  return cac::app::exit_code();
+}

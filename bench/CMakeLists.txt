@@ -1,0 +1,10 @@
+# Benchmarks (Google Benchmark), kept apart from the tests: bench/<name>_bench.cpp each.
+file(GLOB CAC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${CAC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE cac_tasks cac_sim cac_core benchmark::benchmark cac_warnings)
+  if(CAC_WITH_RENDER)
+    target_link_libraries(${name} PRIVATE cac_render)
+  endif()
+endforeach()

@@ -1,0 +1,61 @@
+// Atomic whole-file writes and whole-file reads with errors that name the file.
+#include "core/fileio.h"
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+#include "core/error.h"
+
+namespace cac {
+
+void ensure_directory(const std::filesystem::path& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RuntimeFailure("cannot create directory " + dir.string() + ": " + ec.message());
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  ensure_directory(path.parent_path());
+  // Unique per process and call, so concurrent writers of different files never collide.
+  static std::atomic_uint64_t counter{0};
+  std::filesystem::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw RuntimeFailure("cannot write " + tmp.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw RuntimeFailure("write failed for " + path.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw RuntimeFailure("cannot rename into " + path.string() + ": " + ec.message());
+  }
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw UsageError("file not found or not a regular file: " + path.string());
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("cannot read file: " + path.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw UsageError("cannot read file: " + path.string());
+  return ss.str();
+}
+
+}  // namespace cac

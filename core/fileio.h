@@ -1,0 +1,20 @@
+// Whole-file output: write to a temporary file in the same directory, then rename, so an
+// interrupted run never leaves a half-written file. Also whole-file input with clear errors.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace cac {
+
+// Writes `content` to `path` atomically (temp file + rename). Creates parent directories.
+// Throws RuntimeFailure naming the path on I/O error.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// Reads a whole file. Throws UsageError naming the path if it is missing or unreadable.
+std::string read_file(const std::filesystem::path& path);
+
+// Creates a directory (and parents) if missing. Throws RuntimeFailure naming it on error.
+void ensure_directory(const std::filesystem::path& dir);
+
+}  // namespace cac

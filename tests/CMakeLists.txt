@@ -1,0 +1,34 @@
+# Test suites: tests/<module>/<source>_test.cpp mirrors <module>/<source>.cpp one to one.
+# Each test file becomes its own executable linked to its module; CLI smoke tests live in
+# tests/apps/*.cmake (one file per subcommand).
+set(CAC_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(cac_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${module}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
+    target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
+    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+cac_module_tests(core)
+cac_module_tests(sim)
+cac_module_tests(tasks)
+if(CAC_WITH_RENDER)
+  cac_module_tests(render)
+endif()
+
+# CLI smoke and bad-input tests, run against the built binary.
+set(CAC_BIN $<TARGET_FILE:cac>)
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cmake)
+foreach(f ${cli_tests})
+  include(${f})
+endforeach()
+
+# Layering: only sim includes Bullet, only render includes GL, core includes no other module.
+add_test(NAME layering.includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
