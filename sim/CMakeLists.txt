@@ -1,6 +1,10 @@
 # sim: the Bullet cart-pole and its analytic reference. The only module that includes Bullet.
 add_library(cac_sim
+  analytic_cartpole.cpp
+  bullet_cartpole.cpp
+  cartpole_engine.cpp
   cartpole_types.cpp
+  validation.cpp
 )
 target_include_directories(cac_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_sim PUBLIC cac_core PRIVATE PkgConfig::BULLET cac_warnings)

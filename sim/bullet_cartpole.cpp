@@ -1,0 +1,198 @@
+// Bullet Featherstone cart-pole: builds the multibody world and steps it under force or
+// prescribed-acceleration actuation. The only translation unit of the project with Bullet.
+#include "sim/bullet_cartpole.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "sim/analytic_cartpole.h"
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "sim must be built against Bullet's float64 build (pkg-config bullet-float64)"
+#endif
+
+namespace cac::sim {
+
+namespace {
+
+constexpr int kCartLink = 0;
+constexpr int kPoleLink = 1;
+// Bullet clamps joint velocities to 100 (m/s, rad/s) and impulses to 1000 N s by default;
+// a fast-spinning pole would be silently clamped. These values are never reached.
+constexpr double kUncappedVelocity = 1e12;
+constexpr double kUncappedImpulse = 1e12;
+// The cart's rotational inertia never enters (prismatic joint on a fixed base), but Bullet
+// wants a positive one: that of a 1 m box of the cart's mass is as good as any.
+constexpr double kCartInertiaPerKg = 1.0 / 6.0;  // [m^2], (1/12)(1^2 + 1^2)
+// The pole's inertia about its own axis never enters (it only rotates about y); a 1 cm rod
+// radius gives Bullet a positive value.
+constexpr double kPoleRadius = 0.01;  // [m]
+// Collider half-extents: only there because Bullet never solves a joint motor on links
+// without colliders. Collision group and mask 0, so they collide with nothing.
+constexpr double kColliderHalfExtent = 0.05;  // [m]
+// Motor gain on the velocity error: 1 makes the solver hit the velocity target exactly.
+constexpr double kMotorVelocityGain = 1.0;
+
+}  // namespace
+
+void BulletOptions::validate() const {
+  if (substeps < 1) {
+    throw UsageError("bullet option substeps must be >= 1, got " + std::to_string(substeps));
+  }
+}
+
+// Member order matters: destruction runs in reverse, so the world dies before the pieces it
+// points to, and the colliders before the shape.
+struct BulletCartPole::World {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btBoxShape collider_shape{
+      btVector3(kColliderHalfExtent, kColliderHalfExtent, kColliderHalfExtent)};
+  std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btMultiBodyLinkCollider> colliders[2];
+  std::unique_ptr<btMultiBodyJointMotor> motor;
+
+  World(const CartPoleParams& p, const BulletOptions& o) {
+    world.setGravity(btVector3(0.0, 0.0, -p.gravity));
+    constexpr int kLinks = 2;
+    body = std::make_unique<btMultiBody>(kLinks, /*mass=*/0.0, btVector3(0.0, 0.0, 0.0),
+                                         /*fixedBase=*/true, /*canSleep=*/false);
+    const btQuaternion identity(0.0, 0.0, 0.0, 1.0);
+    const btVector3 zero(0.0, 0.0, 0.0);
+    const double cart_i = kCartInertiaPerKg * p.cart_mass;
+    body->setupPrismatic(kCartLink, p.cart_mass, btVector3(cart_i, cart_i, cart_i),
+                         /*parent=*/-1, identity, /*jointAxis=*/btVector3(1.0, 0.0, 0.0),
+                         /*parentComToThisPivotOffset=*/zero, /*thisPivotToThisComOffset=*/zero,
+                         /*disableParentCollision=*/true);
+    // Uniform rod of length 2l about its centre: (1/12) m (2l)^2 = m l^2 / 3 across the rod.
+    const double l = p.pole_half_length;
+    const double i_across = p.pole_mass * l * l / 3.0;
+    const double i_along = 0.5 * p.pole_mass * kPoleRadius * kPoleRadius;
+    body->setupRevolute(kPoleLink, p.pole_mass, btVector3(i_across, i_across, i_along),
+                        /*parent=*/kCartLink, identity, /*jointAxis=*/btVector3(0.0, 1.0, 0.0),
+                        /*parentComToThisPivotOffset=*/zero,
+                        /*thisPivotToThisComOffset=*/btVector3(0.0, 0.0, l),
+                        /*disableParentCollision=*/true);
+    body->finalizeMultiDof();
+    // Bullet's defaults add drag (damping 0.04) and clamp velocities and impulses.
+    body->setLinearDamping(0.0);
+    body->setAngularDamping(0.0);
+    body->setMaxCoordinateVelocity(kUncappedVelocity);
+    body->setMaxAppliedImpulse(kUncappedImpulse);
+    body->setCanSleep(false);
+    body->useRK4Integration(o.rk4);
+    world.addMultiBody(body.get(), /*group=*/0, /*mask=*/0);
+
+    if (o.acceleration == AccelerationMethod::JointMotor) {
+      for (int link = 0; link < kLinks; ++link) {
+        auto& c = colliders[link];
+        c = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
+        c->setCollisionShape(&collider_shape);
+        world.addCollisionObject(c.get(), /*group=*/0, /*mask=*/0);
+        body->getLink(link).m_collider = c.get();
+      }
+      motor = std::make_unique<btMultiBodyJointMotor>(body.get(), kCartLink, 0.0, 0.0);
+      world.addMultiBodyConstraint(motor.get());
+    }
+  }
+
+  ~World() {
+    if (motor) world.removeMultiBodyConstraint(motor.get());
+    for (auto& c : colliders) {
+      if (c) world.removeCollisionObject(c.get());
+    }
+    world.removeMultiBody(body.get());
+  }
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) = delete;
+  World& operator=(World&&) = delete;
+
+  // One physics step of h seconds with the joint torques applied; Bullet clears them after
+  // every step, so they are applied every time. stepSimulation(h, 0) takes one step of exactly
+  // h (the default arguments would take 1/60 s steps and interpolate).
+  void step(double cart_force_N, double pole_torque_Nm, double h) {
+    body->addJointTorque(kCartLink, cart_force_N);
+    body->addJointTorque(kPoleLink, pole_torque_Nm);
+    world.stepSimulation(h, 0, h);
+  }
+};
+
+BulletCartPole::BulletCartPole(const CartPoleParams& params, const BulletOptions& options)
+    : params_(params), options_(options) {
+  params_.validate();
+  options_.validate();
+  world_ = std::make_unique<World>(params_, options_);
+  reset(CartPoleState{});
+}
+
+BulletCartPole::~BulletCartPole() = default;
+BulletCartPole::BulletCartPole(BulletCartPole&&) noexcept = default;
+BulletCartPole& BulletCartPole::operator=(BulletCartPole&&) noexcept = default;
+
+void BulletCartPole::reset(const CartPoleState& s) {
+  btMultiBody& b = *world_->body;
+  b.setJointPos(kCartLink, s.x);
+  b.setJointVel(kCartLink, s.x_dot);
+  b.setJointPos(kPoleLink, s.theta);
+  b.setJointVel(kPoleLink, s.theta_dot);
+  b.clearForcesAndTorques();
+  // The sequential-impulse solver draws from an internal random seed: restart it so a run
+  // depends only on its inputs.
+  world_->solver.reset();
+}
+
+void BulletCartPole::step_force(double force_N, double h_s) {
+  btMultiBody& b = *world_->body;
+  if (world_->motor) world_->motor->setMaxAppliedImpulse(0.0);  // motor off under force control
+  const double h = h_s / options_.substeps;
+  for (int i = 0; i < options_.substeps; ++i) {
+    // Viscous joint friction, from the velocity at the start of the step: the same
+    // discretisation as the analytic semi-implicit Euler.
+    world_->step(force_N - params_.cart_friction * b.getJointVel(kCartLink),
+                 -params_.pole_friction * b.getJointVel(kPoleLink), h);
+  }
+}
+
+void BulletCartPole::step_acceleration(double accel_mps2, double h_s) {
+  if (options_.rk4) {
+    throw UsageError(
+        "bullet engine: integrator rk4 supports force actuation only (Bullet's RK4 mode is "
+        "wrong with motors); use semi-implicit for acceleration actuation");
+  }
+  btMultiBody& b = *world_->body;
+  const double h = h_s / options_.substeps;
+  for (int i = 0; i < options_.substeps; ++i) {
+    const double pole_torque = -params_.pole_friction * b.getJointVel(kPoleLink);
+    if (world_->motor) {
+      const double x_dot = b.getJointVel(kCartLink);
+      world_->motor->setVelocityTarget(x_dot + accel_mps2 * h, kMotorVelocityGain);
+      world_->motor->setMaxAppliedImpulse(kUncappedImpulse);
+      world_->step(0.0, pole_torque, h);
+    } else {
+      // The force whose exact response is the commanded acceleration (friction included).
+      world_->step(force_for_acceleration(state(), params_, accel_mps2), pole_torque, h);
+    }
+  }
+}
+
+CartPoleState BulletCartPole::state() const {
+  const btMultiBody& b = *world_->body;
+  return {b.getJointPos(kCartLink), b.getJointVel(kCartLink), b.getJointPos(kPoleLink),
+          b.getJointVel(kPoleLink)};
+}
+
+}  // namespace cac::sim

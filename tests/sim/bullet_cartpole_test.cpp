@@ -1,0 +1,152 @@
+// Tests of sim/bullet_cartpole.cpp: conventions, determinism (trajectory hash), substeps,
+// reset, and the options it rejects. The physics cases are in validation_test.cpp.
+#include "sim/bullet_cartpole.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "sim/analytic_cartpole.h"
+
+namespace cac::sim {
+namespace {
+
+// FNV-1a over the bit patterns of the states: equal hashes mean bit-identical trajectories.
+std::uint64_t trajectory_hash(CartPoleEngine& engine, bool acceleration) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  const auto mix = [&h](double v) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (unsigned char b : bytes) {
+      h ^= b;
+      h *= 0x100000001B3ULL;
+    }
+  };
+  engine.reset({0.05, -0.1, 0.2, 0.3});
+  Rng rng(7);
+  constexpr int kSteps = 500;
+  for (int i = 0; i < kSteps; ++i) {
+    const double u = rng.uniform(-10.0, 10.0);
+    if (acceleration) {
+      engine.step_acceleration(u, 0.01);
+    } else {
+      engine.step_force(u, 0.01);
+    }
+    const CartPoleState s = engine.state();
+    mix(s.x);
+    mix(s.x_dot);
+    mix(s.theta);
+    mix(s.theta_dot);
+  }
+  return h;
+}
+
+TEST(BulletCartPole, StartsAtRestUpright) {
+  const BulletCartPole b{CartPoleParams{}};
+  const CartPoleState s = b.state();
+  EXPECT_EQ(s.x, 0.0);
+  EXPECT_EQ(s.x_dot, 0.0);
+  EXPECT_EQ(s.theta, 0.0);
+  EXPECT_EQ(s.theta_dot, 0.0);
+}
+
+TEST(BulletCartPole, PositiveThetaFallsTowardPlusX) {
+  BulletCartPole b{CartPoleParams{}};
+  b.reset({0.0, 0.0, 0.05, 0.0});
+  for (int i = 0; i < 20; ++i) b.step_force(0.0, 0.01);
+  EXPECT_GT(b.state().theta, 0.05);
+  EXPECT_LT(b.state().x, 0.0);  // the reaction pushes the cart the other way
+}
+
+TEST(BulletCartPole, PositiveForcePushesCartTowardPlusX) {
+  BulletCartPole b{CartPoleParams{}};
+  b.step_force(10.0, 0.01);
+  EXPECT_GT(b.state().x_dot, 0.0);
+  EXPECT_GT(b.state().x, 0.0);
+  EXPECT_LT(b.state().theta_dot, 0.0);
+}
+
+TEST(BulletCartPole, DeterministicAcrossResetsAndInstances) {
+  for (bool accel : {false, true}) {
+    for (auto method : {AccelerationMethod::InverseDynamics, AccelerationMethod::JointMotor}) {
+      BulletOptions o;
+      o.acceleration = method;
+      BulletCartPole a(CartPoleParams{}, o);
+      const std::uint64_t first = trajectory_hash(a, accel);
+      EXPECT_EQ(trajectory_hash(a, accel), first) << "after reset";
+      BulletCartPole b(CartPoleParams{}, o);
+      EXPECT_EQ(trajectory_hash(b, accel), first) << "fresh instance";
+    }
+  }
+  BulletOptions rk4;
+  rk4.rk4 = true;
+  BulletCartPole c(CartPoleParams{}, rk4);
+  const std::uint64_t first = trajectory_hash(c, false);
+  EXPECT_EQ(trajectory_hash(c, false), first);
+}
+
+TEST(BulletCartPole, ResetRestoresAnyState) {
+  BulletCartPole b{CartPoleParams{}};
+  b.step_force(5.0, 0.01);
+  const CartPoleState s{1.5, -2.0, -3.0, 4.0};
+  b.reset(s);
+  const CartPoleState got = b.state();
+  EXPECT_EQ(got.x, s.x);
+  EXPECT_EQ(got.x_dot, s.x_dot);
+  EXPECT_EQ(got.theta, s.theta);
+  EXPECT_EQ(got.theta_dot, s.theta_dot);
+}
+
+TEST(BulletCartPole, SubstepsEqualSmallerSteps) {
+  BulletOptions o;
+  o.substeps = 4;
+  BulletCartPole sub(CartPoleParams{}, o);
+  BulletCartPole fine{CartPoleParams{}};
+  const CartPoleState s0{0.0, 0.0, 0.3, 0.0};
+  sub.reset(s0);
+  fine.reset(s0);
+  for (int i = 0; i < 50; ++i) {
+    sub.step_force(1.0, 0.02);
+    for (int k = 0; k < 4; ++k) fine.step_force(1.0, 0.005);
+  }
+  EXPECT_NEAR(sub.state().theta, fine.state().theta, 1e-12);
+  EXPECT_NEAR(sub.state().x, fine.state().x, 1e-12);
+}
+
+TEST(BulletCartPole, FastSpinIsNotClamped) {
+  // Bullet's default cap of 100 rad/s on joint velocities would clamp this.
+  BulletCartPole b{CartPoleParams{}};
+  b.reset({0.0, 0.0, 0.0, 150.0});
+  b.step_force(0.0, 0.001);
+  EXPECT_GT(b.state().theta_dot, 140.0);
+}
+
+TEST(BulletCartPole, MoveKeepsTheWorld) {
+  BulletCartPole a{CartPoleParams{}};
+  a.reset({0.0, 1.0, 0.1, 0.0});
+  BulletCartPole b = std::move(a);
+  b.step_force(0.0, 0.01);
+  EXPECT_GT(b.state().x, 0.0);
+}
+
+TEST(BulletCartPole, RejectsBadOptionsAndRk4Acceleration) {
+  BulletOptions bad;
+  bad.substeps = 0;
+  EXPECT_THROW(BulletCartPole(CartPoleParams{}, bad), UsageError);
+  CartPoleParams p;
+  p.gravity = 0.0;
+  EXPECT_THROW(BulletCartPole{p}, UsageError);
+  BulletOptions rk4;
+  rk4.rk4 = true;
+  BulletCartPole b(CartPoleParams{}, rk4);
+  EXPECT_THROW(b.step_acceleration(1.0, 0.01), UsageError);
+}
+
+}  // namespace
+}  // namespace cac::sim
