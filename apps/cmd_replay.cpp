@@ -1,0 +1,159 @@
+// `cac replay`: drives the cart-pole physics with an input sequence from a file or stdin and
+// prints the trajectory as CSV (see docs/cli.md). All input is validated before any output.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "apps/cli_util.h"
+#include "apps/commands.h"
+#include "core/error.h"
+#include "core/fileio.h"
+#include "sim/cartpole_engine.h"
+
+namespace cac::app {
+namespace {
+
+struct ReplayOptions {
+  std::string state;
+  std::string forces;
+  std::string step;
+  std::string engine = "bullet";
+  std::string integrator = "semi-implicit";
+  std::string actuation = "force";
+};
+
+// One number per line; a final newline does not start a line. Every line must be a finite
+// number (no blank lines), and the message names the file and the line.
+std::vector<double> parse_inputs(const std::string& label, const std::string& text) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  std::size_t line_no = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + start, end - start);
+    ++line_no;
+    const std::string where = "--forces " + label + " line " + std::to_string(line_no);
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) {
+      throw UsageError(where + ": empty line (expected one number per line)");
+    }
+    out.push_back(parse_double(where, line));
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string read_stdin() {
+  std::string text;
+  char buf[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0) text.append(buf, n);
+  if (std::ferror(stdin) != 0) throw RuntimeFailure("--forces -: error reading stdin");
+  return text;
+}
+
+void append_row(std::string& out, double t, const sim::CartPoleState& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g\n", t, s.x, s.x_dot, s.theta,
+                s.theta_dot);
+  out += buf;
+}
+
+void run_replay(const ReplayOptions& o) {
+  // Parse and check everything first, so bad input never leaves half an output.
+  const std::vector<double> v = parse_double_list("--state", o.state, 4);
+  const sim::CartPoleState s0{v[0], v[1], v[2], v[3]};
+  const double h = parse_double("--step", o.step);
+  if (!(h > 0.0)) throw UsageError("--step: must be > 0 seconds, got '" + o.step + "'");
+  if (o.engine != "bullet" && o.engine != "analytic") {
+    throw UsageError("--engine: unknown engine '" + o.engine + "' (expected bullet or analytic)");
+  }
+  sim::Integrator integrator{};
+  try {
+    integrator = sim::parse_integrator(o.integrator);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--integrator: ") + e.what());
+  }
+  const bool acceleration = o.actuation == "acceleration";
+  if (!acceleration && o.actuation != "force") {
+    throw UsageError("--actuation: unknown actuation '" + o.actuation +
+                     "' (expected force or acceleration)");
+  }
+  if (o.engine == "bullet" && integrator == sim::Integrator::ExplicitEuler) {
+    throw UsageError(
+        "--integrator: euler is not available with --engine bullet (use semi-implicit or rk4, "
+        "or --engine analytic)");
+  }
+  if (o.engine == "bullet" && integrator == sim::Integrator::RK4 && acceleration) {
+    throw UsageError(
+        "--integrator: rk4 with --engine bullet supports --actuation force only (Bullet's RK4 "
+        "mode is wrong with motors)");
+  }
+  std::string text;
+  try {
+    text = o.forces == "-" ? read_stdin() : read_file(o.forces);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--forces: ") + e.what());
+  }
+  const std::vector<double> inputs = parse_inputs(o.forces == "-" ? "stdin" : o.forces, text);
+
+  auto engine = sim::make_engine(o.engine, integrator, sim::CartPoleParams{});
+  engine->reset(s0);
+  std::string out = "t,x,x_dot,theta,theta_dot\n";
+  out.reserve(out.size() + (inputs.size() + 1) * 100);
+  append_row(out, 0.0, engine->state());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (acceleration) {
+      engine->step_acceleration(inputs[i], h);
+    } else {
+      engine->step_force(inputs[i], h);
+    }
+    const sim::CartPoleState s = engine->state();
+    if (!(std::isfinite(s.x) && std::isfinite(s.x_dot) && std::isfinite(s.theta) &&
+          std::isfinite(s.theta_dot))) {
+      throw RuntimeFailure("replay: the physics diverged (non-finite state) at input line " +
+                           std::to_string(i + 1));
+    }
+    // Time as step index times h, not a running sum, so it carries no accumulated rounding.
+    append_row(out, static_cast<double>(i + 1) * h, s);
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  if (std::fflush(stdout) != 0) throw RuntimeFailure("replay: error writing stdout");
+}
+
+void setup_replay(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("replay", "Drive the cart-pole physics with a given input sequence");
+  cmd->footer(
+      "Prints CSV t,x,x_dot,theta,theta_dot to stdout: the initial state at t=0, then one row "
+      "per input line. Cart 1.0 kg, pole 0.1 kg uniform rod of half-length 0.5 m, g = 9.8, no "
+      "friction.");
+  auto o = std::make_shared<ReplayOptions>();
+  cmd->add_option("--state", o->state, "Initial state X,XDOT,THETA,THETADOT [m, m/s, rad, rad/s]")
+      ->required();
+  cmd->add_option("--forces", o->forces,
+                  "FILE or - (stdin): one number per line, applied for one step each: force [N] "
+                  "or, with --actuation acceleration, cart acceleration [m/s^2]")
+      ->required();
+  cmd->add_option("--step", o->step, "Physics step H [s], > 0")->required();
+  cmd->add_option("--engine", o->engine,
+                  "bullet (Featherstone multibody, double precision) | analytic (exact "
+                  "equations)")
+      ->capture_default_str();
+  cmd->add_option("--integrator", o->integrator,
+                  "semi-implicit | euler (explicit, Gymnasium's default; analytic only) | rk4 "
+                  "(bullet: force actuation only)")
+      ->capture_default_str();
+  cmd->add_option("--actuation", o->actuation, "force | acceleration")->capture_default_str();
+  cmd->callback([o]() { run_replay(*o); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("replay", 60, setup_replay)
+
+}  // namespace cac::app

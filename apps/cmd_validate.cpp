@@ -1,0 +1,53 @@
+// `cac validate`: runs the physics validation cases (sim/validation.h), prints the table and
+// writes DIR/validation.csv; exit 1 if any case is out of tolerance.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "apps/commands.h"
+#include "core/fileio.h"
+#include "sim/validation.h"
+
+namespace cac::app {
+namespace {
+
+constexpr const char* kDefaultOutDir = "out/validate";
+
+void run_validate(const std::string& out_dir) {
+  const std::vector<sim::ValidationRow> rows = sim::run_validation();
+  const std::filesystem::path csv_path = std::filesystem::path(out_dir) / "validation.csv";
+  write_file_atomic(csv_path, sim::validation_csv(rows));
+  std::cout << sim::validation_table(rows);
+  std::size_t failed = 0;
+  for (const auto& r : rows) failed += r.pass ? 0 : 1;
+  std::cout << "validate: " << rows.size() - failed << " of " << rows.size()
+            << " within tolerance; wrote " << csv_path.string() << "\n";
+  std::cout.flush();
+  if (failed > 0) {
+    std::cerr << "cac: failure: validate: " << failed << " of " << rows.size()
+              << " quantities out of tolerance (see " << csv_path.string() << ")\n";
+    exit_code() = 1;
+  }
+}
+
+void setup_validate(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "validate",
+      "Physics validation report: Bullet vs the exact equations, convergence order, RK4 mode, "
+      "energy and momentum invariants, prescribed acceleration, pendulum period");
+  cmd->footer(
+      "Prints case, quantity, value, error, tolerance, ok; writes DIR/validation.csv; exits 1 "
+      "if any quantity is out of tolerance.");
+  auto out = std::make_shared<std::string>(kDefaultOutDir);
+  cmd->add_option("--out", *out, "Output directory DIR (created if missing)")
+      ->capture_default_str();
+  cmd->callback([out]() { run_validate(*out); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("validate", 70, setup_validate)
+
+}  // namespace cac::app
