@@ -64,6 +64,13 @@ struct BulletCartPole::World {
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btMultiBodyLinkCollider> colliders[2];
   std::unique_ptr<btMultiBodyJointMotor> motor;
+  bool direct = false;  // step the multibody directly, bypassing the world (see BulletOptions)
+  btVector3 link_gravity_force[2];  // [N], what btMultiBodyDynamicsWorld::applyGravity adds
+  // Scratch space of the articulated-body algorithm, sized on the first step and reused: no
+  // allocation per step.
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
 
   World(const CartPoleParams& p, const BulletOptions& o) {
     world.setGravity(btVector3(0.0, 0.0, -p.gravity));
@@ -96,6 +103,11 @@ struct BulletCartPole::World {
     body->useRK4Integration(o.rk4);
     world.addMultiBody(body.get(), /*group=*/0, /*mask=*/0);
 
+    direct = !o.world_step && !o.rk4 && o.acceleration != AccelerationMethod::JointMotor;
+    for (int link = 0; link < kLinks; ++link) {
+      link_gravity_force[link] = world.getGravity() * body->getLinkMass(link);
+    }
+
     if (o.acceleration == AccelerationMethod::JointMotor) {
       for (int link = 0; link < kLinks; ++link) {
         auto& c = colliders[link];
@@ -127,7 +139,20 @@ struct BulletCartPole::World {
   void step(double cart_force_N, double pole_torque_Nm, double h) {
     body->addJointTorque(kCartLink, cart_force_N);
     body->addJointTorque(kPoleLink, pole_torque_Nm);
-    world.stepSimulation(h, 0, h);
+    if (!direct) {
+      world.stepSimulation(h, 0, h);
+      return;
+    }
+    // What the world's step does for a lone multibody without contacts or constraints: add
+    // gravity, run the articulated-body algorithm (which also updates the joint velocities,
+    // v += a h), advance positions with the new velocities, clear the applied forces.
+    body->addLinkForce(kCartLink, link_gravity_force[kCartLink]);
+    body->addLinkForce(kPoleLink, link_gravity_force[kPoleLink]);
+    body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+        h, scratch_r, scratch_v, scratch_m, /*isConstraintPass=*/false,
+        /*jointFeedbackInWorldSpace=*/false, /*jointFeedbackInJointFrame=*/false);
+    body->stepPositionsMultiDof(h);
+    body->clearForcesAndTorques();
   }
 };
 

@@ -27,6 +27,11 @@ struct BulletOptions {
   // Physics steps per step_force/step_acceleration call, each of h / substeps seconds.
   int substeps = 1;
   AccelerationMethod acceleration = AccelerationMethod::InverseDynamics;
+  // Step through btMultiBodyDynamicsWorld::stepSimulation rather than calling the multibody's
+  // articulated-body algorithm and position update directly. Bit-identical results (tested);
+  // the direct path skips the world's collision, island and solver bookkeeping and is ~2x
+  // faster. RK4 and the joint motor always use the world (they need its integrator / solver).
+  bool world_step = false;
 
   // Throws UsageError naming the invalid field.
   void validate() const;

@@ -124,8 +124,8 @@ std::vector<double> force_sequence(double h, double seconds) {
 }
 
 void case_same_integrator(std::vector<ValidationRow>& rows, const std::string& name,
-                          const CartPoleParams& p) {
-  BulletCartPole bullet(p);
+                          const CartPoleParams& p, const BulletOptions& options = {}) {
+  BulletCartPole bullet(p, options);
   AnalyticCartPole analytic(p, Integrator::SemiImplicitEuler);
   const CartPoleState s0{0.1, -0.2, 0.2, 0.5};
   bullet.reset(s0);
@@ -325,6 +325,9 @@ std::vector<ValidationRow> run_validation() {
   with_friction.cart_friction = 0.5;   // [N s/m]
   with_friction.pole_friction = 0.01;  // [N m s/rad]
   case_same_integrator(rows, "bullet_vs_semi_implicit_friction", with_friction);
+  BulletOptions world_step;
+  world_step.world_step = true;  // the full btMultiBodyDynamicsWorld step, not the direct one
+  case_same_integrator(rows, "bullet_world_step_vs_semi_implicit", p, world_step);
   const std::vector<double> ref = reference_samples(p);
   case_convergence(rows, p, ref);
   case_rk4(rows, p, ref);
@@ -371,7 +374,7 @@ std::string validation_table(const std::vector<ValidationRow>& rows) {
                 static_cast<int>(wq), "quantity", "value", "error", "tolerance", "ok");
   out += buf;
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %12.5g  %10.3g  %10.3g  %s\n", static_cast<int>(wc),
+    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %12.7g  %10.3g  %10.3g  %s\n", static_cast<int>(wc),
                   r.case_name.c_str(), static_cast<int>(wq), r.quantity.c_str(), r.value, r.error,
                   r.tolerance, r.pass ? "ok" : "FAIL");
     out += buf;

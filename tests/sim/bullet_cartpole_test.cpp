@@ -91,6 +91,19 @@ TEST(BulletCartPole, DeterministicAcrossResetsAndInstances) {
   EXPECT_EQ(trajectory_hash(c, false), first);
 }
 
+TEST(BulletCartPole, DirectStepIsBitIdenticalToTheWorldStep) {
+  BulletOptions world_opt;
+  world_opt.world_step = true;
+  CartPoleParams p;
+  p.cart_friction = 0.2;
+  p.pole_friction = 0.01;
+  for (bool accel : {false, true}) {
+    BulletCartPole direct(p);
+    BulletCartPole world(p, world_opt);
+    EXPECT_EQ(trajectory_hash(direct, accel), trajectory_hash(world, accel)) << accel;
+  }
+}
+
 TEST(BulletCartPole, ResetRestoresAnyState) {
   BulletCartPole b{CartPoleParams{}};
   b.step_force(5.0, 0.01);

@@ -1,0 +1,93 @@
+// Steps per second of each cart-pole engine and mode, side by side (items_per_second).
+// Steps go through the CartPoleEngine interface, as the tasks' hot loop calls them.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "sim/analytic_cartpole.h"
+#include "sim/bullet_cartpole.h"
+
+namespace {
+
+using cac::sim::AccelerationMethod;
+using cac::sim::AnalyticCartPole;
+using cac::sim::BulletCartPole;
+using cac::sim::BulletOptions;
+using cac::sim::CartPoleEngine;
+using cac::sim::CartPoleParams;
+using cac::sim::Integrator;
+
+constexpr double kStep = 0.01;        // [s], the paper's control step
+constexpr double kInput = 10.0;       // [N] or [m/s^2], bang-bang, sign alternating
+constexpr long kStepsPerReset = 500;  // an episode-like length: keeps the pole's motion bounded
+
+void run(benchmark::State& state, CartPoleEngine& engine, bool acceleration) {
+  engine.reset({0.0, 0.0, 0.05, 0.0});
+  long n = 0;
+  for (auto _ : state) {
+    const double u = (n & 1) != 0 ? kInput : -kInput;
+    if (acceleration) {
+      engine.step_acceleration(u, kStep);
+    } else {
+      engine.step_force(u, kStep);
+    }
+    if (++n % kStepsPerReset == 0) engine.reset({0.0, 0.0, 0.05, 0.0});
+    benchmark::DoNotOptimize(engine.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_BulletForce(benchmark::State& state) {
+  BulletCartPole e{CartPoleParams{}};
+  run(state, e, false);
+}
+void BM_BulletForceWorldStep(benchmark::State& state) {
+  BulletOptions o;
+  o.world_step = true;
+  BulletCartPole e(CartPoleParams{}, o);
+  run(state, e, false);
+}
+void BM_BulletForceRK4(benchmark::State& state) {
+  BulletOptions o;
+  o.rk4 = true;
+  BulletCartPole e(CartPoleParams{}, o);
+  run(state, e, false);
+}
+void BM_BulletAccelInverseDynamics(benchmark::State& state) {
+  BulletCartPole e{CartPoleParams{}};
+  run(state, e, true);
+}
+void BM_BulletAccelJointMotor(benchmark::State& state) {
+  BulletOptions o;
+  o.acceleration = AccelerationMethod::JointMotor;
+  BulletCartPole e(CartPoleParams{}, o);
+  run(state, e, true);
+}
+void BM_AnalyticForce(benchmark::State& state, Integrator integrator) {
+  AnalyticCartPole e(CartPoleParams{}, integrator);
+  run(state, e, false);
+}
+void BM_AnalyticAccelSemiImplicit(benchmark::State& state) {
+  AnalyticCartPole e(CartPoleParams{}, Integrator::SemiImplicitEuler);
+  run(state, e, true);
+}
+void BM_BulletReset(benchmark::State& state) {
+  BulletCartPole e{CartPoleParams{}};
+  for (auto _ : state) e.reset({0.0, 0.0, 0.05, 0.0});
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_BulletForce);
+BENCHMARK(BM_BulletForceWorldStep);
+BENCHMARK(BM_BulletForceRK4);
+BENCHMARK(BM_BulletAccelInverseDynamics);
+BENCHMARK(BM_BulletAccelJointMotor);
+BENCHMARK_CAPTURE(BM_AnalyticForce, SemiImplicit, Integrator::SemiImplicitEuler);
+BENCHMARK_CAPTURE(BM_AnalyticForce, ExplicitEuler, Integrator::ExplicitEuler);
+BENCHMARK_CAPTURE(BM_AnalyticForce, RK4, Integrator::RK4);
+BENCHMARK(BM_AnalyticAccelSemiImplicit);
+BENCHMARK(BM_BulletReset);
+
+}  // namespace
+
+BENCHMARK_MAIN();
