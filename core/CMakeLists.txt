@@ -1,6 +1,11 @@
 # core: the learner (critic, actor, coupling). Eigen only: no physics, no pixels.
 add_library(cac_core
+  activation.cpp
+  cascade_critic.cpp
+  critic.cpp
   fileio.cpp
+  json_eigen.cpp
+  linear_critic.cpp
 )
 target_include_directories(cac_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE cac_warnings)

@@ -1,0 +1,49 @@
+// Activation functions: the reference code's clipped rational tanh and std::tanh.
+#include "core/activation.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace cac::core {
+
+namespace {
+// Rational tanh: amplitude and the knee where it meets its saturation value with zero slope.
+constexpr double kRationalGain = 1.2;
+constexpr double kRationalKnee = 3.0;  // at |z| = 3 the rational form equals exactly 1.2
+}  // namespace
+
+Activation parse_activation(std::string_view name) {
+  if (name == "rational-tanh") return Activation::RationalTanh;
+  if (name == "tanh") return Activation::Tanh;
+  throw UsageError("activation: unknown name '" + std::string(name) +
+                   "' (expected rational-tanh | tanh)");
+}
+
+std::string_view activation_name(Activation a) {
+  return a == Activation::RationalTanh ? "rational-tanh" : "tanh";
+}
+
+double activate(Activation a, double z) {
+  if (a == Activation::Tanh) return std::tanh(z);
+  if (z >= kRationalKnee) return kRationalGain;
+  if (z <= -kRationalKnee) return -kRationalGain;
+  const double z2 = z * z;
+  return kRationalGain * z * (27.0 + z2) / (27.0 + 9.0 * z2);
+}
+
+double activate_derivative(Activation a, double z) {
+  if (a == Activation::Tanh) {
+    const double t = std::tanh(z);
+    return 1.0 - t * t;
+  }
+  if (z >= kRationalKnee || z <= -kRationalKnee) return 0.0;
+  // d/dz [z(27+z^2)/(27+9z^2)] = (9 - z^2)^2 / (9 (3 + z^2)^2), so 1.2 at z = 0, 0 at |z| = 3.
+  const double z2 = z * z;
+  const double num = 9.0 - z2;
+  const double den = 3.0 + z2;
+  return kRationalGain * num * num / (9.0 * den * den);
+}
+
+}  // namespace cac::core

@@ -1,0 +1,119 @@
+// The neural cascade critic (paper §III-A/B): H sibling nonlinear units on the inputs, each
+// trained by supervised eligibility traces toward the residual the units before it leave,
+// and a linear readout over [h_1..h_H, 1] trained toward the reward. Every update is local.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "core/activation.h"
+#include "core/critic.h"
+#include "core/json_eigen.h"
+#include "core/rng.h"
+
+namespace cac::core {
+
+// Defaults are the reference code's two-cue values; the cart-pole agent overrides some of them
+// (see AgentConfig and docs/learner.md).
+struct CascadeCriticParams {
+  int hidden_units = 7;             // H sibling units
+  double gamma = 0.98;              // per-step discount of the supervised traces [1/step]
+  double hidden_step = 3e-6;        // epsilon of the hidden units [per step]
+  double output_step = 1e-3;        // epsilon of the readout (and of the linear critic)
+  double ridge = 0.0;               // lambda: theta <- (1 - eps*lambda) theta each step
+  double hidden_init_range = 0.003;  // hidden weights ~ U(+-range)
+  double bias_input = 1e-4;         // value of the constant input appended to x
+  double readout_bias = 1.0;        // value of the constant input of the readout
+  double readout_init_first = 1.0;  // initial readout weight on h_1 (all others 0)
+  std::string activation = "rational-tanh";
+  bool reward_units = false;  // train toward r/(1-gamma): V in reward units
+  bool terminal_tail = true;  // apply the absorbing zero-reward tail at terminal steps
+
+  // Throws cac::UsageError naming the first bad field as prefix + name.
+  void validate(std::string_view prefix = "") const;
+
+  template <class V>
+  void visit(V& v) {
+    v("hidden_units", hidden_units, "number H of sibling hidden units of the cascade [units]");
+    v("gamma", gamma, "per-step discount of the supervised traces, in (0,1) [1]");
+    v("hidden_step", hidden_step, "step size of the hidden units [per step]");
+    v("output_step", output_step, "step size of the linear readout / linear critic [per step]");
+    v("ridge", ridge, "ridge (weight decay) coefficient lambda, theta *= 1-eps*lambda [1]");
+    v("hidden_init_range", hidden_init_range, "hidden weights start ~ U(+-range) [1]");
+    v("bias_input", bias_input, "value of the constant input appended to the observation [1]");
+    v("readout_bias", readout_bias, "value of the constant input of the readout [1]");
+    v("readout_init_first", readout_init_first, "initial readout weight on h_1, others 0 [1]");
+    v("activation", activation, "hidden activation: rational-tanh | tanh");
+    v("reward_units", reward_units, "train toward r/(1-gamma) so V is in reward units [bool]");
+    v("terminal_tail", terminal_tail,
+      "at a terminal step apply the zero-reward tail theta -= eps*gamma/(1-gamma)*e1 [bool]");
+  }
+};
+
+class CascadeCritic final : public Critic {
+ public:
+  // Validates p; hidden weights ~ U(+-hidden_init_range) drawn from rng row by row.
+  CascadeCritic(const CascadeCriticParams& p, int n_inputs, Rng& rng);
+
+  std::string_view kind() const override { return "cascade"; }
+  int input_dim() const override { return n_inputs_; }
+  double step(std::span<const double> x, double reward) override;
+  void terminate(double reward) override;
+  void truncate() override;
+  double value() const override { return v_; }
+  double predict(std::span<const double> x) const override;
+  void set_step_sizes(double hidden_step, double output_step) override;
+  bool finite() const override;
+  nlohmann::json to_json() const override;
+  void from_json(const nlohmann::json& j) override;
+
+  Eigen::VectorXd hidden_outputs() const { return h_; }  // h_1..h_H of the last forward
+  const CascadeCriticParams& params() const { return p_; }
+  int hidden_units() const { return p_.hidden_units; }
+  double gamma() const { return p_.gamma; }
+  double hidden_step() const { return eps_h_; }
+  double output_step() const { return eps_o_; }
+  // r is multiplied by this before it is used as a target: 1/(1-gamma) in reward units, else 1.
+  double target_scale() const { return target_scale_; }
+
+  // Weights and traces, for tests and analysis. Row k of the hidden matrices belongs to unit
+  // k; its last column is the weight on the bias input. The readout's last entry multiplies
+  // readout_bias.
+  const RowMatrix& hidden_weights() const { return u_; }
+  const Eigen::VectorXd& readout_weights() const { return w_; }
+  const RowMatrix& hidden_trace1() const { return e1h_; }
+  const RowMatrix& hidden_trace2() const { return e2h_; }
+  const Eigen::VectorXd& readout_trace1() const { return e1o_; }
+  const Eigen::VectorXd& readout_trace2() const { return e2o_; }
+  void set_hidden_weights(const RowMatrix& u);
+  void set_readout_weights(const Eigen::VectorXd& w);
+
+ private:
+  void learn(double reward);  // the update with r(t), using the traces up to t-1
+  void clear_traces();
+
+  CascadeCriticParams p_;
+  Activation act_;
+  int n_inputs_;
+  double eps_h_;
+  double eps_o_;
+  double target_scale_;
+  RowMatrix u_;         // H x (n+1) hidden weights
+  RowMatrix e1h_;       // sum gamma^(t-i) h_k(i) dh_k(i)/du_k
+  RowMatrix e2h_;       // sum gamma^(t-i) dh_k(i)/du_k
+  Eigen::VectorXd w_;   // H+1 readout weights
+  Eigen::VectorXd e1o_;
+  Eigen::VectorXd e2o_;
+  // Buffers of the last forward, preallocated so step() never allocates.
+  Eigen::VectorXd xb_;  // [x, bias_input]
+  Eigen::VectorXd h_;   // h_k = phi(u_k . xb)
+  Eigen::VectorXd dh_;  // phi'(u_k . xb)
+  Eigen::VectorXd hb_;  // [h, readout_bias]
+  double v_ = 0.0;
+};
+
+}  // namespace cac::core

@@ -1,0 +1,76 @@
+// Eigen <-> JSON with strict shape and type checks for learner save/load.
+#include "core/json_eigen.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace cac::core {
+
+namespace {
+
+const nlohmann::json& field(const nlohmann::json& parent, const std::string& what) {
+  if (!parent.is_object()) throw UsageError(what + ": parent is not a JSON object");
+  auto it = parent.find(what);
+  if (it == parent.end()) throw UsageError("missing field '" + what + "'");
+  return *it;
+}
+
+void read_numbers(const nlohmann::json& arr, const std::string& what, double* out,
+                  Eigen::Index n) {
+  if (!arr.is_array()) throw UsageError("field '" + what + "' is not an array");
+  if (static_cast<Eigen::Index>(arr.size()) != n) {
+    throw UsageError("field '" + what + "' has " + std::to_string(arr.size()) +
+                     " values, expected " + std::to_string(n) + " (wrong shape)");
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& e = arr[static_cast<std::size_t>(i)];
+    if (!e.is_number()) throw UsageError("field '" + what + "' holds a non-number: " + e.dump());
+    out[i] = e.get<double>();
+    if (!std::isfinite(out[i])) throw UsageError("field '" + what + "' holds a non-finite value");
+  }
+}
+
+}  // namespace
+
+nlohmann::json vector_to_json(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::json matrix_to_json(const RowMatrix& m) {
+  nlohmann::json data = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.size(); ++i) data.push_back(m.data()[i]);
+  return {{"rows", m.rows()}, {"cols", m.cols()}, {"data", std::move(data)}};
+}
+
+void vector_from_json(const nlohmann::json& parent, const std::string& what, Eigen::VectorXd& out) {
+  read_numbers(field(parent, what), what, out.data(), out.size());
+}
+
+void matrix_from_json(const nlohmann::json& parent, const std::string& what, RowMatrix& out) {
+  const auto& m = field(parent, what);
+  if (!m.is_object() || !m.contains("rows") || !m.contains("cols") || !m.contains("data") ||
+      !m["rows"].is_number_integer() || !m["cols"].is_number_integer()) {
+    throw UsageError("field '" + what + "' is not a {rows, cols, data} matrix");
+  }
+  const auto rows = m["rows"].get<std::int64_t>();
+  const auto cols = m["cols"].get<std::int64_t>();
+  if (rows != out.rows() || cols != out.cols()) {
+    throw UsageError("field '" + what + "' is " + std::to_string(rows) + "x" +
+                     std::to_string(cols) + ", expected " + std::to_string(out.rows()) + "x" +
+                     std::to_string(out.cols()) + " (wrong shape)");
+  }
+  read_numbers(m["data"], what, out.data(), out.size());
+}
+
+double number_from_json(const nlohmann::json& parent, const std::string& what) {
+  const auto& f = field(parent, what);
+  if (!f.is_number()) throw UsageError("field '" + what + "' is not a number: " + f.dump());
+  const double v = f.get<double>();
+  if (!std::isfinite(v)) throw UsageError("field '" + what + "' is not finite");
+  return v;
+}
+
+}  // namespace cac::core

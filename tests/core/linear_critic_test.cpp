@@ -1,0 +1,105 @@
+// Tests of the linear critic: trace identity and the DP fixed point on the episodic MRP.
+#include "core/linear_critic.h"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "mrp_fixture.h"
+
+namespace cac::core {
+namespace {
+
+// With step 0: e1 - r e2 = sum_i gamma^(t-i) (w.xb(i) - r) xb(i), the exact gradient of
+// 1/2 sum_i gamma^(t-i) (y(i) - r)^2 (computed here by direct summation; y is linear in w).
+TEST(LinearCritic, TracesEqualGradientOfDiscountedSquaredError) {
+  CascadeCriticParams p;
+  p.gamma = 0.93;
+  p.output_step = 0.0;
+  p.bias_input = 0.5;
+  const int n = 3;
+  LinearCritic c(p, n);
+  Rng rng(4);
+  Eigen::VectorXd w(n + 1);
+  for (int i = 0; i <= n; ++i) w[i] = rng.uniform(-1, 1);
+  c.set_weights(w);
+  std::vector<Eigen::VectorXd> xs;
+  const int steps = 30;
+  for (int t = 0; t < steps; ++t) {
+    Eigen::VectorXd xb(n + 1);
+    for (int i = 0; i < n; ++i) xb[i] = rng.uniform(-2, 2);
+    xb[n] = p.bias_input;
+    xs.push_back(xb);
+    c.step(std::span<const double>(xb.data(), n), rng.normal());
+  }
+  const double r = -0.6;
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(n + 1);
+  for (int i = 0; i < steps; ++i) {
+    const auto& xb = xs[static_cast<std::size_t>(i)];
+    grad += std::pow(p.gamma, steps - 1 - i) * (w.dot(xb) - r) * xb;
+  }
+  EXPECT_LE((c.trace1() - r * c.trace2() - grad).norm(), 1e-10 * grad.norm());
+}
+
+// Tabular fixed point, in normalized and in reward units: a linear unit on one-hot inputs
+// represents any value table, so decreasing steps and averaging converge to (1-gamma) W(s)
+// (or W(s) in reward units). Tolerance 0.01 (normalized, values ~0.1) for the same reasons
+// as the cascade test; reward-unit values are 1/(1-gamma) = 5x larger, tolerance scaled.
+TEST(LinearCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
+  const test::Mrp mrp;
+  for (bool reward_units : {false, true}) {
+    CascadeCriticParams p;
+    p.gamma = 0.8;
+    p.bias_input = 0.0;  // purely tabular
+    p.reward_units = reward_units;
+    const double eps = reward_units ? 0.01 : 0.05;
+    p.output_step = eps;
+    LinearCritic c(p, test::Mrp::kStates);
+    Rng rng(8);
+    const auto v = test::train_on_mrp(c, mrp, 40000, 2000.0,
+                                      [&](double f) { c.set_step_sizes(0.0, eps * f); }, rng);
+    const double scale = reward_units ? 1.0 / (1.0 - p.gamma) : 1.0;
+    const Eigen::Vector4d expected = scale * mrp.normalized_return(p.gamma);
+    EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01 * scale)
+        << "got " << v.transpose() << " expected " << expected.transpose();
+  }
+}
+
+TEST(LinearCritic, TerminateAppliesTailAndZeroesValue) {
+  CascadeCriticParams p;
+  p.gamma = 0.9;
+  p.output_step = 0.1;
+  p.bias_input = 1.0;
+  LinearCritic c(p, 1);
+  Eigen::VectorXd w(2);
+  w << 0.5, 0.2;
+  c.set_weights(w);
+  const double x[1] = {1.0};
+  const double v = c.step(x, 0.0);
+  EXPECT_DOUBLE_EQ(v, 0.7);
+  c.terminate(-1.0);
+  // Update with r=-1: w -= 0.1*(v*xb - (-1)*xb) = w - 0.17*xb; then tail w -= 0.1*9*v*xb.
+  const Eigen::Vector2d xb(1.0, 1.0);
+  const Eigen::Vector2d expected = w - 0.1 * (0.7 + 1.0) * xb - 0.1 * 9.0 * 0.7 * xb;
+  EXPECT_LE((c.weights() - expected).norm(), 1e-14);
+  EXPECT_EQ(c.value(), 0.0);
+  EXPECT_EQ(c.trace1().norm(), 0.0);
+}
+
+TEST(LinearCritic, JsonRoundTrip) {
+  CascadeCriticParams p;
+  p.output_step = 0.05;
+  LinearCritic a(p, 2);
+  const double x[2] = {0.4, 1.0};
+  for (int t = 0; t < 4; ++t) a.step(x, 1.0);
+  LinearCritic b(p, 2);
+  b.from_json(nlohmann::json::parse(a.to_json().dump()));
+  EXPECT_EQ(a.step(x, 0.5), b.step(x, 0.5));
+  LinearCritic c3(p, 3);
+  EXPECT_THROW(c3.from_json(a.to_json()), UsageError);
+}
+
+}  // namespace
+}  // namespace cac::core

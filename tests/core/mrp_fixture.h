@@ -1,0 +1,86 @@
+// A small episodic Markov reward process with an absorbing terminal state, its exact
+// normalized discounted return by dynamic programming, and a driver that trains any Critic on
+// it with one-hot (tabular) inputs, so the fixed point is exactly representable.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/critic.h"
+#include "core/rng.h"
+
+namespace cac::core::test {
+
+struct Mrp {
+  static constexpr int kStates = 4;         // non-terminal states 0..3
+  static constexpr int kTerminal = kStates;  // absorbing
+  // P(s, s') over s' = 0..4 and the reward R(s, s') received on the transition.
+  Eigen::Matrix<double, kStates, kStates + 1> p;
+  Eigen::Matrix<double, kStates, kStates + 1> r;
+  Mrp() {
+    p << 0.2, 0.6, 0.0, 0.0, 0.2,  //
+        0.1, 0.1, 0.7, 0.0, 0.1,   //
+        0.0, 0.3, 0.0, 0.6, 0.1,   //
+        0.0, 0.0, 0.4, 0.3, 0.3;
+    r << 0.0, 0.5, 0.0, 0.0, -1.0,  //
+        0.0, 0.0, 0.2, 0.0, -1.0,   //
+        0.0, -0.3, 0.0, 1.0, -1.0,  //
+        0.0, 0.0, 0.0, 0.4, 1.0;
+  }
+  // W(s) = E[sum_{k>=1} gamma^(k-1) r(t+k) | s_t = s], W(terminal) = 0; returns (1-gamma) W.
+  Eigen::Vector4d normalized_return(double gamma) const {
+    Eigen::Matrix4d a = Eigen::Matrix4d::Identity() - gamma * p.leftCols<kStates>();
+    Eigen::Vector4d b = (p.cwiseProduct(r)).rowwise().sum();
+    return (1.0 - gamma) * a.partialPivLu().solve(b);
+  }
+  int sample_next(int s, Rng& rng) const {
+    double u = rng.uniform();
+    for (int j = 0; j < kStates; ++j) {
+      if (u < p(s, j)) return j;
+      u -= p(s, j);
+    }
+    return kTerminal;
+  }
+};
+
+inline std::array<double, Mrp::kStates> one_hot(int s) {
+  std::array<double, Mrp::kStates> x{};
+  x[static_cast<std::size_t>(s)] = 1.0;
+  return x;
+}
+
+// Trains `critic` for `episodes` episodes with steps eps_n = eps0 / (1 + n / n0) (Robbins-
+// Monro), and returns the Polyak average of the predictions over the second half of the run.
+template <class SetSteps>
+Eigen::Vector4d train_on_mrp(Critic& critic, const Mrp& mrp, int episodes, double n0,
+                             SetSteps set_steps, Rng& rng) {
+  Eigen::Vector4d avg = Eigen::Vector4d::Zero();
+  int n_avg = 0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    set_steps(1.0 / (1.0 + ep / n0));
+    int s = static_cast<int>(rng.uniform() * Mrp::kStates);
+    auto x = one_hot(s);
+    critic.step(x, 0.0);
+    for (;;) {
+      const int next = mrp.sample_next(s, rng);
+      const double reward = mrp.r(s, next);
+      if (next == Mrp::kTerminal) {
+        critic.terminate(reward);
+        break;
+      }
+      s = next;
+      x = one_hot(s);
+      critic.step(x, reward);
+    }
+    if (ep >= episodes / 2) {
+      for (int k = 0; k < Mrp::kStates; ++k) avg[k] += critic.predict(one_hot(k));
+      ++n_avg;
+    }
+  }
+  return avg / n_avg;
+}
+
+}  // namespace cac::core::test
