@@ -10,14 +10,19 @@ namespace cac::core {
 
 void TdLambdaParams::validate() const {
   auto fail = [](const std::string& what) { throw UsageError("tdlambda." + what); };
-  if (!(gamma >= 0.0 && gamma < 1.0)) fail("gamma: must be in [0, 1), got " + std::to_string(gamma));
-  if (!(lambda >= 0.0 && lambda <= 1.0)) fail("lambda: must be in [0, 1], got " + std::to_string(lambda));
-  if (!(alpha >= 0.0 && std::isfinite(alpha))) fail("alpha: must be >= 0, got " + std::to_string(alpha));
+  if (!(gamma >= 0.0 && gamma < 1.0))
+    fail("gamma: must be in [0, 1), got " + std::to_string(gamma));
+  if (!(lambda >= 0.0 && lambda <= 1.0))
+    fail("lambda: must be in [0, 1], got " + std::to_string(lambda));
+  if (!(alpha >= 0.0 && std::isfinite(alpha)))
+    fail("alpha: must be >= 0, got " + std::to_string(alpha));
   if (taps < 1) fail("taps: must be >= 1, got " + std::to_string(taps));
 }
 
 TappedDelayLine::TappedDelayLine(int lines, int taps)
-    : taps_(taps), age_(Eigen::VectorXi::Constant(lines, taps)), phi_(Eigen::VectorXd::Zero(lines * taps)) {
+    : taps_(taps),
+      age_(Eigen::VectorXi::Constant(lines, taps)),
+      phi_(Eigen::VectorXd::Zero(lines * taps)) {
   if (lines < 1 || taps < 1) throw UsageError("TappedDelayLine: lines and taps must be >= 1");
 }
 
@@ -46,13 +51,14 @@ TdLambdaCritic::TdLambdaCritic(const TdLambdaParams& p, int n_features)
 
 void TdLambdaCritic::learn(double td) {
   w_.noalias() += (params_.alpha * td) * e_;
-  if (!w_.allFinite()) throw RuntimeFailure("tdlambda: weights diverged (NaN/inf); lower tdlambda.alpha");
+  if (!w_.allFinite())
+    throw RuntimeFailure("tdlambda: weights diverged (NaN/inf); lower tdlambda.alpha");
 }
 
 double TdLambdaCritic::step(std::span<const double> phi, double reward) {
   if (static_cast<Eigen::Index>(phi.size()) != w_.size()) {
-    throw RuntimeFailure("TdLambdaCritic: got " + std::to_string(phi.size()) + " features, expected " +
-                         std::to_string(w_.size()));
+    throw RuntimeFailure("TdLambdaCritic: got " + std::to_string(phi.size()) +
+                         " features, expected " + std::to_string(w_.size()));
   }
   const Eigen::Map<const Eigen::VectorXd> x(phi.data(), w_.size());
   const double v = w_.dot(x);

@@ -70,7 +70,7 @@ class TdLambdaCritic {
   // Time-out: the future is unknown; clears the trace without learning.
   void truncate();
 
-  double value() const { return value_; }     // V(t) of the last step
+  double value() const { return value_; }      // V(t) of the last step
   double last_td() const { return last_td_; }  // delta(t) of the last step
   const Eigen::VectorXd& weights() const { return w_; }
 

@@ -67,9 +67,11 @@ void TwoCueParams::validate() const {
           "cue2_step: must be in [0, trial_steps), got " + std::to_string(cue2_step));
   require(decay >= 0.0 && decay <= 1.0, "decay: must be in [0, 1], got " + std::to_string(decay));
   require(std::isfinite(reward), "reward: must be finite");
-  for (const auto& [name, p] : {std::pair{"p_both", p_both}, std::pair{"p_cue2_omitted", p_cue2_omitted},
-                                std::pair{"p_reward_omitted", p_reward_omitted}}) {
-    require(p >= 0.0 && p <= 1.0, std::string(name) + ": must be in [0, 1], got " + std::to_string(p));
+  for (const auto& [name, p] :
+       {std::pair{"p_both", p_both}, std::pair{"p_cue2_omitted", p_cue2_omitted},
+        std::pair{"p_reward_omitted", p_reward_omitted}}) {
+    require(p >= 0.0 && p <= 1.0,
+            std::string(name) + ": must be in [0, 1], got " + std::to_string(p));
   }
   const double sum = p_both + p_cue2_omitted + p_reward_omitted;
   require(std::abs(sum - 1.0) <= kProbabilitySumTolerance,
@@ -85,7 +87,8 @@ std::vector<Event> event_table(const TwoCueParams& p) {
   return {
       {p.cue1_step, Signal::kCue1, Condition::kAlways},
       {p.cue2_step, Signal::kCue2, Condition::kIfCue2},
-      {pre_step, Signal::kPreReward, p.pre_pulse_always ? Condition::kAlways : Condition::kIfReward},
+      {pre_step, Signal::kPreReward,
+       p.pre_pulse_always ? Condition::kAlways : Condition::kIfReward},
       {post_step, Signal::kPostReward, Condition::kIfReward},
       {p.reward_step, Signal::kReward, Condition::kIfReward},
   };
@@ -104,7 +107,8 @@ TwoCueStream::TwoCueStream(const TwoCueParams& p) : params_(p), events_(event_ta
 }
 
 void TwoCueStream::begin_trial(TrialType type) {
-  if (started_ && !trial_done()) throw RuntimeFailure("TwoCueStream: trial started before the gap ended");
+  if (started_ && !trial_done())
+    throw RuntimeFailure("TwoCueStream: trial started before the gap ended");
   spec_ = trial_spec(type);
   obs_.step = -1;
   started_ = true;

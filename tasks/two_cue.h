@@ -32,15 +32,15 @@ TrialSpec trial_spec(TrialType t);
 
 // Task parameters. Steps are 0-based indices within a trial (the paper: "a step is roughly 1 s").
 struct TwoCueParams {
-  int trial_steps = 40;   // [steps] length of the recorded trial window
-  int cue1_step = 14;     // [step] cue 1 onset: 15 steps before the reward
-  int cue2_step = 24;     // [step] cue 2 onset: 5 steps before the reward
-  int reward_step = 29;   // [step] the reward r(29) arrives with observation x(29) ("after step 29")
-  int gap_steps = 100;    // [steps] inter-trial interval after each trial (paper: 100)
-  double decay = 0.98;    // [1/step] input retention per step, x <- decay*x (paper: "decay of 0.02")
-  double reward = 1.0;    // [reward units] size of the delivered reward
-  double p_both = 0.6;          // probability of a trial with both cues and reward
-  double p_cue2_omitted = 0.2;  // probability of a trial without cue 2, rewarded
+  int trial_steps = 40;  // [steps] length of the recorded trial window
+  int cue1_step = 14;    // [step] cue 1 onset: 15 steps before the reward
+  int cue2_step = 24;    // [step] cue 2 onset: 5 steps before the reward
+  int reward_step = 29;  // [step] the reward r(29) arrives with observation x(29) ("after step 29")
+  int gap_steps = 100;   // [steps] inter-trial interval after each trial (paper: 100)
+  double decay = 0.98;   // [1/step] input retention per step, x <- decay*x (paper: "decay of 0.02")
+  double reward = 1.0;   // [reward units] size of the delivered reward
+  double p_both = 0.6;   // probability of a trial with both cues and reward
+  double p_cue2_omitted = 0.2;    // probability of a trial without cue 2, rewarded
   double p_reward_omitted = 0.2;  // probability of a trial with both cues, no reward
   // The paper ties both reward pulses to a delivered reward (the literal reading, default).
   // true: the pre-reward pulse comes on every trial, a pure timing signal.
@@ -63,7 +63,8 @@ struct TwoCueParams {
     v("p_cue2_omitted", p_cue2_omitted, "probability of a rewarded trial without cue 2");
     v("p_reward_omitted", p_reward_omitted, "probability of a trial with both cues, no reward");
     v("pre_pulse_always", pre_pulse_always,
-      "false: reward pulses only on rewarded trials (paper, literal); true: pre-reward pulse always");
+      "false: reward pulses only on rewarded trials (paper, literal); true: pre-reward pulse "
+      "always");
   }
 };
 
@@ -86,9 +87,9 @@ TrialType sample_trial_type(const TwoCueParams& p, Rng& rng);
 
 // One learner step of the task: the observation x(t) and the reward r(t) arriving with it.
 struct CueObservation {
-  std::array<double, kNumCueChannels> x{};     // decaying channel values, in Channel order
-  std::array<bool, kNumCueChannels> onset{};   // channel raised to 1 at this step
-  double reward = 0.0;                         // r(t) [reward units]
+  std::array<double, kNumCueChannels> x{};    // decaying channel values, in Channel order
+  std::array<bool, kNumCueChannels> onset{};  // channel raised to 1 at this step
+  double reward = 0.0;                        // r(t) [reward units]
   int step = 0;  // 0-based step within trial + gap (>= trial_steps inside the gap)
 };
 

@@ -37,11 +37,16 @@ TEST(two_cue, ChannelsFollowTheEventTableAndDecay) {
       EXPECT_EQ(o.step, t);
       // Repeated multiplication vs pow: a few ulps.
       constexpr double kTol = 1e-12;
-      EXPECT_NEAR(o.x[0], expected_channel(t, 14, 0.98, true), kTol) << trial_type_name(type) << " t=" << t;
-      EXPECT_NEAR(o.x[1], expected_channel(t, 24, 0.98, spec.cue2), kTol) << trial_type_name(type) << " t=" << t;
-      EXPECT_NEAR(o.x[2], expected_channel(t, 28, 0.98, spec.reward), kTol) << trial_type_name(type) << " t=" << t;
-      EXPECT_NEAR(o.x[3], expected_channel(t, 29, 0.98, spec.reward), kTol) << trial_type_name(type) << " t=" << t;
-      EXPECT_EQ(o.reward, (spec.reward && t == 29) ? 1.0 : 0.0) << trial_type_name(type) << " t=" << t;
+      EXPECT_NEAR(o.x[0], expected_channel(t, 14, 0.98, true), kTol)
+          << trial_type_name(type) << " t=" << t;
+      EXPECT_NEAR(o.x[1], expected_channel(t, 24, 0.98, spec.cue2), kTol)
+          << trial_type_name(type) << " t=" << t;
+      EXPECT_NEAR(o.x[2], expected_channel(t, 28, 0.98, spec.reward), kTol)
+          << trial_type_name(type) << " t=" << t;
+      EXPECT_NEAR(o.x[3], expected_channel(t, 29, 0.98, spec.reward), kTol)
+          << trial_type_name(type) << " t=" << t;
+      EXPECT_EQ(o.reward, (spec.reward && t == 29) ? 1.0 : 0.0)
+          << trial_type_name(type) << " t=" << t;
       EXPECT_EQ(o.onset[0], t == 14);
       EXPECT_EQ(o.onset[1], spec.cue2 && t == 24);
       EXPECT_EQ(o.onset[2], spec.reward && t == 28);
