@@ -1,0 +1,205 @@
+// Figure 3 protocol: per-net training on the two-cue stream, probes on copies, per-step averages.
+#include "tasks/two_cue_experiment.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <span>
+#include <string>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace cac::tasks {
+
+namespace {
+
+// Seed-derivation tags: one stream of trial types and one of initial weights per net. Both
+// critics of a net see the same trial sequence (a paired comparison).
+const std::uint64_t kTrialStreamTag = hash_tag("two-cue/trials");
+const std::uint64_t kCriticInitTag = hash_tag("two-cue/critic-init");
+
+// The CSC codes the two cues only (Pan et al.): the reward pulses stay out of TD(lambda)'s
+// input, so on a rewarded trial nothing announces the reward beyond the cues' timing.
+constexpr std::array<Channel, 2> kDelayLineChannels = {Channel::kCue1, Channel::kCue2};
+
+// Tuned cascade settings for this task; the reasons are at CueExperimentParams::default_cascade.
+constexpr double kTunedHiddenStep = 5e-5;  // [per step]
+constexpr double kReadoutBias = 1e-4;      // [1] value of the readout's constant input
+
+class CascadeLearner {
+ public:
+  CascadeLearner(const core::CascadeCriticParams& p, Rng& rng) : critic_(p, kNumCueChannels, rng) {}
+  double step(const CueObservation& o) {
+    return critic_.step(std::span<const double>(o.x), o.reward);
+  }
+  double value() const { return critic_.value(); }
+  static double gamma(const CueExperimentParams& p) { return p.cascade.gamma; }
+
+ private:
+  core::CascadeCritic critic_;
+};
+
+class TdLambdaLearner {
+ public:
+  explicit TdLambdaLearner(const core::TdLambdaParams& p)
+      : csc_(static_cast<int>(kDelayLineChannels.size()), p.taps), td_(p, csc_.size()) {}
+  double step(const CueObservation& o) {
+    std::array<bool, kDelayLineChannels.size()> onsets{};
+    for (std::size_t i = 0; i < onsets.size(); ++i) {
+      onsets[i] = o.onset[static_cast<std::size_t>(kDelayLineChannels[i])];
+    }
+    return td_.step(csc_.step(onsets), o.reward);
+  }
+  double value() const { return td_.value(); }
+  static double gamma(const CueExperimentParams& p) { return p.tdlambda.gamma; }
+
+ private:
+  core::TappedDelayLine csc_;
+  core::TdLambdaCritic td_;
+};
+
+// One probe trial on copies of the learner and the stream: the originals are untouched.
+template <class Learner>
+ProbeTrace probe(const Learner& learner, const TwoCueStream& stream, TrialType type, double gamma) {
+  Learner l = learner;
+  TwoCueStream s = stream;
+  s.begin_trial(type);
+  const int n = s.params().trial_steps;
+  ProbeTrace out;
+  out.td.reserve(static_cast<std::size_t>(n));
+  out.value.reserve(static_cast<std::size_t>(n));
+  double v_prev = l.value();  // V(-1): the last step of the preceding gap
+  for (int t = 0; t < n; ++t) {
+    const CueObservation& o = s.next();
+    const double v = l.step(o);
+    const double td = (1.0 - gamma) * o.reward + gamma * v - v_prev;
+    if (!std::isfinite(td))
+      throw RuntimeFailure("two-cue probe: TD signal is not finite (diverged)");
+    out.td.push_back(td);
+    out.value.push_back(v);
+    v_prev = v;
+  }
+  return out;
+}
+
+template <class Learner>
+NetProbes train_and_probe(Learner learner, const CueExperimentParams& p, const CueRun& run, int net,
+                          bool probe_early) {
+  Rng trials(derive_seed(run.seed, {static_cast<std::uint64_t>(net), kTrialStreamTag}));
+  TwoCueStream stream(p.task);
+  const double gamma = Learner::gamma(p);
+  NetProbes out;
+  auto probe_all = [&](CuePhase phase) {
+    for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
+      out[static_cast<std::size_t>(phase)][k] = probe(learner, stream, kProbeTypes[k], gamma);
+    }
+  };
+  for (int trial = 1; trial <= run.late; ++trial) {
+    stream.begin_trial(sample_trial_type(p.task, trials));
+    for (int k = 0; k < stream.period(); ++k) learner.step(stream.next());
+    if (trial == run.early && probe_early) probe_all(CuePhase::kEarly);
+    if (trial == run.late) probe_all(CuePhase::kLate);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view cue_critic_name(CueCritic c) {
+  return c == CueCritic::kCascade ? "cascade" : "tdlambda";
+}
+std::string_view cue_phase_name(CuePhase p) { return p == CuePhase::kEarly ? "early" : "late"; }
+
+core::CascadeCriticParams CueExperimentParams::default_cascade() {
+  core::CascadeCriticParams c;  // reference values (spec §2)
+  c.hidden_step = kTunedHiddenStep;
+  c.readout_bias = kReadoutBias;
+  return c;
+}
+
+void CueExperimentParams::validate() const {
+  task.validate();
+  cascade.validate("cascade.");
+  tdlambda.validate();
+}
+
+void CueRun::validate() const {
+  if (nets < 1) throw UsageError("--nets: must be >= 1, got " + std::to_string(nets));
+  if (early < 1) throw UsageError("--early: must be >= 1, got " + std::to_string(early));
+  if (late <= early) {
+    throw UsageError("--late: must be > --early (" + std::to_string(early) + "), got " +
+                     std::to_string(late));
+  }
+}
+
+const ProbeStats& CueResult::at(CuePhase ph, TrialType probe_type) const {
+  for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
+    if (kProbeTypes[k] == probe_type) return stats[static_cast<std::size_t>(ph)][k];
+  }
+  throw RuntimeFailure("CueResult: no such probe");
+}
+
+NetProbes run_cue_net(const CueExperimentParams& p, CueCritic critic, const CueRun& run, int net,
+                      bool probe_early) {
+  if (critic == CueCritic::kCascade) {
+    Rng init(derive_seed(run.seed, {static_cast<std::uint64_t>(net), kCriticInitTag}));
+    return train_and_probe(CascadeLearner(p.cascade, init), p, run, net, probe_early);
+  }
+  return train_and_probe(TdLambdaLearner(p.tdlambda), p, run, net, probe_early);
+}
+
+ProbeStats aggregate(const std::vector<const ProbeTrace*>& traces) {
+  ProbeStats s;
+  if (traces.empty()) return s;
+  const std::size_t steps = traces.front()->td.size();
+  const double n = static_cast<double>(traces.size());
+  s.td_mean.assign(steps, 0.0);
+  s.td_sem.assign(steps, 0.0);
+  s.value_mean.assign(steps, 0.0);
+  for (std::size_t t = 0; t < steps; ++t) {
+    double sum = 0.0;
+    double vsum = 0.0;
+    for (const ProbeTrace* tr : traces) {
+      sum += tr->td[t];
+      vsum += tr->value[t];
+    }
+    const double mean = sum / n;
+    double ss = 0.0;
+    for (const ProbeTrace* tr : traces) ss += (tr->td[t] - mean) * (tr->td[t] - mean);
+    s.td_mean[t] = mean;
+    s.td_sem[t] = traces.size() > 1 ? std::sqrt(ss / (n - 1.0) / n) : 0.0;
+    s.value_mean[t] = vsum / n;
+  }
+  return s;
+}
+
+CueResult run_cue_experiment(const CueExperimentParams& p, CueCritic critic, const CueRun& run,
+                             const std::function<void(int)>& on_net) {
+  p.validate();
+  run.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  std::vector<NetProbes> nets;
+  nets.reserve(static_cast<std::size_t>(run.nets));
+  for (int i = 0; i < run.nets; ++i) {
+    nets.push_back(run_cue_net(p, critic, run, i));
+    if (on_net) on_net(i + 1);
+  }
+  CueResult r;
+  r.critic = critic;
+  r.nets = run.nets;
+  for (std::size_t ph = 0; ph < kNumCuePhases; ++ph) {
+    for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
+      std::vector<const ProbeTrace*> traces;
+      traces.reserve(nets.size());
+      for (const NetProbes& np : nets) traces.push_back(&np[ph][k]);
+      r.stats[ph][k] = aggregate(traces);
+    }
+  }
+  r.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace cac::tasks

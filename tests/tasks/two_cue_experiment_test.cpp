@@ -1,0 +1,156 @@
+// Tests of the Figure 3 protocol on the simulated TD signals: the qualitative signatures of a
+// reward-prediction learner, over 100 critics and several root seeds, and probe isolation.
+// Assertions compare responses with margins in standard errors, never copied numbers.
+#include "tasks/two_cue_experiment.h"
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace cac::tasks {
+
+// gtest names parameterized cases by critic (found by argument-dependent lookup).
+void PrintTo(CueCritic c, std::ostream* os) { *os << cue_critic_name(c); }
+
+namespace {
+
+constexpr int kCue1 = 14;
+constexpr int kCue2 = 24;
+constexpr int kReward = 29;
+constexpr std::array<std::uint64_t, 3> kSeeds = {1, 2, 3};
+// Differences must exceed this many combined standard errors (a few false alarms in a
+// thousand runs at worst; the real margins are far larger).
+constexpr double kSigmas = 4.0;
+
+// The full protocol (100 nets, early 100, late 400), computed once per critic and seed.
+const CueResult& full_run(CueCritic critic, std::uint64_t seed) {
+  static std::map<std::pair<int, std::uint64_t>, CueResult> cache;
+  const auto key = std::make_pair(static_cast<int>(critic), seed);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    CueRun run;
+    run.seed = seed;
+    it = cache.emplace(key, run_cue_experiment(CueExperimentParams{}, critic, run)).first;
+  }
+  return it->second;
+}
+
+// a - b > kSigmas standard errors (independent-SEM approximation; the probes share nets,
+// which only makes the true error of the difference smaller when they correlate positively).
+::testing::AssertionResult clearly_greater(double a, double sa, double b, double sb) {
+  const double se = std::sqrt(sa * sa + sb * sb);
+  if (a - b > kSigmas * se) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << a << " (±" << sa << ") is not clearly > " << b << " (±" << sb << ")";
+}
+
+// Each gtest case runs in its own process under ctest, so every critic's full runs (3 seeds x
+// 100 nets x 400 trials) are checked in one case to compute them once.
+class cue_signatures : public ::testing::TestWithParam<CueCritic> {};
+
+TEST_P(cue_signatures, HoldForEverySeed) {
+  const CueCritic critic = GetParam();
+  for (std::uint64_t seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const CueResult& r = full_run(critic, seed);
+    const ProbeStats& e = r.at(CuePhase::kEarly, TrialType::kBoth);
+    const ProbeStats& l = r.at(CuePhase::kLate, TrialType::kBoth);
+    // Early: a response at reward delivery, and a cue-1 response beginning to appear.
+    EXPECT_TRUE(clearly_greater(e.td_at(kReward), e.sem_at(kReward), 0.0, 0.0)) << "early reward";
+    EXPECT_TRUE(clearly_greater(e.td_at(kCue1), e.sem_at(kCue1), 0.0, 0.0)) << "early cue 1";
+    // Late: a positive cue-1 response, larger than the response to the predicted reward...
+    EXPECT_TRUE(clearly_greater(l.td_at(kCue1), l.sem_at(kCue1), 0.0, 0.0)) << "late cue 1";
+    EXPECT_TRUE(
+        clearly_greater(l.td_at(kCue1), l.sem_at(kCue1), l.td_at(kReward), l.sem_at(kReward)))
+        << "late cue 1 vs late reward";
+    // ...and the predicted reward's response has shrunk since early training.
+    EXPECT_TRUE(
+        clearly_greater(e.td_at(kReward), e.sem_at(kReward), l.td_at(kReward), l.sem_at(kReward)))
+        << "early vs late reward";
+    if (critic == CueCritic::kTdLambda) {
+      // TD(lambda) with a delay line times the expected reward: a dip where it is omitted,
+      // deeper than at any other step of the trial.
+      const ProbeStats& o = r.at(CuePhase::kLate, TrialType::kRewardOmitted);
+      EXPECT_TRUE(clearly_greater(0.0, 0.0, o.td_at(kReward), o.sem_at(kReward))) << "omission dip";
+      for (int t = 0; t < static_cast<int>(o.td_mean.size()); ++t) {
+        if (t != kReward) {
+          EXPECT_LT(o.td_at(kReward), o.td_at(t)) << "omission dip vs step " << t;
+        }
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(both_critics, cue_signatures,
+                         ::testing::Values(CueCritic::kCascade, CueCritic::kTdLambda),
+                         [](const auto& param_info) {
+                           return std::string(cue_critic_name(param_info.param));
+                         });
+
+// Probes run on copies: the late probes are bit-identical whether or not early probes ran.
+TEST(cue_protocol, ProbesDoNotChangeTheLearner) {
+  CueRun run;
+  run.early = 20;
+  run.late = 40;
+  for (CueCritic c : {CueCritic::kCascade, CueCritic::kTdLambda}) {
+    const NetProbes with = run_cue_net(CueExperimentParams{}, c, run, 3, true);
+    const NetProbes without = run_cue_net(CueExperimentParams{}, c, run, 3, false);
+    for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
+      EXPECT_EQ(with[1][k].td, without[1][k].td) << cue_critic_name(c);
+      EXPECT_EQ(with[1][k].value, without[1][k].value) << cue_critic_name(c);
+    }
+  }
+}
+
+// A net's result depends on (seed, net index) only.
+TEST(cue_protocol, NetSeedsDeriveFromSeedAndIndex) {
+  CueRun run;
+  run.early = 5;
+  run.late = 10;
+  const CueExperimentParams p;
+  EXPECT_EQ(run_cue_net(p, CueCritic::kCascade, run, 7)[1][0].td,
+            run_cue_net(p, CueCritic::kCascade, run, 7)[1][0].td);
+  EXPECT_NE(run_cue_net(p, CueCritic::kCascade, run, 7)[1][0].td,
+            run_cue_net(p, CueCritic::kCascade, run, 8)[1][0].td);
+  CueRun other = run;
+  other.seed = 2;
+  EXPECT_NE(run_cue_net(p, CueCritic::kCascade, run, 7)[1][0].td,
+            run_cue_net(p, CueCritic::kCascade, other, 7)[1][0].td);
+  // The aggregate over 3 nets is the mean of nets 0..2.
+  run.nets = 3;
+  const CueResult r = run_cue_experiment(p, CueCritic::kTdLambda, run);
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) sum += run_cue_net(p, CueCritic::kTdLambda, run, i)[1][0].td[kReward];
+  EXPECT_NEAR(r.at(CuePhase::kLate, TrialType::kBoth).td_at(kReward), sum / 3.0, 1e-15);
+}
+
+TEST(cue_protocol, AggregateGivesMeanAndStandardError) {
+  ProbeTrace a{{1.0, 0.0}, {0.5, 0.0}};
+  ProbeTrace b{{3.0, 0.0}, {1.5, 0.0}};
+  const ProbeStats s = aggregate({&a, &b});
+  EXPECT_DOUBLE_EQ(s.td_mean[0], 2.0);
+  EXPECT_DOUBLE_EQ(s.td_sem[0], 1.0);  // sd = sqrt(2), / sqrt(2)
+  EXPECT_DOUBLE_EQ(s.value_mean[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.td_sem[1], 0.0);
+}
+
+TEST(cue_protocol, RunValidationNamesTheFlag) {
+  CueRun run;
+  run.nets = 0;
+  EXPECT_THROW(run.validate(), UsageError);
+  run = CueRun{};
+  run.late = run.early;
+  try {
+    run.validate();
+    ADD_FAILURE();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--late"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace cac::tasks
