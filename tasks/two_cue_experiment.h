@@ -26,8 +26,9 @@ struct CueExperimentParams {
 
   // The reference parameters (spec §2: 4 inputs, H = 7, output step 1e-3, init ±0.003, bias input
   // 1e-4, gamma 0.98) with two tuned changes, measured in docs/results-fig3.md:
-  //  - hidden step 1e-4 instead of the reference 3e-6, which is too slow for "late cue-1 response
-  //    > predicted-reward response" within 400 trials (3e-5 only just gets there, 1e-3 diverges);
+  //  - hidden step 5e-5 instead of the reference 3e-6, which is too slow for "late cue-1 response
+  //    > predicted-reward response" within 400 trials (3e-5 only just gets there; 1e-4 and more
+  //    saturate the cue-1 response by trial 100; 1e-3 diverges);
   //  - readout constant input 1e-4 (as the hidden units' bias input) instead of 1: with 1, the
   //    readout's bias weight jumps by output_step * sum(gamma^k) = 0.05 at every reward (its
   //    trace sees a constant 1), and that jump, not a prediction, dominates delta(29).
