@@ -1,6 +1,7 @@
 # core: the learner (critic, actor, coupling). Eigen only: no physics, no pixels.
 add_library(cac_core
   activation.cpp
+  actor.cpp
   cascade_critic.cpp
   critic.cpp
   fileio.cpp

@@ -3,6 +3,7 @@
 // seeded explicitly. Hand-written distributions keep streams identical across standard libraries.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -40,6 +41,13 @@ inline std::uint64_t hash_tag(std::string_view s) {
   }
   return h;
 }
+
+// The complete state of an Rng, for save/load of learners mid-stream.
+struct RngState {
+  std::array<std::uint64_t, 4> words{};
+  double spare = 0.0;
+  bool has_spare = false;
+};
 
 class Rng {
  public:
@@ -91,6 +99,13 @@ class Rng {
   }
 
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
+
+  RngState state() const { return {{s_[0], s_[1], s_[2], s_[3]}, spare_, has_spare_}; }
+  void set_state(const RngState& st) {
+    for (int i = 0; i < 4; ++i) s_[i] = st.words[static_cast<std::size_t>(i)];
+    spare_ = st.spare;
+    has_spare_ = st.has_spare;
+  }
 
   // An independent child generator (for per-component streams), advancing this one.
   Rng split() { return Rng(next_u64()); }

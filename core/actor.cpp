@@ -1,0 +1,211 @@
+// RL-neuron actor: node perturbation with eligibility traces (REINFORCE for Gaussian units).
+#include "core/actor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace cac::core {
+
+namespace {
+
+// Every emitted action lies in [-1, 1]; tasks scale it (e.g. a_max * out).
+constexpr double kActionBound = 1.0;
+
+void require(bool ok, std::string_view prefix, const char* field, const std::string& why) {
+  if (!ok) throw UsageError(std::string(prefix) + field + ": " + why);
+}
+
+}  // namespace
+
+void ActorParams::validate(std::string_view prefix) const {
+  require(hidden_units >= 0, prefix, "hidden_units", "must be >= 0, got " + std::to_string(hidden_units));
+  require(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
+          "must be finite and >= 0, got " + std::to_string(noise_std));
+  require(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
+          "trace_decay", "must be in [0, 1), got " + std::to_string(trace_decay));
+  require(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
+          "must be finite and >= 0, got " + std::to_string(learning_rate));
+  require(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
+  require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix,
+          "init_weight_range", "must be finite and >= 0, got " + std::to_string(init_weight_range));
+  try {
+    parse_activation(activation);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(prefix) + "activation: " + e.what());
+  }
+}
+
+Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
+    : p_(p), act_(Activation::Tanh), n_inputs_(n_inputs), n_bias_(p.bias_input ? 1 : 0) {
+  p_.validate();
+  if (n_inputs < 1) throw UsageError("actor: n_inputs must be >= 1, got " + std::to_string(n_inputs));
+  if (n_outputs < 1) throw UsageError("actor: n_outputs must be >= 1, got " + std::to_string(n_outputs));
+  act_ = parse_activation(p_.activation);
+  const int nh = p_.hidden_units;
+  const int in_h = n_inputs + n_bias_;
+  const int in_o = (nh > 0 ? nh : n_inputs) + n_bias_;
+  auto init = [&](RowMatrix& w, int rows, int cols) {
+    w.resize(rows, cols);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        w(i, j) = p_.init_weight_range > 0.0 ? rng.uniform(-p_.init_weight_range, p_.init_weight_range) : 0.0;
+      }
+    }
+  };
+  init(wh_, nh, in_h);
+  init(wo_, n_outputs, in_o);
+  noise_rng_ = rng.split();
+  eh_ = RowMatrix::Zero(nh, in_h);
+  eo_ = RowMatrix::Zero(n_outputs, in_o);
+  zh_ = Eigen::VectorXd::Zero(in_h);
+  if (n_bias_) zh_[n_inputs] = p_.bias_value;
+  yh_ = Eigen::VectorXd::Zero(nh);
+  sh_ = yh_;
+  zo_ = Eigen::VectorXd::Zero(in_o);
+  if (n_bias_) zo_[in_o - 1] = p_.bias_value;
+  yo_ = Eigen::VectorXd::Zero(n_outputs);
+  so_ = yo_;
+}
+
+void Actor::learn(double r_int) {
+  const double step = p_.learning_rate * r_int;
+  wh_ += step * eh_;
+  wo_ += step * eo_;
+}
+
+void Actor::layer_forward(const RowMatrix& w, const Eigen::VectorXd& z, RowMatrix& e,
+                          Eigen::VectorXd& y, Eigen::VectorXd& sigma) {
+  const double g = p_.trace_decay;
+  for (Eigen::Index j = 0; j < w.rows(); ++j) {
+    const double a = w.row(j).dot(z);
+    y[j] = activate(act_, a);
+    if (explore_) {
+      sigma[j] = p_.noise_std * noise_rng_.normal();
+      // Eq. 8: the characteristic eligibility of a Gaussian unit, up to the folded 1/s^2.
+      e.row(j) = g * e.row(j) + (sigma[j] * activate_derivative(act_, a)) * z.transpose();
+    } else {
+      sigma[j] = 0.0;
+    }
+  }
+}
+
+void Actor::act(std::span<const double> x, std::span<double> out) {
+  if (static_cast<int>(x.size()) != n_inputs_ || static_cast<Eigen::Index>(out.size()) != wo_.rows()) {
+    throw RuntimeFailure("actor: got " + std::to_string(x.size()) + " inputs and " +
+                         std::to_string(out.size()) + " outputs, expected " +
+                         std::to_string(n_inputs_) + " and " + std::to_string(wo_.rows()));
+  }
+  if (wh_.rows() > 0) {
+    for (int i = 0; i < n_inputs_; ++i) zh_[i] = x[static_cast<std::size_t>(i)];
+    layer_forward(wh_, zh_, eh_, yh_, sh_);
+    for (Eigen::Index j = 0; j < wh_.rows(); ++j) zo_[j] = yh_[j] + sh_[j];
+  } else {
+    for (int i = 0; i < n_inputs_; ++i) zo_[i] = x[static_cast<std::size_t>(i)];
+  }
+  layer_forward(wo_, zo_, eo_, yo_, so_);
+  for (Eigen::Index j = 0; j < wo_.rows(); ++j) {
+    out[static_cast<std::size_t>(j)] = std::clamp(yo_[j] + so_[j], -kActionBound, kActionBound);
+  }
+}
+
+void Actor::reset_traces() {
+  eh_.setZero();
+  eo_.setZero();
+}
+
+void Actor::set_exploration(bool on) {
+  if (on != explore_) reset_traces();
+  explore_ = on;
+}
+
+bool Actor::finite() const {
+  return wh_.allFinite() && wo_.allFinite() && eh_.allFinite() && eo_.allFinite();
+}
+
+void Actor::set_output_weights(const RowMatrix& w) {
+  if (w.rows() != wo_.rows() || w.cols() != wo_.cols()) {
+    throw RuntimeFailure("actor: set_output_weights with the wrong shape");
+  }
+  wo_ = w;
+}
+
+void Actor::set_hidden_weights(const RowMatrix& w) {
+  if (w.rows() != wh_.rows() || w.cols() != wh_.cols()) {
+    throw RuntimeFailure("actor: set_hidden_weights with the wrong shape");
+  }
+  wh_ = w;
+}
+
+namespace {
+
+nlohmann::json rng_to_json(const Rng& rng) {
+  const RngState s = rng.state();
+  nlohmann::json words = nlohmann::json::array();
+  for (std::uint64_t w : s.words) words.push_back(std::to_string(w));  // strings: exact
+  return {{"words", words}, {"spare", s.spare}, {"has_spare", s.has_spare}};
+}
+
+RngState rng_from_json(const nlohmann::json& j) {
+  RngState s;
+  if (!j.is_object() || !j.contains("words") || !j["words"].is_array() || j["words"].size() != 4 ||
+      !j.contains("spare") || !j["spare"].is_number() || !j.contains("has_spare") ||
+      !j["has_spare"].is_boolean()) {
+    throw UsageError("field 'noise_rng' is malformed");
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& w = j["words"][i];
+    if (!w.is_string()) throw UsageError("field 'noise_rng' is malformed");
+    try {
+      std::size_t used = 0;
+      s.words[i] = std::stoull(w.get<std::string>(), &used);
+      if (used != w.get<std::string>().size()) throw UsageError("");
+    } catch (const std::exception&) {
+      throw UsageError("field 'noise_rng' holds a bad word: " + w.dump());
+    }
+  }
+  s.spare = j["spare"].get<double>();
+  s.has_spare = j["has_spare"].get<bool>();
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json Actor::to_json() const {
+  return {{"n_inputs", n_inputs_},
+          {"n_outputs", wo_.rows()},
+          {"hidden_units", wh_.rows()},
+          {"hidden_weights", matrix_to_json(wh_)},
+          {"output_weights", matrix_to_json(wo_)},
+          {"traces", {{"hidden", matrix_to_json(eh_)}, {"output", matrix_to_json(eo_)}}},
+          {"exploration", explore_},
+          {"noise_rng", rng_to_json(noise_rng_)}};
+}
+
+void Actor::from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw UsageError("actor: not a JSON object");
+  RowMatrix wh = wh_, wo = wo_;
+  matrix_from_json(j, "hidden_weights", wh);
+  matrix_from_json(j, "output_weights", wo);
+  RowMatrix eh = RowMatrix::Zero(wh_.rows(), wh_.cols());
+  RowMatrix eo = RowMatrix::Zero(wo_.rows(), wo_.cols());
+  if (j.contains("traces")) {
+    matrix_from_json(j["traces"], "hidden", eh);
+    matrix_from_json(j["traces"], "output", eo);
+  }
+  bool explore = explore_;
+  if (j.contains("exploration")) {
+    if (!j["exploration"].is_boolean()) throw UsageError("field 'exploration' is not a boolean");
+    explore = j["exploration"].get<bool>();
+  }
+  if (j.contains("noise_rng")) noise_rng_.set_state(rng_from_json(j["noise_rng"]));
+  wh_ = wh;
+  wo_ = wo;
+  eh_ = eh;
+  eo_ = eo;
+  explore_ = explore;
+}
+
+}  // namespace cac::core

@@ -1,0 +1,230 @@
+// Tests of the RL-neuron actor: unbiased node-perturbation gradient, trace and update formulas,
+// exploration switch, clipping, save/restore, validation.
+#include "core/actor.h"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace cac::core {
+namespace {
+
+// One tanh unit, one-step episodes, reward R(a, z) = -(a - t(z))^2 with a = phi(w.z) + sigma
+// and a smooth target t(z) = 0.5 tanh(w*.z). Over a fixed set of inputs z_m,
+//   J(w) = mean_m E_sigma R = mean_m [-(phi(w.z_m) - t_m)^2] - s^2,
+//   dJ/dw = mean_m [-2 (phi(w.z_m) - t_m) phi'(w.z_m) z_m].
+// The actor's update is eps * R * sigma * phi' * z, whose mean is eps s^2 dJ/dw (REINFORCE for a
+// Gaussian unit). Its average over many samples must point along dJ/dw: cosine >= 0.95. The
+// learning rate is tiny so the weights stay (to < 1e-2, against weights ~0.3) at the point
+// where dJ/dw is evaluated.
+TEST(Actor, MeanUpdateFollowsTheTrueGradientOfExpectedReward) {
+  ActorParams p;
+  p.noise_std = 0.1;
+  p.learning_rate = 1e-6;
+  p.bias_input = true;
+  const int n = 3;
+  Rng rng(21);
+  Actor actor(p, n, 1, rng);
+  RowMatrix w0(1, n + 1);
+  w0 << 0.4, -0.3, 0.2, 0.1;
+  actor.set_output_weights(w0);
+  const Eigen::Vector4d w_star(-0.5, 0.8, 0.3, -0.2);
+  const int m_inputs = 16;
+  std::vector<Eigen::Vector4d> zs;
+  for (int m = 0; m < m_inputs; ++m) {
+    zs.emplace_back(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), p.bias_value);
+  }
+  auto target = [&](const Eigen::Vector4d& z) { return 0.5 * std::tanh(w_star.dot(z)); };
+  Eigen::Vector4d grad = Eigen::Vector4d::Zero();
+  for (const auto& z : zs) {
+    const double a = w0.row(0).dot(z);
+    grad += -2.0 * (std::tanh(a) - target(z)) * (1.0 - std::tanh(a) * std::tanh(a)) * z;
+  }
+  grad /= m_inputs;
+  const int samples = 200000;
+  for (int i = 0; i < samples; ++i) {
+    const auto& z = zs[static_cast<std::size_t>(i % m_inputs)];
+    double out = 0.0;
+    actor.act(std::span<const double>(z.data(), n), std::span<double>(&out, 1));
+    const double reward = -(out - target(z)) * (out - target(z));
+    actor.learn(reward);
+    actor.reset_traces();  // one-step episodes
+  }
+  const Eigen::Vector4d update = (actor.output_weights() - w0).row(0).transpose();
+  const double cosine = update.dot(grad) / (update.norm() * grad.norm());
+  EXPECT_GE(cosine, 0.95) << "update " << update.transpose() << " grad " << grad.transpose();
+  // And the magnitude is eps * s^2 * samples * dJ/dw, within the Monte-Carlo error.
+  const double expected_norm = p.learning_rate * p.noise_std * p.noise_std * samples * grad.norm();
+  EXPECT_NEAR(update.norm() / expected_norm, 1.0, 0.1);
+  EXPECT_LT((actor.output_weights() - w0).norm(), 1e-2);
+}
+
+// Hidden units estimate their own gradient from their own noise. With small noise the
+// expected reward is, to O(s^2), the reward of the noise-free network, whose gradient with
+// respect to the hidden weights we get by central differences. Cosine >= 0.95 again.
+TEST(Actor, HiddenUnitsFollowTheGradientWithTheirOwnNoise) {
+  ActorParams p;
+  p.hidden_units = 2;
+  p.noise_std = 0.05;
+  p.learning_rate = 1e-6;
+  p.bias_input = true;
+  p.init_weight_range = 0.8;
+  Rng rng(5);
+  Actor actor(p, 2, 1, rng);
+  const RowMatrix wh0 = actor.hidden_weights();
+  const RowMatrix wo0 = actor.output_weights();
+  const std::vector<Eigen::Vector2d> xs = {{0.5, -0.3}, {-0.7, 0.2}, {0.1, 0.9}, {-0.4, -0.8}};
+  const std::vector<double> targets = {0.3, -0.2, 0.1, 0.4};
+  auto reward_free = [&](const RowMatrix& wh, int m) {  // noise-free network's reward
+    const Eigen::Vector3d zh(xs[m][0], xs[m][1], p.bias_value);
+    Eigen::Vector3d zo;
+    zo << std::tanh(wh.row(0).dot(zh)), std::tanh(wh.row(1).dot(zh)), p.bias_value;
+    const double y = std::tanh(wo0.row(0).dot(zo));
+    return -(y - targets[m]) * (y - targets[m]);
+  };
+  Eigen::VectorXd grad(6);
+  for (int i = 0; i < 6; ++i) {
+    RowMatrix plus = wh0, minus = wh0;
+    const double h = 1e-6;
+    plus(i / 3, i % 3) += h;
+    minus(i / 3, i % 3) -= h;
+    double g = 0.0;
+    for (int m = 0; m < 4; ++m) g += (reward_free(plus, m) - reward_free(minus, m)) / (2 * h);
+    grad[i] = g / 4;
+  }
+  for (int i = 0; i < 400000; ++i) {
+    const int m = i % 4;
+    double out = 0.0;
+    actor.act(std::span<const double>(xs[m].data(), 2), std::span<double>(&out, 1));
+    actor.learn(-(out - targets[m]) * (out - targets[m]));
+    actor.reset_traces();
+  }
+  const RowMatrix d = actor.hidden_weights() - wh0;
+  const Eigen::VectorXd update = Eigen::Map<const Eigen::VectorXd>(d.data(), 6);
+  const double cosine = update.dot(grad) / (update.norm() * grad.norm());
+  EXPECT_GE(cosine, 0.95) << "update " << update.transpose() << " grad " << grad.transpose();
+}
+
+// Eq. 8 and the update rule, checked one step at a time against the formula.
+TEST(Actor, TraceAndUpdateFollowTheFormulas) {
+  ActorParams p;
+  p.trace_decay = 0.9;
+  p.learning_rate = 0.5;
+  p.noise_std = 0.2;
+  p.init_weight_range = 0.5;
+  p.bias_input = true;
+  Rng rng(3);
+  Actor actor(p, 2, 1, rng);
+  RowMatrix e_prev = RowMatrix::Zero(1, 3);
+  for (int t = 0; t < 5; ++t) {
+    const double x[2] = {0.3 * t, -0.2};
+    const RowMatrix w = actor.output_weights();
+    double out = 0.0;
+    actor.act(x, std::span<double>(&out, 1));
+    const Eigen::Vector3d z(x[0], x[1], 1.0);
+    const double a = w.row(0).dot(z);
+    const double sigma = actor.last_output_noise()[0];
+    EXPECT_DOUBLE_EQ(out, std::clamp(std::tanh(a) + sigma, -1.0, 1.0));
+    const RowMatrix e_expected = 0.9 * e_prev + sigma * (1 - std::tanh(a) * std::tanh(a)) * z.transpose();
+    EXPECT_LE((actor.output_trace() - e_expected).norm(), 1e-15);
+    e_prev = actor.output_trace();
+    actor.learn(0.7);
+    EXPECT_LE((actor.output_weights() - (w + 0.5 * 0.7 * e_prev)).norm(), 1e-15);
+  }
+}
+
+TEST(Actor, ZeroInitWithoutBiasAndClippedActions) {
+  ActorParams p;  // cart-pole defaults: no bias, w0 = 0
+  Rng rng(1);
+  Actor actor(p, 2, 1, rng);
+  EXPECT_EQ(actor.output_weights().cols(), 2);
+  EXPECT_EQ(actor.output_weights().norm(), 0.0);
+  RowMatrix big(1, 2);
+  big << 50.0, 0.0;
+  actor.set_output_weights(big);
+  p.noise_std = 1.0;
+  Actor noisy(p, 2, 1, rng);
+  noisy.set_output_weights(big);
+  for (int i = 0; i < 100; ++i) {
+    const double x[2] = {1.0, 0.0};
+    double out = 0.0;
+    noisy.act(x, std::span<double>(&out, 1));
+    EXPECT_LE(std::abs(out), 1.0);
+  }
+}
+
+TEST(Actor, ExplorationOffIsDeterministicAndLeavesTracesAlone) {
+  ActorParams p;
+  p.init_weight_range = 0.5;
+  Rng rng(2);
+  Actor actor(p, 2, 2, rng);
+  actor.set_exploration(false);
+  const double x[2] = {0.4, -0.6};
+  double out[2];
+  actor.act(x, out);
+  for (int j = 0; j < 2; ++j) EXPECT_DOUBLE_EQ(out[j], std::tanh(actor.output_weights().row(j).dot(Eigen::Vector2d(0.4, -0.6))));
+  EXPECT_EQ(actor.output_trace().norm(), 0.0);
+  const RowMatrix w = actor.output_weights();
+  actor.learn(10.0);
+  EXPECT_EQ((actor.output_weights() - w).norm(), 0.0);
+}
+
+TEST(Actor, JsonRoundTripContinuesTheSameNoise) {
+  ActorParams p;
+  p.hidden_units = 3;
+  p.init_weight_range = 0.3;
+  p.bias_input = true;
+  Rng rng(8);
+  Actor a(p, 2, 1, rng);
+  const double x[2] = {0.1, 0.2};
+  double out = 0;
+  for (int t = 0; t < 3; ++t) {
+    a.act(x, std::span<double>(&out, 1));
+    a.learn(0.1);
+  }
+  Rng other(77);
+  Actor b(p, 2, 1, other);
+  b.from_json(nlohmann::json::parse(a.to_json().dump()));
+  for (int t = 0; t < 5; ++t) {
+    double oa = 0, ob = 0;
+    a.act(x, std::span<double>(&oa, 1));
+    b.act(x, std::span<double>(&ob, 1));
+    EXPECT_EQ(oa, ob);
+    a.learn(0.3);
+    b.learn(0.3);
+  }
+  ActorParams q = p;
+  q.hidden_units = 2;
+  Actor c(q, 2, 1, other);
+  EXPECT_THROW(c.from_json(a.to_json()), UsageError);
+}
+
+TEST(Actor, ValidationNamesTheField) {
+  auto message = [](const ActorParams& p) {
+    try {
+      p.validate("actor.");
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ActorParams p;
+  EXPECT_EQ(message(p), "");
+  p.trace_decay = 1.0;
+  EXPECT_NE(message(p).find("actor.trace_decay"), std::string::npos);
+  p = {};
+  p.noise_std = -0.1;
+  EXPECT_NE(message(p).find("actor.noise_std"), std::string::npos);
+  p = {};
+  p.hidden_units = -1;
+  EXPECT_NE(message(p).find("actor.hidden_units"), std::string::npos);
+  p = {};
+  p.activation = "relu";
+  EXPECT_NE(message(p).find("actor.activation"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cac::core
