@@ -2,11 +2,14 @@
 add_library(cac_core
   activation.cpp
   actor.cpp
+  agent.cpp
+  cac_agent.cpp
   cascade_critic.cpp
   critic.cpp
   fileio.cpp
   json_eigen.cpp
   linear_critic.cpp
+  pg_agent.cpp
 )
 target_include_directories(cac_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE cac_warnings)

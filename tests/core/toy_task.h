@@ -1,0 +1,58 @@
+// A tiny unstable balancing task for learner tests (no physics library: core must not know
+// any). theta'' = kGain * (theta - kPush * a); failure at |theta| > kLimit, time-out after
+// max_steps. Observations are scaled like the cart-pole prototype's.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "core/agent.h"
+#include "core/rng.h"
+
+namespace cac::core::test {
+
+struct ToyTask {
+  static constexpr double kDt = 0.01;      // [s]
+  static constexpr double kGain = 10.0;    // [1/s^2]
+  static constexpr double kPush = 1.0;     // [rad per action unit]
+  static constexpr double kLimit = 0.6;    // [rad]
+  static constexpr double kThetaScale = 0.3;
+  static constexpr double kOmegaScale = 1.5;
+  int max_steps = 200;
+  double theta = 0.0;
+  double omega = 0.0;
+
+  std::array<double, 2> obs() const { return {theta / kThetaScale, omega / kOmegaScale}; }
+
+  // Runs one episode of `agent`; calls on_step(t, obs, reward) after each act (for recording).
+  template <class OnStep>
+  int run_episode(Agent& agent, Rng& rng, OnStep on_step) {
+    theta = rng.uniform(-0.05, 0.05);
+    omega = 0.0;
+    agent.begin_episode();
+    double reward = 0.0;
+    std::array<double, 1> action{};
+    for (int t = 0;; ++t) {
+      const auto x = obs();
+      if (std::abs(theta) > kLimit) {
+        agent.end_episode(x, -1.0, EpisodeEnd::Terminated);
+        return t;
+      }
+      if (t == max_steps) {
+        agent.end_episode(x, reward, EpisodeEnd::Truncated);
+        return t;
+      }
+      agent.act(x, reward, action);
+      on_step(t, x, reward);
+      omega += kDt * kGain * (theta - kPush * action[0]);
+      theta += kDt * omega;
+      reward = 0.0;
+    }
+  }
+  int run_episode(Agent& agent, Rng& rng) {
+    return run_episode(agent, rng, [](int, const std::array<double, 2>&, double) {});
+  }
+};
+
+}  // namespace cac::core::test
