@@ -99,7 +99,7 @@ int positive_int(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
-  if (!j.is_object()) throw UsageError("not a JSON object");
+  if (!j.is_object()) throw UsageError("not a saved agent (not a JSON object)");
   if (j.value("format", "") != kAgentFormat) {
     throw UsageError(std::string("not a saved agent (field 'format' is not '") + kAgentFormat + "')");
   }

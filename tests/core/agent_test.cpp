@@ -1,0 +1,289 @@
+// Tests of the agent factory, configuration, save/load (round trip and rejected files),
+// determinism of the weight trajectory and the allocation-free hot path.
+#include "core/agent.h"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <new>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/cac_agent.h"
+#include "core/error.h"
+#include "core/fileio.h"
+#include "core/params.h"
+#include "core/pg_agent.h"
+#include "toy_task.h"
+
+// Counts heap allocations of this test binary, to prove that Agent::act allocates nothing.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+// GCC pairs the replaced operator new with free() and warns; malloc/free do match here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace cac::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() /
+                     ("cac_core_agent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::create_directories(d);
+  return d;
+}
+
+// FNV-1a over the bytes of every weight, folded over a trajectory.
+struct Hasher {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  void add(const double* data, Eigen::Index n) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n) * sizeof(double); ++i) {
+      h ^= bytes[i];
+      h *= 0x100000001B3ULL;
+    }
+  }
+};
+
+void hash_weights(const Agent& agent, Hasher& h) {
+  if (const auto* cac = dynamic_cast<const CacAgent*>(&agent)) {
+    h.add(cac->actor().output_weights().data(), cac->actor().output_weights().size());
+    if (const auto* c = dynamic_cast<const CascadeCritic*>(&cac->critic())) {
+      h.add(c->hidden_weights().data(), c->hidden_weights().size());
+      h.add(c->readout_weights().data(), c->readout_weights().size());
+    }
+  } else if (const auto* pg = dynamic_cast<const PgAgent*>(&agent)) {
+    h.add(pg->actor().output_weights().data(), pg->actor().output_weights().size());
+  }
+}
+
+std::uint64_t trajectory_hash(const AgentConfig& cfg, std::uint64_t seed, int episodes) {
+  auto agent = make_agent(cfg, test::ToyTask::kDt, 2, 1, seed);
+  test::ToyTask task;
+  Rng rng(derive_seed(seed, {hash_tag("task")}));
+  Hasher h;
+  for (int e = 0; e < episodes; ++e) {
+    task.run_episode(*agent, rng, [&](int, const std::array<double, 2>&, double) { hash_weights(*agent, h); });
+  }
+  return h.h;
+}
+
+TEST(AgentConfig, DefaultsAreTheCartPolePrototypeValues) {
+  const AgentConfig cfg;
+  EXPECT_EQ(cfg.algo, "cac");
+  EXPECT_EQ(cfg.critic_kind, "cascade");
+  EXPECT_EQ(cfg.tau_c, 0.5);
+  EXPECT_EQ(cfg.pg_baseline_rate, 1e-3);
+  EXPECT_EQ(cfg.actor.hidden_units, 0);
+  EXPECT_FALSE(cfg.actor.bias_input);
+  EXPECT_EQ(cfg.actor.init_weight_range, 0.0);
+  EXPECT_EQ(cfg.actor.noise_std, 0.05);
+  EXPECT_EQ(cfg.actor.trace_decay, 0.95);
+  EXPECT_EQ(cfg.actor.learning_rate, 1.0);
+  EXPECT_EQ(cfg.actor.activation, "tanh");
+  EXPECT_EQ(cfg.critic.hidden_units, 7);
+  EXPECT_EQ(cfg.critic.hidden_init_range, 1.0);
+  EXPECT_EQ(cfg.critic.bias_input, 1.0);
+  EXPECT_EQ(cfg.critic.readout_init_first, 1.0);
+  EXPECT_TRUE(cfg.critic.reward_units);
+  EXPECT_TRUE(cfg.critic.terminal_tail);
+  EXPECT_EQ(cfg.critic_step_rule, "dt-scaled");
+  const auto eff = effective_critic_params(cfg, 0.01);
+  EXPECT_DOUBLE_EQ(eff.hidden_step, 1e-2 * (1 - std::exp(-0.02)));
+  cfg.validate();
+}
+
+TEST(AgentConfig, SetKeysAndValidationNameTheKey) {
+  AgentConfig cfg;
+  apply_setting(cfg, "actor.noise_std=0.1");
+  apply_setting(cfg, "critic.hidden_units=3");
+  apply_setting(cfg, "critic_kind=linear");
+  EXPECT_EQ(cfg.actor.noise_std, 0.1);
+  EXPECT_EQ(cfg.critic.hidden_units, 3);
+  auto message = [](const AgentConfig& c) {
+    try {
+      c.validate();
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"algo", "dqn"},
+           {"critic_kind", "tabular"},
+           {"tau_c", "0"},
+           {"critic_step_rule", "magic"},
+           {"critic_step_dt_ref", "-1"},
+           {"pg_baseline_rate", "2"},
+           {"actor.trace_decay", "1.5"},
+           {"actor.learning_rate", "-1"},
+           {"critic.hidden_units", "0"},
+           {"critic.activation", "relu"}}) {
+    AgentConfig c;
+    set_param(c, key, value);
+    EXPECT_NE(message(c).find(key), std::string::npos) << key << ": " << message(c);
+    EXPECT_THROW(make_agent(c, 0.01, 2, 1, 1), UsageError);
+  }
+  const AgentConfig defaults;
+  EXPECT_THROW(make_agent(defaults, 0.0, 2, 1, 1), UsageError);
+  EXPECT_THROW(make_agent(defaults, 0.01, 0, 1, 1), UsageError);
+}
+
+// Save mid-run (mid-episode, traces and RNG state included), load, and both continue with
+// bit-identical actions and values.
+TEST(Agent, SaveLoadRoundTripGivesIdenticalActionsAndValues) {
+  const fs::path dir = temp_dir();
+  for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none", "algo=pg"}) {
+    AgentConfig cfg;
+    cfg.actor.init_weight_range = 0.2;
+    cfg.actor.hidden_units = 2;
+    apply_setting(cfg, setting);
+    auto a = make_agent(cfg, 0.01, 2, 1, 99);
+    test::ToyTask task;
+    Rng rng(1);
+    for (int e = 0; e < 5; ++e) task.run_episode(*a, rng);
+    a->begin_episode();
+    double action = 0.0;
+    const double x0[2] = {0.1, 0.2};
+    a->act(x0, 0.0, std::span<double>(&action, 1));
+    const fs::path file = dir / (std::string(setting) + ".json");
+    save_agent(*a, file);
+    auto b = load_agent(file);
+    EXPECT_EQ(b->algo(), a->algo());
+    EXPECT_EQ(b->observation_dim(), 2);
+    for (int t = 0; t < 50; ++t) {
+      const double x[2] = {0.01 * t, -0.02 * t};
+      double act_a = 0.0, act_b = 0.0;
+      a->act(x, t % 7 == 0 ? 0.3 : 0.0, std::span<double>(&act_a, 1));
+      b->act(x, t % 7 == 0 ? 0.3 : 0.0, std::span<double>(&act_b, 1));
+      ASSERT_EQ(act_a, act_b) << setting << " t = " << t;
+      ASSERT_EQ(a->value(), b->value()) << setting;
+      ASSERT_EQ(a->intrinsic_reward(), b->intrinsic_reward()) << setting;
+    }
+    EXPECT_EQ(a->to_json().dump(), b->to_json().dump()) << setting;
+  }
+  fs::remove_all(dir);
+}
+
+void expect_rejected(const fs::path& file, const std::string& content, const std::string& problem) {
+  write_file_atomic(file, content);
+  try {
+    load_agent(file);
+    FAIL() << "loaded a bad file: " << problem;
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(problem), std::string::npos) << what;
+  }
+}
+
+TEST(Agent, CorruptTruncatedWrongVersionAndWrongShapeFilesAreRejected) {
+  const fs::path dir = temp_dir();
+  AgentConfig cfg;
+  auto agent = make_agent(cfg, 0.01, 2, 1, 5);
+  const nlohmann::json good = agent->to_json();
+  const std::string text = good.dump(1);
+  const fs::path file = dir / "agent.json";
+
+  expect_rejected(file, "\x01\x02 garbage {", "not valid JSON");
+  expect_rejected(file, text.substr(0, text.size() / 2), "not valid JSON");
+  expect_rejected(file, "[1, 2, 3]", "not a saved agent");
+  expect_rejected(file, "{\"format\": \"something-else\"}", "not a saved agent");
+  nlohmann::json j = good;
+  j["format_version"] = 99;
+  expect_rejected(file, j.dump(), "unsupported format_version 99");
+  j = good;
+  j["state"]["critic"]["hidden_weights"]["rows"] = 6;
+  expect_rejected(file, j.dump(), "wrong shape");
+  j = good;
+  j["obs_dim"] = 3;  // the weights no longer fit the declared observation size
+  expect_rejected(file, j.dump(), "wrong shape");
+  j = good;
+  j["state"]["actor"]["output_weights"]["data"].push_back(0.0);
+  expect_rejected(file, j.dump(), "wrong shape");
+  j = good;
+  j["config"]["critic"]["hidden_units"] = 5;
+  expect_rejected(file, j.dump(), "wrong shape");
+  j = good;
+  j["config"]["actor"]["no_such_key"] = 1;
+  expect_rejected(file, j.dump(), "unknown key");
+  j = good;
+  j["state"].erase("actor");
+  expect_rejected(file, j.dump(), "missing");
+  j = good;
+  j["state"]["critic"]["readout_weights"][0] = "x";
+  expect_rejected(file, j.dump(), "readout_weights");
+  try {
+    load_agent(dir / "missing.json");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.json"), std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+// The same seed gives a bit-identical weight trajectory (hash of every weight after every
+// step over several episodes); a different seed gives a different one.
+TEST(Agent, SameSeedGivesBitIdenticalWeightTrajectory) {
+  for (const char* algo : {"cac", "pg"}) {
+    AgentConfig cfg;
+    cfg.algo = algo;
+    const auto h1 = trajectory_hash(cfg, 17, 10);
+    const auto h2 = trajectory_hash(cfg, 17, 10);
+    const auto h3 = trajectory_hash(cfg, 18, 10);
+    EXPECT_EQ(h1, h2) << algo;
+    EXPECT_NE(h1, h3) << algo;
+    std::printf("%s trajectory hash (seed 17, 10 episodes): %016llx\n", algo,
+                static_cast<unsigned long long>(h1));
+  }
+}
+
+TEST(Agent, HotPathDoesNotAllocate) {
+  for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "algo=pg", "actor.hidden_units=3"}) {
+    AgentConfig cfg;
+    apply_setting(cfg, setting);
+    auto agent = make_agent(cfg, 0.01, 2, 1, 3);
+    const double x[2] = {0.1, -0.2};
+    double action = 0.0;
+    agent->begin_episode();
+    agent->act(x, 0.0, std::span<double>(&action, 1));
+    const long before = g_allocations.load();
+    for (int t = 0; t < 1000; ++t) agent->act(x, t == 500 ? -1.0 : 0.0, std::span<double>(&action, 1));
+    agent->end_episode(x, -1.0, EpisodeEnd::Terminated);
+    agent->begin_episode();
+    agent->act(x, 0.0, std::span<double>(&action, 1));
+    agent->end_episode(x, 0.0, EpisodeEnd::Truncated);
+    EXPECT_EQ(g_allocations.load() - before, 0) << setting;
+  }
+}
+
+TEST(Agent, NonFiniteWeightsAreDetected) {
+  const AgentConfig defaults;
+  auto agent = make_agent(defaults, 0.01, 2, 1, 3);
+  EXPECT_TRUE(agent->finite());
+  const double x[2] = {0.1, -0.2};
+  double action = 0.0;
+  agent->begin_episode();
+  agent->act(x, 0.0, std::span<double>(&action, 1));
+  agent->act(x, std::numeric_limits<double>::quiet_NaN(), std::span<double>(&action, 1));
+  EXPECT_FALSE(agent->finite());
+}
+
+}  // namespace
+}  // namespace cac::core
