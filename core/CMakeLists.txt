@@ -1,11 +1,15 @@
 # core: the learner (critic, actor, coupling). Eigen only: no physics, no pixels.
 add_library(cac_core
   activation.cpp
+  actor.cpp
+  agent.cpp
+  cac_agent.cpp
   cascade_critic.cpp
   critic.cpp
   fileio.cpp
   json_eigen.cpp
   linear_critic.cpp
+  pg_agent.cpp
   td_lambda.cpp
 )
 target_include_directories(cac_core PUBLIC ${PROJECT_SOURCE_DIR})
