@@ -1,6 +1,15 @@
 # render: OSMesa off-screen renderer, PNG frames, video. The only module that includes GL.
 add_library(cac_render
-  render.cpp
+  camera.cpp
+  episode.cpp
+  font.cpp
+  frame_sampling.cpp
+  gl_context.cpp
+  overlay.cpp
+  png_io.cpp
+  renderer.cpp
+  trajectory_csv.cpp
+  video.cpp
 )
 target_include_directories(cac_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_render PUBLIC cac_sim PRIVATE PkgConfig::OSMESA PNG::PNG cac_warnings)

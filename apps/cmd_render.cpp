@@ -1,0 +1,160 @@
+// `cac render`: frames (PNG), episode.csv and optionally an MP4 of a cart-pole episode.
+// The episode comes from --trajectory (a CSV) today; --policy will roll out a trained agent
+// once the task exists. Both paths end in render_samples(), which takes the trajectory.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/cli_util.h"
+#include "apps/commands.h"
+#include "core/error.h"
+#include "render/episode.h"
+#include "render/trajectory_csv.h"
+#include "sim/cartpole_types.h"
+
+namespace cac::app {
+
+namespace {
+
+struct RenderArgs {
+  std::string policy;
+  std::string trajectory;
+  std::string out;
+  std::string seconds = "10";
+  std::string fps = "50";
+  std::string width = "640";
+  std::string height = "480";
+  std::string seed = "1";
+  std::string video;
+  std::string msaa = "4";
+  std::string camera = "follow";
+  std::string caption;
+  bool no_overlay = false;
+  bool quiet = false;
+};
+
+// Flag values checked and converted, each error naming its flag.
+struct RenderPlan {
+  render::EpisodeOptions episode;
+  long long seed = 1;
+  bool quiet = false;
+};
+
+int parse_positive_int(const char* flag, const std::string& text) {
+  const long long v = parse_int(flag, text);
+  constexpr long long kMaxPixels = 16384;  // well beyond any video; guards absurd allocations
+  if (v <= 0 || v > kMaxPixels) {
+    throw UsageError(std::string(flag) + ": " + text + " must be in 1.." +
+                     std::to_string(kMaxPixels));
+  }
+  return static_cast<int>(v);
+}
+
+RenderPlan make_plan(const RenderArgs& a) {
+  RenderPlan p;
+  render::EpisodeOptions& e = p.episode;
+  e.render.width = parse_positive_int("--width", a.width);
+  e.render.height = parse_positive_int("--height", a.height);
+  e.fps = parse_double("--fps", a.fps);
+  if (e.fps <= 0.0) throw UsageError("--fps: " + a.fps + " must be > 0");
+  e.seconds = parse_double("--seconds", a.seconds);
+  if (e.seconds <= 0.0) throw UsageError("--seconds: " + a.seconds + " must be > 0");
+  const long long msaa = parse_int("--msaa", a.msaa);
+  if (msaa < 0 || msaa > 16) throw UsageError("--msaa: " + a.msaa + " must be in 0..16");
+  e.render.msaa = static_cast<int>(msaa);
+  e.render.overlay = !a.no_overlay;
+  if (a.camera == "follow") {
+    e.camera = render::CameraMode::Follow;
+  } else if (a.camera == "fixed") {
+    e.camera = render::CameraMode::Fixed;
+  } else {
+    throw UsageError("--camera: '" + a.camera + "' is not follow or fixed");
+  }
+  if (!a.video.empty()) {
+    if (e.render.width % 2 != 0) {
+      throw UsageError("--width: " + a.width + " must be even with --video (yuv420p)");
+    }
+    if (e.render.height % 2 != 0) {
+      throw UsageError("--height: " + a.height + " must be even with --video (yuv420p)");
+    }
+    e.video = a.video;
+  }
+  e.out_dir = a.out;
+  e.caption = a.caption;
+  p.seed = parse_int("--seed", a.seed);
+  p.quiet = a.quiet;
+  return p;
+}
+
+// Renders a trajectory sampled at any dt: the single entry point for both input paths.
+void render_samples(const std::vector<render::FrameInfo>& samples,
+                    const sim::CartPoleParams& params, const RenderPlan& plan) {
+  Progress progress(plan.quiet);
+  const auto on_frame = [&](int done, int total) {
+    if (progress.due() || done == total) {
+      progress.print("render: frame " + std::to_string(done) + "/" + std::to_string(total));
+    }
+  };
+  const render::EpisodeResult r = render::render_episode(samples, params, plan.episode, on_frame);
+  progress.finish();
+  if (!plan.quiet) {
+    std::cout << "wrote " << r.frames << " frames and episode.csv to "
+              << plan.episode.out_dir.string() << " ("
+              << (r.render_s > 0.0 ? r.frames / r.render_s : 0.0) << " frames/s)";
+    if (plan.episode.video) {
+      std::cout << ", video " << plan.episode.video->string() << " in " << r.encode_s << " s";
+    }
+    std::cout << "\n";
+  }
+}
+
+void run(const RenderArgs& a) {
+  const RenderPlan plan = make_plan(a);
+  if (a.policy.empty() == a.trajectory.empty()) {
+    throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
+  }
+  if (!a.policy.empty()) {
+    // Wiring point for the lead: load the policy, roll out plan.episode.seconds with
+    // plan.seed, collect FrameInfo per step (t, state, value, action), call render_samples().
+    throw UsageError("--policy: rendering a policy needs the cart-pole task (not built yet)");
+  }
+  const std::vector<render::FrameInfo> samples = render::read_trajectory_csv(a.trajectory);
+  render_samples(samples, sim::CartPoleParams{}, plan);
+}
+
+void setup_render(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render",
+                                 "Render a cart-pole episode to PNG frames, "
+                                 "episode.csv and optionally an H.264 MP4 (OSMesa).");
+  auto args = std::make_shared<RenderArgs>();
+  auto* policy =
+      cmd->add_option("--policy", args->policy, "Trained agent (policy.json) to roll out");
+  auto* traj = cmd->add_option("--trajectory", args->trajectory,
+                               "CSV with t,x,x_dot,theta,theta_dot[,value][,action] to render "
+                               "(e.g. from cac replay)");
+  policy->excludes(traj);
+  traj->excludes(policy);
+  cmd->add_option("--out", args->out, "Output directory (created if missing)")->required();
+  cmd->add_option("--seconds", args->seconds, "Episode length to render [s]")
+      ->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Frames per second")->capture_default_str();
+  cmd->add_option("--width", args->width, "Image width [px]")->capture_default_str();
+  cmd->add_option("--height", args->height, "Image height [px]")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")->capture_default_str();
+  cmd->add_option("--video", args->video, "Also encode FILE.mp4 (needs ffmpeg, even size)");
+  cmd->add_option("--msaa", args->msaa, "Multisample anti-aliasing samples (0 = off)")
+      ->capture_default_str();
+  cmd->add_option("--camera", args->camera, "follow (eases after the cart) or fixed (on the start)")
+      ->capture_default_str();
+  cmd->add_option("--caption", args->caption, "Label drawn top-right (A-Z, 0-9, +-.:=/()%)");
+  cmd->add_flag("--no-overlay", args->no_overlay, "Draw the scene only, without text and plots");
+  cmd->add_flag("--quiet", args->quiet, "No progress line or summary");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("render", 70, setup_render)
+
+}  // namespace cac::app

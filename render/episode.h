@@ -1,0 +1,57 @@
+// A whole episode to disk: frames at the video rate as DIR/frame_00000.png ..., the per-frame
+// DIR/episode.csv, and optionally an MP4. The one call `cac render` makes, whatever produced
+// the trajectory (a CSV file now, a policy rollout later).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/frame_info.h"
+#include "render/renderer.h"
+#include "render/video.h"
+#include "sim/cartpole_types.h"
+
+namespace cac::render {
+
+enum class CameraMode { Follow, Fixed };
+
+struct EpisodeOptions {
+  RenderOptions render;           // image size, MSAA, overlay
+  std::filesystem::path out_dir;  // created if missing
+  double fps = 50.0;              // [frames/s] of the frames and the video
+  double seconds = 0.0;           // [s] render at most this much; <= 0: the whole trajectory
+  CameraMode camera = CameraMode::Follow;
+  double track_limit = 2.4;                    // [m] failure distance from the start x
+  double action_max = 10.0;                    // [N] |action| that fills the overlay's bar
+  double trace_seconds = 4.0;                  // [s] of V history in the overlay's trace
+  std::string caption;                         // optional top-right label
+  std::optional<std::filesystem::path> video;  // MP4 to encode, if any
+  VideoOptions video_options;
+};
+
+struct EpisodeResult {
+  int frames = 0;
+  double render_s = 0.0;  // wall time spent rendering and writing frames [s]
+  double encode_s = 0.0;  // wall time spent in ffmpeg [s]
+};
+
+// Called after each frame with (frames done, frames total), e.g. for a progress line.
+using EpisodeProgress = std::function<void(int, int)>;
+
+inline constexpr const char* kFramePattern = "frame_%05d.png";
+
+// Resamples `samples` (any dt, strictly increasing t; the first sample's x is the track
+// origin) to options.fps, renders every frame, writes the PNGs and episode.csv, then the
+// video. Throws UsageError for bad options or samples (before writing anything),
+// RuntimeFailure for GL, I/O or ffmpeg failure (frames already written stay).
+EpisodeResult render_episode(const std::vector<FrameInfo>& samples,
+                             const sim::CartPoleParams& params, const EpisodeOptions& options,
+                             const EpisodeProgress& progress = {});
+
+// Frame file name for index k ("frame_00042.png").
+std::string frame_file_name(int k);
+
+}  // namespace cac::render

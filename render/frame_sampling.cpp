@@ -1,0 +1,65 @@
+// Resampling of a trajectory onto the video's frame clock.
+#include "render/frame_sampling.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace cac::render {
+
+namespace {
+
+// Frame times within this fraction of a frame past the end still count, so a 10 s trajectory
+// at dt = 0.02 (whose last t is 9.999999... in floating point) gives its 501st frame.
+constexpr double kEndToleranceFrames = 1e-6;
+
+double lerp(double a, double b, double u) { return a + (b - a) * u; }
+
+}  // namespace
+
+std::vector<FrameInfo> resample_to_fps(const std::vector<FrameInfo>& samples, double fps,
+                                       double seconds) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) {
+    throw UsageError("fps " + std::to_string(fps) + " must be positive");
+  }
+  if (samples.empty()) throw UsageError("trajectory has no samples");
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (!(samples[i].t > samples[i - 1].t)) {
+      throw UsageError("trajectory time is not strictly increasing at sample " + std::to_string(i) +
+                       " (t = " + std::to_string(samples[i].t) + ")");
+    }
+  }
+  const double t0 = samples.front().t;
+  double t_end = samples.back().t;
+  if (seconds > 0.0) t_end = std::min(t_end, t0 + seconds);
+  const double tolerance = kEndToleranceFrames / fps;
+
+  std::vector<FrameInfo> frames;
+  std::size_t i = 0;  // samples[i].t <= t < samples[i + 1].t
+  for (long long k = 0;; ++k) {
+    // From k rather than by accumulation, so frame times do not drift.
+    const double t = t0 + static_cast<double>(k) / fps;
+    if (t > t_end + tolerance) break;
+    while (i + 1 < samples.size() && samples[i + 1].t <= t) ++i;
+    FrameInfo f;
+    if (i + 1 >= samples.size()) {
+      f = samples.back();
+    } else {
+      const FrameInfo& a = samples[i];
+      const FrameInfo& b = samples[i + 1];
+      const double u = (t - a.t) / (b.t - a.t);
+      f.state.x = lerp(a.state.x, b.state.x, u);
+      f.state.x_dot = lerp(a.state.x_dot, b.state.x_dot, u);
+      f.state.theta = lerp(a.state.theta, b.state.theta, u);
+      f.state.theta_dot = lerp(a.state.theta_dot, b.state.theta_dot, u);
+      f.value = (a.has_value() && b.has_value()) ? lerp(a.value, b.value, u) : a.value;
+      f.action = a.action;
+    }
+    f.t = t;
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+}  // namespace cac::render

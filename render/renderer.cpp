@@ -1,0 +1,444 @@
+// The cart-pole scene in GL 3.3 core: sky gradient, gridded ground, rail with failure marks,
+// cart with wheels, pole, planar shadows, then the overlay; read back as top-down RGB.
+#include "render/renderer.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/error.h"
+#include "render/gl_context.h"
+#include "render/math3d.h"
+#include "render/overlay.h"
+#include "render/shaders.h"
+
+namespace cac::render {
+
+namespace {
+
+using m3d::Mat4;
+using m3d::Vec3;
+
+// Scene dimensions [m]. Only the pole length comes from the physics; the rest is a cart of
+// plausible proportions for a 1 m pole.
+constexpr float kRailHeight = 0.04F;
+constexpr float kRailDepth = 0.10F;
+constexpr float kRailOverhang = 0.6F;  // rail beyond each failure mark
+constexpr float kWheelRadius = 0.055F;
+constexpr float kWheelThickness = 0.035F;
+constexpr float kWheelInset = 0.16F;  // wheel centre from cart centre along x
+constexpr float kCartWidth = 0.5F;
+constexpr float kCartHeight = 0.2F;
+constexpr float kCartDepth = 0.26F;
+constexpr float kCartBottom = kRailHeight + kWheelRadius * 0.9F;
+constexpr float kPivotHeight = kCartBottom + kCartHeight;
+// The pole swings in front of the cart (towards the camera) so the cart never hides it.
+constexpr float kPoleZ = kCartDepth / 2 + 0.05F;
+constexpr float kPoleRadius = 0.022F;
+constexpr float kAxleRadius = 0.018F;
+constexpr float kMarkPostHeight = 0.55F;
+constexpr float kMarkPostWidth = 0.05F;
+constexpr float kMarkPostZ = -0.3F;  // behind the rail so the cart passes in front
+constexpr float kMarkLineWidth = 0.035F;
+constexpr float kMarkLineDepth = 0.8F;
+constexpr float kGroundHalfSize = 200.0F;
+constexpr float kShadowLift = 0.002F;  // above the ground, against z-fighting
+
+// Camera: a narrow field of view keeps the track's perspective mild, so pixel x is nearly
+// proportional to world x. The eye sits a little above the pivot and looks slightly down.
+constexpr float kFovYDeg = 28.0F;
+constexpr float kEyeHeight = 1.35F;
+constexpr float kTargetHeight = 0.7F;
+constexpr float kNear = 0.1F;
+constexpr float kFar = 100.0F;
+
+// Colours (sRGB). The pole's orange and the cart's blue differ in hue from everything else
+// so the tests can find them by colour.
+constexpr Vec3 kCartColor{0.16F, 0.36F, 0.78F};
+constexpr Vec3 kPoleColor{0.96F, 0.62F, 0.12F};
+constexpr Vec3 kWheelColor{0.12F, 0.12F, 0.13F};
+constexpr Vec3 kRailColor{0.55F, 0.56F, 0.58F};
+constexpr Vec3 kMarkColor{0.85F, 0.1F, 0.1F};
+constexpr Vec3 kCentreColor{0.95F, 0.95F, 0.95F};
+constexpr Vec3 kGroundColor{0.62F, 0.66F, 0.58F};
+constexpr Rgba kSkyTop{0.42F, 0.6F, 0.84F, 1.0F};
+constexpr Rgba kSkyHorizon{0.82F, 0.87F, 0.92F, 1.0F};
+constexpr float kShadowAlpha = 0.35F;
+constexpr float kMetalSpecular = 0.5F;
+constexpr float kPaintSpecular = 0.25F;
+const Vec3 kLightDir = m3d::normalize({-0.35F, 1.0F, 0.55F});  // sun up-left, behind camera
+
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0F;
+constexpr int kMaxMsaaSamples = 16;
+constexpr int kRgbaBytes = 4;
+
+struct Vertex {
+  float px, py, pz, nx, ny, nz;
+};
+
+struct Mesh {
+  gl::VertexArray vao;
+  gl::Buffer vbo;
+  GLsizei count = 0;
+};
+
+void add_quad(std::vector<Vertex>& v, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n) {
+  for (const Vec3& p : {a, b, c, a, c, d}) v.push_back({p.x, p.y, p.z, n.x, n.y, n.z});
+}
+
+// Unit cube centred on the origin.
+std::vector<Vertex> cube_vertices() {
+  std::vector<Vertex> v;
+  const float h = 0.5F;
+  add_quad(v, {h, -h, -h}, {h, h, -h}, {h, h, h}, {h, -h, h}, {1, 0, 0});
+  add_quad(v, {-h, -h, h}, {-h, h, h}, {-h, h, -h}, {-h, -h, -h}, {-1, 0, 0});
+  add_quad(v, {-h, h, -h}, {-h, h, h}, {h, h, h}, {h, h, -h}, {0, 1, 0});
+  add_quad(v, {-h, -h, h}, {-h, -h, -h}, {h, -h, -h}, {h, -h, h}, {0, -1, 0});
+  add_quad(v, {-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}, {0, 0, 1});
+  add_quad(v, {h, -h, -h}, {-h, -h, -h}, {-h, h, -h}, {h, h, -h}, {0, 0, -1});
+  return v;
+}
+
+// Cylinder of radius 1 along +y from y = 0 to y = 1, with caps.
+std::vector<Vertex> cylinder_vertices() {
+  constexpr int kSegments = 24;
+  std::vector<Vertex> v;
+  for (int i = 0; i < kSegments; ++i) {
+    const float a0 = 2.0F * std::numbers::pi_v<float> * i / kSegments;
+    const float a1 = 2.0F * std::numbers::pi_v<float> * (i + 1) / kSegments;
+    const Vec3 p0{std::cos(a0), 0, std::sin(a0)};
+    const Vec3 p1{std::cos(a1), 0, std::sin(a1)};
+    const Vec3 up{0, 1, 0};
+    // Side: per-vertex normals for smooth shading.
+    for (const auto& [p, n] : {std::pair{p0, p0}, std::pair{p0 + up, p0}, std::pair{p1 + up, p1},
+                               std::pair{p0, p0}, std::pair{p1 + up, p1}, std::pair{p1, p1}}) {
+      v.push_back({p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    for (const Vec3& p : {up, p1 + up, p0 + up}) v.push_back({p.x, p.y, p.z, 0, 1, 0});
+    for (const Vec3& p : {Vec3{}, p0, p1}) v.push_back({p.x, p.y, p.z, 0, -1, 0});
+  }
+  return v;
+}
+
+std::vector<Vertex> ground_vertices() {
+  std::vector<Vertex> v;
+  const float s = kGroundHalfSize;
+  add_quad(v, {-s, 0, s}, {s, 0, s}, {s, 0, -s}, {-s, 0, -s}, {0, 1, 0});
+  return v;
+}
+
+Mesh upload(const std::vector<Vertex>& vertices) {
+  Mesh m;
+  m.vao = gl::make_vertex_array();
+  m.vbo = gl::make_buffer();
+  m.count = static_cast<GLsizei>(vertices.size());
+  glBindVertexArray(m.vao.get());
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+               vertices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  return m;
+}
+
+// Projects onto the plane y = h along the light direction: the classic planar shadow.
+Mat4 shadow_matrix(Vec3 light, float h) {
+  Mat4 r = Mat4::identity();
+  r.at(0, 1) = -light.x / light.y;
+  r.at(0, 3) = light.x / light.y * h;
+  r.at(1, 1) = 0.0F;
+  r.at(1, 3) = h;
+  r.at(2, 1) = -light.z / light.y;
+  r.at(2, 3) = light.z / light.y * h;
+  return r;
+}
+
+// A box from its centre and size.
+Mat4 box(Vec3 centre, Vec3 size) { return m3d::translate(centre) * m3d::scale(size); }
+
+struct Draw {
+  const Mesh* mesh;
+  Mat4 model;
+  Vec3 color;
+  float specular;
+  bool casts_shadow;
+};
+
+}  // namespace
+
+void RenderOptions::validate() const {
+  if (width <= 0) throw UsageError("render width " + std::to_string(width) + " must be positive");
+  if (height <= 0) {
+    throw UsageError("render height " + std::to_string(height) + " must be positive");
+  }
+  if (msaa < 0 || msaa > kMaxMsaaSamples) {
+    throw UsageError("render msaa " + std::to_string(msaa) + " must be in 0.." +
+                     std::to_string(kMaxMsaaSamples));
+  }
+  if (!(view_width_m > 0.0) || !std::isfinite(view_width_m)) {
+    throw UsageError("render view_width_m " + std::to_string(view_width_m) + " must be positive");
+  }
+}
+
+struct Renderer::Impl {
+  RenderOptions options;
+  sim::CartPoleParams params;
+  gl::Context context;
+  gl::Program scene{shaders::kSceneVertex, shaders::kSceneFragment};
+  gl::Program flat{shaders::kFlatVertex, shaders::kFlatFragment};
+  Mesh cube = upload(cube_vertices());
+  Mesh cylinder = upload(cylinder_vertices());
+  Mesh ground = upload(ground_vertices());
+  gl::VertexArray flat_vao = gl::make_vertex_array();
+  gl::Buffer flat_vbo = gl::make_buffer();
+  std::unique_ptr<gl::MultisampleTarget> msaa_target;
+  std::vector<float> flat_vertices;  // reused between frames
+
+  // Uniform locations, looked up once.
+  GLint u_model, u_view_proj, u_color, u_specular, u_mode, u_light_dir, u_eye, u_fog_color,
+      u_shadow_alpha, u_flat_proj;
+
+  // The body runs before the members' destructors: make this context current so the GL
+  // objects are deleted in it, not in whichever context another Renderer left current.
+  ~Impl() {
+    try {
+      context.make_current();
+    } catch (const RuntimeFailure&) {  // nothing sensible to do in a destructor
+    }
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  Impl(const RenderOptions& o, const sim::CartPoleParams& p)
+      : options(o), params(p), context(o.width, o.height) {
+    u_model = scene.uniform("u_model");
+    u_view_proj = scene.uniform("u_view_proj");
+    u_color = scene.uniform("u_color");
+    u_specular = scene.uniform("u_specular");
+    u_mode = scene.uniform("u_mode");
+    u_light_dir = scene.uniform("u_light_dir");
+    u_eye = scene.uniform("u_eye");
+    u_fog_color = scene.uniform("u_fog_color");
+    u_shadow_alpha = scene.uniform("u_shadow_alpha");
+    u_flat_proj = flat.uniform("u_proj");
+    if (o.msaa > 1) {
+      msaa_target = std::make_unique<gl::MultisampleTarget>(o.width, o.height, o.msaa);
+    }
+    glBindVertexArray(flat_vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, flat_vbo.get());
+    constexpr GLsizei kStride = 6 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, kStride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kStride,
+                          reinterpret_cast<const void*>(2 * sizeof(float)));
+    glBindVertexArray(0);
+  }
+
+  void push_rect(float x0, float y0, float x1, float y1, Rgba top, Rgba bottom) {
+    const float quad[6][6] = {{x0, y0, top.r, top.g, top.b, top.a},
+                              {x1, y0, top.r, top.g, top.b, top.a},
+                              {x1, y1, bottom.r, bottom.g, bottom.b, bottom.a},
+                              {x0, y0, top.r, top.g, top.b, top.a},
+                              {x1, y1, bottom.r, bottom.g, bottom.b, bottom.a},
+                              {x0, y1, bottom.r, bottom.g, bottom.b, bottom.a}};
+    for (const auto& v : quad) flat_vertices.insert(flat_vertices.end(), v, v + 6);
+  }
+
+  void draw_flat() {
+    if (flat_vertices.empty()) return;
+    glUseProgram(flat.get());
+    const Mat4 proj = m3d::orthographic(0.0F, static_cast<float>(options.width),
+                                        static_cast<float>(options.height), 0.0F);
+    glUniformMatrix4fv(u_flat_proj, 1, GL_FALSE, proj.m.data());
+    glBindVertexArray(flat_vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, flat_vbo.get());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(flat_vertices.size() * sizeof(float)),
+                 flat_vertices.data(), GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(flat_vertices.size() / 6));
+    glBindVertexArray(0);
+    flat_vertices.clear();
+  }
+
+  std::vector<Draw> build_scene(const FrameInfo& frame, const SceneContext& scene_ctx) const {
+    std::vector<Draw> d;
+    const auto origin = static_cast<float>(scene_ctx.track_origin);
+    const auto limit = static_cast<float>(scene_ctx.track_limit);
+    const float rail_half = limit + kRailOverhang;
+    d.push_back({&cube, box({origin, kRailHeight / 2, 0}, {2 * rail_half, kRailHeight, kRailDepth}),
+                 kRailColor, kMetalSpecular, false});
+    for (const float side : {-1.0F, 1.0F}) {
+      const float mx = origin + side * limit;
+      d.push_back({&cube,
+                   box({mx, kMarkPostHeight / 2, kMarkPostZ},
+                       {kMarkPostWidth, kMarkPostHeight, kMarkPostWidth}),
+                   kMarkColor, kPaintSpecular, true});
+      d.push_back({&cube,
+                   box({mx, kRailHeight + kShadowLift, 0},
+                       {kMarkLineWidth, 2 * kShadowLift, kMarkLineDepth}),
+                   kMarkColor, kPaintSpecular, false});
+    }
+    d.push_back({&cube,
+                 box({origin, kRailHeight + kShadowLift, 0},
+                     {kMarkLineWidth / 2, 2 * kShadowLift, kMarkLineDepth / 2}),
+                 kCentreColor, kPaintSpecular, false});
+
+    const auto x = static_cast<float>(frame.state.x);
+    d.push_back({&cube,
+                 box({x, kCartBottom + kCartHeight / 2, 0}, {kCartWidth, kCartHeight, kCartDepth}),
+                 kCartColor, kPaintSpecular, true});
+    const Mat4 wheel_axis = m3d::rotate_x(std::numbers::pi_v<float> / 2);  // +y -> +z
+    for (const float sx : {-1.0F, 1.0F}) {
+      for (const float sz : {-1.0F, 1.0F}) {
+        const float z_start = sz > 0 ? kCartDepth / 2 : -kCartDepth / 2 - kWheelThickness;
+        d.push_back({&cylinder,
+                     m3d::translate({x + sx * kWheelInset, kRailHeight + kWheelRadius, z_start}) *
+                         wheel_axis * m3d::scale({kWheelRadius, kWheelThickness, kWheelRadius}),
+                     kWheelColor, kMetalSpecular, true});
+      }
+    }
+    d.push_back({&cylinder,
+                 m3d::translate({x, kPivotHeight - kAxleRadius, kCartDepth / 2}) * wheel_axis *
+                     m3d::scale({kAxleRadius, kPoleZ - kCartDepth / 2 + kPoleRadius, kAxleRadius}),
+                 kWheelColor, kMetalSpecular, false});
+    const auto pole_length = static_cast<float>(2.0 * params.pole_half_length);
+    // rotate_z(-theta) turns +y towards +x for theta > 0: the tip leans towards +x.
+    d.push_back({&cylinder,
+                 m3d::translate({x, kPivotHeight - kAxleRadius, kPoleZ}) *
+                     m3d::rotate_z(static_cast<float>(-frame.state.theta)) *
+                     m3d::scale({kPoleRadius, pole_length, kPoleRadius}),
+                 kPoleColor, kPaintSpecular, true});
+    return d;
+  }
+
+  void draw_mesh(const Mesh& mesh, const Mat4& model, Vec3 color, float specular, int mode) {
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m.data());
+    glUniform3f(u_color, color.x, color.y, color.z);
+    glUniform1f(u_specular, specular);
+    glUniform1i(u_mode, mode);
+    glBindVertexArray(mesh.vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+  }
+
+  void render_into(const FrameInfo& frame, const SceneContext& scene_ctx, Image& out) {
+    context.make_current();
+    const int w = options.width, h = options.height;
+    if (msaa_target) {
+      msaa_target->bind();
+    } else {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    glViewport(0, 0, w, h);
+    glClearColor(kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b, 1.0F);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+    // Sky: a vertical gradient behind everything.
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    push_rect(0, 0, static_cast<float>(w), static_cast<float>(h) * 0.6F, kSkyTop, kSkyHorizon);
+    draw_flat();
+
+    // Camera: distance chosen so view_width_m of track spans the image at the rail's depth.
+    const float aspect = static_cast<float>(w) / static_cast<float>(h);
+    const float fovy = kFovYDeg * kDegToRad;
+    const float distance =
+        static_cast<float>(options.view_width_m) / 2.0F / (std::tan(fovy / 2) * aspect);
+    const auto cam_x = static_cast<float>(scene_ctx.camera_x);
+    const Vec3 eye{cam_x, kEyeHeight, distance};
+    const Mat4 view = m3d::look_at(eye, {cam_x, kTargetHeight, 0}, {0, 1, 0});
+    const Mat4 view_proj = m3d::perspective(fovy, aspect, kNear, kFar) * view;
+
+    glUseProgram(scene.get());
+    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.m.data());
+    glUniform3f(u_light_dir, kLightDir.x, kLightDir.y, kLightDir.z);
+    glUniform3f(u_eye, eye.x, eye.y, eye.z);
+    glUniform3f(u_fog_color, kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b);
+    glUniform1f(u_shadow_alpha, kShadowAlpha);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+
+    draw_mesh(ground, Mat4::identity(), kGroundColor, 0.0F, shaders::kModeGround);
+
+    const std::vector<Draw> draws = build_scene(frame, scene_ctx);
+    // Shadows before the objects: each ground pixel is darkened once (stencil), whatever
+    // how many shadow triangles overlap it.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glDepthMask(GL_FALSE);
+    const Mat4 flatten = shadow_matrix(kLightDir, kShadowLift);
+    for (const Draw& dr : draws) {
+      if (dr.casts_shadow) draw_mesh(*dr.mesh, flatten * dr.model, {}, 0.0F, shaders::kModeShadow);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_BLEND);
+    for (const Draw& dr : draws) {
+      draw_mesh(*dr.mesh, dr.model, dr.color, dr.specular, shaders::kModeLit);
+    }
+
+    if (options.overlay) {
+      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      for (const ColoredRect& cr : build_overlay(frame, scene_ctx, w, h)) {
+        const auto& r = cr.rect;
+        push_rect(static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.x + r.w),
+                  static_cast<float>(r.y + r.h), cr.color, cr.color);
+      }
+      draw_flat();
+      glDisable(GL_BLEND);
+    }
+
+    if (msaa_target) msaa_target->resolve();
+    glFinish();  // the OSMesa buffer now holds the frame
+
+    // OSMesa's buffer is bottom-up RGBA; the Image is top-down RGB.
+    if (out.width != w || out.height != h) out = Image(w, h);
+    const unsigned char* src = context.buffer().data();
+    for (int y = 0; y < h; ++y) {
+      const unsigned char* row = src + static_cast<std::size_t>(h - 1 - y) * w * kRgbaBytes;
+      std::uint8_t* dst = out.pixel(0, y);
+      for (int px = 0; px < w; ++px) {
+        dst[0] = row[0];
+        dst[1] = row[1];
+        dst[2] = row[2];
+        dst += Image::kChannels;
+        row += kRgbaBytes;
+      }
+    }
+  }
+};
+
+Renderer::Renderer(const RenderOptions& options, const sim::CartPoleParams& params) {
+  options.validate();
+  params.validate();
+  impl_ = std::make_unique<Impl>(options, params);
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+Image Renderer::render(const FrameInfo& frame, const SceneContext& scene) {
+  Image out;
+  impl_->render_into(frame, scene, out);
+  return out;
+}
+
+void Renderer::render_into(const FrameInfo& frame, const SceneContext& scene, Image& out) {
+  impl_->render_into(frame, scene, out);
+}
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+
+std::string Renderer::gl_renderer() const { return impl_->context.renderer_name(); }
+
+}  // namespace cac::render

@@ -1,0 +1,26 @@
+# `cac render`: a smoke test that renders a few frames of a short trajectory, and bad input
+# that must exit 2 with one stderr line naming the flag or file.
+set(CAC_RENDER_TRAJ ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj.csv)
+set(CAC_RENDER_OUT ${CMAKE_CURRENT_BINARY_DIR}/render_smoke)
+
+add_test(NAME cli.render.smoke
+         COMMAND bash -c "rm -rf \"$2\" && \"$0\" render --trajectory \"$1\" --out \"$2\" --fps 25 --width 160 --height 120 --quiet && test -s \"$2/frame_00000.png\" && test -s \"$2/frame_00005.png\" && ! test -e \"$2/frame_00006.png\" && test $(wc -l < \"$2/episode.csv\") -eq 7 && head -1 \"$2/episode.csv\" | grep -qx 't,x,x_dot,theta,theta_dot,action'"
+                 ${CAC_BIN} ${CAC_RENDER_TRAJ} ${CAC_RENDER_OUT})
+add_test(NAME cli.render.help COMMAND ${CAC_BIN} render --help)
+
+set(CAC_RENDER_BAD_OUT ${CMAKE_CURRENT_BINARY_DIR}/render_bad)
+set(CAC_RENDER_ARGS render --trajectory ${CAC_RENDER_TRAJ} --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.width_zero COMMAND bash ${CAC_EXPECT} 2 "--width" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --width 0)
+add_test(NAME cli.render.height_negative COMMAND bash ${CAC_EXPECT} 2 "--height" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --height -4)
+add_test(NAME cli.render.width_odd_video COMMAND bash ${CAC_EXPECT} 2 "--width.*even" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --width 161 --video ${CAC_RENDER_BAD_OUT}/v.mp4)
+add_test(NAME cli.render.height_odd_video COMMAND bash ${CAC_EXPECT} 2 "--height.*even" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --height 121 --video ${CAC_RENDER_BAD_OUT}/v.mp4)
+add_test(NAME cli.render.fps_zero COMMAND bash ${CAC_EXPECT} 2 "--fps" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --fps 0)
+add_test(NAME cli.render.fps_text COMMAND bash ${CAC_EXPECT} 2 "--fps" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --fps fast)
+add_test(NAME cli.render.seconds_negative COMMAND bash ${CAC_EXPECT} 2 "--seconds" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --seconds -1)
+add_test(NAME cli.render.trajectory_missing COMMAND bash ${CAC_EXPECT} 2 "no_such_traj\\.csv" -- ${CAC_BIN} render --trajectory no_such_traj.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.trajectory_missing_column COMMAND bash ${CAC_EXPECT} 2 "render_traj_missing_column\\.csv.*theta_dot" -- ${CAC_BIN} render --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj_missing_column.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.trajectory_malformed COMMAND bash ${CAC_EXPECT} 2 "render_traj_malformed\\.csv.*line 3.*x_dot" -- ${CAC_BIN} render --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj_malformed.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.policy_not_yet COMMAND bash ${CAC_EXPECT} 2 "--policy" -- ${CAC_BIN} render --policy p.json --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.policy_and_trajectory COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --policy p.json --trajectory ${CAC_RENDER_TRAJ} --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.no_input COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.out_missing COMMAND bash ${CAC_EXPECT} 2 "--out" -- ${CAC_BIN} render --trajectory ${CAC_RENDER_TRAJ})
