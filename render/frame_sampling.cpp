@@ -1,6 +1,7 @@
 // Resampling of a trajectory onto the video's frame clock.
 #include "render/frame_sampling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -13,6 +14,9 @@ namespace {
 // Frame times within this fraction of a frame past the end still count, so a 10 s trajectory
 // at dt = 0.02 (whose last t is 9.999999... in floating point) gives its 501st frame.
 constexpr double kEndToleranceFrames = 1e-6;
+// [s] a frame time this close to a sample's time is that sample's time (70 * 0.01 exceeds
+// 35 / 50.0 by one ulp): the frame then shows that sample's action, not the previous one's.
+constexpr double kSameTimeTolerance = 1e-9;
 
 double lerp(double a, double b, double u) { return a + (b - a) * u; }
 
@@ -41,14 +45,14 @@ std::vector<FrameInfo> resample_to_fps(const std::vector<FrameInfo>& samples, do
     // From k rather than by accumulation, so frame times do not drift.
     const double t = t0 + static_cast<double>(k) / fps;
     if (t > t_end + tolerance) break;
-    while (i + 1 < samples.size() && samples[i + 1].t <= t) ++i;
+    while (i + 1 < samples.size() && samples[i + 1].t <= t + kSameTimeTolerance) ++i;
     FrameInfo f;
     if (i + 1 >= samples.size()) {
       f = samples.back();
     } else {
       const FrameInfo& a = samples[i];
       const FrameInfo& b = samples[i + 1];
-      const double u = (t - a.t) / (b.t - a.t);
+      const double u = std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0);
       f.state.x = lerp(a.state.x, b.state.x, u);
       f.state.x_dot = lerp(a.state.x_dot, b.state.x_dot, u);
       f.state.theta = lerp(a.state.theta, b.state.theta, u);

@@ -71,7 +71,11 @@ void add_trace(std::vector<ColoredRect>& out, const SceneContext& scene, int wid
     const double pos =
         (n == 1) ? 0.0
                  : static_cast<double>(col) / std::max(plot_w - 1, 1) * static_cast<double>(n - 1);
-    const double v = trace[static_cast<std::size_t>(std::lround(pos))];
+    // Linear interpolation between samples: a smooth line however few samples there are.
+    const auto i0 = static_cast<std::size_t>(pos);
+    const std::size_t i1 = std::min(i0 + 1, n - 1);
+    const double u = pos - static_cast<double>(i0);
+    const double v = trace[i0] + (trace[i1] - trace[i0]) * u;
     if (!std::isfinite(v)) {
       prev_y = -1;
       continue;
