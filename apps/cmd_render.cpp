@@ -129,25 +129,40 @@ void setup_render(CLI::App& app) {
                                  "episode.csv and optionally an H.264 MP4 (OSMesa).");
   auto args = std::make_shared<RenderArgs>();
   auto* policy =
-      cmd->add_option("--policy", args->policy, "Trained agent (policy.json) to roll out");
+      cmd->add_option("--policy", args->policy, "Trained agent (policy.json) to roll out")
+          ->type_name("FILE");
   auto* traj = cmd->add_option("--trajectory", args->trajectory,
                                "CSV with t,x,x_dot,theta,theta_dot[,value][,action] to render "
-                               "(e.g. from cac replay)");
+                               "(e.g. from cac replay)")
+                   ->type_name("FILE");
   policy->excludes(traj);
   traj->excludes(policy);
-  cmd->add_option("--out", args->out, "Output directory (created if missing)")->required();
+  cmd->add_option("--out", args->out, "Output directory (created if missing)")
+      ->type_name("DIR")
+      ->required();
   cmd->add_option("--seconds", args->seconds, "Episode length to render [s]")
+      ->type_name("SECONDS")
       ->capture_default_str();
-  cmd->add_option("--fps", args->fps, "Frames per second")->capture_default_str();
-  cmd->add_option("--width", args->width, "Image width [px]")->capture_default_str();
-  cmd->add_option("--height", args->height, "Image height [px]")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")->capture_default_str();
-  cmd->add_option("--video", args->video, "Also encode FILE.mp4 (needs ffmpeg, even size)");
+  cmd->add_option("--fps", args->fps, "Frames per second")->type_name("FPS")->capture_default_str();
+  cmd->add_option("--width", args->width, "Image width [px]")
+      ->type_name("PX")
+      ->capture_default_str();
+  cmd->add_option("--height", args->height, "Image height [px]")
+      ->type_name("PX")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")
+      ->type_name("INT")
+      ->capture_default_str();
+  cmd->add_option("--video", args->video, "Also encode FILE.mp4 (needs ffmpeg, even size)")
+      ->type_name("FILE.mp4");
   cmd->add_option("--msaa", args->msaa, "Multisample anti-aliasing samples (0 = off)")
+      ->type_name("N")
       ->capture_default_str();
   cmd->add_option("--camera", args->camera, "follow (eases after the cart) or fixed (on the start)")
+      ->type_name("MODE")
       ->capture_default_str();
-  cmd->add_option("--caption", args->caption, "Label drawn top-right (A-Z, 0-9, +-.:=/()%)");
+  cmd->add_option("--caption", args->caption, "Label drawn top-right (A-Z, 0-9, +-.:=/()%)")
+      ->type_name("TEXT");
   cmd->add_flag("--no-overlay", args->no_overlay, "Draw the scene only, without text and plots");
   cmd->add_flag("--quiet", args->quiet, "No progress line or summary");
   cmd->callback([args] { run(*args); });

@@ -24,3 +24,10 @@ add_test(NAME cli.render.policy_not_yet COMMAND bash ${CAC_EXPECT} 2 "--policy" 
 add_test(NAME cli.render.policy_and_trajectory COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --policy p.json --trajectory ${CAC_RENDER_TRAJ} --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.no_input COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.out_missing COMMAND bash ${CAC_EXPECT} 2 "--out" -- ${CAC_BIN} render --trajectory ${CAC_RENDER_TRAJ})
+
+# With ffmpeg on PATH, --video writes an H.264 MP4 next to the frames (skipped otherwise).
+add_test(NAME cli.render.video
+         COMMAND bash -c "command -v ffmpeg >/dev/null || exit 77; rm -rf \"$2\" && \"$0\" render --trajectory \"$1\" --out \"$2\" --fps 25 --width 96 --height 64 --msaa 0 --video \"$2/ep.mp4\" --quiet && test -s \"$2/ep.mp4\" && test -s \"$2/frame_00005.png\""
+                 ${CAC_BIN} ${CAC_RENDER_TRAJ} ${CMAKE_CURRENT_BINARY_DIR}/render_video)
+set_tests_properties(cli.render.video PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli.render.camera_bad COMMAND bash ${CAC_EXPECT} 2 "--camera" -- ${CAC_BIN} ${CAC_RENDER_ARGS} --camera orbit)
