@@ -40,7 +40,7 @@ constexpr float kMarkPostHeight = 0.55F;
 constexpr float kMarkPostWidth = 0.05F;
 constexpr float kMarkPostZ = -0.3F;  // behind the rail so the cart passes in front
 constexpr float kMarkLineWidth = 0.035F;
-constexpr float kMarkLineDepth = 0.8F;
+constexpr float kMarkLineDepth = 0.3F;  // a tick across the rail, not a line into the distance
 constexpr float kGroundHalfSize = 200.0F;
 constexpr float kShadowLift = 0.002F;  // above the ground, against z-fighting
 
