@@ -93,7 +93,10 @@ void render_samples(const std::vector<render::FrameInfo>& samples,
   Progress progress(plan.quiet);
   const auto on_frame = [&](int done, int total) {
     if (progress.due() || done == total) {
-      progress.print("render: frame " + std::to_string(done) + "/" + std::to_string(total));
+      // After the last frame ffmpeg runs for a few seconds without further updates.
+      const bool encoding_next = done == total && plan.episode.video.has_value();
+      progress.print("render: frame " + std::to_string(done) + "/" + std::to_string(total) +
+                     (encoding_next ? ", encoding video" : ""));
     }
   };
   const render::EpisodeResult r = render::render_episode(samples, params, plan.episode, on_frame);

@@ -23,7 +23,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Symmetric-ish plot range covering every finite V of the episode, so the trace's scale is
+// Plot range covering every finite V of the episode plus a margin, so the trace's scale is
 // fixed for the whole video (a range that changed per frame would make the trace jump).
 void value_range(const std::vector<FrameInfo>& frames, double& lo, double& hi) {
   lo = 0.0;
@@ -39,11 +39,12 @@ void value_range(const std::vector<FrameInfo>& frames, double& lo, double& hi) {
   if (!any) {
     lo = -1.0;
     hi = 1.0;
-  } else if (hi - lo < kMinSpan) {
+  } else if (hi - lo < kMinSpan) {  // constant V: centre it in a unit-wide panel
     lo -= 0.5;
     hi += 0.5;
   } else {
-    const double pad = 0.05 * (hi - lo);  // keep the extremes off the panel's border
+    constexpr double kMarginFraction = 0.05;  // keeps the extremes off the panel's border
+    const double pad = kMarginFraction * (hi - lo);
     lo -= pad;
     hi += pad;
   }
@@ -53,7 +54,7 @@ void value_range(const std::vector<FrameInfo>& frames, double& lo, double& hi) {
 
 std::string frame_file_name(int k) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "frame_%05d.png", k);
+  std::snprintf(buf, sizeof buf, kFramePattern, k);
   return buf;
 }
 

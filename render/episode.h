@@ -41,6 +41,7 @@ struct EpisodeResult {
 // Called after each frame with (frames done, frames total), e.g. for a progress line.
 using EpisodeProgress = std::function<void(int, int)>;
 
+// printf pattern of the frame files, as ffmpeg's image2 demuxer reads them.
 inline constexpr const char* kFramePattern = "frame_%05d.png";
 
 // Resamples `samples` (any dt, strictly increasing t; the first sample's x is the track

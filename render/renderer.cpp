@@ -63,6 +63,7 @@ constexpr Vec3 kCentreColor{0.95F, 0.95F, 0.95F};
 constexpr Vec3 kGroundColor{0.62F, 0.66F, 0.58F};
 constexpr Rgba kSkyTop{0.42F, 0.6F, 0.84F, 1.0F};
 constexpr Rgba kSkyHorizon{0.82F, 0.87F, 0.92F, 1.0F};
+constexpr float kSkyGradientFraction = 0.6F;  // of the image height, from the top
 constexpr float kShadowAlpha = 0.35F;
 constexpr float kMetalSpecular = 0.5F;
 constexpr float kPaintSpecular = 0.25F;
@@ -340,7 +341,8 @@ struct Renderer::Impl {
     // Sky: a vertical gradient behind everything.
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    push_rect(0, 0, static_cast<float>(w), static_cast<float>(h) * 0.6F, kSkyTop, kSkyHorizon);
+    push_rect(0, 0, static_cast<float>(w), static_cast<float>(h) * kSkyGradientFraction, kSkyTop,
+              kSkyHorizon);
     draw_flat();
 
     // Camera: distance chosen so view_width_m of track spans the image at the rail's depth.

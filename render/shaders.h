@@ -52,9 +52,12 @@ void main() {
   vec3 n = normalize(v_normal);
   vec3 albedo = to_linear(u_color);
   if (u_mode == 1) {
+    // Faint 0.5 m lines, stronger 1 m lines: motion reads even when the camera follows.
     float lines = max(0.35 * grid(v_world.xz, 0.5), 0.8 * grid(v_world.xz, 1.0));
     albedo = mix(albedo, albedo * 0.55, lines);
   }
+  // A warm sun and a cool sky fill, in linear units; tuned by eye for a daylight look
+  // where faces turned away from the sun stay readable.
   vec3 sun = vec3(1.0, 0.97, 0.9) * 0.85;
   vec3 sky_ambient = vec3(0.42, 0.47, 0.55);
   vec3 ground_ambient = vec3(0.22, 0.2, 0.18);
@@ -66,7 +69,8 @@ void main() {
   vec3 c = albedo * (ambient + sun * diffuse) + sun * spec;
   c = to_srgb(c);
   if (u_mode == 1) {
-    // Fade the far ground into the horizon so the grid does not shimmer there.
+    // Fade the ground from 8 m to 30 m from the eye into the horizon colour, so the grid
+    // does not shimmer where its lines get thinner than a pixel.
     float fog = smoothstep(8.0, 30.0, length(v_world - u_eye));
     c = mix(c, u_fog_color, fog);
   }

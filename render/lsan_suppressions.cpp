@@ -1,0 +1,10 @@
+// LeakSanitizer suppressions for every binary that links the renderer: Mesa's OSMesa keeps
+// process-wide state (its gallium screen and state-tracker manager) that it never frees,
+// which LSan reports as leaks at exit in the CAC_SANITIZE build. Ours are not suppressed.
+extern "C" const char* __lsan_default_suppressions();  // LSan's hook, looked up weakly
+
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n"
+         "leak:libLLVM\n"
+         "leak:libgallium\n";
+}
