@@ -1,6 +1,7 @@
 // Renderer throughput at 640x480: render only vs render + PNG (fast zlib settings), with and
 // without 4x MSAA, side by side; and the ffmpeg encode time of a 10 s, 50 fps episode.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -62,13 +63,15 @@ void BM_RenderOnly(benchmark::State& state) {
 void BM_RenderPng(benchmark::State& state) {
   cac::render::Renderer renderer(options(static_cast<int>(state.range(0))), {});
   const SceneContext scene = scene_with_trace();
-  const auto path = std::filesystem::temp_directory_path() / "cac_render_bench_frame.png";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("cac_render_bench_frame_" + std::to_string(::getpid()) + ".png");
   Image image;
   int k = 0;
   for (auto _ : state) {
     renderer.render_into(frame_at(k++ / kFps), scene, image);
     cac::render::write_png(path, image);
   }
+  std::filesystem::remove(path);
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -85,7 +88,8 @@ void BM_PngEncodeOnly(benchmark::State& state) {
 
 // Renders the 500 frames once (not timed), then times ffmpeg alone.
 void BM_EncodeVideo500Frames(benchmark::State& state) {
-  const auto dir = std::filesystem::temp_directory_path() / "cac_render_bench_episode";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("cac_render_bench_episode_" + std::to_string(::getpid()));
   std::vector<FrameInfo> samples;
   for (int k = 0; k <= static_cast<int>(kEpisodeSeconds * kFps); ++k)
     samples.push_back(frame_at(k / kFps));
@@ -101,6 +105,7 @@ void BM_EncodeVideo500Frames(benchmark::State& state) {
   state.counters["episode_render_fps"] = rendered.frames / rendered.render_s;
   state.counters["mp4_kB"] =
       static_cast<double>(std::filesystem::file_size(dir / "episode.mp4")) / 1000.0;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/fileio.h"
 #include "render/png_io.h"
 #include "render/trajectory_csv.h"
+#include "tests/render/temp_dir.h"
 
 namespace cac::render {
 namespace {
@@ -33,7 +34,8 @@ EpisodeOptions small(const std::string& name) {
   o.render.height = 64;
   o.render.msaa = 0;
   o.fps = 20.0;
-  o.out_dir = std::filesystem::temp_directory_path() / ("cac_episode_test_" + name);
+  static const test_support::TempDir root("episode");
+  o.out_dir = root.path() / name;
   std::filesystem::remove_all(o.out_dir);
   return o;
 }

@@ -7,16 +7,15 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "tests/render/temp_dir.h"
 
 namespace cac::render {
 namespace {
 
-std::filesystem::path temp_dir() {
-  auto dir =
-      std::filesystem::temp_directory_path() /
-      ("cac_png_io_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  std::filesystem::create_directories(dir);
-  return dir;
+// One scratch directory for the whole test program, removed at exit.
+const std::filesystem::path& temp_dir() {
+  static const test_support::TempDir dir("png_io");
+  return dir.path();
 }
 
 Image gradient(int w, int h) {

@@ -8,12 +8,14 @@
 
 #include "core/error.h"
 #include "render/png_io.h"
+#include "tests/render/temp_dir.h"
 
 namespace cac::render {
 namespace {
 
 std::filesystem::path frames_dir(const std::string& name, int w, int h, int count) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cac_video_test_" + name);
+  static const test_support::TempDir root("video");
+  const auto dir = root.path() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   for (int k = 0; k < count; ++k) {
