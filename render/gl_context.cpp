@@ -66,14 +66,18 @@ Context::Context(int width, int height)
   if (ctx_ == nullptr) {
     throw RuntimeFailure("OSMesaCreateContextAttribs failed (no GL 3.3 core profile?)");
   }
-  make_current();
-  renderer_ = gl_string(GL_RENDERER);
-  version_ = gl_string(GL_VERSION);
-  if (renderer_.empty()) {
-    OSMesaDestroyContext(ctx_);
-    throw RuntimeFailure(
-        "OSMesa: GL_RENDERER is NULL after OSMesaMakeCurrent (is libGL linked next to "
-        "libOSMesa?)");
+  try {
+    make_current();
+    renderer_ = gl_string(GL_RENDERER);
+    version_ = gl_string(GL_VERSION);
+    if (renderer_.empty()) {
+      throw RuntimeFailure(
+          "OSMesa: GL_RENDERER is NULL after OSMesaMakeCurrent (is libGL linked next to "
+          "libOSMesa?)");
+    }
+  } catch (...) {
+    OSMesaDestroyContext(ctx_);  // the destructor does not run for a throwing constructor
+    throw;
   }
 }
 

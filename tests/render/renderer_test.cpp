@@ -24,6 +24,8 @@ struct Centroid {
 bool is_pole(const std::uint8_t* p) {
   return p[0] > 120 && p[1] > 0.4 * p[0] && p[1] < 0.85 * p[0] && p[2] < 0.35 * p[0];
 }
+// Red failure marks: red with little green or blue.
+bool is_mark(const std::uint8_t* p) { return p[0] > 120 && p[1] < 0.3 * p[0] && p[2] < 0.3 * p[0]; }
 // Blue cart: much bluer than the sky (whose green is about 0.7 of its blue).
 bool is_cart(const std::uint8_t* p) { return p[2] > 80 && p[2] > 3 * p[0] && p[2] > 1.7 * p[1]; }
 
@@ -120,6 +122,29 @@ TEST_F(RendererTest, CartFollowsXWithFixedCamera) {
   const double px_per_m = kWidth / RenderOptions{}.view_width_m;
   EXPECT_NEAR(c_right - c0, 1.0 * px_per_m, 0.12 * px_per_m);
   EXPECT_NEAR(c0 - c_left, 1.5 * px_per_m, 0.12 * 1.5 * px_per_m);
+}
+
+TEST_F(RendererTest, FailureMarksSitAtTheLimitsAroundTheTrackOrigin) {
+  // Origin 1 m, camera on it: the marks at 1 +- 2.4 m appear symmetric about the centre, at
+  // 2.4 m worth of pixels on either side.
+  FrameInfo f;
+  f.state.x = 1.0;
+  SceneContext s;
+  s.track_origin = 1.0;
+  s.camera_x = 1.0;
+  const Image img = renderer_->render(f, s);
+  const double px_per_m = kWidth / RenderOptions{}.view_width_m;
+  const Centroid left = centroid(img, [&](const std::uint8_t* p) {
+    return is_mark(p) && (p - img.rgb.data()) / 3 % kWidth < kWidth / 2;
+  });
+  const Centroid right = centroid(img, [&](const std::uint8_t* p) {
+    return is_mark(p) && (p - img.rgb.data()) / 3 % kWidth >= kWidth / 2;
+  });
+  ASSERT_GT(left.count, 20);
+  ASSERT_GT(right.count, 20);
+  EXPECT_NEAR((left.x + right.x) / 2.0, kWidth / 2.0, 3.0);
+  // The posts stand behind the rail, so perspective brings them slightly towards the centre.
+  EXPECT_NEAR(right.x - left.x, 2 * 2.4 * px_per_m, 0.1 * 2 * 2.4 * px_per_m);
 }
 
 TEST_F(RendererTest, CameraXShiftsTheView) {
