@@ -1,5 +1,8 @@
 # Benchmarks (Google Benchmark), kept apart from the tests: bench/<name>_bench.cpp each.
 file(GLOB CAC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(NOT CAC_WITH_RENDER)
+  list(FILTER CAC_BENCH_SOURCES EXCLUDE REGEX "render_bench\\.cpp$")
+endif()
 foreach(src ${CAC_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -1,5 +1,8 @@
 # `cac render`: a smoke test that renders a few frames of a short trajectory, and bad input
 # that must exit 2 with one stderr line naming the flag or file.
+if(NOT CAC_WITH_RENDER)
+  return()  # no renderer, no `cac render` subcommand
+endif()
 set(CAC_RENDER_TRAJ ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj.csv)
 set(CAC_RENDER_OUT ${CMAKE_CURRENT_BINARY_DIR}/render_smoke)
 
