@@ -23,8 +23,12 @@ inline Vec3 normalize(Vec3 a) { return a * (1.0F / std::sqrt(dot(a, a))); }
 // m[column * 4 + row], the layout glUniformMatrix4fv expects with transpose = GL_FALSE.
 struct Mat4 {
   std::array<float, 16> m{};
-  float& at(int row, int col) { return m[static_cast<std::size_t>(col * 4 + row)]; }
-  float at(int row, int col) const { return m[static_cast<std::size_t>(col * 4 + row)]; }
+  float& at(int row, int col) {
+    return m[static_cast<std::size_t>(col) * 4 + static_cast<std::size_t>(row)];
+  }
+  float at(int row, int col) const {
+    return m[static_cast<std::size_t>(col) * 4 + static_cast<std::size_t>(row)];
+  }
   static Mat4 identity() {
     Mat4 r;
     for (int i = 0; i < 4; ++i) r.at(i, i) = 1.0F;

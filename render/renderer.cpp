@@ -141,7 +141,8 @@ Mesh upload(const std::vector<Vertex>& vertices) {
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
+                        // GL takes a buffer offset as a pointer.
+                        reinterpret_cast<const void*>(3 * sizeof(float)));  // NOLINT
   glBindVertexArray(0);
   return m;
 }
@@ -236,7 +237,8 @@ struct Renderer::Impl {
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, kStride, nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kStride,
-                          reinterpret_cast<const void*>(2 * sizeof(float)));
+                          // GL takes a buffer offset as a pointer.
+                          reinterpret_cast<const void*>(2 * sizeof(float)));  // NOLINT
     glBindVertexArray(0);
   }
 

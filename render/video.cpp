@@ -27,7 +27,7 @@ namespace {
 
 constexpr std::size_t kIhdrEnd = 24;  // 8 signature + 4 length + 4 "IHDR" + 4 width + 4 height
 constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-constexpr std::size_t kMaxCapturedStderr = 64 * 1024;
+constexpr std::size_t kMaxCapturedStderr = std::size_t{64} * 1024;  // last lines are what matter
 
 std::uint32_t big_endian_u32(const unsigned char* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
