@@ -32,7 +32,9 @@ void run_agent(benchmark::State& state, const char* setting) {
 }
 
 void BM_CacAgentStep(benchmark::State& state) { run_agent(state, "algo=cac"); }
-void BM_CacAgentStepLinearCritic(benchmark::State& state) { run_agent(state, "critic_kind=linear"); }
+void BM_CacAgentStepLinearCritic(benchmark::State& state) {
+  run_agent(state, "critic_kind=linear");
+}
 void BM_PgAgentStep(benchmark::State& state) { run_agent(state, "algo=pg"); }
 
 void BM_TwoCueCriticStep(benchmark::State& state) {

@@ -21,7 +21,8 @@ void require(bool ok, std::string_view prefix, const char* field, const std::str
 }  // namespace
 
 void ActorParams::validate(std::string_view prefix) const {
-  require(hidden_units >= 0, prefix, "hidden_units", "must be >= 0, got " + std::to_string(hidden_units));
+  require(hidden_units >= 0, prefix, "hidden_units",
+          "must be >= 0, got " + std::to_string(hidden_units));
   require(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
           "must be finite and >= 0, got " + std::to_string(noise_std));
   require(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
@@ -29,8 +30,8 @@ void ActorParams::validate(std::string_view prefix) const {
   require(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
           "must be finite and >= 0, got " + std::to_string(learning_rate));
   require(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
-  require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix,
-          "init_weight_range", "must be finite and >= 0, got " + std::to_string(init_weight_range));
+  require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix, "init_weight_range",
+          "must be finite and >= 0, got " + std::to_string(init_weight_range));
   try {
     parse_activation(activation);
   } catch (const UsageError& e) {
@@ -41,8 +42,10 @@ void ActorParams::validate(std::string_view prefix) const {
 Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
     : p_(p), act_(Activation::Tanh), n_inputs_(n_inputs), n_bias_(p.bias_input ? 1 : 0) {
   p_.validate();
-  if (n_inputs < 1) throw UsageError("actor: n_inputs must be >= 1, got " + std::to_string(n_inputs));
-  if (n_outputs < 1) throw UsageError("actor: n_outputs must be >= 1, got " + std::to_string(n_outputs));
+  if (n_inputs < 1)
+    throw UsageError("actor: n_inputs must be >= 1, got " + std::to_string(n_inputs));
+  if (n_outputs < 1)
+    throw UsageError("actor: n_outputs must be >= 1, got " + std::to_string(n_outputs));
   act_ = parse_activation(p_.activation);
   const int nh = p_.hidden_units;
   const int in_h = n_inputs + n_bias_;
@@ -51,7 +54,9 @@ Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
     w.resize(rows, cols);
     for (int i = 0; i < rows; ++i) {
       for (int j = 0; j < cols; ++j) {
-        w(i, j) = p_.init_weight_range > 0.0 ? rng.uniform(-p_.init_weight_range, p_.init_weight_range) : 0.0;
+        w(i, j) = p_.init_weight_range > 0.0
+                      ? rng.uniform(-p_.init_weight_range, p_.init_weight_range)
+                      : 0.0;
       }
     }
   };
@@ -93,7 +98,8 @@ void Actor::layer_forward(const RowMatrix& w, const Eigen::VectorXd& z, RowMatri
 }
 
 void Actor::act(std::span<const double> x, std::span<double> out) {
-  if (static_cast<int>(x.size()) != n_inputs_ || static_cast<Eigen::Index>(out.size()) != wo_.rows()) {
+  if (static_cast<int>(x.size()) != n_inputs_ ||
+      static_cast<Eigen::Index>(out.size()) != wo_.rows()) {
     throw RuntimeFailure("actor: got " + std::to_string(x.size()) + " inputs and " +
                          std::to_string(out.size()) + " outputs, expected " +
                          std::to_string(n_inputs_) + " and " + std::to_string(wo_.rows()));

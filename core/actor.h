@@ -18,12 +18,12 @@ namespace cac::core {
 
 // Defaults are the cart-pole prototype's values (spec §5).
 struct ActorParams {
-  int hidden_units = 0;         // optional hidden layer of noisy units (0 = none)
-  double noise_std = 0.05;      // s: sigma_j ~ N(0, s^2) fresh each step [action units]
-  double trace_decay = 0.95;    // gamma_a per step
-  double learning_rate = 1.0;   // epsilon_a (1/s^2 folded in)
-  bool bias_input = false;      // whether each unit has a constant bias input
-  double bias_value = 1.0;      // value of that bias input
+  int hidden_units = 0;            // optional hidden layer of noisy units (0 = none)
+  double noise_std = 0.05;         // s: sigma_j ~ N(0, s^2) fresh each step [action units]
+  double trace_decay = 0.95;       // gamma_a per step
+  double learning_rate = 1.0;      // epsilon_a (1/s^2 folded in)
+  bool bias_input = false;         // whether each unit has a constant bias input
+  double bias_value = 1.0;         // value of that bias input
   double init_weight_range = 0.0;  // w ~ U(+-range); 0 => w0 = 0
   std::string activation = "tanh";
 
@@ -33,7 +33,8 @@ struct ActorParams {
   template <class V>
   void visit(V& v) {
     v("hidden_units", hidden_units, "hidden noisy units of the actor, 0 = none [units]");
-    v("noise_std", noise_std, "std s of the node-perturbation noise, fresh each step [action units]");
+    v("noise_std", noise_std,
+      "std s of the node-perturbation noise, fresh each step [action units]");
     v("trace_decay", trace_decay, "actor eligibility-trace decay gamma_a, in [0,1) [per step]");
     v("learning_rate", learning_rate, "actor step epsilon_a, 1/s^2 folded in [1]");
     v("bias_input", bias_input, "give each actor unit a constant bias input [bool]");
@@ -84,8 +85,8 @@ class Actor {
 
  private:
   // One layer: y = phi(W z), sigma ~ N(0, s^2), E <- gamma E + (sigma .* phi') z^T.
-  void layer_forward(const RowMatrix& w, const Eigen::VectorXd& z, RowMatrix& e,
-                     Eigen::VectorXd& y, Eigen::VectorXd& sigma);
+  void layer_forward(const RowMatrix& w, const Eigen::VectorXd& z, RowMatrix& e, Eigen::VectorXd& y,
+                     Eigen::VectorXd& sigma);
 
   ActorParams p_;
   Activation act_;

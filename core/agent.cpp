@@ -47,14 +47,16 @@ void AgentConfig::validate() const {
                      "' (expected dt-scaled | fixed)");
   }
   if (!std::isfinite(critic_step_coef) || critic_step_coef < 0.0) {
-    throw UsageError("critic_step_coef: must be finite and >= 0, got " + std::to_string(critic_step_coef));
+    throw UsageError("critic_step_coef: must be finite and >= 0, got " +
+                     std::to_string(critic_step_coef));
   }
   if (!std::isfinite(critic_step_dt_ref) || critic_step_dt_ref <= 0.0) {
     throw UsageError("critic_step_dt_ref: must be finite and > 0 [s], got " +
                      std::to_string(critic_step_dt_ref));
   }
   if (!std::isfinite(pg_baseline_rate) || pg_baseline_rate < 0.0 || pg_baseline_rate > 1.0) {
-    throw UsageError("pg_baseline_rate: must be in [0, 1], got " + std::to_string(pg_baseline_rate));
+    throw UsageError("pg_baseline_rate: must be in [0, 1], got " +
+                     std::to_string(pg_baseline_rate));
   }
   actor.validate("actor.");
   critic.validate("critic.");
@@ -81,8 +83,10 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim
   if (!std::isfinite(dt) || dt <= 0.0) {
     throw UsageError("dt: control period must be finite and > 0 [s], got " + std::to_string(dt));
   }
-  if (obs_dim < 1) throw UsageError("agent: observation dimension must be >= 1, got " + std::to_string(obs_dim));
-  if (action_dim < 1) throw UsageError("agent: action dimension must be >= 1, got " + std::to_string(action_dim));
+  if (obs_dim < 1)
+    throw UsageError("agent: observation dimension must be >= 1, got " + std::to_string(obs_dim));
+  if (action_dim < 1)
+    throw UsageError("agent: action dimension must be >= 1, got " + std::to_string(action_dim));
   if (cfg.algo == "cac") return std::make_unique<CacAgent>(cfg, dt, obs_dim, action_dim, seed);
   return std::make_unique<PgAgent>(cfg, dt, obs_dim, action_dim, seed);
 }
@@ -101,7 +105,8 @@ int positive_int(const nlohmann::json& j, const char* key) {
 std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw UsageError("not a saved agent (not a JSON object)");
   if (j.value("format", "") != kAgentFormat) {
-    throw UsageError(std::string("not a saved agent (field 'format' is not '") + kAgentFormat + "')");
+    throw UsageError(std::string("not a saved agent (field 'format' is not '") + kAgentFormat +
+                     "')");
   }
   if (!j.contains("format_version") || !j["format_version"].is_number_integer()) {
     throw UsageError("missing or bad 'format_version'");
@@ -116,13 +121,15 @@ std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
   const int action_dim = positive_int(j, "action_dim");
   if (!j.contains("dt") || !j["dt"].is_number()) throw UsageError("missing or bad 'dt'");
   const double dt = j["dt"].get<double>();
-  if (!j.contains("seed") || !j["seed"].is_number_unsigned()) throw UsageError("missing or bad 'seed'");
+  if (!j.contains("seed") || !j["seed"].is_number_unsigned())
+    throw UsageError("missing or bad 'seed'");
   const auto seed = j["seed"].get<std::uint64_t>();
   if (!j.contains("config")) throw UsageError("missing 'config'");
   AgentConfig cfg;
   params_from_json(cfg, j["config"]);
   if (cfg.algo != j["algo"].get<std::string>()) {
-    throw UsageError("'algo' " + j["algo"].dump() + " disagrees with config.algo '" + cfg.algo + "'");
+    throw UsageError("'algo' " + j["algo"].dump() + " disagrees with config.algo '" + cfg.algo +
+                     "'");
   }
   auto agent = make_agent(cfg, dt, obs_dim, action_dim, seed);
   if (!j.contains("state")) throw UsageError("missing 'state'");

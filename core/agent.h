@@ -60,9 +60,9 @@ struct AgentConfig {
   //   eps = critic_step_coef * (1 - gamma_c) * (dt / critic_step_dt_ref)
   // (spec §5's 1e-2 (1-gamma_c) (dt/0.01)); "fixed" uses critic.hidden_step/output_step as given.
   std::string critic_step_rule = "dt-scaled";
-  double critic_step_coef = 1e-2;     // [1] coefficient of the dt-scaled rule
-  double critic_step_dt_ref = 0.01;   // [s] control period at which the coefficient was tuned
-  double pg_baseline_rate = 1e-3;     // beta per step of the PG EWMA baseline; 0 = no baseline
+  double critic_step_coef = 1e-2;    // [1] coefficient of the dt-scaled rule
+  double critic_step_dt_ref = 0.01;  // [s] control period at which the coefficient was tuned
+  double pg_baseline_rate = 1e-3;    // beta per step of the PG EWMA baseline; 0 = no baseline
   ActorParams actor;
   CascadeCriticParams critic = cartpole_critic_defaults();  // gamma ignored: derived from tau_c
 
@@ -78,7 +78,8 @@ struct AgentConfig {
       "dt-scaled: critic steps = critic_step_coef*(1-gamma_c)*dt/critic_step_dt_ref; "
       "fixed: critic.hidden_step/output_step");
     v("critic_step_coef", critic_step_coef, "coefficient of the dt-scaled critic step rule [1]");
-    v("critic_step_dt_ref", critic_step_dt_ref, "reference control period of the dt-scaled rule [s]");
+    v("critic_step_dt_ref", critic_step_dt_ref,
+      "reference control period of the dt-scaled rule [s]");
     v("pg_baseline_rate", pg_baseline_rate,
       "pg: rate beta of the EWMA reward baseline, 0 = no baseline [per step]");
     v.nested("actor", actor);

@@ -57,7 +57,8 @@ void CacAgent::act(std::span<const double> obs, double reward, std::span<double>
   if (first_step_) {
     r_int_ = 0.0;  // no V(t-1) and no actor trace yet: nothing to learn
   } else {
-    r_int_ = core::intrinsic_reward(critic_params_.gamma, critic_params_.reward_units, reward, v_, v_prev_);
+    r_int_ = core::intrinsic_reward(critic_params_.gamma, critic_params_.reward_units, reward, v_,
+                                    v_prev_);
     actor_.learn(r_int_);
   }
   actor_.act(obs, action);
@@ -77,7 +78,8 @@ void CacAgent::end_episode(std::span<const double> obs, double reward, EpisodeEn
   if (first_step_) {
     r_int_ = 0.0;
   } else {
-    r_int_ = core::intrinsic_reward(critic_params_.gamma, critic_params_.reward_units, reward, v_, v_prev_);
+    r_int_ = core::intrinsic_reward(critic_params_.gamma, critic_params_.reward_units, reward, v_,
+                                    v_prev_);
     actor_.learn(r_int_);
   }
   actor_.reset_traces();
@@ -103,7 +105,10 @@ nlohmann::json CacAgent::to_json() const {
            {{"critic", critic_->to_json()},
             {"actor", actor_.to_json()},
             {"episode",
-             {{"first_step", first_step_}, {"value", v_}, {"value_prev", v_prev_}, {"r_int", r_int_}}}}}};
+             {{"first_step", first_step_},
+              {"value", v_},
+              {"value_prev", v_prev_},
+              {"r_int", r_int_}}}}}};
 }
 
 void CacAgent::restore_state(const nlohmann::json& state) {

@@ -28,7 +28,8 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
           "must be finite and >= 0, got " + std::to_string(hidden_step));
   require(finite_nonneg(output_step), prefix, "output_step",
           "must be finite and >= 0, got " + std::to_string(output_step));
-  require(finite_nonneg(ridge), prefix, "ridge", "must be finite and >= 0, got " + std::to_string(ridge));
+  require(finite_nonneg(ridge), prefix, "ridge",
+          "must be finite and >= 0, got " + std::to_string(ridge));
   require(ridge * hidden_step < 1.0 && ridge * output_step < 1.0, prefix, "ridge",
           "ridge * step must be < 1 (the decay factor 1 - eps*lambda must stay positive)");
   require(finite_nonneg(hidden_init_range), prefix, "hidden_init_range",
@@ -51,14 +52,16 @@ CascadeCritic::CascadeCritic(const CascadeCriticParams& p, int n_inputs, Rng& rn
       eps_o_(p.output_step),
       target_scale_(1.0) {
   p_.validate();
-  if (n_inputs < 1) throw UsageError("cascade critic: n_inputs must be >= 1, got " + std::to_string(n_inputs));
+  if (n_inputs < 1)
+    throw UsageError("cascade critic: n_inputs must be >= 1, got " + std::to_string(n_inputs));
   act_ = parse_activation(p_.activation);
   target_scale_ = p_.reward_units ? 1.0 / (1.0 - p_.gamma) : 1.0;
   const int hu = p_.hidden_units;
   const int nb = n_inputs + 1;
   u_.resize(hu, nb);
   for (int k = 0; k < hu; ++k) {
-    for (int i = 0; i < nb; ++i) u_(k, i) = rng.uniform(-p_.hidden_init_range, p_.hidden_init_range);
+    for (int i = 0; i < nb; ++i)
+      u_(k, i) = rng.uniform(-p_.hidden_init_range, p_.hidden_init_range);
   }
   w_ = Eigen::VectorXd::Zero(hu + 1);
   w_[0] = p_.readout_init_first;
@@ -173,24 +176,26 @@ void CascadeCritic::set_hidden_weights(const RowMatrix& u) {
 }
 
 void CascadeCritic::set_readout_weights(const Eigen::VectorXd& w) {
-  if (w.size() != w_.size()) throw RuntimeFailure("cascade critic: set_readout_weights with the wrong shape");
+  if (w.size() != w_.size())
+    throw RuntimeFailure("cascade critic: set_readout_weights with the wrong shape");
   w_ = w;
 }
 
 nlohmann::json CascadeCritic::to_json() const {
-  return {{"kind", "cascade"},
-          {"n_inputs", n_inputs_},
-          {"hidden_units", p_.hidden_units},
-          {"hidden_step", eps_h_},
-          {"output_step", eps_o_},
-          {"hidden_weights", matrix_to_json(u_)},
-          {"readout_weights", vector_to_json(w_)},
-          {"traces",
-           {{"hidden_e1", matrix_to_json(e1h_)},
-            {"hidden_e2", matrix_to_json(e2h_)},
-            {"readout_e1", vector_to_json(e1o_)},
-            {"readout_e2", vector_to_json(e2o_)}}},
-          {"last", {{"inputs", vector_to_json(xb_)}, {"hidden", vector_to_json(h_)}, {"value", v_}}}};
+  return {
+      {"kind", "cascade"},
+      {"n_inputs", n_inputs_},
+      {"hidden_units", p_.hidden_units},
+      {"hidden_step", eps_h_},
+      {"output_step", eps_o_},
+      {"hidden_weights", matrix_to_json(u_)},
+      {"readout_weights", vector_to_json(w_)},
+      {"traces",
+       {{"hidden_e1", matrix_to_json(e1h_)},
+        {"hidden_e2", matrix_to_json(e2h_)},
+        {"readout_e1", vector_to_json(e1o_)},
+        {"readout_e2", vector_to_json(e2o_)}}},
+      {"last", {{"inputs", vector_to_json(xb_)}, {"hidden", vector_to_json(h_)}, {"value", v_}}}};
 }
 
 void CascadeCritic::from_json(const nlohmann::json& j) {

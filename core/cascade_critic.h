@@ -20,15 +20,15 @@ namespace cac::core {
 // Defaults are the reference code's two-cue values; the cart-pole agent overrides some of them
 // (see AgentConfig and docs/learner.md).
 struct CascadeCriticParams {
-  int hidden_units = 7;             // H sibling units
-  double gamma = 0.98;              // per-step discount of the supervised traces [1/step]
-  double hidden_step = 3e-6;        // epsilon of the hidden units [per step]
-  double output_step = 1e-3;        // epsilon of the readout (and of the linear critic)
-  double ridge = 0.0;               // lambda: theta <- (1 - eps*lambda) theta each step
+  int hidden_units = 7;              // H sibling units
+  double gamma = 0.98;               // per-step discount of the supervised traces [1/step]
+  double hidden_step = 3e-6;         // epsilon of the hidden units [per step]
+  double output_step = 1e-3;         // epsilon of the readout (and of the linear critic)
+  double ridge = 0.0;                // lambda: theta <- (1 - eps*lambda) theta each step
   double hidden_init_range = 0.003;  // hidden weights ~ U(+-range)
-  double bias_input = 1e-4;         // value of the constant input appended to x
-  double readout_bias = 1.0;        // value of the constant input of the readout
-  double readout_init_first = 1.0;  // initial readout weight on h_1 (all others 0)
+  double bias_input = 1e-4;          // value of the constant input appended to x
+  double readout_bias = 1.0;         // value of the constant input of the readout
+  double readout_init_first = 1.0;   // initial readout weight on h_1 (all others 0)
   std::string activation = "rational-tanh";
   bool reward_units = false;  // train toward r/(1-gamma): V in reward units
   bool terminal_tail = true;  // apply the absorbing zero-reward tail at terminal steps
@@ -102,10 +102,10 @@ class CascadeCritic final : public Critic {
   double eps_h_;
   double eps_o_;
   double target_scale_;
-  RowMatrix u_;         // H x (n+1) hidden weights
-  RowMatrix e1h_;       // sum gamma^(t-i) h_k(i) dh_k(i)/du_k
-  RowMatrix e2h_;       // sum gamma^(t-i) dh_k(i)/du_k
-  Eigen::VectorXd w_;   // H+1 readout weights
+  RowMatrix u_;        // H x (n+1) hidden weights
+  RowMatrix e1h_;      // sum gamma^(t-i) h_k(i) dh_k(i)/du_k
+  RowMatrix e2h_;      // sum gamma^(t-i) dh_k(i)/du_k
+  Eigen::VectorXd w_;  // H+1 readout weights
   Eigen::VectorXd e1o_;
   Eigen::VectorXd e2o_;
   // Buffers of the last forward, preallocated so step() never allocates.

@@ -18,7 +18,8 @@ double NullCritic::step(std::span<const double> x, double /*reward*/) {
 }
 
 void NullCritic::from_json(const nlohmann::json& j) {
-  if (!j.is_object() || j.value("kind", "") != "none") throw UsageError("critic: expected kind 'none'");
+  if (!j.is_object() || j.value("kind", "") != "none")
+    throw UsageError("critic: expected kind 'none'");
 }
 
 std::unique_ptr<Critic> make_critic(std::string_view kind, const CascadeCriticParams& params,

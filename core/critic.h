@@ -36,7 +36,7 @@ class Critic {
   virtual double predict(std::span<const double> x) const = 0;
   // Changes the step sizes at run time (schedules, freezing). Units as in the params.
   virtual void set_step_sizes(double hidden_step, double output_step) = 0;
-  virtual bool finite() const = 0;  // false if any weight or trace is NaN/inf
+  virtual bool finite() const = 0;             // false if any weight or trace is NaN/inf
   virtual nlohmann::json to_json() const = 0;  // weights, traces and last outputs
   // Restores what to_json() wrote into a critic of the same kind and shape; throws
   // cac::UsageError describing the problem (missing field, wrong shape, non-finite value).

@@ -16,8 +16,7 @@ const nlohmann::json& field(const nlohmann::json& parent, const std::string& wha
   return *it;
 }
 
-void read_numbers(const nlohmann::json& arr, const std::string& what, double* out,
-                  Eigen::Index n) {
+void read_numbers(const nlohmann::json& arr, const std::string& what, double* out, Eigen::Index n) {
   if (!arr.is_array()) throw UsageError("field '" + what + "' is not an array");
   if (static_cast<Eigen::Index>(arr.size()) != n) {
     throw UsageError("field '" + what + "' has " + std::to_string(arr.size()) +

@@ -11,7 +11,8 @@ namespace cac::core {
 LinearCritic::LinearCritic(const CascadeCriticParams& p, int n_inputs)
     : p_(p), n_inputs_(n_inputs), eps_(p.output_step), target_scale_(1.0) {
   p_.validate();
-  if (n_inputs < 1) throw UsageError("linear critic: n_inputs must be >= 1, got " + std::to_string(n_inputs));
+  if (n_inputs < 1)
+    throw UsageError("linear critic: n_inputs must be >= 1, got " + std::to_string(n_inputs));
   target_scale_ = p_.reward_units ? 1.0 / (1.0 - p_.gamma) : 1.0;
   w_ = Eigen::VectorXd::Zero(n_inputs + 1);
   e1_ = w_;
@@ -73,7 +74,8 @@ bool LinearCritic::finite() const {
 }
 
 void LinearCritic::set_weights(const Eigen::VectorXd& w) {
-  if (w.size() != w_.size()) throw RuntimeFailure("linear critic: set_weights with the wrong shape");
+  if (w.size() != w_.size())
+    throw RuntimeFailure("linear critic: set_weights with the wrong shape");
   w_ = w;
 }
 
@@ -87,7 +89,8 @@ nlohmann::json LinearCritic::to_json() const {
 }
 
 void LinearCritic::from_json(const nlohmann::json& j) {
-  if (!j.is_object() || j.value("kind", "") != "linear") throw UsageError("critic: expected kind 'linear'");
+  if (!j.is_object() || j.value("kind", "") != "linear")
+    throw UsageError("critic: expected kind 'linear'");
   Eigen::VectorXd w = w_;
   vector_from_json(j, "weights", w);
   Eigen::VectorXd e1 = Eigen::VectorXd::Zero(w_.size());

@@ -128,7 +128,8 @@ TEST(Actor, TraceAndUpdateFollowTheFormulas) {
     const double a = w.row(0).dot(z);
     const double sigma = actor.last_output_noise()[0];
     EXPECT_DOUBLE_EQ(out, std::clamp(std::tanh(a) + sigma, -1.0, 1.0));
-    const RowMatrix e_expected = 0.9 * e_prev + sigma * (1 - std::tanh(a) * std::tanh(a)) * z.transpose();
+    const RowMatrix e_expected =
+        0.9 * e_prev + sigma * (1 - std::tanh(a) * std::tanh(a)) * z.transpose();
     EXPECT_LE((actor.output_trace() - e_expected).norm(), 1e-15);
     e_prev = actor.output_trace();
     actor.learn(0.7);
@@ -165,7 +166,9 @@ TEST(Actor, ExplorationOffIsDeterministicAndLeavesTracesAlone) {
   const double x[2] = {0.4, -0.6};
   double out[2];
   actor.act(x, out);
-  for (int j = 0; j < 2; ++j) EXPECT_DOUBLE_EQ(out[j], std::tanh(actor.output_weights().row(j).dot(Eigen::Vector2d(0.4, -0.6))));
+  for (int j = 0; j < 2; ++j)
+    EXPECT_DOUBLE_EQ(out[j],
+                     std::tanh(actor.output_weights().row(j).dot(Eigen::Vector2d(0.4, -0.6))));
   EXPECT_EQ(actor.output_trace().norm(), 0.0);
   const RowMatrix w = actor.output_weights();
   actor.learn(10.0);

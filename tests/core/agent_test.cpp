@@ -42,9 +42,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("cac_core_agent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path d =
+      fs::temp_directory_path() /
+      ("cac_core_agent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+       "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(d);
   return d;
 }
@@ -79,7 +80,8 @@ std::uint64_t trajectory_hash(const AgentConfig& cfg, std::uint64_t seed, int ep
   Rng rng(derive_seed(seed, {hash_tag("task")}));
   Hasher h;
   for (int e = 0; e < episodes; ++e) {
-    task.run_episode(*agent, rng, [&](int, const std::array<double, 2>&, double) { hash_weights(*agent, h); });
+    task.run_episode(*agent, rng,
+                     [&](int, const std::array<double, 2>&, double) { hash_weights(*agent, h); });
   }
   return h.h;
 }
@@ -124,17 +126,17 @@ TEST(AgentConfig, SetKeysAndValidationNameTheKey) {
     }
     return std::string();
   };
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"algo", "dqn"},
-           {"critic_kind", "tabular"},
-           {"tau_c", "0"},
-           {"critic_step_rule", "magic"},
-           {"critic_step_dt_ref", "-1"},
-           {"pg_baseline_rate", "2"},
-           {"actor.trace_decay", "1.5"},
-           {"actor.learning_rate", "-1"},
-           {"critic.hidden_units", "0"},
-           {"critic.activation", "relu"}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"algo", "dqn"},
+                                                        {"critic_kind", "tabular"},
+                                                        {"tau_c", "0"},
+                                                        {"critic_step_rule", "magic"},
+                                                        {"critic_step_dt_ref", "-1"},
+                                                        {"pg_baseline_rate", "2"},
+                                                        {"actor.trace_decay", "1.5"},
+                                                        {"actor.learning_rate", "-1"},
+                                                        {"critic.hidden_units", "0"},
+                                                        {"critic.activation", "relu"}}) {
     AgentConfig c;
     set_param(c, key, value);
     EXPECT_NE(message(c).find(key), std::string::npos) << key << ": " << message(c);
@@ -149,7 +151,8 @@ TEST(AgentConfig, SetKeysAndValidationNameTheKey) {
 // bit-identical actions and values.
 TEST(Agent, SaveLoadRoundTripGivesIdenticalActionsAndValues) {
   const fs::path dir = temp_dir();
-  for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none", "algo=pg"}) {
+  for (const char* setting :
+       {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none", "algo=pg"}) {
     AgentConfig cfg;
     cfg.actor.init_weight_range = 0.2;
     cfg.actor.hidden_units = 2;
@@ -255,7 +258,8 @@ TEST(Agent, SameSeedGivesBitIdenticalWeightTrajectory) {
 }
 
 TEST(Agent, HotPathDoesNotAllocate) {
-  for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "algo=pg", "actor.hidden_units=3"}) {
+  for (const char* setting :
+       {"critic_kind=cascade", "critic_kind=linear", "algo=pg", "actor.hidden_units=3"}) {
     AgentConfig cfg;
     apply_setting(cfg, setting);
     auto agent = make_agent(cfg, 0.01, 2, 1, 3);
@@ -264,7 +268,8 @@ TEST(Agent, HotPathDoesNotAllocate) {
     agent->begin_episode();
     agent->act(x, 0.0, std::span<double>(&action, 1));
     const long before = g_allocations.load();
-    for (int t = 0; t < 1000; ++t) agent->act(x, t == 500 ? -1.0 : 0.0, std::span<double>(&action, 1));
+    for (int t = 0; t < 1000; ++t)
+      agent->act(x, t == 500 ? -1.0 : 0.0, std::span<double>(&action, 1));
     agent->end_episode(x, -1.0, EpisodeEnd::Terminated);
     agent->begin_episode();
     agent->act(x, 0.0, std::span<double>(&action, 1));

@@ -72,7 +72,8 @@ void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
   }
   // r(t) for t = 1..T.
   std::vector<double> r(static_cast<std::size_t>(T) + 1, 0.0);
-  for (int t = 1; t < T; ++t) r[static_cast<std::size_t>(t)] = rec[static_cast<std::size_t>(t)].reward;
+  for (int t = 1; t < T; ++t)
+    r[static_cast<std::size_t>(t)] = rec[static_cast<std::size_t>(t)].reward;
   r[static_cast<std::size_t>(T)] = final_reward;
   Eigen::VectorXd reinforce = Eigen::VectorXd::Zero(w0.cols());
   for (int k = 0; k < T; ++k) {
@@ -158,6 +159,33 @@ TEST(CacAgent, DtScaledCriticSteps) {
     EXPECT_DOUBLE_EQ(agent.critic_params().hidden_step, 1e-2 * (1 - gamma) * dt / 0.01);
     EXPECT_DOUBLE_EQ(agent.critic_params().output_step, 1e-2 * (1 - gamma) * dt / 0.01);
   }
+}
+
+}  // namespace
+}  // namespace cac::core
+
+namespace cac::core {
+namespace {
+
+// Smoke test of the whole loop with the cart-pole defaults on the toy unstable task (not a
+// result): success = 3 consecutive 10 s episodes, within 2000 episodes. Measured: 10/10 seeds
+// (median ~8 episodes); asserting >= 8/10 leaves room for the heavy tail of spec §5.
+TEST(CacAgent, LearnsTheToyBalancingTask) {
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const AgentConfig cfg;
+    CacAgent agent(cfg, test::ToyTask::kDt, 2, 1, seed);
+    test::ToyTask task;
+    task.max_steps = 1000;
+    Rng rng(seed + 100);
+    int consecutive = 0;
+    for (int ep = 0; ep < 2000 && consecutive < 3; ++ep) {
+      consecutive = task.run_episode(agent, rng) >= task.max_steps ? consecutive + 1 : 0;
+    }
+    solved += consecutive >= 3 ? 1 : 0;
+    EXPECT_TRUE(agent.finite());
+  }
+  EXPECT_GE(solved, 8);
 }
 
 }  // namespace

@@ -221,8 +221,8 @@ TEST(CascadeCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
     Rng rng(5);
     CascadeCritic critic(p, test::Mrp::kStates, rng);
     const auto v = test::train_on_mrp(
-        critic, mrp, 40000, 2000.0,
-        [&](double f) { critic.set_step_sizes(eps_h * f, eps_o * f); }, rng);
+        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(eps_h * f, eps_o * f); },
+        rng);
     const Eigen::Vector4d expected = mrp.normalized_return(p.gamma);
     const double err = (v - expected).cwiseAbs().maxCoeff();
     if (tail) {

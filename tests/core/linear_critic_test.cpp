@@ -58,8 +58,8 @@ TEST(LinearCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
     p.output_step = eps;
     LinearCritic c(p, test::Mrp::kStates);
     Rng rng(8);
-    const auto v = test::train_on_mrp(c, mrp, 40000, 2000.0,
-                                      [&](double f) { c.set_step_sizes(0.0, eps * f); }, rng);
+    const auto v = test::train_on_mrp(
+        c, mrp, 40000, 2000.0, [&](double f) { c.set_step_sizes(0.0, eps * f); }, rng);
     const double scale = reward_units ? 1.0 / (1.0 - p.gamma) : 1.0;
     const Eigen::Vector4d expected = scale * mrp.normalized_return(p.gamma);
     EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01 * scale)

@@ -15,7 +15,7 @@
 namespace cac::core::test {
 
 struct Mrp {
-  static constexpr int kStates = 4;         // non-terminal states 0..3
+  static constexpr int kStates = 4;          // non-terminal states 0..3
   static constexpr int kTerminal = kStates;  // absorbing
   // P(s, s') over s' = 0..4 and the reward R(s, s') received on the transition.
   Eigen::Matrix<double, kStates, kStates + 1> p;

@@ -13,10 +13,10 @@
 namespace cac::core::test {
 
 struct ToyTask {
-  static constexpr double kDt = 0.01;      // [s]
-  static constexpr double kGain = 10.0;    // [1/s^2]
-  static constexpr double kPush = 1.0;     // [rad per action unit]
-  static constexpr double kLimit = 0.6;    // [rad]
+  static constexpr double kDt = 0.01;    // [s]
+  static constexpr double kGain = 10.0;  // [1/s^2]
+  static constexpr double kPush = 1.0;   // [rad per action unit]
+  static constexpr double kLimit = 0.6;  // [rad]
   static constexpr double kThetaScale = 0.3;
   static constexpr double kOmegaScale = 1.5;
   int max_steps = 200;
