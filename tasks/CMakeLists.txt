@@ -1,6 +1,7 @@
 # tasks: the cart-pole balancing protocol and the two-cue conditioning timeline.
 add_library(cac_tasks
   tasks.cpp
+  cartpole_task.cpp
 )
 target_include_directories(cac_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_tasks PUBLIC cac_core cac_sim PRIVATE cac_warnings)

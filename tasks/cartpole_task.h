@@ -1,0 +1,168 @@
+// The cart-pole balancing task of the paper's §IV-A as an environment in the Gymnasium /
+// dm_env shape: reset(seed) -> observation, step(action) -> {observation, reward, terminated,
+// truncated}. Physics comes from sim::CartPoleEngine (Bullet by default); no Bullet types here.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "sim/cartpole_types.h"
+
+namespace cac::sim {
+class CartPoleEngine;
+}
+
+namespace cac::tasks {
+
+// Everything that defines the task, with units. Defaults are the paper's protocol (§IV-A) and
+// the prototype's observation scaling (spec §5). validate() throws UsageError naming a field.
+struct CartPoleTaskParams {
+  sim::CartPoleParams physics;  // classic Barto-Sutton-Anderson / Gymnasium cart-pole
+
+  std::string engine = "bullet";             // "bullet" (Featherstone multibody) | "analytic"
+  std::string integrator = "semi-implicit";  // "semi-implicit" | "euler" | "rk4" (analytic only)
+  int substeps = 1;  // physics steps per control step dt (the paper's "step" is one of dt)
+
+  // Actuation: the actor's output in [-1, 1] is a prescribed cart acceleration a_max * action.
+  double a_max = 10.0;  // [m/s^2]
+
+  // Epoch start, uniform in [-range, range] (paper: 1 degree, 0.8 m, 0.01 for both velocities).
+  double init_theta_deg = 1.0;   // [deg]
+  double init_x = 0.8;           // [m]
+  double init_x_dot = 0.01;      // [m/s]
+  double init_theta_dot = 0.01;  // [rad/s]
+
+  // Failure and success (paper): |theta| > 36 deg, or the cart more than 2.4 m from its own
+  // start position; success when balanced for more than 10 s (a truncation, not a terminal).
+  double fail_theta_deg = 36.0;  // [deg]
+  double fail_x = 2.4;           // [m] from the epoch's start position
+  double success_s = 10.0;       // [s]
+
+  double reward_fail = -1.0;  // reward of the failing step
+  double reward_step = 0.0;   // reward of every other step
+
+  // Observation: (theta, theta_dot) divided by these scales (prototype: 0.3 rad, 1.5 rad/s),
+  // optionally preceded by the cart's (x - x_start, x_dot), plus Gaussian noise in scaled units
+  // ("a small amount of noise ... to ensure POMDP conditions", paper §IV-A).
+  bool observe_cart = false;
+  double theta_scale = 0.3;      // [rad]
+  double theta_dot_scale = 1.5;  // [rad/s]
+  double x_scale = 2.4;          // [m]
+  double x_dot_scale = 1.0;      // [m/s]
+  double obs_noise_std = 0.01;   // [scaled units]
+
+  void validate() const;
+  // Observation length: 2, or 4 with observe_cart.
+  int observation_dim() const { return observe_cart ? 4 : 2; }
+
+  template <class V>
+  void visit(V& v);
+};
+
+// One step's outcome. `observation` views the task's buffer: valid until the next reset/step.
+struct StepResult {
+  std::span<const double> observation;
+  double reward = 0.0;
+  bool terminated = false;  // failure: the pole fell or the cart left its track
+  bool truncated = false;   // success: balanced for more than success_s
+};
+
+class CartPoleTask {
+ public:
+  // Builds the engine named in params (validated first; throws UsageError).
+  explicit CartPoleTask(const CartPoleTaskParams& params, double dt);
+  ~CartPoleTask();
+  CartPoleTask(const CartPoleTask&) = delete;
+  CartPoleTask& operator=(const CartPoleTask&) = delete;
+  CartPoleTask(CartPoleTask&&) noexcept;
+  CartPoleTask& operator=(CartPoleTask&&) noexcept;
+
+  // Starts an epoch: reseeds the task's generator with `seed`, draws the start state and
+  // returns the first observation. Everything random in the epoch (start, input noise) comes
+  // from `seed` alone.
+  std::span<const double> reset(std::uint64_t seed);
+  // Starts an epoch from a given state (tests, replays); the input-noise stream continues.
+  std::span<const double> reset_to(const sim::CartPoleState& start);
+
+  // Applies acceleration a_max * clamp(action[0], -1, 1) for dt (in `substeps` physics steps).
+  // Throws RuntimeFailure on a non-finite action or state; std::logic_error after an epoch end.
+  StepResult step(std::span<const double> action);
+
+  const CartPoleTaskParams& params() const { return params_; }
+  double dt() const { return dt_; }
+  sim::CartPoleState state() const;
+  const sim::CartPoleState& start_state() const { return start_; }
+  long long steps() const { return steps_; }                  // steps in this epoch
+  double balanced_s() const { return steps_ * dt_; }          // time survived in this epoch [s]
+  long long success_steps() const { return success_steps_; }  // steps that make a success
+  int observation_dim() const { return params_.observation_dim(); }
+  static constexpr int action_dim() { return 1; }
+
+ private:
+  void observe(const sim::CartPoleState& s);
+
+  CartPoleTaskParams params_;
+  double dt_;
+  double physics_h_;
+  long long success_steps_;
+  double fail_theta_rad_;
+  std::unique_ptr<sim::CartPoleEngine> engine_;
+  Rng rng_;
+  sim::CartPoleState start_{};
+  long long steps_ = 0;
+  bool done_ = true;
+  std::vector<double> obs_;
+};
+
+// The number of control steps of dt that make "balanced for more than success_s": the first
+// whole step count whose time exceeds success_s (1001 at dt = 0.01 and success_s = 10).
+long long success_steps_for(double success_s, double dt);
+
+// ---- visit() (keys documented with units; config files and --set go through it) ----
+
+namespace detail {
+// sim::CartPoleParams is plain data owned by sim; this view gives it keys under "physics.".
+struct PhysicsFields {
+  sim::CartPoleParams& p;
+  template <class V>
+  void visit(V& v) {
+    v("cart_mass", p.cart_mass, "cart mass [kg]");
+    v("pole_mass", p.pole_mass, "pole mass, uniform rod [kg]");
+    v("pole_half_length", p.pole_half_length, "pivot to pole centre of mass [m]");
+    v("gravity", p.gravity, "gravitational acceleration [m/s^2]");
+    v("cart_friction", p.cart_friction, "viscous cart friction [N s/m]");
+    v("pole_friction", p.pole_friction, "viscous pole joint friction [N m s/rad]");
+  }
+};
+}  // namespace detail
+
+template <class V>
+void CartPoleTaskParams::visit(V& v) {
+  detail::PhysicsFields phys{physics};
+  v.nested("physics", phys);
+  v("engine", engine, "physics engine: bullet | analytic");
+  v("integrator", integrator, "integrator: semi-implicit | euler | rk4 (analytic engine)");
+  v("substeps", substeps, "physics steps per control step dt [count >= 1]");
+  v("a_max", a_max, "cart acceleration at action +-1 [m/s^2]");
+  v("init_theta_deg", init_theta_deg, "start angle uniform in +-this [deg]");
+  v("init_x", init_x, "start cart position uniform in +-this [m]");
+  v("init_x_dot", init_x_dot, "start cart velocity uniform in +-this [m/s]");
+  v("init_theta_dot", init_theta_dot, "start pole angular velocity uniform in +-this [rad/s]");
+  v("fail_theta_deg", fail_theta_deg, "failure when |theta| exceeds this [deg]");
+  v("fail_x", fail_x, "failure when the cart is farther than this from its start [m]");
+  v("success_s", success_s, "success when balanced for more than this [s]");
+  v("reward_fail", reward_fail, "reward of the failing step");
+  v("reward_step", reward_step, "reward of every other step");
+  v("observe_cart", observe_cart, "also observe (x - x_start, x_dot)");
+  v("theta_scale", theta_scale, "observation theta / theta_scale [rad]");
+  v("theta_dot_scale", theta_dot_scale, "observation theta_dot / theta_dot_scale [rad/s]");
+  v("x_scale", x_scale, "observation (x - x_start) / x_scale [m]");
+  v("x_dot_scale", x_dot_scale, "observation x_dot / x_dot_scale [m/s]");
+  v("obs_noise_std", obs_noise_std, "Gaussian input noise std [scaled observation units]");
+}
+
+}  // namespace cac::tasks

@@ -1,0 +1,225 @@
+// Tests of the cart-pole task: start ranges, observation, actuation, failure thresholds
+// (angle, 2.4 m from the cart's own start), the 10 s truncation and determinism.
+#include "tasks/cartpole_task.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "core/params.h"
+
+namespace cac::tasks {
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+CartPoleTaskParams noiseless() {
+  CartPoleTaskParams p;
+  p.obs_noise_std = 0.0;
+  return p;
+}
+
+// Runs with a constant action until the epoch ends or `limit` steps; returns the last result.
+StepResult run_constant(CartPoleTask& task, double u, long long limit = 100000) {
+  const std::array<double, 1> a{u};
+  StepResult r;
+  for (long long i = 0; i < limit; ++i) {
+    r = task.step(a);
+    if (r.terminated || r.truncated) break;
+  }
+  return r;
+}
+
+TEST(CartPoleTask, StartStateIsUniformInThePaperRanges) {
+  CartPoleTask task(noiseless(), kDt);
+  double max_th = 0, max_x = 0, max_xd = 0, max_thd = 0;
+  double sum_x = 0;
+  constexpr int kResets = 2000;
+  for (int i = 0; i < kResets; ++i) {
+    task.reset(static_cast<std::uint64_t>(i));
+    const auto s = task.start_state();
+    EXPECT_LE(std::abs(s.theta), 1.0 * kDeg);
+    EXPECT_LE(std::abs(s.x), 0.8);
+    EXPECT_LE(std::abs(s.x_dot), 0.01);
+    EXPECT_LE(std::abs(s.theta_dot), 0.01);
+    max_th = std::max(max_th, std::abs(s.theta));
+    max_x = std::max(max_x, std::abs(s.x));
+    max_xd = std::max(max_xd, std::abs(s.x_dot));
+    max_thd = std::max(max_thd, std::abs(s.theta_dot));
+    sum_x += s.x;
+  }
+  // Uniform over the whole range: the extremes are approached, the mean is near zero.
+  EXPECT_GT(max_th, 0.99 * kDeg);
+  EXPECT_GT(max_x, 0.79);
+  EXPECT_GT(max_xd, 0.0099);
+  EXPECT_GT(max_thd, 0.0099);
+  EXPECT_LT(std::abs(sum_x / kResets), 0.05);
+}
+
+TEST(CartPoleTask, ResetIsAFunctionOfTheSeed) {
+  CartPoleTaskParams p;  // with input noise
+  CartPoleTask a(p, kDt), b(p, kDt);
+  const auto oa = a.reset(42);
+  const std::vector<double> first(oa.begin(), oa.end());
+  b.reset(7);
+  const auto ob = b.reset(42);
+  EXPECT_EQ(first, std::vector<double>(ob.begin(), ob.end()));
+  const std::array<double, 1> u{0.02};
+  for (int i = 0; i < 20; ++i) {
+    const auto ra = a.step(u);
+    const auto rb = b.step(u);
+    ASSERT_EQ(std::vector<double>(ra.observation.begin(), ra.observation.end()),
+              std::vector<double>(rb.observation.begin(), rb.observation.end()));
+    ASSERT_FALSE(ra.terminated || ra.truncated);
+  }
+}
+
+TEST(CartPoleTask, ObservationIsScaledAngleAndRate) {
+  CartPoleTaskParams p = noiseless();
+  CartPoleTask task(p, kDt);
+  const auto obs = task.reset_to({0.5, 0.2, 0.06, -0.3});
+  ASSERT_EQ(obs.size(), 2u);
+  EXPECT_DOUBLE_EQ(obs[0], 0.06 / p.theta_scale);
+  EXPECT_DOUBLE_EQ(obs[1], -0.3 / p.theta_dot_scale);
+
+  p.observe_cart = true;
+  CartPoleTask full(p, kDt);
+  const auto o4 = full.reset_to({0.5, 0.2, 0.06, -0.3});
+  ASSERT_EQ(o4.size(), 4u);
+  EXPECT_DOUBLE_EQ(o4[0], 0.0);  // position relative to the epoch's start
+  EXPECT_DOUBLE_EQ(o4[1], 0.2 / p.x_dot_scale);
+  EXPECT_DOUBLE_EQ(o4[2], 0.06 / p.theta_scale);
+}
+
+TEST(CartPoleTask, InputNoiseHasTheConfiguredSpread) {
+  CartPoleTaskParams p;
+  CartPoleTask task(p, kDt);
+  double sum = 0, sum2 = 0;
+  constexpr int kN = 4000;
+  for (int i = 0; i < kN; ++i) {
+    const double o = task.reset_to({})[0];  // upright at rest: the observation is pure noise
+    sum += o;
+    sum2 += o * o;
+  }
+  const double sd = std::sqrt(sum2 / kN - (sum / kN) * (sum / kN));
+  EXPECT_NEAR(sd, p.obs_noise_std, 0.1 * p.obs_noise_std);
+}
+
+TEST(CartPoleTask, ActionIsAClampedCartAcceleration) {
+  CartPoleTaskParams p = noiseless();
+  CartPoleTask task(p, kDt);
+  task.reset_to({});
+  const std::array<double, 1> push{5.0};  // clamped to +1
+  task.step(push);
+  EXPECT_NEAR(task.state().x_dot, p.a_max * kDt, 1e-9);
+  // Accelerating toward +x leans the pole back (toward -x).
+  EXPECT_LT(task.state().theta_dot, 0.0);
+}
+
+TEST(CartPoleTask, FailsBeyond36Degrees) {
+  CartPoleTask task(noiseless(), kDt);
+  task.reset_to({0.0, 0.0, 30.0 * kDeg, 0.0});
+  const StepResult r = run_constant(task, 0.0);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_DOUBLE_EQ(r.reward, -1.0);
+  EXPECT_GT(task.state().theta, 36.0 * kDeg);
+  EXPECT_LT(task.state().theta, 40.0 * kDeg);  // the first step beyond the threshold
+}
+
+// An upright pole on a coasting cart stays upright; the cart fails only 2.4 m from its own
+// start, not at 2.4 m from the track's centre.
+TEST(CartPoleTask, FailsAt24MetresFromItsOwnStart) {
+  for (double dir : {1.0, -1.0}) {
+    CartPoleTask task(noiseless(), kDt);
+    task.reset_to({0.8 * dir, 1.0 * dir, 0.0, 0.0});
+    const StepResult r = run_constant(task, 0.0);
+    ASSERT_TRUE(r.terminated) << "dir " << dir;
+    const double travelled = std::abs(task.state().x - 0.8 * dir);
+    EXPECT_GT(travelled, 2.4);
+    EXPECT_LT(travelled, 2.4 + 1.0 * kDt + 1e-9);
+    EXPECT_GT(std::abs(task.state().x), 3.2 - 1e-9);
+  }
+}
+
+TEST(CartPoleTask, TenSecondsBalancedIsATruncatedSuccess) {
+  CartPoleTask task(noiseless(), kDt);
+  task.reset_to({});
+  const StepResult r = run_constant(task, 0.0);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_DOUBLE_EQ(r.reward, 0.0);
+  EXPECT_EQ(task.steps(), 1001);  // "more than 10 s"
+  EXPECT_GT(task.balanced_s(), 10.0);
+  EXPECT_THROW(task.step(std::array<double, 1>{0.0}), std::logic_error);
+}
+
+TEST(CartPoleTask, SuccessStepCountExceedsTheLimit) {
+  EXPECT_EQ(success_steps_for(10.0, 0.01), 1001);
+  EXPECT_EQ(success_steps_for(10.0, 0.02), 501);
+  EXPECT_EQ(success_steps_for(10.0, 0.005), 2001);
+  EXPECT_EQ(success_steps_for(10.0, 0.0025), 4001);
+  EXPECT_EQ(success_steps_for(10.0, 0.03), 334);
+  EXPECT_EQ(success_steps_for(10.0, 0.04), 251);
+}
+
+TEST(CartPoleTask, SubstepsSplitTheControlStep) {
+  CartPoleTaskParams p = noiseless();
+  p.engine = "analytic";
+  CartPoleTask fine(p, kDt);
+  p.substeps = 2;
+  CartPoleTask coarse(p, 2 * kDt);
+  const sim::CartPoleState s0{0.1, 0.0, 0.05, 0.1};
+  fine.reset_to(s0);
+  coarse.reset_to(s0);
+  const std::array<double, 1> u{0.4};
+  fine.step(u);
+  fine.step(u);
+  coarse.step(u);
+  EXPECT_NEAR(fine.state().theta, coarse.state().theta, 1e-15);
+  EXPECT_NEAR(fine.state().x, coarse.state().x, 1e-15);
+}
+
+TEST(CartPoleTask, NonFiniteActionIsARuntimeFailure) {
+  CartPoleTask task(noiseless(), kDt);
+  task.reset_to({});
+  EXPECT_THROW(task.step(std::array<double, 1>{std::nan("")}), RuntimeFailure);
+}
+
+TEST(CartPoleTask, InvalidParametersAreUsageErrors) {
+  auto bad = [](auto edit) {
+    CartPoleTaskParams p;
+    edit(p);
+    return p;
+  };
+  EXPECT_THROW(bad([](auto& p) { p.a_max = 0; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.substeps = 0; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.engine = "ode"; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.integrator = "leapfrog"; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.fail_theta_deg = 200; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.obs_noise_std = -1; }).validate(), UsageError);
+  EXPECT_THROW(bad([](auto& p) { p.physics.pole_mass = 0; }).validate(), UsageError);
+  EXPECT_THROW(CartPoleTask(CartPoleTaskParams{}, 0.0), UsageError);
+  EXPECT_THROW(CartPoleTask(CartPoleTaskParams{}, std::nan("")), UsageError);
+}
+
+TEST(CartPoleTask, ParametersHaveKeys) {
+  CartPoleTaskParams p;
+  set_param(p, "a_max", "5");
+  set_param(p, "physics.pole_mass", "0.2");
+  EXPECT_EQ(p.a_max, 5.0);
+  EXPECT_EQ(p.physics.pole_mass, 0.2);
+  EXPECT_THROW(set_param(p, "physics.nope", "1"), UsageError);
+  CartPoleTaskParams q;
+  params_from_json(q, params_to_json(p));
+  EXPECT_EQ(q.a_max, 5.0);
+  EXPECT_EQ(q.physics.pole_mass, 0.2);
+}
+
+}  // namespace
+}  // namespace cac::tasks
