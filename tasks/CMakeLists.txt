@@ -2,6 +2,8 @@
 add_library(cac_tasks
   tasks.cpp
   cartpole_task.cpp
+  cartpole_trial.cpp
+  cartpole_presets.cpp
 )
 target_include_directories(cac_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cac_tasks PUBLIC cac_core cac_sim PRIVATE cac_warnings)

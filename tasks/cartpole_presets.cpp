@@ -1,0 +1,93 @@
+// Named algorithm presets for the cart-pole: the tuned defaults of CAC and PG and the ablations
+// of spec §5. Values and the reasons for them are in docs/results-train.md.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "tasks/cartpole_trial.h"
+
+namespace cac::tasks {
+
+namespace {
+
+// The actor shared by every preset (spec §5 prototype, retuned here): one tanh output unit on
+// the scaled (theta, theta_dot), starting at zero weights, with no bias input (the prototype
+// found the bias input decisive: with it both algorithms need thousands of epochs).
+void cartpole_actor(core::AgentConfig& a) {
+  a.actor.hidden_units = 0;
+  a.actor.noise_std = 0.05;
+  a.actor.trace_decay = 0.95;
+  a.actor.learning_rate = 1.0;
+  a.actor.bias_input = false;
+  a.actor.bias_value = 1.0;
+  a.actor.init_weight_range = 0.0;
+  a.actor.activation = "tanh";
+}
+
+// The cascade critic of spec §5: H = 7, hidden init U(+-1), bias input 1, readout 1 on h_1,
+// value in reward units (else r_int is (1-gamma_c) times too small for the actor's step),
+// terminal tail; step sizes 1e-2 (1-gamma_c) (dt/0.01) for hidden and output units.
+void cartpole_critic(core::AgentConfig& a) {
+  a.critic_kind = "cascade";
+  a.tau_c = 0.5;
+  a.critic_step_rule = "dt-scaled";
+  a.critic_step_coef = 1e-2;
+  a.critic_step_dt_ref = 0.01;
+  a.critic = core::cartpole_critic_defaults();
+  a.critic.hidden_units = 7;
+  a.critic.activation = "tanh";
+}
+
+TrainConfig cac_config() {
+  TrainConfig c;
+  c.agent.algo = "cac";
+  cartpole_critic(c.agent);
+  cartpole_actor(c.agent);
+  return c;
+}
+
+TrainConfig pg_config() {
+  TrainConfig c;
+  c.agent.algo = "pg";
+  c.agent.critic_kind = "none";
+  c.agent.pg_baseline_rate = 1e-3;
+  cartpole_actor(c.agent);
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::string> preset_names() {
+  return {"cac", "pg", "cac-nocritic", "cac-linear", "cac-bias", "pg-bias"};
+}
+
+TrainConfig preset(std::string_view algo) {
+  if (algo == "cac") return cac_config();
+  if (algo == "pg") return pg_config();
+  if (algo == "cac-nocritic") {
+    TrainConfig c = cac_config();
+    c.agent.critic_kind = "none";
+    return c;
+  }
+  if (algo == "cac-linear") {
+    TrainConfig c = cac_config();
+    c.agent.critic_kind = "linear";
+    return c;
+  }
+  if (algo == "cac-bias") {
+    TrainConfig c = cac_config();
+    c.agent.actor.bias_input = true;
+    return c;
+  }
+  if (algo == "pg-bias") {
+    TrainConfig c = pg_config();
+    c.agent.actor.bias_input = true;
+    return c;
+  }
+  std::string names;
+  for (const auto& n : preset_names()) names += (names.empty() ? "" : " | ") + n;
+  throw UsageError("--algo: unknown algorithm '" + std::string(algo) + "' (" + names + ")");
+}
+
+}  // namespace cac::tasks

@@ -1,0 +1,108 @@
+// The trial protocol: epochs of one agent on the cart-pole until three consecutive successes,
+// with divergence detection. The named presets live in cartpole_presets.cpp.
+#include "tasks/cartpole_trial.h"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <span>
+#include <string>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace cac::tasks {
+
+namespace {
+
+// Seed tags: a trial's agent and epochs draw from disjoint, named streams of its seed.
+const std::uint64_t kAgentTag = hash_tag("cartpole.agent");
+const std::uint64_t kEpochTag = hash_tag("cartpole.epoch");
+
+[[noreturn]] void diverged(int epoch, long long step, const std::string& what) {
+  throw RuntimeFailure("learner diverged at epoch " + std::to_string(epoch) + ", step " +
+                       std::to_string(step) + ": " + what);
+}
+
+}  // namespace
+
+void TrainConfig::validate() const {
+  task.validate();
+  try {
+    agent.validate();
+  } catch (const UsageError& e) {
+    // The agent names its keys relative to itself; the train configuration nests it.
+    throw UsageError(std::string("agent.") + e.what());
+  }
+}
+
+std::uint64_t agent_seed(std::uint64_t trial_seed) { return derive_seed(trial_seed, {kAgentTag}); }
+
+std::uint64_t epoch_seed(std::uint64_t trial_seed, int epoch) {
+  return derive_seed(trial_seed, {kEpochTag, static_cast<std::uint64_t>(epoch)});
+}
+
+EpochRecord run_epoch(core::Agent& agent, CartPoleTask& task, std::uint64_t seed, int epoch) {
+  std::array<double, CartPoleTask::action_dim()> action{};
+  std::span<const double> obs = task.reset(seed);
+  double reward = 0.0;  // nothing has been done yet: the first step carries no consequence
+  agent.begin_episode();
+  while (true) {
+    agent.act(obs, reward, action);
+    if (!std::isfinite(action[0])) diverged(epoch, task.steps() + 1, "non-finite action");
+    StepResult r;
+    try {
+      r = task.step(action);
+    } catch (const RuntimeFailure& e) {
+      diverged(epoch, task.steps() + 1, e.what());
+    }
+    if (r.terminated || r.truncated) {
+      agent.end_episode(r.observation, r.reward,
+                        r.terminated ? core::EpisodeEnd::Terminated : core::EpisodeEnd::Truncated);
+      if (!agent.finite()) diverged(epoch, task.steps(), "non-finite learner weights");
+      return EpochRecord{epoch, task.steps(), task.balanced_s(), r.truncated};
+    }
+    obs = r.observation;
+    reward = r.reward;
+  }
+}
+
+TrialResult run_trial_with(std::unique_ptr<core::Agent> agent, CartPoleTask& task,
+                           std::uint64_t seed, int max_epochs,
+                           const std::function<void(const EpochRecord&)>& on_epoch) {
+  if (max_epochs < 1)
+    throw UsageError("max_epochs must be >= 1, got " + std::to_string(max_epochs));
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult out;
+  int streak = 0;
+  for (int epoch = 1; epoch <= max_epochs; ++epoch) {
+    const EpochRecord rec = run_epoch(*agent, task, epoch_seed(seed, epoch), epoch);
+    out.log.push_back(rec);
+    out.epochs = epoch;
+    out.steps += rec.steps;
+    if (on_epoch) on_epoch(rec);
+    streak = rec.success ? streak + 1 : 0;
+    if (streak == kSuccessesToWin) {
+      out.success = true;
+      out.epochs_to_success = epoch;
+      break;
+    }
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.agent = std::move(agent);
+  return out;
+}
+
+TrialResult run_trial(const TrainConfig& cfg, double dt, std::uint64_t seed, int max_epochs,
+                      const std::function<void(const EpochRecord&)>& on_epoch) {
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    throw UsageError("dt must be finite and > 0, got " + std::to_string(dt));
+  }
+  cfg.validate();
+  CartPoleTask task(cfg.task, dt);
+  auto agent = core::make_agent(cfg.agent, dt, task.observation_dim(), CartPoleTask::action_dim(),
+                                agent_seed(seed));
+  return run_trial_with(std::move(agent), task, seed, max_epochs, on_epoch);
+}
+
+}  // namespace cac::tasks

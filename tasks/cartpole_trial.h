@@ -1,0 +1,85 @@
+// The paper's trial protocol on the cart-pole (§IV-A): one fresh agent trained over successive
+// epochs until three consecutive successes, or rejected after max_epochs. Shared by `cac train`
+// and `cac sweep`; named algorithm presets carry the tuned defaults.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/agent.h"
+#include "tasks/cartpole_task.h"
+
+namespace cac::tasks {
+
+// Everything a trial needs besides dt, seed and max_epochs. Keys "task.<field>" and
+// "agent.<field>" (e.g. "task.a_max", "agent.actor.noise_std") for config files and --set.
+struct TrainConfig {
+  CartPoleTaskParams task;
+  core::AgentConfig agent;
+
+  // Throws UsageError naming the first bad field (task, agent, and their coupling: the
+  // agent's observation size comes from the task).
+  void validate() const;
+
+  template <class V>
+  void visit(V& v) {
+    v.nested("task", task);
+    v.nested("agent", agent);
+  }
+};
+
+// The tuned configuration of a named algorithm: "cac", "pg", and the ablations
+// "cac-nocritic" (critic none), "cac-linear" (linear critic on raw inputs), "cac-bias" and
+// "pg-bias" (actor bias input on). Throws UsageError for an unknown name.
+TrainConfig preset(std::string_view algo);
+std::vector<std::string> preset_names();
+
+// Consecutive successful epochs that make a successful trial (paper: three).
+inline constexpr int kSuccessesToWin = 3;
+// Epochs after which a trial is rejected as stuck (paper: 40,000).
+inline constexpr int kDefaultMaxEpochs = 40000;
+
+struct EpochRecord {
+  int epoch = 0;          // 1-based
+  long long steps = 0;    // control steps in this epoch
+  double balanced_s = 0;  // time balanced in this epoch [s] (steps * dt)
+  bool success = false;   // balanced for more than success_s (truncated, not failed)
+};
+
+struct TrialResult {
+  bool success = false;
+  std::optional<int> epochs_to_success;  // epochs including the successful ones; none if rejected
+  int epochs = 0;                        // epochs run
+  long long steps = 0;                   // control steps over all epochs
+  double wall_s = 0.0;                   // wall-clock time of the trial [s]
+  std::vector<EpochRecord> log;          // one record per epoch
+  std::unique_ptr<core::Agent> agent;    // the trained agent
+};
+
+// Seeds of a trial's parts, all derived from the trial seed alone.
+std::uint64_t agent_seed(std::uint64_t trial_seed);
+std::uint64_t epoch_seed(std::uint64_t trial_seed, int epoch);
+
+// Runs one epoch of `agent` on `task` from the start drawn by `seed`, learning as the agent
+// does (call agent.set_exploration(false) first for a greedy replay). Throws RuntimeFailure
+// naming the step if the agent's action or the state stops being finite.
+EpochRecord run_epoch(core::Agent& agent, CartPoleTask& task, std::uint64_t seed, int epoch);
+
+// Trains a fresh agent from cfg over successive epochs until kSuccessesToWin consecutive
+// successes or max_epochs. Everything random derives from `seed`. `on_epoch` (optional) sees
+// every epoch as it ends. Throws UsageError for bad arguments, RuntimeFailure "diverged at
+// epoch E, step S" if the learner or the physics stops being finite.
+TrialResult run_trial(const TrainConfig& cfg, double dt, std::uint64_t seed, int max_epochs,
+                      const std::function<void(const EpochRecord&)>& on_epoch = {});
+
+// The protocol loop for an agent built elsewhere (tests drive it with scripted agents).
+TrialResult run_trial_with(std::unique_ptr<core::Agent> agent, CartPoleTask& task,
+                           std::uint64_t seed, int max_epochs,
+                           const std::function<void(const EpochRecord&)>& on_epoch = {});
+
+}  // namespace cac::tasks
