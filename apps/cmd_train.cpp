@@ -1,0 +1,271 @@
+// `cac train`: one headless training trial on the cart-pole (the protocol of tasks/
+// cartpole_trial.h), writing result.json, epochs.csv, policy.json, config.json and a plot.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/cli_util.h"
+#include "apps/commands.h"
+#include "apps/gnuplot.h"
+#include "core/agent.h"
+#include "core/error.h"
+#include "core/fileio.h"
+#include "core/params.h"
+#include "tasks/cartpole_trial.h"
+
+namespace cac::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Epochs averaged for the "recent" balance time of the progress line.
+constexpr std::size_t kRecentEpochs = 100;
+// Top-level keys of config.json besides the parameter tree ("task", "agent").
+constexpr const char* kRunKeys[] = {"algo", "dt", "seed", "max_epochs", "version"};
+
+struct TrainArgs {
+  std::string algo = "cac";
+  std::string dt_text = "0.01";
+  std::string seed_text = "1";
+  std::string max_epochs_text = std::to_string(tasks::kDefaultMaxEpochs);
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string out = "out/train";
+  bool quiet = false;
+  CLI::Option* algo_opt = nullptr;
+  CLI::Option* dt_opt = nullptr;
+  CLI::Option* seed_opt = nullptr;
+  CLI::Option* max_epochs_opt = nullptr;
+};
+
+// What a run is: algorithm, dt, seed, epoch budget and every parameter.
+struct RunSpec {
+  std::string algo;
+  double dt = 0.0;
+  std::uint64_t seed = 0;
+  int max_epochs = 0;
+  tasks::TrainConfig cfg;
+};
+
+double check_dt(double dt, const std::string& where) {
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    std::ostringstream os;
+    os << where << ": dt must be a finite number > 0 [s], got " << dt;
+    throw UsageError(os.str());
+  }
+  return dt;
+}
+
+int check_max_epochs(long long n, const std::string& where) {
+  if (n < 1 || n > 1000000000LL) {
+    throw UsageError(where + ": max epochs must be in [1, 1e9], got " + std::to_string(n));
+  }
+  return static_cast<int>(n);
+}
+
+std::uint64_t check_seed(long long s, const std::string& where) {
+  if (s < 0) throw UsageError(where + ": seed must be >= 0, got " + std::to_string(s));
+  return static_cast<std::uint64_t>(s);
+}
+
+nlohmann::json read_config(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--config: ") + e.what());
+  }
+  try {
+    nlohmann::json j = nlohmann::json::parse(text);
+    if (!j.is_object()) throw UsageError("--config " + path + ": expected a JSON object");
+    return j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError("--config " + path + ": malformed JSON: " + e.what());
+  }
+}
+
+// Precedence: flags > config file > preset defaults; --set applies last, in order.
+RunSpec resolve(const TrainArgs& a) {
+  RunSpec r;
+  std::optional<nlohmann::json> file;
+  if (!a.config_file.empty()) file = read_config(a.config_file);
+  const std::string where = "--config " + a.config_file;
+  auto from_file = [&](const char* key) -> const nlohmann::json* {
+    if (!file || !file->contains(key)) return nullptr;
+    return &(*file)[key];
+  };
+  try {
+    r.algo = a.algo;
+    if (a.algo_opt->count() == 0) {
+      if (const auto* j = from_file("algo")) r.algo = j->get<std::string>();
+    }
+    r.dt = check_dt(parse_double("--dt", a.dt_text), "--dt");
+    if (a.dt_opt->count() == 0) {
+      if (const auto* j = from_file("dt")) r.dt = check_dt(j->get<double>(), where + " key dt");
+    }
+    r.seed = check_seed(parse_int("--seed", a.seed_text), "--seed");
+    if (a.seed_opt->count() == 0) {
+      if (const auto* j = from_file("seed"))
+        r.seed = check_seed(j->get<long long>(), where + " key seed");
+    }
+    r.max_epochs = check_max_epochs(parse_int("--max-epochs", a.max_epochs_text), "--max-epochs");
+    if (a.max_epochs_opt->count() == 0) {
+      if (const auto* j = from_file("max_epochs")) {
+        r.max_epochs = check_max_epochs(j->get<long long>(), where + " key max_epochs");
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(where + ": wrong type of algo, dt, seed or max_epochs: " + e.what());
+  }
+  r.cfg = tasks::preset(r.algo);
+  if (file) {
+    nlohmann::json params = *file;
+    for (const char* k : kRunKeys) params.erase(k);
+    try {
+      params_from_json(r.cfg, params);
+    } catch (const UsageError& e) {
+      throw UsageError(where + ": " + e.what());
+    }
+  }
+  for (const auto& s : a.sets) apply_setting(r.cfg, s);
+  r.cfg.validate();
+  return r;
+}
+
+nlohmann::json config_json(const RunSpec& r) {
+  nlohmann::json j = params_to_json(r.cfg);
+  j["algo"] = r.algo;
+  j["dt"] = r.dt;
+  j["seed"] = r.seed;
+  j["max_epochs"] = r.max_epochs;
+  j["version"] = CAC_VERSION;
+  return j;
+}
+
+std::string epochs_csv(const std::vector<tasks::EpochRecord>& log) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "epoch,steps,balanced_s,outcome\n";
+  for (const auto& e : log) {
+    os << e.epoch << ',' << e.steps << ',' << e.balanced_s << ','
+       << (e.success ? "success" : "fail") << '\n';
+  }
+  return os.str();
+}
+
+std::string curve_script(const fs::path& csv, const RunSpec& r, const tasks::TrialResult& t) {
+  std::ostringstream os;
+  os << "set terminal pngcairo size 900,500 font 'sans,10'\n"
+     << "set output @OUTPUT@\n"
+     << "set datafile separator ','\n"
+     << "set key top left autotitle columnhead\n"
+     << "set xlabel 'epoch'\nset ylabel 'balanced [s]'\n"
+     << "set yrange [0:" << r.cfg.task.success_s * 1.1 << "]\n"
+     << "set title '" << r.algo << ", dt = " << r.dt << " s, seed " << r.seed << ": "
+     << (t.success ? "success after " + std::to_string(*t.epochs_to_success) + " epochs"
+                   : "no success in " + std::to_string(t.epochs) + " epochs")
+     << "'\n";
+  if (t.epochs > 1) os << "set xrange [1:" << t.epochs << "]\n";
+  if (t.epochs > 200) os << "set logscale x\n";
+  os << "plot " << gnuplot_quote(csv)
+     << " using 1:3 with linespoints pt 7 ps 0.4 title 'balance time', " << r.cfg.task.success_s
+     << " with lines dt 2 title 'success'\n";
+  return os.str();
+}
+
+void run_train(const TrainArgs& a) {
+  const RunSpec r = resolve(a);
+  const fs::path out(a.out);
+  ensure_directory(out);
+  // Written first, so that even a diverged run leaves what is needed to reproduce it.
+  write_file_atomic(out / "config.json", config_json(r).dump(2) + "\n");
+
+  Progress progress(a.quiet);
+  double best_s = 0.0;
+  double recent_sum = 0.0;
+  std::deque<double> recent;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto on_epoch = [&](const tasks::EpochRecord& e) {
+    best_s = std::max(best_s, e.balanced_s);
+    recent.push_back(e.balanced_s);
+    recent_sum += e.balanced_s;
+    if (recent.size() > kRecentEpochs) {
+      recent_sum -= recent.front();
+      recent.pop_front();
+    }
+    if (!progress.due()) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ostringstream os;
+    os.precision(3);
+    os << "epoch " << e.epoch << "  best " << best_s << " s  recent " << recent_sum / recent.size()
+       << " s  " << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
+    progress.print(os.str());
+  };
+  tasks::TrialResult t = tasks::run_trial(r.cfg, r.dt, r.seed, r.max_epochs, on_epoch);
+  progress.finish();
+
+  nlohmann::json res;
+  res["algo"] = r.algo;
+  res["dt"] = r.dt;
+  res["seed"] = r.seed;
+  res["success"] = t.success;
+  res["epochs_to_success"] =
+      t.epochs_to_success ? nlohmann::json(*t.epochs_to_success) : nlohmann::json(nullptr);
+  res["epochs"] = t.epochs;
+  res["steps"] = t.steps;
+  res["wall_s"] = t.wall_s;
+  res["steps_per_s"] = t.wall_s > 0 ? static_cast<double>(t.steps) / t.wall_s : 0.0;
+  res["max_epochs"] = r.max_epochs;
+  res["version"] = CAC_VERSION;
+  write_file_atomic(out / "epochs.csv", epochs_csv(t.log));
+  core::save_agent(*t.agent, out / "policy.json");
+  write_file_atomic(out / "result.json", res.dump(2) + "\n");
+
+  const std::string why =
+      run_gnuplot(curve_script(out / "epochs.csv", r, t), out / "learning_curve.png");
+  if (!why.empty() && !a.quiet) std::cerr << "cac train: warning: " << why << "\n";
+  if (!a.quiet) {
+    std::cout << r.algo << " dt=" << r.dt << " seed=" << r.seed << ": "
+              << (t.success ? "success after " + std::to_string(*t.epochs_to_success) + " epochs"
+                            : "no success in " + std::to_string(t.epochs) + " epochs")
+              << ", " << t.steps << " steps, " << t.wall_s << " s -> " << out.string() << "\n";
+  }
+}
+
+void setup_train(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  std::string algos;
+  for (const auto& n : tasks::preset_names()) algos += (algos.empty() ? "" : "|") + n;
+  auto* sub = app.add_subcommand(
+      "train", "Train one agent on the cart-pole (one trial of the paper's §IV-A)");
+  args->algo_opt =
+      sub->add_option("--algo", args->algo, "algorithm preset: " + algos + " (default cac)");
+  args->dt_opt = sub->add_option("--dt", args->dt_text, "control step [s] (default 0.01)");
+  args->seed_opt = sub->add_option("--seed", args->seed_text, "trial seed (default 1)");
+  args->max_epochs_opt = sub->add_option("--max-epochs", args->max_epochs_text,
+                                         "reject the trial after this many epochs (default 40000)");
+  sub->add_option("--config", args->config_file,
+                  "JSON configuration (e.g. a run's config.json); flags override it");
+  sub->add_option("--set", args->sets,
+                  "override one parameter, KEY=VALUE (e.g. agent.actor.noise_std=0.05)");
+  sub->add_option("--out", args->out, "output directory (default out/train)");
+  sub->add_flag("--quiet", args->quiet, "no progress or summary output");
+  sub->callback([args]() { run_train(*args); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("train", 30, setup_train)
+
+}  // namespace cac::app

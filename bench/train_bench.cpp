@@ -1,0 +1,84 @@
+// Throughput of cart-pole training in control steps per second: the task alone (Bullet and
+// analytic physics), the learner alone, and both together as `cac train` runs them.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "core/agent.h"
+#include "tasks/cartpole_task.h"
+#include "tasks/cartpole_trial.h"
+
+namespace {
+
+constexpr double kDt = 0.01;
+// A hand-tuned PD law that keeps the pole up, so task-only epochs are long and reset costs are
+// not what is measured. Gains in scaled observation units (spec §5 scaling).
+constexpr double kPdAngleGain = 3.0;
+constexpr double kPdRateGain = 1.0;
+
+using cac::tasks::CartPoleTask;
+using cac::tasks::StepResult;
+
+void task_only(benchmark::State& state, const std::string& engine) {
+  cac::tasks::CartPoleTaskParams p;
+  p.engine = engine;
+  CartPoleTask task(p, kDt);
+  std::uint64_t epoch = 0;
+  std::span<const double> obs = task.reset(epoch);
+  std::array<double, 1> a{};
+  for (auto _ : state) {
+    a[0] = kPdAngleGain * obs[0] + kPdRateGain * obs[1];
+    const StepResult r = task.step(a);
+    obs = (r.terminated || r.truncated) ? task.reset(++epoch) : r.observation;
+    benchmark::DoNotOptimize(obs.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TaskBullet(benchmark::State& state) { task_only(state, "bullet"); }
+void BM_TaskAnalytic(benchmark::State& state) { task_only(state, "analytic"); }
+
+// The learner alone on a fixed observation stream (no epoch ends).
+void BM_Agent(benchmark::State& state, const std::string& algo) {
+  const auto cfg = cac::tasks::preset(algo);
+  auto agent = cac::core::make_agent(cfg.agent, kDt, 2, 1, 1);
+  agent->begin_episode();
+  std::array<double, 2> obs{0.01, -0.02};
+  std::array<double, 1> a{};
+  for (auto _ : state) {
+    agent->act(obs, 0.0, a);
+    obs[0] = -0.5 * obs[0] + 0.01 * a[0];  // keep the inputs moving and bounded
+    benchmark::DoNotOptimize(a.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// Task + learner as in a trial: one run_epoch per benchmark iteration; items are steps.
+void BM_Train(benchmark::State& state, const std::string& algo, const std::string& engine) {
+  auto cfg = cac::tasks::preset(algo);
+  cfg.task.engine = engine;
+  CartPoleTask task(cfg.task, kDt);
+  auto agent = cac::core::make_agent(cfg.agent, kDt, task.observation_dim(), 1, 1);
+  long long steps = 0;
+  int epoch = 0;
+  for (auto _ : state) {
+    ++epoch;
+    steps += cac::tasks::run_epoch(*agent, task, cac::tasks::epoch_seed(1, epoch), epoch).steps;
+  }
+  state.SetItemsProcessed(steps);
+}
+
+BENCHMARK(BM_TaskBullet);
+BENCHMARK(BM_TaskAnalytic);
+BENCHMARK_CAPTURE(BM_Agent, cac, std::string("cac"));
+BENCHMARK_CAPTURE(BM_Agent, pg, std::string("pg"));
+BENCHMARK_CAPTURE(BM_Train, cac_bullet, std::string("cac"), std::string("bullet"));
+BENCHMARK_CAPTURE(BM_Train, pg_bullet, std::string("pg"), std::string("bullet"));
+BENCHMARK_CAPTURE(BM_Train, cac_analytic, std::string("cac"), std::string("analytic"));
+
+}  // namespace
+
+BENCHMARK_MAIN();

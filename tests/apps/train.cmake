@@ -1,0 +1,69 @@
+# `cac train`: a short smoke run writes every output and reproduces itself from its
+# config.json; each kind of bad input exits 2 with one stderr line naming it.
+if(NOT DEFINED CAC_EXPECT)
+  set(CAC_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit.sh)
+endif()
+set(TRAIN_DIR ${CMAKE_BINARY_DIR}/test_out/train)
+file(MAKE_DIRECTORY ${TRAIN_DIR})
+file(WRITE ${TRAIN_DIR}/malformed.json "{ \"task\": { \"a_max\": 10, }")
+file(WRITE ${TRAIN_DIR}/unknown_key.json "{ \"task\": { \"a_maximum\": 10 } }")
+file(WRITE ${TRAIN_DIR}/wrong_type.json "{ \"agent\": { \"tau_c\": \"long\" } }")
+file(WRITE ${TRAIN_DIR}/bad_dt.json "{ \"dt\": -1 }")
+# Runs a short trial, checks the outputs, then reruns from the written config.json (and with
+# the same flags) and requires identical epochs.csv: the folder alone reproduces the run.
+file(WRITE ${TRAIN_DIR}/check_smoke.sh [=[
+set -u
+bin=$1; dir=$2
+rm -rf "$dir/a" "$dir/b" "$dir/c"
+"$bin" train --algo cac --seed 3 --max-epochs 8 --out "$dir/a" --quiet || { echo "train failed"; exit 1; }
+for f in result.json epochs.csv policy.json config.json; do
+  [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
+done
+if command -v gnuplot >/dev/null; then [ -s "$dir/a/learning_curve.png" ] || { echo "missing plot"; exit 1; }; fi
+[ "$(head -1 "$dir/a/epochs.csv")" = "epoch,steps,balanced_s,outcome" ] || { echo "bad csv header"; exit 1; }
+for k in '"algo"' '"dt"' '"seed"' '"success"' '"epochs_to_success"' '"epochs"' '"steps"' '"wall_s"' '"version"'; do
+  grep -q "$k" "$dir/a/result.json" || { echo "result.json lacks $k"; exit 1; }
+done
+grep -Eq 'nan|NaN|inf' "$dir/a/result.json" "$dir/a/epochs.csv" && { echo "non-finite output"; exit 1; }
+"$bin" train --config "$dir/a/config.json" --out "$dir/b" --quiet || { echo "rerun from config failed"; exit 1; }
+cmp -s "$dir/a/epochs.csv" "$dir/b/epochs.csv" || { echo "config.json does not reproduce the run"; exit 1; }
+"$bin" train --algo pg --seed 3 --max-epochs 4 --set agent.actor.noise_std=0.04 --out "$dir/c" --quiet || exit 1
+grep -q '"noise_std": 0.04' "$dir/c/config.json" || { echo "--set not in config.json"; exit 1; }
+exit 0
+]=])
+
+set(T ${CAC_BIN} train --quiet --out ${TRAIN_DIR}/bad)
+add_test(NAME cli.train.smoke COMMAND bash ${TRAIN_DIR}/check_smoke.sh ${CAC_BIN} ${TRAIN_DIR})
+add_test(NAME cli.train.help COMMAND ${CAC_BIN} train --help)
+
+# A short epoch budget unless the case is about it, so an undetected bad input fails fast.
+function(cac_train_bad name pattern)
+  set(args ${ARGN})
+  list(FIND args --max-epochs has_budget)
+  if(has_budget EQUAL -1)
+    list(APPEND args --max-epochs 2)
+  endif()
+  add_test(NAME cli.train.${name} COMMAND bash ${CAC_EXPECT} 2 "${pattern}" -- ${T} ${args})
+endfunction()
+cac_train_bad(unknown_algo "--algo.*'bogus'" --algo bogus)
+cac_train_bad(dt_zero "--dt" --dt 0)
+cac_train_bad(dt_negative "--dt" --dt -0.01)
+cac_train_bad(dt_nan "--dt.*'nan'" --dt nan)
+cac_train_bad(dt_text "--dt.*'fast'" --dt fast)
+cac_train_bad(max_epochs_zero "--max-epochs" --max-epochs 0)
+cac_train_bad(max_epochs_text "--max-epochs.*'many'" --max-epochs many)
+cac_train_bad(seed_negative "--seed" --seed -1)
+cac_train_bad(set_unknown_key "unknown key 'agent.nope'" --set agent.nope=1)
+cac_train_bad(set_unparsable "agent.tau_c.*'abc'" --set agent.tau_c=abc)
+cac_train_bad(set_no_equals "KEY=VALUE" --set agent.tau_c)
+cac_train_bad(set_out_of_range "a_max" --set task.a_max=-1)
+cac_train_bad(config_missing "--config.*no_such.json" --config ${TRAIN_DIR}/no_such.json)
+cac_train_bad(config_malformed "--config.*malformed" --config ${TRAIN_DIR}/malformed.json)
+cac_train_bad(config_unknown_key "--config.*a_maximum" --config ${TRAIN_DIR}/unknown_key.json)
+cac_train_bad(config_wrong_type "--config.*tau_c" --config ${TRAIN_DIR}/wrong_type.json)
+cac_train_bad(config_bad_dt "--config.*dt" --config ${TRAIN_DIR}/bad_dt.json)
+
+# A learner that diverges is a runtime failure (exit 1) naming the epoch and step.
+add_test(NAME cli.train.diverged
+         COMMAND bash ${CAC_EXPECT} 1 "diverged at epoch [0-9]+, step [0-9]+"
+                 -- ${T} --max-epochs 50 --set agent.critic_step_coef=1e6)
