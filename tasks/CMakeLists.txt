@@ -1,6 +1,9 @@
 # tasks: the cart-pole balancing protocol and the two-cue conditioning timeline.
 add_library(cac_tasks
   tasks.cpp
+  cartpole_task.cpp
+  cartpole_trial.cpp
+  cartpole_presets.cpp
   sweep.cpp
 )
 target_include_directories(cac_tasks PUBLIC ${PROJECT_SOURCE_DIR})
