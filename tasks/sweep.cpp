@@ -45,6 +45,9 @@ constexpr std::uint64_t kSweepSeedDomain = 0x5357454550ULL;  // "SWEEP"
 // Result files are rewritten at most this often (and always at the end): quick trials would
 // otherwise spend their time rewriting files, and a kill -9 loses at most this much work.
 constexpr double kRewriteIntervalS = 0.5;
+// Trial seeds keep 63 bits so that every reader of signed 64-bit integers takes them as they
+// are: `cac train --seed`, pandas' int64 columns.
+constexpr std::uint64_t kSeedMask = 0x7FFFFFFFFFFFFFFFULL;
 constexpr const char* kLockFile = ".sweep.lock";
 constexpr const char* kTempMarker = ".tmp.";
 
@@ -211,8 +214,10 @@ nlohmann::json plan_to_json(const SweepPlan& plan) {
 }
 
 std::uint64_t trial_seed(std::uint64_t seed, std::string_view algo, double dt, int trial) {
-  return derive_seed(seed, {kSweepSeedDomain, hash_tag(algo), std::bit_cast<std::uint64_t>(dt),
-                            static_cast<std::uint64_t>(trial)});
+  const std::uint64_t s =
+      derive_seed(seed, {kSweepSeedDomain, hash_tag(algo), std::bit_cast<std::uint64_t>(dt),
+                         static_cast<std::uint64_t>(trial)});
+  return s & kSeedMask;
 }
 
 std::string format_double(double v) {

@@ -37,7 +37,7 @@ nlohmann::json plan_to_json(const SweepPlan& plan);
 
 // A trial's seed: a function of (seed, algo, dt, trial) only, never of the plan's other
 // cells, the schedule or the thread count. dt enters through its exact binary value, so
-// "0.010" and "0.01" name the same trial.
+// "0.010" and "0.01" name the same trial. The seed is below 2^63 (fits a signed 64-bit int).
 std::uint64_t trial_seed(std::uint64_t seed, std::string_view algo, double dt, int trial);
 
 // Shortest decimal text that reads back as exactly `v` (std::to_chars): how dt is printed.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -169,7 +170,10 @@ TEST(SweepSeeds, DependOnlyOnSeedAlgoDtTrial) {
   big.dts = {0.04, 0.02, 0.01, 0.005, 0.0025};
   big.trials = 100;
   std::set<std::uint64_t> all;
-  for (const auto& t : make_tasks(big)) all.insert(t.seed);
+  for (const auto& t : make_tasks(big)) {
+    EXPECT_LE(t.seed, static_cast<std::uint64_t>(INT64_MAX));  // `cac train --seed` takes it
+    all.insert(t.seed);
+  }
   EXPECT_EQ(all.size(), big.algos.size() * big.dts.size() * 100);
 }
 
