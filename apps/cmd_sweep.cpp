@@ -1,0 +1,188 @@
+// `cac sweep`: the Figure 2 reproduction. Builds the sweep plan from the flags and the
+// algorithm presets, runs it with the engine of tasks/sweep.h on cart-pole trials, shows
+// progress, then prints the summary and draws DIR/fig2.png.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/cli_util.h"
+#include "apps/commands.h"
+#include "apps/sweep_plot.h"
+#include "core/error.h"
+#include "core/params.h"
+#include "tasks/cartpole_trial.h"
+#include "tasks/sweep.h"
+
+namespace cac::app {
+namespace {
+
+constexpr const char* kDefaultAlgos = "cac,pg";
+constexpr const char* kDefaultDts = "0.04,0.02,0.01,0.005,0.0025";
+constexpr int kDefaultTrials = 20;        // per (algo, dt): the paper's n
+constexpr int kDefaultMaxEpochs = 40000;  // the paper's "stuck" limit (spec §5)
+constexpr const char* kDefaultOutDir = "out/sweep";
+constexpr int kSecondsPerMinute = 60;
+constexpr int kSecondsPerHour = 3600;
+
+struct SweepArgs {
+  std::string algos = kDefaultAlgos;
+  std::string dts = kDefaultDts;
+  int trials = kDefaultTrials;
+  std::uint64_t seed = 1;
+  int max_epochs = kDefaultMaxEpochs;
+  int threads = 0;  // set from hardware_concurrency unless --threads is given
+  std::string out = kDefaultOutDir;
+  bool resume = false;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+std::string duration_text(double s) {
+  const long long t = static_cast<long long>(s + 0.5);
+  char buf[48];
+  if (t >= kSecondsPerHour) {
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / kSecondsPerHour,
+                  (t % kSecondsPerHour) / kSecondsPerMinute);
+  } else if (t >= kSecondsPerMinute) {
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / kSecondsPerMinute, t % kSecondsPerMinute);
+  } else {
+    std::snprintf(buf, sizeof buf, "%llds", t);
+  }
+  return buf;
+}
+
+// "sweep 12/80 (2 running) | cac 6/6 ok | pg 4/6 ok | 1m23s, ETA 5m10s"
+std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgress& p) {
+  std::string line = "sweep " + std::to_string(p.done) + "/" + std::to_string(p.total) + " (" +
+                     std::to_string(p.running) + " running)";
+  for (std::size_t a = 0; a < plan.algos.size(); ++a) {
+    line += " | " + plan.algos[a] + " " + std::to_string(p.algo_successes[a]) + "/" +
+            std::to_string(p.algo_done[a]) + " ok";
+  }
+  line += " | " + duration_text(p.elapsed_s);
+  // Trials differ in length, so this is the mean pace of this run so far, nothing better.
+  if (p.done_this_run > 0 && p.done < p.total) {
+    line += ", ETA " + duration_text(p.elapsed_s / p.done_this_run * (p.total - p.done));
+  }
+  return line;
+}
+
+// Each algorithm's effective configuration: its preset, then every --set in order.
+std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& algos,
+                                             const std::vector<std::string>& sets) {
+  const std::vector<std::string> known = tasks::preset_names();
+  std::vector<tasks::TrainConfig> configs;
+  for (const auto& algo : algos) {
+    if (std::find(known.begin(), known.end(), algo) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw UsageError("--algos: unknown algorithm '" + algo + "' (known: " + list + ")");
+    }
+    tasks::TrainConfig cfg = tasks::preset(algo);
+    const std::string learner = cfg.agent.algo;
+    for (const auto& s : sets) apply_setting(cfg, s);
+    // One --set for every algorithm must not turn them all into the same learner: rows
+    // labelled "cac" would then come from another algorithm.
+    if (cfg.agent.algo != learner) {
+      throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
+    }
+    cfg.validate();
+    configs.push_back(std::move(cfg));
+  }
+  return configs;
+}
+
+void run_sweep_command(const SweepArgs& args, bool threads_given) {
+  tasks::SweepPlan plan;
+  plan.algos = parse_string_list("--algos", args.algos);
+  plan.dts = parse_double_list("--dts", args.dts);
+  plan.trials = args.trials;
+  plan.seed = args.seed;
+  plan.max_epochs = args.max_epochs;
+  plan.sets = args.sets;
+  plan.version = CAC_VERSION;
+  plan.validate();
+  int threads = args.threads;
+  if (!threads_given) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  if (threads < 1) throw UsageError("--threads: must be >= 1, got " + std::to_string(threads));
+
+  const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.sets);
+  for (std::size_t a = 0; a < plan.algos.size(); ++a) {
+    plan.configs[plan.algos[a]] = params_to_json(configs[a]);
+  }
+
+  Progress progress(args.quiet);
+  tasks::SweepOptions options;
+  options.out = args.out;
+  options.resume = args.resume;
+  options.threads = threads;
+  options.on_progress = [&](const tasks::SweepProgress& p) {
+    if (progress.due() || p.done == p.total) progress.print(progress_line(plan, p));
+  };
+  const tasks::TrialFn trial = [&](const tasks::TrialTask& t) {
+    // Each call trains on its own copy of the configuration: run_trial shares nothing.
+    const tasks::TrainConfig cfg = configs[t.algo_index];
+    const tasks::TrialResult r = tasks::run_trial(cfg, t.dt, t.seed, plan.max_epochs);
+    tasks::TrialOutcome o;
+    o.success = r.success;
+    o.epochs_to_success = r.epochs_to_success;
+    o.epochs = r.epochs;
+    o.steps = r.steps;
+    o.wall_s = r.wall_s;
+    return o;
+  };
+  const tasks::SweepRun run = tasks::run_sweep(plan, options, trial);
+  progress.finish();
+
+  const std::filesystem::path dir(args.out);
+  std::cout << tasks::format_summary_markdown(plan, run.results);
+  const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
+  if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
+  std::cout << "\nsweep: " << run.results.size() << " trials (" << run.resumed
+            << " from a previous run, " << run.ran << " run now on " << threads
+            << (threads == 1 ? " thread" : " threads") << ") in " << duration_text(run.wall_s)
+            << "; wrote " << dir.string() << "/{sweep.json,trials.csv,summary.csv,summary.md"
+            << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
+}
+
+void setup_sweep(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "Figure 2 reproduction: trials of algorithms x time steps, parallel, resumable");
+  cmd->footer(
+      "Writes DIR/sweep.json (the full configuration), DIR/trials.csv (one row per finished "
+      "trial), DIR/summary.csv and DIR/summary.md (per algo and dt: success rate, mean, median, "
+      "p10, p90 epochs to success over successful trials) and DIR/fig2.png. Trial seeds derive "
+      "from --seed, algo, dt and trial index only, so results do not depend on --threads. An "
+      "existing sweep in DIR is continued with --resume and refused without it. See "
+      "docs/sweep.md.");
+  auto args = std::make_shared<SweepArgs>();
+  cmd->add_option("--algos", args->algos, "Comma-separated algorithm presets")
+      ->capture_default_str();
+  cmd->add_option("--dts", args->dts, "Comma-separated time steps [s]")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "Trials per algorithm and time step")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Root seed of every trial seed")->capture_default_str();
+  cmd->add_option("--max-epochs", args->max_epochs, "Epochs before a trial counts as stuck")
+      ->capture_default_str();
+  auto* threads =
+      cmd->add_option("--threads", args->threads, "Worker threads (default: hardware concurrency)");
+  cmd->add_option("--out", args->out, "Output directory DIR (created if missing)")
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "Continue the sweep in DIR, skipping finished trials");
+  cmd->add_option("--set", args->sets,
+                  "KEY=VALUE applied to every algorithm after its preset (repeatable)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->callback([args, threads]() { run_sweep_command(*args, threads->count() > 0); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("sweep", 40, setup_sweep)
+
+}  // namespace cac::app
