@@ -40,8 +40,11 @@ std::string fig2_script(const tasks::SweepPlan& plan, const tasks::SweepResults&
   s += "set terminal pngcairo size " + std::to_string(kWidthPx) + "," + std::to_string(kHeightPx) +
        " noenhanced font 'Sans,11'\n";
   s += "set output @OUTPUT@\n";
-  s += "set title 'Epochs to success against time step (median; band p10-p90; labels "
-       "successes/trials)'\n";
+  // Double quotes: gnuplot expands \n only there.
+  s += "set title \"Epochs to success against time step (median; band p10-p90; labels "
+       "successes/trials)\\n" +
+       std::to_string(plan.trials) + " trials per point, at most " +
+       std::to_string(plan.max_epochs) + " epochs, seed " + std::to_string(plan.seed) + "\"\n";
   s += "set xlabel 'time step dt [s]'\nset ylabel 'epochs to success'\n";
   s += "set logscale xy\nset grid\nset key top right\n";
   s += "set xrange [" + num(dt_min / kXMargin) + ":" + num(dt_max * kXMargin) + "]\n";
