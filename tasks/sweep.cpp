@@ -11,6 +11,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -42,8 +43,9 @@ constexpr double kMedian = 0.50;
 constexpr double kP90 = 0.90;
 // Tags separating the seed derivation of sweep trials from any other use of derive_seed.
 constexpr std::uint64_t kSweepSeedDomain = 0x5357454550ULL;  // "SWEEP"
-// Result files are rewritten at most this often (and always at the end): quick trials would
-// otherwise spend their time rewriting files, and a kill -9 loses at most this much work.
+// Result files are rewritten at most this often, and within this time of a trial finishing
+// (and always at the end): quick trials would otherwise spend their time rewriting files, and a
+// kill -9 loses at most this much finished work. Also the progress line's refresh period.
 constexpr double kRewriteIntervalS = 0.5;
 // Trial seeds keep 63 bits so that every reader of signed 64-bit integers takes them as they
 // are: `cac train --seed`, pandas' int64 columns.
@@ -557,10 +559,32 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
     }
   };
   const std::size_t n_threads = std::min(static_cast<std::size_t>(options.threads), pending.size());
+  std::size_t live_workers = n_threads;
+  std::condition_variable workers_done;
   {
     std::vector<std::jthread> pool;
     pool.reserve(n_threads);
-    for (std::size_t i = 0; i < n_threads; ++i) pool.emplace_back(worker);
+    for (std::size_t i = 0; i < n_threads; ++i) {
+      pool.emplace_back([&] {
+        worker();
+        const std::lock_guard<std::mutex> g(mu);
+        if (--live_workers == 0) workers_done.notify_all();
+      });
+    }
+    // Meanwhile this thread keeps time: a result that was not written because it came right
+    // after another is written within the interval even if the next trial takes an hour, and
+    // the progress line's clock moves during long trials.
+    std::unique_lock<std::mutex> lk(mu);
+    const auto tick = std::chrono::duration<double>(kRewriteIntervalS);
+    while (!workers_done.wait_for(lk, tick, [&] { return live_workers == 0; })) {
+      try {
+        if (unwritten) write_results_if_due();
+      } catch (...) {
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+      report();
+    }
   }  // jthread joins on destruction
   // Also after a failed trial: what finished is kept for --resume.
   if (unwritten) write_results();

@@ -408,6 +408,32 @@ TEST_F(SweepDir, SecondSweepOnTheSameDirIsRefused) {
   first.join();
 }
 
+TEST_F(SweepDir, FinishedTrialIsWrittenWhileAnotherStillRuns) {
+  // One trial returns at once, right after the initial write (so its own write is deferred by
+  // the rate limit); the other blocks. The first must still reach trials.csv, where a kill -9
+  // would not lose it.
+  SweepPlan p = small_plan();
+  p.algos = {"cac"};
+  p.dts = {0.01};
+  p.trials = 2;
+  std::atomic<bool> release{false};
+  const TrialFn one_blocks = [&](const TrialTask& t) {
+    while (t.trial == 1 && !release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return fake_trial(t);
+  };
+  std::thread sweep([&] { run_sweep(p, opts(dir("d"), 2), one_blocks); });
+  constexpr int kWaitMs = 5000;  // ten rewrite intervals: generous on a loaded machine
+  std::string csv;
+  for (int ms = 0; ms < kWaitMs; ms += 10) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (fs::exists(dir("d") / kTrialsCsv)) csv = read_file(dir("d") / kTrialsCsv);
+    if (std::count(csv.begin(), csv.end(), '\n') == 2) break;
+  }
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;  // header + trial 0
+  release = true;
+  sweep.join();
+}
+
 TEST_F(SweepDir, InconsistentTrialResultIsARuntimeFailure) {
   const TrialFn broken = [](const TrialTask&) {
     TrialOutcome o;
