@@ -466,7 +466,7 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
     nlohmann::json stored;
     try {
       stored = nlohmann::json::parse(read_file(json_path));
-    } catch (const nlohmann::json::exception& e) {
+    } catch (const nlohmann::json::exception&) {
       throw UsageError(json_path.string() + ": not valid JSON");
     }
     if (const auto d = first_difference(stored, requested)) {
@@ -474,8 +474,9 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
                        d->path + "' (stored " + dump_short(d->stored) + ", requested " +
                        dump_short(d->requested) + ")");
     }
-    if (has_trials)
+    if (has_trials) {
       run.results = parse_trials_csv(plan, read_file(trials_path), trials_path.string());
+    }
   } else {
     write_file_atomic(json_path, requested.dump(2) + "\n");
   }
@@ -579,11 +580,11 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
     while (!workers_done.wait_for(lk, tick, [&] { return live_workers == 0; })) {
       try {
         if (unwritten) write_results_if_due();
+        report();
       } catch (...) {
         if (!error) error = std::current_exception();
         stop = true;
       }
-      report();
     }
   }  // jthread joins on destruction
   // Also after a failed trial: what finished is kept for --resume.
