@@ -469,6 +469,14 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
     } catch (const nlohmann::json::exception&) {
       throw UsageError(json_path.string() + ": not valid JSON");
     }
+    // More trials per cell may be asked for: seeds do not depend on --trials, so the finished
+    // trials are the first ones of the larger sweep. Everything else must match.
+    bool more_trials = false;
+    if (stored.is_object() && stored.contains("trials") && stored["trials"].is_number_integer() &&
+        stored["trials"].get<long long>() < plan.trials) {
+      stored["trials"] = plan.trials;
+      more_trials = true;
+    }
     if (const auto d = first_difference(stored, requested)) {
       throw UsageError("--resume: " + json_path.string() + " differs from this sweep at '" +
                        d->path + "' (stored " + dump_short(d->stored) + ", requested " +
@@ -477,6 +485,7 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
     if (has_trials) {
       run.results = parse_trials_csv(plan, read_file(trials_path), trials_path.string());
     }
+    if (more_trials) write_file_atomic(json_path, requested.dump(2) + "\n");
   } else {
     write_file_atomic(json_path, requested.dump(2) + "\n");
   }

@@ -158,13 +158,15 @@ inline constexpr const char* kFigurePng = "fig2.png";  // drawn by the app, not 
 
 // Runs the plan into options.out. Without resume, a DIR that already holds a sweep
 // (sweep.json or trials.csv) is refused with UsageError (say --resume); with resume, the
-// stored sweep.json must equal plan_to_json(plan) (UsageError naming the first difference)
-// and the trials in trials.csv are kept, not rerun; --resume on a DIR without a sweep starts
-// one. A second sweep running on the same DIR is refused (advisory lock, released by the OS
-// even on kill -9). trials.csv, summary.csv and summary.md are rewritten atomically as trials
-// finish (at most every half second, and always before returning or rethrowing), so a kill -9
-// loses only the trials of the last half second. Throws UsageError / RuntimeFailure, or what
-// `trial` throws (after the trials already running have finished and been written).
+// stored sweep.json must equal plan_to_json(plan) (UsageError naming the first difference),
+// except that plan.trials may be larger than the stored one (the sweep then grows: seeds do not
+// depend on the trial count), and the trials in trials.csv are kept, not rerun; --resume on a
+// DIR without a sweep starts one. A second sweep running on the same DIR is refused (advisory lock,
+// released by the OS even on kill -9). trials.csv, summary.csv and summary.md are rewritten
+// atomically as trials finish (at most every half second, and always before returning or
+// rethrowing), so a kill -9 loses only the trials of the last half second. Throws UsageError /
+// RuntimeFailure, or what `trial` throws (after the trials already running have finished and been
+// written).
 SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const TrialFn& trial);
 
 }  // namespace cac::tasks

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `cac sweep --resume` finishes an interrupted sweep without redoing finished trials, and the
 # result equals an uninterrupted run (but for wall_s): after a truncated trials.csv and after a
-# kill -9 mid-sweep. Also: an existing sweep is refused without --resume, and a resume with a
-# different configuration is refused naming the difference.
+# kill -9 mid-sweep. Also: an existing sweep is refused without --resume, a resume with a
+# different configuration is refused naming the difference, and a resume with more --trials
+# grows the sweep.
 # Usage: sweep_resume.sh CAC_BIN WORK_DIR
 set -euo pipefail
 bin=$1; work=$2
@@ -47,8 +48,8 @@ if ls "$work/killed" | grep -q '\.tmp\.'; then echo "stale temp files left"; exi
 # 3. Refusals (exit 2, one stderr line naming the problem).
 bash "$expect" 2 "already holds a sweep.*--resume" -- "$bin" sweep "${SWEEP_ARGS[@]}" --out "$work/full"
 other=("$bin" sweep "${SWEEP_COMMON[@]}" --out "$work/full" --resume)
-bash "$expect" 2 "--resume: .*sweep.json differs from this sweep at 'trials'" -- \
-  "${other[@]}" --dts 0.02,0.01 --trials 3 --max-epochs $SWEEP_MAX_EPOCHS
+bash "$expect" 2 "--resume: .*sweep.json differs from this sweep at 'trials' \(stored 2, requested 1\)" -- \
+  "${other[@]}" --dts 0.02,0.01 --trials 1 --max-epochs $SWEEP_MAX_EPOCHS
 bash "$expect" 2 "--resume: .*sweep.json differs from this sweep at 'max_epochs'" -- \
   "${other[@]}" --dts 0.02,0.01 --trials $SWEEP_TRIALS --max-epochs 7
 bash "$expect" 2 "--resume: .*sweep.json differs from this sweep at 'dts\[1\]'" -- \
@@ -58,4 +59,10 @@ bash "$expect" 2 "--resume: .*sweep.json differs from this sweep at 'configs.cac
   "${other[@]}" --dts 0.02,0.01 --trials $SWEEP_TRIALS --max-epochs $SWEEP_MAX_EPOCHS --set task.a_max=9
 # Refusals leave the sweep untouched.
 same_results "$work/full" "$work/cut"
+
+# 4. --resume with more --trials grows the sweep: the same as running the larger one at once.
+more=("${SWEEP_COMMON[@]}" --dts 0.02,0.01 --trials 3 --max-epochs $SWEEP_MAX_EPOCHS)
+"$bin" sweep "${more[@]}" --threads 2 --out "$work/cut" --resume >/dev/null
+"$bin" sweep "${more[@]}" --threads 1 --out "$work/three" >/dev/null
+same_results "$work/three" "$work/cut"
 echo "resume ok"

@@ -382,8 +382,26 @@ TEST_F(SweepDir, RefusesExistingSweepWithoutResumeAndMismatchedResume) {
               std::string::npos)
         << e.what();
   }
+  // Fewer trials than stored is a mismatch; more trials grows the sweep (next test).
+  other = p;
+  other.trials = 3;
+  EXPECT_THROW(run_sweep(other, opts(dir("d"), 2, true), fake_trial), UsageError);
   // --resume on an empty directory simply starts the sweep.
   EXPECT_EQ(run_sweep(p, opts(dir("fresh"), 2, true), fake_trial).ran, 24);
+}
+
+TEST_F(SweepDir, ResumeWithMoreTrialsGrowsTheSweep) {
+  SweepPlan p = small_plan();
+  run_sweep(p, opts(dir("grown"), 2), fake_trial);
+  p.trials = 6;
+  const SweepRun r = run_sweep(p, opts(dir("grown"), 2, true), fake_trial);
+  EXPECT_EQ(r.resumed, 24);
+  EXPECT_EQ(r.ran, 12);
+  run_sweep(p, opts(dir("direct"), 2), fake_trial);
+  EXPECT_EQ(without_wall(read_file(dir("grown") / kTrialsCsv)),
+            without_wall(read_file(dir("direct") / kTrialsCsv)));
+  EXPECT_EQ(read_file(dir("grown") / kSweepJson), read_file(dir("direct") / kSweepJson));
+  EXPECT_EQ(read_file(dir("grown") / kSummaryCsv), read_file(dir("direct") / kSummaryCsv));
 }
 
 TEST_F(SweepDir, SecondSweepOnTheSameDirIsRefused) {
