@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "apps/commands.h"
 #include "apps/sweep_plot.h"
 #include "core/error.h"
+#include "core/fileio.h"
 #include "core/params.h"
 #include "tasks/cartpole_trial.h"
 #include "tasks/sweep.h"
@@ -98,18 +101,59 @@ std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& alg
   return configs;
 }
 
-void run_sweep_command(const SweepArgs& args, bool threads_given) {
+// DIR/sweep.json parsed, if there is one (for --resume).
+std::optional<nlohmann::json> stored_plan(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / tasks::kSweepJson;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    nlohmann::json j = nlohmann::json::parse(read_file(path));
+    if (!j.is_object()) throw UsageError(path.string() + ": not a sweep configuration");
+    return j;
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(path.string() + ": not valid JSON");
+  }
+}
+
+// The plan's value for `flag`: from the flag if given; with --resume and a stored sweep, from
+// its sweep.json key; otherwise the flag's default.
+template <class T, class FromFlag>
+T plan_value(const std::optional<nlohmann::json>& stored, const std::filesystem::path& dir,
+             const std::function<bool(const char*)>& given, const char* flag, const char* key,
+             FromFlag from_flag) {
+  if (given(flag) || !stored || !stored->contains(key)) return from_flag();
+  try {
+    return stored->at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError((dir / tasks::kSweepJson).string() + ": bad value of '" + key + "'");
+  }
+}
+
+void run_sweep_command(const SweepArgs& args, const std::function<bool(const char*)>& given) {
+  // With --resume, flags left out are those of the stored sweep: `cac sweep --out DIR
+  // --resume` continues whatever DIR holds; flags that are given must match it.
+  const std::filesystem::path dir(args.out);
+  const std::optional<nlohmann::json> stored =
+      args.resume ? stored_plan(dir) : std::optional<nlohmann::json>();
   tasks::SweepPlan plan;
-  plan.algos = parse_string_list("--algos", args.algos);
-  plan.dts = parse_double_list("--dts", args.dts);
-  plan.trials = args.trials;
-  plan.seed = args.seed;
-  plan.max_epochs = args.max_epochs;
-  plan.sets = args.sets;
+  plan.algos = plan_value<std::vector<std::string>>(stored, dir, given, "--algos", "algos", [&] {
+    return parse_string_list("--algos", args.algos);
+  });
+  plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts",
+                                             [&] { return parse_double_list("--dts", args.dts); });
+  plan.trials =
+      plan_value<int>(stored, dir, given, "--trials", "trials", [&] { return args.trials; });
+  plan.seed =
+      plan_value<std::uint64_t>(stored, dir, given, "--seed", "seed", [&] { return args.seed; });
+  plan.max_epochs = plan_value<int>(stored, dir, given, "--max-epochs", "max_epochs",
+                                    [&] { return args.max_epochs; });
+  plan.sets = plan_value<std::vector<std::string>>(stored, dir, given, "--set", "sets",
+                                                   [&] { return args.sets; });
   plan.version = CAC_VERSION;
   plan.validate();
   int threads = args.threads;
-  if (!threads_given) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  if (!given("--threads")) {
+    threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  }
   if (threads < 1) throw UsageError("--threads: must be >= 1, got " + std::to_string(threads));
 
   const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.sets);
@@ -140,7 +184,6 @@ void run_sweep_command(const SweepArgs& args, bool threads_given) {
   const tasks::SweepRun run = tasks::run_sweep(plan, options, trial);
   progress.finish();
 
-  const std::filesystem::path dir(args.out);
   std::cout << tasks::format_summary_markdown(plan, run.results);
   const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
   if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
@@ -159,7 +202,8 @@ void setup_sweep(CLI::App& app) {
       "trial), DIR/summary.csv and DIR/summary.md (per algo and dt: success rate, mean, median, "
       "p10, p90 epochs to success over successful trials) and DIR/fig2.png. Trial seeds derive "
       "from --seed, algo, dt and trial index only, so results do not depend on --threads. An "
-      "existing sweep in DIR is continued with --resume and refused without it. See "
+      "existing sweep in DIR is continued with --resume (flags left out come from its "
+      "sweep.json; --trials may grow) and refused without it. See "
       "docs/sweep.md.");
   auto args = std::make_shared<SweepArgs>();
   cmd->add_option("--algos", args->algos, "Comma-separated algorithm presets")
@@ -170,15 +214,18 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Root seed of every trial seed")->capture_default_str();
   cmd->add_option("--max-epochs", args->max_epochs, "Epochs before a trial counts as stuck")
       ->capture_default_str();
-  auto* threads =
-      cmd->add_option("--threads", args->threads, "Worker threads (default: hardware concurrency)");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: hardware concurrency)");
   cmd->add_option("--out", args->out, "Output directory DIR (created if missing)")
       ->capture_default_str();
-  cmd->add_flag("--resume", args->resume, "Continue the sweep in DIR, skipping finished trials");
+  cmd->add_flag("--resume", args->resume,
+                "Continue the sweep in DIR, skipping finished trials; flags left out are taken "
+                "from DIR/sweep.json");
   cmd->add_option("--set", args->sets,
                   "KEY=VALUE applied to every algorithm after its preset (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
-  cmd->callback([args, threads]() { run_sweep_command(*args, threads->count() > 0); });
+  cmd->callback([args, cmd]() {
+    run_sweep_command(*args, [cmd](const char* flag) { return cmd->count(flag) > 0; });
+  });
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ total=$(data_rows "$work/full/trials.csv")
 mkdir -p "$work/cut"
 cp "$work/full/sweep.json" "$work/cut/"
 head -4 "$work/full/trials.csv" >"$work/cut/trials.csv"
-out=$("$bin" sweep "${SWEEP_ARGS[@]}" --threads 2 --out "$work/cut" --resume)
+# Only --out and --resume: the other flags come from the stored sweep.json.
+out=$("$bin" sweep --quiet --threads 2 --out "$work/cut" --resume)
 echo "$out" | grep -q "($((3)) from a previous run, $((total - 3)) run now" \
   || { echo "resume did not skip the 3 finished trials: $out"; exit 1; }
 same_results "$work/full" "$work/cut"
