@@ -2,6 +2,7 @@
 // algorithm presets, runs it with the engine of tasks/sweep.h on cart-pole trials, shows
 // progress, then prints the summary and draws DIR/fig2.png.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +48,7 @@ struct SweepArgs {
 };
 
 std::string duration_text(double s) {
-  const long long t = static_cast<long long>(s + 0.5);
+  const long long t = std::llround(s);
   char buf[48];
   if (t >= kSecondsPerHour) {
     std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / kSecondsPerHour,
@@ -84,7 +85,10 @@ std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& alg
   for (const auto& algo : algos) {
     if (std::find(known.begin(), known.end(), algo) == known.end()) {
       std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      for (const auto& k : known) {
+        if (!list.empty()) list += ", ";
+        list += k;
+      }
       throw UsageError("--algos: unknown algorithm '" + algo + "' (known: " + list + ")");
     }
     tasks::TrainConfig cfg = tasks::preset(algo);
@@ -170,7 +174,9 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
     if (progress.due() || p.done == p.total) progress.print(progress_line(plan, p));
   };
   const tasks::TrialFn trial = [&](const tasks::TrialTask& t) {
-    // Each call trains on its own copy of the configuration: run_trial shares nothing.
+    // Each call trains on its own copy of the configuration, as run_trial's thread-safety
+    // contract asks: nothing is shared between concurrent trials.
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
     const tasks::TrainConfig cfg = configs[t.algo_index];
     const tasks::TrialResult r = tasks::run_trial(cfg, t.dt, t.seed, plan.max_epochs);
     tasks::TrialOutcome o;

@@ -75,22 +75,30 @@ std::string fig2_script(const tasks::SweepPlan& plan, const tasks::SweepResults&
                 num(*c.p90_epochs) + " \"" + count + "\"\n";
       } else if (c.trials > 0) {
         const double y = kNoSuccessLabelY + kNoSuccessLabelStep * static_cast<double>(a);
-        s += "set label '" + plan.algos[a] + " " + count + "' at first " + num(plan.dts[d]) +
-             ", graph " + num(y) + " center textcolor rgb '" + color + "'\n";
+        s += "set label '" + plan.algos[a] + " " + count + "' at first " + num(plan.dts[d]);
+        s += ", graph " + num(y) + " center textcolor rgb '" + color + "'\n";
       }
     }
     if (rows.empty()) continue;
     any_point = true;
-    s += block + " << EOD\n" + rows + "EOD\n";
+    s += block;
+    s += " << EOD\n";
+    s += rows;
+    s += "EOD\n";
     // Alternate above/below, moving further out every two algorithms: +1, -1, +2, -2, ...
     const double side = a % 2 == 0 ? 1.0 : -1.0;
-    const double offset = side * kLabelOffsetChars * static_cast<double>(a / 2 + 1);
+    const std::size_t ring = a / 2 + 1;
+    const double offset = side * kLabelOffsetChars * static_cast<double>(ring);
     if (!plots.empty()) plots += ", \\\n     ";
-    plots += block + " using 1:3:4 with filledcurves lc rgb '" + color + "' notitle, \\\n     ";
-    plots += block + " using 1:2 with linespoints lw 2 pt 7 lc rgb '" + color + "' title '" +
-             plan.algos[a] + "', \\\n     ";
-    plots += block + " using 1:2:5 with labels offset 0," + num(offset) + " textcolor rgb '" +
-             color + "' notitle";
+    const std::string rgb = " lc rgb '" + color + "'";
+    plots += block;
+    plots += " using 1:3:4 with filledcurves" + rgb + " notitle, \\\n     ";
+    plots += block;
+    plots +=
+        " using 1:2 with linespoints lw 2 pt 7" + rgb + " title '" + plan.algos[a] + "', \\\n     ";
+    plots += block;
+    plots += " using 1:2:5 with labels offset 0," + num(offset) + " textcolor rgb '" + color +
+             "' notitle";
   }
   if (!any_point) {
     // Nothing succeeded yet: draw the empty axes (with the 0/n labels) rather than fail.
