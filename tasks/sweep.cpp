@@ -165,11 +165,28 @@ void remove_stale_temps(const std::filesystem::path& dir) {
   }
 }
 
-void check_outcome(const TrialTask& task, const TrialOutcome& out) {
-  if (out.success != out.epochs_to_success.has_value() || out.epochs < 0 || out.steps < 0) {
-    throw RuntimeFailure("trial " + task.algo + " dt=" + format_double(task.dt) + " #" +
-                         std::to_string(task.trial) + " returned an inconsistent result");
+std::string trial_name(const TrialTask& task) {
+  return "trial " + task.algo + " dt=" + format_double(task.dt) + " #" +
+         std::to_string(task.trial) + " (seed " + std::to_string(task.seed) + ")";
+}
+
+// Runs one trial; its errors keep their type (so their exit code) and gain the trial's name,
+// which is what one needs to rerun it alone with `cac train`.
+TrialOutcome run_one(const TrialFn& trial, const TrialTask& task) {
+  TrialOutcome out;
+  try {
+    out = trial(task);
+  } catch (const UsageError& e) {
+    throw UsageError(trial_name(task) + ": " + e.what());
+  } catch (const RuntimeFailure& e) {
+    throw RuntimeFailure(trial_name(task) + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(trial_name(task) + ": " + e.what());
   }
+  if (out.success != out.epochs_to_success.has_value() || out.epochs < 0 || out.steps < 0) {
+    throw RuntimeFailure(trial_name(task) + " returned an inconsistent result");
+  }
+  return out;
 }
 
 }  // namespace
@@ -546,8 +563,7 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
       bool counted = false;  // whether this trial has left progress.running
       try {
         // Outside the lock: trials run concurrently, each on its own copy of everything.
-        const TrialOutcome out = trial(tasks[idx]);
-        check_outcome(tasks[idx], out);
+        const TrialOutcome out = run_one(trial, tasks[idx]);
         const std::lock_guard<std::mutex> g(mu);
         --progress.running;
         counted = true;

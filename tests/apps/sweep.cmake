@@ -46,3 +46,10 @@ endforeach()
 add_test(NAME cli.sweep.bad_input_writes_nothing
          COMMAND bash -c "! ls $0/*/sweep.json 2>/dev/null" ${SWEEP_BAD_OUT})
 set_tests_properties(cli.sweep.bad_input_writes_nothing PROPERTIES DEPENDS "cli.sweep.bad_zero_trials")
+
+# A trial that diverges: exit 1, one stderr line naming the trial and its seed. (--resume, so
+# a rerun of the test continues its own earlier sweep instead of being refused.)
+add_test(NAME cli.sweep.diverged
+         COMMAND bash ${CAC_EXPECT} 1 "trial cac dt=0.01 #[0-9] \\(seed [0-9]+\\): .*diverged" --
+                 ${CAC_BIN} sweep --algos cac --dts 0.01 --trials 2 --max-epochs 50 --quiet
+                 --set agent.critic_step_coef=1e6 --out ${SWEEP_DIR}/diverged --resume)

@@ -321,7 +321,14 @@ TEST_F(SweepDir, ResumeAfterInterruptionRunsOnlyTheMissingTrials) {
     if (++calls == 10) throw RuntimeFailure("simulated crash");
     return fake_trial(t);
   };
-  EXPECT_THROW(run_sweep(p, opts(dir("cut"), 2), crashing), RuntimeFailure);
+  try {
+    run_sweep(p, opts(dir("cut"), 2), crashing);
+    ADD_FAILURE() << "expected RuntimeFailure";
+  } catch (const RuntimeFailure& e) {
+    // The error names the trial, with its seed, to rerun it alone.
+    EXPECT_NE(std::string(e.what()).find(" (seed "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("): simulated crash"), std::string::npos) << e.what();
+  }
   const std::string partial = read_file(dir("cut") / kTrialsCsv);
   const auto rows = std::count(partial.begin(), partial.end(), '\n') - 1;
   EXPECT_GE(rows, 8);
