@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -207,12 +208,25 @@ void run_train(const TrainArgs& a) {
     if (!progress.due()) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream os;
-    os.precision(3);
-    os << "epoch " << e.epoch << "  best " << best_s << " s  recent " << recent_sum / recent.size()
-       << " s  " << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
+    os << std::fixed << std::setprecision(2) << "epoch " << e.epoch << "  best " << best_s
+       << " s  recent " << recent_sum / static_cast<double>(recent.size()) << " s  "
+       << std::setprecision(0) << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
     progress.print(os.str());
   };
-  tasks::TrialResult t = tasks::run_trial(r.cfg, r.dt, r.seed, r.max_epochs, on_epoch);
+  std::vector<tasks::EpochRecord> log;  // kept here too, to write what ran if the learner diverges
+  auto record = [&](const tasks::EpochRecord& e) {
+    log.push_back(e);
+    on_epoch(e);
+  };
+  tasks::TrialResult t;
+  try {
+    t = tasks::run_trial(r.cfg, r.dt, r.seed, r.max_epochs, record);
+  } catch (const RuntimeFailure&) {
+    progress.finish();
+    // The finished epochs are all finite; no result.json or policy.json: there is no result.
+    write_file_atomic(out / "epochs.csv", epochs_csv(log));
+    throw;
+  }
   progress.finish();
 
   nlohmann::json res;

@@ -12,16 +12,20 @@ bin=${CAC_BIN:-build/apps/cac}
 root=${CAC_TUNE_DIR:-out/tune}
 par=${CAC_PAR:-2}
 dir=$root/$label
-mkdir -p "$dir"
+rm -rf "$dir"; mkdir -p "$dir"
 seq "$first" "$last" | xargs -P "$par" -I{} "$bin" train --algo "$algo" --dt "$dt" --seed {} \
-  --out "$dir/seed_{}" --quiet "$@"
+  --out "$dir/seed_{}" --quiet "$@" || true  # a diverged trial (exit 1) counts as a failure
 python3 - "$dir" "$label" "$algo" "$dt" "$first" "$last" "$*" <<'PY' | tee -a "$root/summary.tsv"
 import json, sys, pathlib
 d, label, algo, dt, first, last, extra = sys.argv[1:]
-eps, wall, n = [], [], 0
+eps, wall, n, diverged = [], [], 0, 0
 for s in range(int(first), int(last) + 1):
-    r = json.loads((pathlib.Path(d) / f"seed_{s}" / "result.json").read_text())
     n += 1
+    f = pathlib.Path(d) / f"seed_{s}" / "result.json"
+    if not f.exists():
+        diverged += 1
+        continue
+    r = json.loads(f.read_text())
     wall.append(r["wall_s"])
     if r["success"]:
         eps.append(r["epochs_to_success"])
@@ -32,5 +36,6 @@ def pct(v, q):
     i = int(k)
     return v[i] if i + 1 >= len(v) else v[i] + (v[i + 1] - v[i]) * (k - i)
 print(f"{label}\t{algo}\tdt={dt}\tseeds={first}-{last}\t{len(eps)}/{n}\tmedian={pct(eps,.5):g}"
-      f"\tp10={pct(eps,.1):g}\tp90={pct(eps,.9):g}\twall={sum(wall)/n:.2f}s\t{extra}")
+      f"\tp10={pct(eps,.1):g}\tp90={pct(eps,.9):g}\tmean={sum(eps)/max(len(eps),1):.0f}"
+      f"\twall={sum(wall)/max(len(wall),1):.2f}s\tdiverged={diverged}\t{extra}")
 PY

@@ -2,6 +2,7 @@
 // with divergence detection. The named presets live in cartpole_presets.cpp.
 #include "tasks/cartpole_trial.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,12 @@ namespace {
 // Seed tags: a trial's agent and epochs draw from disjoint, named streams of its seed.
 const std::uint64_t kAgentTag = hash_tag("cartpole.agent");
 const std::uint64_t kEpochTag = hash_tag("cartpole.epoch");
+
+// A value estimate this many times larger than the largest reward magnitude is taken as a
+// diverged critic. A converged critic stays within max|r| / (1 - gamma_c) (about 50 |r| at
+// tau_c = 0.5 s, dt = 0.01 s); a runaway readout grows geometrically and would otherwise go on
+// for hundreds of epochs, learning nothing, before it overflows into NaN.
+constexpr double kValueDivergenceFactor = 1e9;
 
 [[noreturn]] void diverged(int epoch, long long step, const std::string& what) {
   throw RuntimeFailure("learner diverged at epoch " + std::to_string(epoch) + ", step " +
@@ -44,12 +51,19 @@ std::uint64_t epoch_seed(std::uint64_t trial_seed, int epoch) {
 
 EpochRecord run_epoch(core::Agent& agent, CartPoleTask& task, std::uint64_t seed, int epoch) {
   std::array<double, CartPoleTask::action_dim()> action{};
+  const double value_bound =
+      kValueDivergenceFactor *
+      std::max({1.0, std::abs(task.params().reward_fail), std::abs(task.params().reward_step)});
   std::span<const double> obs = task.reset(seed);
   double reward = 0.0;  // nothing has been done yet: the first step carries no consequence
   agent.begin_episode();
   while (true) {
     agent.act(obs, reward, action);
     if (!std::isfinite(action[0])) diverged(epoch, task.steps() + 1, "non-finite action");
+    if (!(std::abs(agent.value()) <= value_bound)) {
+      diverged(epoch, task.steps() + 1,
+               "value estimate " + std::to_string(agent.value()) + " beyond any possible return");
+    }
     StepResult r;
     try {
       r = task.step(action);

@@ -43,9 +43,10 @@ class ScriptedAgent final : public core::Agent {
     if (epoch_ == nan_epoch_ && step_ == nan_step_) action[0] = std::nan("");
   }
   void end_episode(std::span<const double>, double, core::EpisodeEnd) override {}
-  double value() const override { return 0.0; }
+  double value() const override { return value_; }
   double intrinsic_reward() const override { return 0.0; }
   void set_exploration(bool) override {}
+  void set_value(double v) { value_ = v; }
   int observation_dim() const override { return 2; }
   int action_dim() const override { return 1; }
   bool finite() const override { return true; }
@@ -58,6 +59,7 @@ class ScriptedAgent final : public core::Agent {
   long long nan_step_;
   int epoch_ = 0;
   long long step_ = 0;
+  double value_ = 0.0;
 };
 
 TrialResult scripted_trial(std::function<bool(int)> good, int max_epochs, int nan_epoch = 0,
@@ -127,6 +129,19 @@ TEST(CartPoleTrial, NonFiniteActionNamesEpochAndStep) {
     FAIL() << "expected a RuntimeFailure";
   } catch (const RuntimeFailure& e) {
     EXPECT_NE(std::string(e.what()).find("epoch 2, step 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CartPoleTrial, RunawayValueEstimateIsADivergence) {
+  auto agent = std::make_unique<ScriptedAgent>([](int) { return true; });
+  agent->set_value(1e12);  // a critic far beyond any possible return of rewards in [-1, 0]
+  CartPoleTask task(CartPoleTaskParams{}, kDt);
+  try {
+    run_trial_with(std::move(agent), task, 1, 10);
+    FAIL() << "expected a RuntimeFailure";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("epoch 1, step 1: value estimate"), std::string::npos)
+        << e.what();
   }
 }
 
