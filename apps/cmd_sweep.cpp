@@ -2,6 +2,7 @@
 // algorithm presets, runs it with the engine of tasks/sweep.h on cart-pole trials, shows
 // progress, then prints the summary and draws DIR/fig2.png.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -68,6 +69,7 @@ std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgre
   for (std::size_t a = 0; a < plan.algos.size(); ++a) {
     line += " | " + plan.algos[a] + " " + std::to_string(p.algo_successes[a]) + "/" +
             std::to_string(p.algo_done[a]) + " ok";
+    if (p.algo_diverged[a] > 0) line += " (" + std::to_string(p.algo_diverged[a]) + " diverged)";
   }
   line += " | " + duration_text(p.elapsed_s);
   // Trials differ in length, so this is the mean pace of this run so far, nothing better.
@@ -178,17 +180,41 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
     // contract asks: nothing is shared between concurrent trials.
     // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
     const tasks::TrainConfig cfg = configs[t.algo_index];
-    const tasks::TrialResult r = tasks::run_trial(cfg, t.dt, t.seed, plan.max_epochs);
+    const auto t0 = std::chrono::steady_clock::now();
     tasks::TrialOutcome o;
-    o.success = r.success;
-    o.epochs_to_success = r.epochs_to_success;
-    o.epochs = r.epochs;
-    o.steps = r.steps;
-    o.wall_s = r.wall_s;
+    // Completed epochs and their steps, for a trial that diverges before returning its log.
+    const auto count_epoch = [&o](const tasks::EpochRecord& e) {
+      o.epochs = e.epoch;
+      o.steps += e.steps;
+    };
+    try {
+      const tasks::TrialResult r =
+          tasks::run_trial(cfg, t.dt, t.seed, plan.max_epochs, count_epoch);
+      o.success = r.success;
+      o.epochs_to_success = r.epochs_to_success;
+      o.epochs = r.epochs;
+      o.steps = r.steps;
+      o.wall_s = r.wall_s;
+    } catch (const RuntimeFailure&) {
+      // run_trial's only runtime failure is a diverged learner or physics. That is an outcome
+      // of this (algo, dt, seed) — a trial that did not learn, as stuck ones — not a fault of
+      // the sweep: stopping would make it unfinishable, since a resume diverges again.
+      // epochs counts the epoch that diverged; steps only the completed epochs.
+      o.diverged = true;
+      o.epochs += 1;
+      o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return o;
   };
   const tasks::SweepRun run = tasks::run_sweep(plan, options, trial);
   progress.finish();
+  int diverged = 0;
+  for (const auto& r : run.results) diverged += (r && r->diverged) ? 1 : 0;
+  if (diverged > 0) {
+    std::cerr << "cac: warning: " << diverged << " of " << run.results.size()
+              << " trials diverged (outcome 'diverged' in trials.csv), counted as failures; "
+                 "rerun one with cac train --seed to see where\n";
+  }
 
   std::cout << tasks::format_summary_markdown(plan, run.results);
   const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);

@@ -29,10 +29,20 @@ namespace cac::tasks {
 
 namespace {
 
+// The contract's columns (docs/cli.md), then ours: added at the end, so readers by position
+// of the contract's columns are unaffected.
 constexpr const char* kTrialsHeader =
-    "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s";
+    "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome";
 constexpr const char* kSummaryHeader =
-    "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,p90_epochs";
+    "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,p90_epochs,"
+    "diverged";
+// trials.csv as the first version wrote it (no outcome: divergence then stopped the sweep, so
+// every failure in it is stuck). Still read, so such a sweep can be resumed.
+constexpr const char* kLegacyTrialsHeader =
+    "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s";
+constexpr const char* kOutcomeSuccess = "success";
+constexpr const char* kOutcomeStuck = "stuck";
+constexpr const char* kOutcomeDiverged = "diverged";
 // Milliseconds are plenty for a trial's wall time and keep the column short.
 constexpr int kWallDecimals = 3;
 // Summary statistics are for reading and plotting; six significant digits hide float noise
@@ -183,7 +193,8 @@ TrialOutcome run_one(const TrialFn& trial, const TrialTask& task) {
   } catch (const std::exception& e) {
     throw RuntimeFailure(trial_name(task) + ": " + e.what());
   }
-  if (out.success != out.epochs_to_success.has_value() || out.epochs < 0 || out.steps < 0) {
+  if (out.success != out.epochs_to_success.has_value() || (out.success && out.diverged) ||
+      out.epochs < 0 || out.steps < 0) {
     throw RuntimeFailure(trial_name(task) + " returned an inconsistent result");
   }
   return out;
@@ -296,6 +307,7 @@ CellSummary summarize(const std::vector<TrialOutcome>& outcomes) {
   std::vector<double> epochs;
   for (const auto& o : outcomes) {
     if (o.success && o.epochs_to_success) epochs.push_back(*o.epochs_to_success);
+    if (o.diverged) ++s.diverged;
   }
   s.successes = static_cast<int>(epochs.size());
   if (s.trials > 0) s.success_rate = static_cast<double>(s.successes) / s.trials;
@@ -333,7 +345,11 @@ std::string format_trials_csv(const SweepPlan& plan, const SweepResults& results
            std::to_string(task.seed) + "," + (r->success ? "1" : "0") + "," +
            (r->epochs_to_success ? std::to_string(*r->epochs_to_success) : std::string()) + "," +
            std::to_string(r->epochs) + "," + std::to_string(r->steps) + "," +
-           format_fixed(r->wall_s, kWallDecimals) + "\n";
+           format_fixed(r->wall_s, kWallDecimals) + "," +
+           (r->success    ? kOutcomeSuccess
+            : r->diverged ? kOutcomeDiverged
+                          : kOutcomeStuck) +
+           "\n";
   }
   return out;
 }
@@ -347,7 +363,8 @@ std::string format_summary_csv(const SweepPlan& plan, const SweepResults& result
       out += plan.algos[a] + "," + format_double(plan.dts[d]) + "," + std::to_string(c.trials) +
              "," + std::to_string(c.successes) + "," + format_stat(c.success_rate) + "," +
              format_stat(c.mean_epochs) + "," + format_stat(c.median_epochs) + "," +
-             format_stat(c.p10_epochs) + "," + format_stat(c.p90_epochs) + "\n";
+             format_stat(c.p10_epochs) + "," + format_stat(c.p90_epochs) + "," +
+             std::to_string(c.diverged) + "\n";
     }
   }
   return out;
@@ -358,15 +375,15 @@ std::string format_summary_markdown(const SweepPlan& plan, const SweepResults& r
   const auto dash = [](const std::optional<double>& v) { return v ? format_stat(v) : "–"; };
   std::string out =
       "Epochs to success over successful trials (p10 / median / p90: linear interpolation).\n\n"
-      "| algo | dt [s] | successes | median | p10 | p90 | mean |\n"
-      "|---|---:|---:|---:|---:|---:|---:|\n";
+      "| algo | dt [s] | successes | median | p10 | p90 | mean | diverged |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t a = 0; a < plan.algos.size(); ++a) {
     for (std::size_t d = 0; d < plan.dts.size(); ++d) {
       const CellSummary& c = cells[cell_index(plan, a, d)];
       out += "| " + plan.algos[a] + " | " + format_double(plan.dts[d]) + " | " +
              std::to_string(c.successes) + "/" + std::to_string(c.trials) + " | " +
              dash(c.median_epochs) + " | " + dash(c.p10_epochs) + " | " + dash(c.p90_epochs) +
-             " | " + dash(c.mean_epochs) + " |\n";
+             " | " + dash(c.mean_epochs) + " | " + std::to_string(c.diverged) + " |\n";
     }
   }
   return out;
@@ -382,15 +399,18 @@ SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
   const auto strip_cr = [](std::string_view s) {
     return (!s.empty() && s.back() == '\r') ? s.substr(0, s.size() - 1) : s;
   };
-  if (lines.empty() || strip_cr(lines[0]) != kTrialsHeader) {
+  const bool legacy = !lines.empty() && strip_cr(lines[0]) == kLegacyTrialsHeader;
+  if (lines.empty() || (strip_cr(lines[0]) != kTrialsHeader && !legacy)) {
     throw UsageError(file + ": not a trials.csv (expected header " + kTrialsHeader + ")");
   }
-  constexpr std::size_t kColumns = 9;
+  constexpr std::size_t kLegacyColumns = 9;
+  constexpr std::size_t kColumns = 10;
+  const std::size_t columns = legacy ? kLegacyColumns : kColumns;
   for (std::size_t li = 1; li < lines.size(); ++li) {
     const std::string where = file + " line " + std::to_string(li + 1) + ": ";
     const auto f = split(strip_cr(lines[li]), ',');
-    if (f.size() != kColumns) {
-      throw UsageError(where + "expected " + std::to_string(kColumns) + " columns, got " +
+    if (f.size() != columns) {
+      throw UsageError(where + "expected " + std::to_string(columns) + " columns, got " +
                        std::to_string(f.size()));
     }
     const auto algo_it = std::find(plan.algos.begin(), plan.algos.end(), f[0]);
@@ -437,6 +457,15 @@ SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
     if (!parse_number(f[8], o.wall_s) || !(o.wall_s >= 0.0)) {
       throw UsageError(where + "bad wall_s '" + std::string(f[8]) + "'");
     }
+    const std::string_view outcome = legacy ? (o.success ? kOutcomeSuccess : kOutcomeStuck) : f[9];
+    const std::string_view want_outcome =
+        o.success ? kOutcomeSuccess
+                  : (outcome == kOutcomeDiverged ? kOutcomeDiverged : kOutcomeStuck);
+    if (outcome != want_outcome) {
+      throw UsageError(where + "outcome '" + std::string(outcome) + "' does not fit success " +
+                       std::string(f[4]));
+    }
+    o.diverged = outcome == kOutcomeDiverged;
     const std::size_t idx = task_index(plan, static_cast<std::size_t>(algo_it - plan.algos.begin()),
                                        static_cast<std::size_t>(dt_it - plan.dts.begin()), trial);
     if (results[idx]) throw UsageError(where + "trial listed twice");
@@ -511,12 +540,14 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
   progress.total = static_cast<int>(tasks.size());
   progress.algo_done.assign(plan.algos.size(), 0);
   progress.algo_successes.assign(plan.algos.size(), 0);
+  progress.algo_diverged.assign(plan.algos.size(), 0);
   std::vector<std::size_t> pending;
   for (std::size_t idx : schedule_order(plan)) {
     if (const auto& r = run.results[idx]) {
       ++run.resumed;
       ++progress.algo_done[tasks[idx].algo_index];
       if (r->success) ++progress.algo_successes[tasks[idx].algo_index];
+      if (r->diverged) ++progress.algo_diverged[tasks[idx].algo_index];
     } else {
       pending.push_back(idx);
     }
@@ -573,6 +604,7 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
         ++progress.done_this_run;
         ++progress.algo_done[tasks[idx].algo_index];
         if (out.success) ++progress.algo_successes[tasks[idx].algo_index];
+        if (out.diverged) ++progress.algo_diverged[tasks[idx].algo_index];
         write_results_if_due();
         report();
       } catch (...) {

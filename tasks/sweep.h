@@ -54,9 +54,12 @@ struct TrialTask {
   double dt = 0.0;
 };
 
-// What the sweep keeps of one finished trial (a row of trials.csv).
+// What the sweep keeps of one finished trial (a row of trials.csv). A trial ends in one of
+// three ways: success; stuck (max_epochs without success); diverged (the learner blew up, a
+// failure too — the trial function reports it instead of throwing, see cmd_sweep.cpp).
 struct TrialOutcome {
   bool success = false;
+  bool diverged = false;                 // implies !success
   std::optional<int> epochs_to_success;  // set iff success
   int epochs = 0;                        // epochs run
   long long steps = 0;                   // simulation steps run
@@ -82,6 +85,7 @@ double quantile(std::vector<double> values, double p);
 struct CellSummary {
   int trials = 0;
   int successes = 0;
+  int diverged = 0;                    // failed trials whose learner diverged
   std::optional<double> success_rate;  // empty when trials == 0
   std::optional<double> mean_epochs;
   std::optional<double> median_epochs;
@@ -96,9 +100,12 @@ using SweepResults = std::vector<std::optional<TrialOutcome>>;
 // Summaries of every cell, index algo_index * dts.size() + dt_index.
 std::vector<CellSummary> summarize_cells(const SweepPlan& plan, const SweepResults& results);
 
-// trials.csv: header, then a row per finished trial in canonical order.
+// trials.csv: header, then a row per finished trial in canonical order. Columns: the contract's
+// algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s, then outcome
+// (success|stuck|diverged).
 std::string format_trials_csv(const SweepPlan& plan, const SweepResults& results);
 // summary.csv: header, then a row per cell in canonical order (all cells, finished or not).
+// Columns: the contract's, then diverged (count).
 std::string format_summary_csv(const SweepPlan& plan, const SweepResults& results);
 // The summary as a Markdown table (summary.md and the end-of-sweep stdout).
 std::string format_summary_markdown(const SweepPlan& plan, const SweepResults& results);
@@ -129,6 +136,7 @@ struct SweepProgress {
   double elapsed_s = 0.0;           // since this run started
   std::vector<int> algo_done;       // per algo, finished trials
   std::vector<int> algo_successes;  // per algo, successful trials
+  std::vector<int> algo_diverged;   // per algo, diverged trials
 };
 
 // Runs one trial. Called concurrently from worker threads, one call per task; may throw

@@ -47,9 +47,14 @@ add_test(NAME cli.sweep.bad_input_writes_nothing
          COMMAND bash -c "! ls $0/*/sweep.json 2>/dev/null" ${SWEEP_BAD_OUT})
 set_tests_properties(cli.sweep.bad_input_writes_nothing PROPERTIES DEPENDS "cli.sweep.bad_zero_trials")
 
-# A trial that diverges: exit 1, one stderr line naming the trial and its seed. (--resume, so
-# a rerun of the test continues its own earlier sweep instead of being refused.)
+# Trials that diverge are recorded as failures (outcome "diverged") and the sweep completes,
+# with one warning line. (--resume, so a rerun of the test continues its own earlier sweep.)
+set(SWEEP_DIVERGED ${SWEEP_DIR}/diverged)
 add_test(NAME cli.sweep.diverged
-         COMMAND bash ${CAC_EXPECT} 1 "trial cac dt=0.01 #[0-9] \\(seed [0-9]+\\): .*diverged" --
+         COMMAND bash ${CAC_EXPECT} 0 "warning: [12] of 2 trials diverged" --
                  ${CAC_BIN} sweep --algos cac --dts 0.01 --trials 2 --max-epochs 50 --quiet
-                 --set agent.critic_step_coef=1e6 --out ${SWEEP_DIR}/diverged --resume)
+                 --set agent.critic_step_coef=1e6 --out ${SWEEP_DIVERGED} --resume)
+add_test(NAME cli.sweep.diverged_rows
+         COMMAND bash -c "grep -q ',0,,[0-9]*,[0-9]*,[0-9.]*,diverged$' $0/trials.csv && grep -Eq ',[12]$' $0/summary.csv"
+                 ${SWEEP_DIVERGED})
+set_tests_properties(cli.sweep.diverged_rows PROPERTIES DEPENDS cli.sweep.diverged)

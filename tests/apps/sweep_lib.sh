@@ -7,8 +7,8 @@ SWEEP_ARGS=("${SWEEP_COMMON[@]}" --dts 0.02,0.01 --trials $SWEEP_TRIALS --max-ep
 # A longer sweep, so that a kill -9 lands while trials are still running.
 SWEEP_LONG_ARGS=("${SWEEP_COMMON[@]}" --dts 0.02,0.01 --trials 8 --max-epochs 200)
 
-# trials.csv without its last column, wall_s: the only one allowed to differ between runs.
-strip_wall() { sed 's/,[^,]*$//' "$1"; }
+# trials.csv without its 9th column, wall_s: the only one allowed to differ between runs.
+strip_wall() { cut -d, -f1-8,10- "$1"; }
 
 # same_results DIR_A DIR_B: trials.csv equal but for wall_s; summary.csv, summary.md and
 # sweep.json byte-identical.

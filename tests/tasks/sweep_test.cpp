@@ -29,6 +29,7 @@ namespace fs = std::filesystem;
 // sleeps a seed-dependent time so that, with several threads, trials finish out of order.
 TrialOutcome fake_trial(const TrialTask& task) {
   constexpr double kSuccessProbability = 0.7;
+  constexpr double kDivergedProbability = 0.1;
   constexpr int kMaxFakeEpochs = 60;
   constexpr int kMaxSleepUs = 3000;
   constexpr long long kStepsPerEpoch = 100;
@@ -37,7 +38,9 @@ TrialOutcome fake_trial(const TrialTask& task) {
   std::this_thread::sleep_for(std::chrono::microseconds(rng.next_u64() % kMaxSleepUs));
   TrialOutcome o;
   o.epochs = 1 + static_cast<int>(rng.next_u64() % kMaxFakeEpochs);
-  o.success = rng.uniform() < kSuccessProbability;
+  const double u = rng.uniform();
+  o.success = u < kSuccessProbability;
+  o.diverged = u > 1.0 - kDivergedProbability;
   if (o.success) o.epochs_to_success = o.epochs;
   o.steps = o.epochs * kStepsPerEpoch;
   o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -57,12 +60,18 @@ SweepPlan small_plan() {
   return p;
 }
 
-// trials.csv without its last column (wall_s), the only one allowed to differ between runs.
+// trials.csv without its wall_s column (the 9th), the only one allowed to differ between runs.
 std::string without_wall(const std::string& csv) {
+  constexpr int kWallColumn = 8;  // 0-based
   std::istringstream in(csv);
   std::string line;
   std::string out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  while (std::getline(in, line)) {
+    std::size_t start = 0;
+    for (int i = 0; i < kWallColumn; ++i) start = line.find(',', start) + 1;
+    const std::size_t end = line.find(',', start);
+    out += line.substr(0, start) + line.substr(end) + "\n";
+  }
   return out;
 }
 
@@ -123,6 +132,7 @@ TEST(SweepSummary, EpochStatisticsAreOverSuccessesOnly) {
   const CellSummary s = summarize(outs);
   EXPECT_EQ(s.trials, 5);
   EXPECT_EQ(s.successes, 4);
+  EXPECT_EQ(s.diverged, 0);
   EXPECT_DOUBLE_EQ(*s.success_rate, 0.8);
   EXPECT_DOUBLE_EQ(*s.mean_epochs, 18.0);
   // sorted 12 14 16 30: median h = 1.5 -> 15; p10 h = 0.3 -> 12.6; p90 h = 2.7 -> 16 + 0.7*14.
@@ -205,8 +215,11 @@ TEST(SweepFormat, TrialsCsvRoundTripsAndLeavesFailuresEmpty) {
   }
   const std::string csv = format_trials_csv(p, r);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s");
+            "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome");
   EXPECT_NE(csv.find(",0,,"), std::string::npos);  // a failed trial: empty epochs_to_success
+  EXPECT_NE(csv.find(",diverged\n"), std::string::npos);
+  EXPECT_NE(csv.find(",stuck\n"), std::string::npos);
+  EXPECT_NE(csv.find(",success\n"), std::string::npos);
   const SweepResults back = parse_trials_csv(p, csv, "trials.csv");
   EXPECT_EQ(format_trials_csv(p, back), csv);
 }
@@ -226,16 +239,18 @@ TEST(SweepFormat, SummaryCsvOnAKnownCell) {
     r[static_cast<std::size_t>(i)] = o;
   }
   TrialOutcome fail;
-  fail.epochs = 60;
+  fail.epochs = 7;
+  fail.diverged = true;
   r[4] = fail;
   EXPECT_EQ(format_summary_csv(p, r),
             "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,"
-            "p90_epochs\ncac,0.01,5,4,0.8,18,15,12.6,25.8\n");
+            "p90_epochs,diverged\ncac,0.01,5,4,0.8,18,15,12.6,25.8,1\n");
 }
 
 TEST(SweepFormat, ParseRejectsForeignOrMalformedRows) {
   const SweepPlan p = small_plan();
-  const std::string header = "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s\n";
+  const std::string header =
+      "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\n";
   const std::string seed = std::to_string(trial_seed(p.seed, "cac", 0.01, 1));
   const auto err = [&](const std::string& body) {
     try {
@@ -245,18 +260,40 @@ TEST(SweepFormat, ParseRejectsForeignOrMalformedRows) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(err("cac,0.01,1," + seed + ",1,5,5,500,0.1\n"), "no error");
-  EXPECT_NE(err("sarsa,0.01,1," + seed + ",1,5,5,500,0.1\n").find("line 2: algo 'sarsa'"),
+  EXPECT_EQ(err("cac,0.01,1," + seed + ",1,5,5,500,0.1,success\n"), "no error");
+  EXPECT_NE(err("sarsa,0.01,1," + seed + ",1,5,5,500,0.1,success\n").find("line 2: algo 'sarsa'"),
             std::string::npos);
-  EXPECT_NE(err("cac,0.03,1," + seed + ",1,5,5,500,0.1\n").find("dt 0.03"), std::string::npos);
-  EXPECT_NE(err("cac,0.01,9," + seed + ",1,5,5,500,0.1\n").find("trial '9'"), std::string::npos);
-  EXPECT_NE(err("cac,0.01,1,12345,1,5,5,500,0.1\n").find("seed '12345'"), std::string::npos);
-  EXPECT_NE(err("cac,0.01,1," + seed + ",0,5,5,500,0.1\n").find("must be empty"),
+  EXPECT_NE(err("cac,0.03,1," + seed + ",1,5,5,500,0.1,success\n").find("dt 0.03"),
             std::string::npos);
-  EXPECT_NE(err("cac,0.01,1," + seed + ",1,5,5,500\n").find("columns"), std::string::npos);
-  const std::string row = "cac,0.01,1," + seed + ",1,5,5,500,0.1\n";
+  EXPECT_NE(err("cac,0.01,9," + seed + ",1,5,5,500,0.1,success\n").find("trial '9'"),
+            std::string::npos);
+  EXPECT_NE(err("cac,0.01,1,12345,1,5,5,500,0.1,success\n").find("seed '12345'"),
+            std::string::npos);
+  EXPECT_NE(err("cac,0.01,1," + seed + ",0,5,5,500,0.1,stuck\n").find("must be empty"),
+            std::string::npos);
+  EXPECT_NE(err("cac,0.01,1," + seed + ",1,5,5,500,0.1\n").find("columns"), std::string::npos);
+  EXPECT_EQ(err("cac,0.01,1," + seed + ",0,,5,500,0.1,diverged\n"), "no error");
+  EXPECT_NE(err("cac,0.01,1," + seed + ",0,,5,500,0.1,success\n").find("outcome 'success'"),
+            std::string::npos);
+  EXPECT_NE(err("cac,0.01,1," + seed + ",1,5,5,500,0.1,diverged\n").find("outcome"),
+            std::string::npos);
+  const std::string row = "cac,0.01,1," + seed + ",1,5,5,500,0.1,success\n";
   EXPECT_NE(err(row + row).find("line 3: trial listed twice"), std::string::npos);
   EXPECT_THROW(parse_trials_csv(p, "a,b\n", "t.csv"), UsageError);
+  // The first version's file, without outcome, is still read (failures then were all stuck).
+  const std::string legacy =
+      "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s\n"
+      "cac,0.01,1," +
+      seed + ",0,,60,500,0.1\n";
+  const SweepResults old = parse_trials_csv(p, legacy, "old.csv");
+  std::size_t idx = 0;
+  for (const auto& t : make_tasks(p)) {
+    if (t.algo == "cac" && t.dt == 0.01 && t.trial == 1) idx = t.index;
+  }
+  const auto& r = old[idx];
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FALSE(r->success);
+  EXPECT_FALSE(r->diverged);
 }
 
 TEST(SweepJson, FirstDifferenceNamesThePath) {
