@@ -11,14 +11,25 @@ namespace cac::tasks {
 
 namespace {
 
-// The actor shared by every preset (spec §5 prototype, retuned here): one tanh output unit on
-// the scaled (theta, theta_dot), starting at zero weights, with no bias input (the prototype
-// found the bias input decisive: with it both algorithms need thousands of epochs).
-void cartpole_actor(core::AgentConfig& a) {
+// Tuned values (seeds 1-20, confirmed on 101-120; docs/results-train.md has the table).
+// CAC: a longer actor trace and a larger actor step than the prototype's 0.95 / 1 halved the
+// median epochs and removed most of its thousand-epoch tail; the critic step stays at the
+// prototype's 1e-2: 2e-2 produced stuck trials and 3e-2, though fastest, let the readout
+// diverge in 5-10% of trials. PG: its own best step is 3 with the prototype's 0.95 trace.
+constexpr double kCacActorStep = 2.0;
+constexpr double kCacActorTraceDecay = 0.99;
+constexpr double kPgActorStep = 3.0;
+constexpr double kPgActorTraceDecay = 0.95;
+
+// The actor shared by every preset (spec §5): one tanh output unit on the scaled
+// (theta, theta_dot), starting at zero weights, noise s = 0.05 (a_max s = 0.5 m/s^2 keeps the
+// unobserved cart drift small), no bias input (the prototype found the bias input decisive:
+// with it both algorithms need thousands of epochs).
+void cartpole_actor(core::AgentConfig& a, double step, double trace_decay) {
   a.actor.hidden_units = 0;
   a.actor.noise_std = 0.05;
-  a.actor.trace_decay = 0.95;
-  a.actor.learning_rate = 1.0;
+  a.actor.trace_decay = trace_decay;
+  a.actor.learning_rate = step;
   a.actor.bias_input = false;
   a.actor.bias_value = 1.0;
   a.actor.init_weight_range = 0.0;
@@ -27,7 +38,7 @@ void cartpole_actor(core::AgentConfig& a) {
 
 // The cascade critic of spec §5: H = 7, hidden init U(+-1), bias input 1, readout 1 on h_1,
 // value in reward units (else r_int is (1-gamma_c) times too small for the actor's step),
-// terminal tail; step sizes 1e-2 (1-gamma_c) (dt/0.01) for hidden and output units.
+// terminal tail, tau_c = 0.5 s; step sizes 1e-2 (1-gamma_c) (dt/0.01) for hidden and output.
 void cartpole_critic(core::AgentConfig& a) {
   a.critic_kind = "cascade";
   a.tau_c = 0.5;
@@ -43,7 +54,7 @@ TrainConfig cac_config() {
   TrainConfig c;
   c.agent.algo = "cac";
   cartpole_critic(c.agent);
-  cartpole_actor(c.agent);
+  cartpole_actor(c.agent, kCacActorStep, kCacActorTraceDecay);
   return c;
 }
 
@@ -51,8 +62,8 @@ TrainConfig pg_config() {
   TrainConfig c;
   c.agent.algo = "pg";
   c.agent.critic_kind = "none";
-  c.agent.pg_baseline_rate = 1e-3;
-  cartpole_actor(c.agent);
+  c.agent.pg_baseline_rate = 1e-3;  // EWMA baseline; 0 and 1e-2 were no better
+  cartpole_actor(c.agent, kPgActorStep, kPgActorTraceDecay);
   return c;
 }
 
