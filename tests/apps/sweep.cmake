@@ -1,5 +1,6 @@
 # `cac sweep`: thread-count determinism, resume after interruption (truncated file and kill -9)
-# and refusals run as scripts; bad flag values exit 2 with one stderr line naming the flag.
+# and refusals, diverged trials run as scripts; bad flag values exit 2 with one stderr line
+# naming the flag.
 if(NOT DEFINED CAC_EXPECT)
   set(CAC_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit.sh)
 endif()
@@ -47,14 +48,5 @@ add_test(NAME cli.sweep.bad_input_writes_nothing
          COMMAND bash -c "! ls $0/*/sweep.json 2>/dev/null" ${SWEEP_BAD_OUT})
 set_tests_properties(cli.sweep.bad_input_writes_nothing PROPERTIES DEPENDS "cli.sweep.bad_zero_trials")
 
-# Trials that diverge are recorded as failures (outcome "diverged") and the sweep completes,
-# with one warning line. (--resume, so a rerun of the test continues its own earlier sweep.)
-set(SWEEP_DIVERGED ${SWEEP_DIR}/diverged)
 add_test(NAME cli.sweep.diverged
-         COMMAND bash ${CAC_EXPECT} 0 "warning: [12] of 2 trials diverged" --
-                 ${CAC_BIN} sweep --algos cac --dts 0.01 --trials 2 --max-epochs 50 --quiet
-                 --set agent.critic_step_coef=1e6 --out ${SWEEP_DIVERGED} --resume)
-add_test(NAME cli.sweep.diverged_rows
-         COMMAND bash -c "grep -q ',0,,[0-9]*,[0-9]*,[0-9.]*,diverged$' $0/trials.csv && grep -Eq ',[12]$' $0/summary.csv"
-                 ${SWEEP_DIVERGED})
-set_tests_properties(cli.sweep.diverged_rows PROPERTIES DEPENDS cli.sweep.diverged)
+         COMMAND bash ${SWEEP_TESTS}/sweep_diverged.sh ${CAC_BIN} ${SWEEP_DIR}/diverged)
