@@ -16,7 +16,7 @@
 namespace cac::tasks {
 
 // Everything that determines a sweep's results (the thread count does not). Written to
-// DIR/sweep.json; a resume must request exactly the same plan.
+// DIR/sweep.json; a resume must request the same plan (or the same with more trials).
 struct SweepPlan {
   std::vector<std::string> algos;  // in output order
   std::vector<double> dts;         // simulation time steps [s], in output order
@@ -62,7 +62,7 @@ struct TrialOutcome {
   bool diverged = false;                 // implies !success
   std::optional<int> epochs_to_success;  // set iff success
   int epochs = 0;                        // epochs run
-  long long steps = 0;                   // simulation steps run
+  long long steps = 0;                   // control steps run (run_trial's count)
   double wall_s = 0.0;                   // wall-clock time of the trial [s]
 };
 
