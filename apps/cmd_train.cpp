@@ -108,8 +108,15 @@ RunSpec resolve(const TrainArgs& a) {
   };
   try {
     r.algo = a.algo;
-    if (a.algo_opt->count() == 0) {
-      if (const auto* j = from_file("algo")) r.algo = j->get<std::string>();
+    if (const auto* j = from_file("algo")) {
+      const auto file_algo = j->get<std::string>();
+      // The file's parameters would override the preset of --algo, silently mislabelling the
+      // run; a different algorithm is therefore asked for with --algo alone.
+      if (a.algo_opt->count() > 0 && file_algo != a.algo) {
+        throw UsageError("--algo " + a.algo + " conflicts with " + where + " (algo " + file_algo +
+                         "); drop one of them");
+      }
+      r.algo = file_algo;
     }
     r.dt = check_dt(parse_double("--dt", a.dt_text), "--dt");
     if (a.dt_opt->count() == 0) {

@@ -14,7 +14,7 @@ file(WRITE ${TRAIN_DIR}/bad_dt.json "{ \"dt\": -1 }")
 file(WRITE ${TRAIN_DIR}/check_smoke.sh [=[
 set -u
 bin=$1; dir=$2
-rm -rf "$dir/a" "$dir/b" "$dir/c"
+rm -rf "$dir/a" "$dir/b" "$dir/b2" "$dir/b3" "$dir/c"
 "$bin" train --algo cac --seed 3 --max-epochs 8 --out "$dir/a" --quiet || { echo "train failed"; exit 1; }
 for f in result.json epochs.csv policy.json config.json; do
   [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
@@ -27,6 +27,9 @@ done
 grep -Eq 'nan|NaN|inf' "$dir/a/result.json" "$dir/a/epochs.csv" && { echo "non-finite output"; exit 1; }
 "$bin" train --config "$dir/a/config.json" --out "$dir/b" --quiet || { echo "rerun from config failed"; exit 1; }
 cmp -s "$dir/a/epochs.csv" "$dir/b/epochs.csv" || { echo "config.json does not reproduce the run"; exit 1; }
+"$bin" train --config "$dir/a/config.json" --algo cac --seed 4 --max-epochs 2 --out "$dir/b2" --quiet || { echo "same --algo as the config must be accepted"; exit 1; }
+"$bin" train --config "$dir/a/config.json" --algo pg --out "$dir/b3" --quiet 2>/dev/null
+[ $? -eq 2 ] || { echo "--algo conflicting with the config must exit 2"; exit 1; }
 "$bin" train --algo pg --seed 3 --max-epochs 4 --set agent.actor.noise_std=0.04 --out "$dir/c" --quiet || exit 1
 grep -q '"noise_std": 0.04' "$dir/c/config.json" || { echo "--set not in config.json"; exit 1; }
 exit 0
