@@ -1,0 +1,267 @@
+// `cac sweep`: the Figure 2 reproduction. Builds the sweep plan from the flags and the
+// algorithm presets, runs it with the engine of tasks/sweep.h on cart-pole trials, shows
+// progress, then prints the summary and draws DIR/fig2.png.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/cli_util.h"
+#include "apps/commands.h"
+#include "apps/sweep_plot.h"
+#include "core/error.h"
+#include "core/fileio.h"
+#include "core/params.h"
+#include "tasks/cartpole_trial.h"
+#include "tasks/sweep.h"
+
+namespace cac::app {
+namespace {
+
+constexpr const char* kDefaultAlgos = "cac,pg";
+constexpr const char* kDefaultDts = "0.04,0.02,0.01,0.005,0.0025";
+constexpr int kDefaultTrials = 20;        // per (algo, dt): the paper's n
+constexpr int kDefaultMaxEpochs = 40000;  // the paper's "stuck" limit (spec §5)
+constexpr const char* kDefaultOutDir = "out/sweep";
+constexpr int kSecondsPerMinute = 60;
+constexpr int kSecondsPerHour = 3600;
+
+struct SweepArgs {
+  std::string algos = kDefaultAlgos;
+  std::string dts = kDefaultDts;
+  int trials = kDefaultTrials;
+  std::uint64_t seed = 1;
+  int max_epochs = kDefaultMaxEpochs;
+  int threads = 0;  // set from hardware_concurrency unless --threads is given
+  std::string out = kDefaultOutDir;
+  bool resume = false;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+std::string duration_text(double s) {
+  const long long t = std::llround(s);
+  char buf[48];
+  if (t >= kSecondsPerHour) {
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / kSecondsPerHour,
+                  (t % kSecondsPerHour) / kSecondsPerMinute);
+  } else if (t >= kSecondsPerMinute) {
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / kSecondsPerMinute, t % kSecondsPerMinute);
+  } else {
+    std::snprintf(buf, sizeof buf, "%llds", t);
+  }
+  return buf;
+}
+
+// "sweep 12/80 (2 running) | cac 6/6 ok | pg 4/6 ok | 1m23s, ETA 5m10s"
+std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgress& p) {
+  std::string line = "sweep " + std::to_string(p.done) + "/" + std::to_string(p.total) + " (" +
+                     std::to_string(p.running) + " running)";
+  for (std::size_t a = 0; a < plan.algos.size(); ++a) {
+    line += " | " + plan.algos[a] + " " + std::to_string(p.algo_successes[a]) + "/" +
+            std::to_string(p.algo_done[a]) + " ok";
+    if (p.algo_diverged[a] > 0) line += " (" + std::to_string(p.algo_diverged[a]) + " diverged)";
+  }
+  line += " | " + duration_text(p.elapsed_s);
+  // Trials differ in length, so this is the mean pace of this run so far, nothing better.
+  if (p.done_this_run > 0 && p.done < p.total) {
+    line += ", ETA " + duration_text(p.elapsed_s / p.done_this_run * (p.total - p.done));
+  }
+  return line;
+}
+
+// Each algorithm's effective configuration: its preset, then every --set in order.
+std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& algos,
+                                             const std::vector<std::string>& sets) {
+  const std::vector<std::string> known = tasks::preset_names();
+  std::vector<tasks::TrainConfig> configs;
+  for (const auto& algo : algos) {
+    if (std::find(known.begin(), known.end(), algo) == known.end()) {
+      std::string list;
+      for (const auto& k : known) {
+        if (!list.empty()) list += ", ";
+        list += k;
+      }
+      throw UsageError("--algos: unknown algorithm '" + algo + "' (known: " + list + ")");
+    }
+    tasks::TrainConfig cfg = tasks::preset(algo);
+    const std::string learner = cfg.agent.algo;
+    for (const auto& s : sets) apply_setting(cfg, s);
+    // One --set for every algorithm must not turn them all into the same learner: rows
+    // labelled "cac" would then come from another algorithm.
+    if (cfg.agent.algo != learner) {
+      throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
+    }
+    cfg.validate();
+    configs.push_back(std::move(cfg));
+  }
+  return configs;
+}
+
+// DIR/sweep.json parsed, if there is one (for --resume).
+std::optional<nlohmann::json> stored_plan(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / tasks::kSweepJson;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    nlohmann::json j = nlohmann::json::parse(read_file(path));
+    if (!j.is_object()) throw UsageError(path.string() + ": not a sweep configuration");
+    return j;
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(path.string() + ": not valid JSON");
+  }
+}
+
+// The plan's value for `flag`: from the flag if given; with --resume and a stored sweep, from
+// its sweep.json key; otherwise the flag's default.
+template <class T, class FromFlag>
+T plan_value(const std::optional<nlohmann::json>& stored, const std::filesystem::path& dir,
+             const std::function<bool(const char*)>& given, const char* flag, const char* key,
+             FromFlag from_flag) {
+  if (given(flag) || !stored || !stored->contains(key)) return from_flag();
+  try {
+    return stored->at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError((dir / tasks::kSweepJson).string() + ": bad value of '" + key + "'");
+  }
+}
+
+void run_sweep_command(const SweepArgs& args, const std::function<bool(const char*)>& given) {
+  // With --resume, flags left out are those of the stored sweep: `cac sweep --out DIR
+  // --resume` continues whatever DIR holds; flags that are given must match it.
+  const std::filesystem::path dir(args.out);
+  const std::optional<nlohmann::json> stored =
+      args.resume ? stored_plan(dir) : std::optional<nlohmann::json>();
+  tasks::SweepPlan plan;
+  plan.algos = plan_value<std::vector<std::string>>(stored, dir, given, "--algos", "algos", [&] {
+    return parse_string_list("--algos", args.algos);
+  });
+  plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts",
+                                             [&] { return parse_double_list("--dts", args.dts); });
+  plan.trials =
+      plan_value<int>(stored, dir, given, "--trials", "trials", [&] { return args.trials; });
+  plan.seed =
+      plan_value<std::uint64_t>(stored, dir, given, "--seed", "seed", [&] { return args.seed; });
+  plan.max_epochs = plan_value<int>(stored, dir, given, "--max-epochs", "max_epochs",
+                                    [&] { return args.max_epochs; });
+  plan.sets = plan_value<std::vector<std::string>>(stored, dir, given, "--set", "sets",
+                                                   [&] { return args.sets; });
+  plan.version = CAC_VERSION;
+  plan.validate();
+  int threads = args.threads;
+  if (!given("--threads")) {
+    threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  }
+  if (threads < 1) throw UsageError("--threads: must be >= 1, got " + std::to_string(threads));
+
+  const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.sets);
+  for (std::size_t a = 0; a < plan.algos.size(); ++a) {
+    plan.configs[plan.algos[a]] = params_to_json(configs[a]);
+  }
+
+  Progress progress(args.quiet);
+  tasks::SweepOptions options;
+  options.out = args.out;
+  options.resume = args.resume;
+  options.threads = threads;
+  options.on_progress = [&](const tasks::SweepProgress& p) {
+    if (progress.due() || p.done == p.total) progress.print(progress_line(plan, p));
+  };
+  const tasks::TrialFn trial = [&](const tasks::TrialTask& t) {
+    // Each call trains on its own copy of the configuration, as run_trial's thread-safety
+    // contract asks: nothing is shared between concurrent trials.
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+    const tasks::TrainConfig cfg = configs[t.algo_index];
+    const auto t0 = std::chrono::steady_clock::now();
+    tasks::TrialOutcome o;
+    // Completed epochs and their steps, for a trial that diverges before returning its log.
+    const auto count_epoch = [&o](const tasks::EpochRecord& e) {
+      o.epochs = e.epoch;
+      o.steps += e.steps;
+    };
+    try {
+      const tasks::TrialResult r =
+          tasks::run_trial(cfg, t.dt, t.seed, plan.max_epochs, count_epoch);
+      o.success = r.success;
+      o.epochs_to_success = r.epochs_to_success;
+      o.epochs = r.epochs;
+      o.steps = r.steps;
+      o.wall_s = r.wall_s;
+    } catch (const RuntimeFailure&) {
+      // run_trial's only runtime failure is a diverged learner or physics. That is an outcome
+      // of this (algo, dt, seed) — a trial that did not learn, as stuck ones — not a fault of
+      // the sweep: stopping would make it unfinishable, since a resume diverges again.
+      // epochs counts the epoch that diverged; steps only the completed epochs.
+      o.diverged = true;
+      o.epochs += 1;
+      o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return o;
+  };
+  const tasks::SweepRun run = tasks::run_sweep(plan, options, trial);
+  progress.finish();
+  int diverged = 0;
+  for (const auto& r : run.results) diverged += (r && r->diverged) ? 1 : 0;
+  if (diverged > 0) {
+    std::cerr << "cac: warning: " << diverged << " of " << run.results.size()
+              << " trials diverged (outcome 'diverged' in trials.csv), counted as failures; "
+                 "rerun one with cac train --seed to see where\n";
+  }
+
+  std::cout << tasks::format_summary_markdown(plan, run.results);
+  const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
+  if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
+  std::cout << "\nsweep: " << run.results.size() << " trials (" << run.resumed
+            << " from a previous run, " << run.ran << " run now on " << threads
+            << (threads == 1 ? " thread" : " threads") << ") in " << duration_text(run.wall_s)
+            << "; wrote " << dir.string() << "/{sweep.json,trials.csv,summary.csv,summary.md"
+            << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
+}
+
+void setup_sweep(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "Figure 2 reproduction: trials of algorithms x time steps, parallel, resumable");
+  cmd->footer(
+      "Writes DIR/sweep.json (the full configuration), DIR/trials.csv (one row per finished "
+      "trial), DIR/summary.csv and DIR/summary.md (per algo and dt: success rate, mean, median, "
+      "p10, p90 epochs to success over successful trials) and DIR/fig2.png. Trial seeds derive "
+      "from --seed, algo, dt and trial index only, so results do not depend on --threads. An "
+      "existing sweep in DIR is continued with --resume (flags left out come from its "
+      "sweep.json; --trials may grow) and refused without it. See "
+      "docs/sweep.md.");
+  auto args = std::make_shared<SweepArgs>();
+  cmd->add_option("--algos", args->algos, "Comma-separated algorithm presets")
+      ->capture_default_str();
+  cmd->add_option("--dts", args->dts, "Comma-separated time steps [s]")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "Trials per algorithm and time step")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Root seed of every trial seed")->capture_default_str();
+  cmd->add_option("--max-epochs", args->max_epochs, "Epochs before a trial counts as stuck")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (default: hardware concurrency)");
+  cmd->add_option("--out", args->out, "Output directory DIR (created if missing)")
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume,
+                "Continue the sweep in DIR, skipping finished trials; flags left out are taken "
+                "from DIR/sweep.json");
+  cmd->add_option("--set", args->sets,
+                  "KEY=VALUE applied to every algorithm after its preset (repeatable)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->callback([args, cmd]() {
+    run_sweep_command(*args, [cmd](const char* flag) { return cmd->count(flag) > 0; });
+  });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("sweep", 40, setup_sweep)
+
+}  // namespace cac::app
