@@ -1,17 +1,27 @@
 // `cac render`: frames (PNG), episode.csv and optionally an MP4 of a cart-pole episode.
-// The episode comes from --trajectory (a CSV) today; --policy will roll out a trained agent
-// once the task exists. Both paths end in render_samples(), which takes the trajectory.
+// The episode comes from --policy (a trained agent rolled out on the cart-pole task, exploration
+// off) or from --trajectory (a CSV). Both paths end in render_samples(), which takes the trajectory.
+#include <algorithm>
 #include <iostream>
+#include <span>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
 #include "apps/cli_util.h"
 #include "apps/commands.h"
+#include "core/agent.h"
 #include "core/error.h"
+#include "core/fileio.h"
+#include "core/params.h"
 #include "render/episode.h"
 #include "render/trajectory_csv.h"
 #include "sim/cartpole_types.h"
+#include "tasks/cartpole_task.h"
 
 namespace cac::app {
 
@@ -27,6 +37,7 @@ struct RenderArgs {
   std::string height = "480";
   std::string seed = "1";
   std::string video;
+  std::string config;
   std::string msaa = "4";
   std::string camera = "follow";
   std::string caption;
@@ -112,15 +123,93 @@ void render_samples(const std::vector<render::FrameInfo>& samples,
   }
 }
 
+// The task the policy was trained on: the "task" tree of --config, else of the config.json that
+// `cac train` wrote next to the policy, else the defaults.
+tasks::CartPoleTaskParams policy_task_params(const RenderArgs& a) {
+  namespace fs = std::filesystem;
+  fs::path cfg_file = a.config;
+  if (cfg_file.empty()) {
+    const fs::path beside = fs::path(a.policy).parent_path() / "config.json";
+    if (fs::exists(beside)) cfg_file = beside;
+  }
+  tasks::CartPoleTaskParams task;
+  if (cfg_file.empty()) return task;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(cfg_file));
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError("--config: " + cfg_file.string() + " is not valid JSON");
+  }
+  if (!j.is_object() || !j.contains("task")) {
+    throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
+  }
+  try {
+    params_from_json(task, j["task"]);
+    task.validate();
+  } catch (const UsageError& e) {
+    throw UsageError("--config: " + cfg_file.string() + ": " + e.what());
+  }
+  return task;
+}
+
+// Rolls the saved agent out for plan.episode.seconds without exploration noise (the actor does
+// not learn then), from the start state the task draws with plan.seed. Stops early at a failure.
+std::vector<render::FrameInfo> roll_out_policy(const std::string& policy_file,
+                                               tasks::CartPoleTaskParams task,
+                                               const RenderPlan& plan) {
+  std::unique_ptr<core::Agent> agent = core::load_agent(policy_file);
+  if (agent->observation_dim() != task.observation_dim()) {
+    throw UsageError("--policy: " + policy_file + " observes " +
+                     std::to_string(agent->observation_dim()) + " values, the task gives " +
+                     std::to_string(task.observation_dim()) + " (give the training --config)");
+  }
+  const nlohmann::json saved = nlohmann::json::parse(read_file(policy_file));
+  const double dt = saved.value("dt", 0.01);
+  if (!(dt > 0.0)) throw UsageError("--policy: " + policy_file + " has no valid dt");
+  task.success_s = plan.episode.seconds;  // render the whole requested duration
+  tasks::CartPoleTask env(task, dt);
+  agent->set_exploration(false);
+  agent->begin_episode();
+
+  std::vector<render::FrameInfo> samples;
+  std::span<const double> obs = env.reset(static_cast<std::uint64_t>(plan.seed));
+  double reward = 0.0;
+  double action = 0.0;
+  const auto record = [&](double t) {
+    render::FrameInfo f;
+    f.t = t;
+    f.state = env.state();
+    f.value = agent->value();
+    f.action = task.a_max * std::clamp(action, -1.0, 1.0);
+    samples.push_back(f);
+  };
+  for (long long k = 0;; ++k) {
+    agent->act(obs, reward, std::span<double>(&action, 1));
+    record(static_cast<double>(k) * dt);
+    const tasks::StepResult r = env.step(std::span<const double>(&action, 1));
+    if (r.terminated || r.truncated) {
+      agent->end_episode(r.observation, r.reward, r.terminated ? core::EpisodeEnd::Terminated
+                                                              : core::EpisodeEnd::Truncated);
+      action = 0.0;
+      record(static_cast<double>(k + 1) * dt);
+      break;
+    }
+    obs = r.observation;
+    reward = r.reward;
+  }
+  return samples;
+}
+
 void run(const RenderArgs& a) {
   const RenderPlan plan = make_plan(a);
   if (a.policy.empty() == a.trajectory.empty()) {
     throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
   }
   if (!a.policy.empty()) {
-    // Wiring point for the lead: load the policy, roll out plan.episode.seconds with
-    // plan.seed, collect FrameInfo per step (t, state, value, action), call render_samples().
-    throw UsageError("--policy: rendering a policy needs the cart-pole task (not built yet)");
+    const tasks::CartPoleTaskParams task = policy_task_params(a);
+    const std::vector<render::FrameInfo> samples = roll_out_policy(a.policy, task, plan);
+    render_samples(samples, task.physics, plan);
+    return;
   }
   const std::vector<render::FrameInfo> samples = render::read_trajectory_csv(a.trajectory);
   render_samples(samples, sim::CartPoleParams{}, plan);
@@ -153,6 +242,9 @@ void setup_render(CLI::App& app) {
   cmd->add_option("--height", args->height, "Image height [px]")
       ->type_name("PX")
       ->capture_default_str();
+  cmd->add_option("--config", args->config,
+                  "Training config.json whose \"task\" the policy is rolled out on "
+                  "(default: config.json beside the policy)");
   cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")
       ->type_name("INT")
       ->capture_default_str();
