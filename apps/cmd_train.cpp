@@ -44,6 +44,7 @@ struct TrainArgs {
   std::vector<std::string> sets;
   std::string out = "out/train";
   bool quiet = false;
+  bool list_params = false;
   CLI::Option* algo_opt = nullptr;
   CLI::Option* dt_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
@@ -192,8 +193,24 @@ std::string curve_script(const fs::path& csv, const RunSpec& r, const tasks::Tri
   return os.str();
 }
 
+// Every --set key with its effective value and its documentation, one per line.
+void print_params(const RunSpec& r) {
+  tasks::TrainConfig cfg = r.cfg;
+  const nlohmann::json values = params_to_json(cfg);
+  for (const auto& [key, doc] : param_keys(cfg)) {
+    std::string path = "/" + key;
+    std::replace(path.begin(), path.end(), '.', '/');
+    const nlohmann::json::json_pointer ptr(path);
+    std::cout << key << " = " << values.at(ptr).dump() << "  # " << doc << "\n";
+  }
+}
+
 void run_train(const TrainArgs& a) {
   const RunSpec r = resolve(a);
+  if (a.list_params) {
+    print_params(r);
+    return;
+  }
   const fs::path out(a.out);
   ensure_directory(out);
   // Written first, so that even a diverged run leaves what is needed to reproduce it.
@@ -282,6 +299,8 @@ void setup_train(CLI::App& app) {
                   "override one parameter, KEY=VALUE (e.g. agent.actor.noise_std=0.05)");
   sub->add_option("--out", args->out, "output directory (default out/train)");
   sub->add_flag("--quiet", args->quiet, "no progress or summary output");
+  sub->add_flag("--list-params", args->list_params,
+                "print every --set key with its effective value and units, then exit");
   sub->callback([args]() { run_train(*args); });
 }
 

@@ -70,3 +70,8 @@ cac_train_bad(config_bad_dt "--config.*dt" --config ${TRAIN_DIR}/bad_dt.json)
 add_test(NAME cli.train.diverged
          COMMAND bash ${CAC_EXPECT} 1 "diverged at epoch [0-9]+, step [0-9]+"
                  -- ${T} --max-epochs 50 --set agent.critic_step_coef=1e6)
+
+# --list-params prints every key with its effective value (after --set) and exits 0.
+add_test(NAME cli.train.list_params
+         COMMAND bash -c "$0 train --list-params --set task.a_max=7 | grep -q '^task.a_max = 7.0  # '"
+                 ${CAC_BIN})
