@@ -13,9 +13,10 @@ namespace {
 
 // Tuned values (seeds 1-20, confirmed on 101-120; docs/results-train.md has the table).
 // CAC: a longer actor trace and a larger actor step than the prototype's 0.95 / 1 halved the
-// median epochs and removed most of its thousand-epoch tail; the critic step stays at the
-// prototype's 1e-2: 2e-2 produced stuck trials and 3e-2, though fastest, let the readout
-// diverge in 5-10% of trials. PG: its own best step is 3 with the prototype's 0.95 trace.
+// median epochs (seeds 1-20, dt 0.01: 21.5 -> 9.5) and shortened the thousand-epoch tail
+// (p90 3516 -> 1150); the critic step stays at the prototype's 1e-2: 2e-2 produced stuck
+// trials and 3e-2, though fastest, let the readout diverge in 5-10% of trials. PG: its own
+// best step is 3 with the prototype's 0.95 trace.
 constexpr double kCacActorStep = 2.0;
 constexpr double kCacActorTraceDecay = 0.99;
 constexpr double kPgActorStep = 3.0;
