@@ -208,7 +208,10 @@ void run(const RenderArgs& a) {
   if (!a.policy.empty()) {
     const tasks::CartPoleTaskParams task = policy_task_params(a);
     const std::vector<render::FrameInfo> samples = roll_out_policy(a.policy, task, plan);
-    render_samples(samples, task.physics, plan);
+    RenderPlan policy_plan = plan;
+    policy_plan.episode.action_label = "A";  // the task actuates the cart's acceleration
+    policy_plan.episode.action_max = task.a_max;
+    render_samples(samples, task.physics, policy_plan);
     return;
   }
   const std::vector<render::FrameInfo> samples = render::read_trajectory_csv(a.trajectory);

@@ -28,6 +28,7 @@ struct EpisodeOptions {
   double action_max = 10.0;                    // [N] |action| that fills the overlay's bar
   double trace_seconds = 4.0;                  // [s] of V history in the overlay's trace
   std::string caption;                         // optional top-right label
+  std::string action_label = "F";              // "F" force [N] or "A" acceleration [m/s^2]
   std::optional<std::filesystem::path> video;  // MP4 to encode, if any
   VideoOptions video_options;
 };

@@ -41,6 +41,7 @@ struct SceneContext {
   double value_max = 1.0;
   double action_max = 10.0;  // |action| that fills the action bar [N]
   std::string caption;       // optional top-right label, e.g. "CAC DT 0.01"
+  std::string action_label = "F";  // "F" force [N] or "A" cart acceleration [m/s^2]
 };
 
 class Renderer {

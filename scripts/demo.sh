@@ -1,11 +1,34 @@
 #!/usr/bin/env bash
-# The README's demo command: install what is missing, build, run the main job.
+# The README's demo command: install what is missing, build, then the main job — train CAC on
+# the Bullet cart-pole (dt 0.01, seed 1) and render the learned policy's episode to an MP4.
+# Environment: CAC_DEMO_OUT (default out/demo), CAC_BUILD_DIR (default build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 BUILD_DIR=${CAC_BUILD_DIR:-build}
+CAC="$BUILD_DIR/apps/cac"
 OUT=${CAC_DEMO_OUT:-out/demo}
 mkdir -p "$OUT"
-"$BUILD_DIR/apps/cac" validate --out "$OUT"
-echo "demo: results in $OUT"
+
+echo "demo: physics validation (Bullet against closed forms)"
+"$CAC" validate --out "$OUT/validate" | tail -n 3
+
+echo "demo: training CAC on the cart-pole (dt 0.01 s, seed 1)"
+"$CAC" train --algo cac --dt 0.01 --seed 1 --out "$OUT/train"
+grep -E '"(success|epochs_to_success|wall_s)"' "$OUT/train/result.json" | tr -d ' ,' | sed 's/^/demo:   /'
+
+echo "demo: rendering 10 s of the learned policy (exploration off)"
+"$CAC" render --policy "$OUT/train/policy.json" --out "$OUT/frames" --seconds 10 --fps 50 \
+  --video "$OUT/episode.mp4" --caption "CAC DT 0.01 SEED 1"
+cp "$OUT/train/learning_curve.png" "$OUT/learning_curve.png" 2>/dev/null || true
+
+cat <<EOT
+demo: done. Results in $OUT/:
+  episode.mp4          the learned policy balancing the pole (10 s, 50 fps)
+  frames/              its PNG frames and episode.csv (t, state, action per frame)
+  learning_curve.png   balance time per epoch during training
+  train/               result.json, epochs.csv, policy.json, config.json (reproduce with:
+                       $CAC train --config $OUT/train/config.json --out DIR)
+  validate/            validation.csv of the physics checks
+EOT
