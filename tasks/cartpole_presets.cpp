@@ -1,5 +1,5 @@
 // Named algorithm presets for the cart-pole: the tuned defaults of CAC and PG and the ablations
-// of spec §5. Values and the reasons for them are in docs/results-train.md.
+// of spec §5. Values and the reasons for them are in docs/tuning.md.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,7 +11,7 @@ namespace cac::tasks {
 
 namespace {
 
-// Tuned values (seeds 1-20, confirmed on 101-120; docs/results-train.md has the table).
+// Tuned values (seeds 1-20, confirmed on 101-120; docs/tuning.md has the table).
 // CAC: a longer actor trace and a larger actor step than the prototype's 0.95 / 1 halved the
 // median epochs (seeds 1-20, dt 0.01: 21.5 -> 9.5) and shortened the thousand-epoch tail
 // (p90 3516 -> 1150); the critic step stays at the prototype's 1e-2: 2e-2 produced stuck

@@ -25,7 +25,7 @@ struct CueExperimentParams {
   core::TdLambdaParams tdlambda;
 
   // The reference parameters (spec §2: 4 inputs, H = 7, output step 1e-3, init ±0.003, bias input
-  // 1e-4, gamma 0.98) with two tuned changes, measured in docs/results-fig3.md:
+  // 1e-4, gamma 0.98) with two tuned changes, measured in docs/results.md (Figure 3):
   //  - hidden step 5e-5 instead of the reference 3e-6, which is too slow for "late cue-1 response
   //    > predicted-reward response" within 400 trials (3e-5 only just gets there; 1e-4 and more
   //    saturate the cue-1 response by trial 100; 1e-3 diverges);
