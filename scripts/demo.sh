@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh
+CAC_TARGET=cac scripts/build.sh
 BUILD_DIR=${CAC_BUILD_DIR:-build}
 CAC="$BUILD_DIR/apps/cac"
 OUT=${CAC_DEMO_OUT:-out/demo}
