@@ -157,7 +157,12 @@ tasks::CartPoleTaskParams policy_task_params(const RenderArgs& a) {
 std::vector<render::FrameInfo> roll_out_policy(const std::string& policy_file,
                                                tasks::CartPoleTaskParams task,
                                                const RenderPlan& plan) {
-  std::unique_ptr<core::Agent> agent = core::load_agent(policy_file);
+  std::unique_ptr<core::Agent> agent;
+  try {
+    agent = core::load_agent(policy_file);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--policy: ") + e.what());
+  }
   if (agent->observation_dim() != task.observation_dim()) {
     throw UsageError("--policy: " + policy_file + " observes " +
                      std::to_string(agent->observation_dim()) + " values, the task gives " +

@@ -23,7 +23,13 @@ add_test(NAME cli.render.seconds_negative COMMAND bash ${CAC_EXPECT} 2 "--second
 add_test(NAME cli.render.trajectory_missing COMMAND bash ${CAC_EXPECT} 2 "no_such_traj\\.csv" -- ${CAC_BIN} render --trajectory no_such_traj.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.trajectory_missing_column COMMAND bash ${CAC_EXPECT} 2 "render_traj_missing_column\\.csv.*theta_dot" -- ${CAC_BIN} render --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj_missing_column.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.trajectory_malformed COMMAND bash ${CAC_EXPECT} 2 "render_traj_malformed\\.csv.*line 3.*x_dot" -- ${CAC_BIN} render --trajectory ${CMAKE_CURRENT_SOURCE_DIR}/data/render_traj_malformed.csv --out ${CAC_RENDER_BAD_OUT} --quiet)
-add_test(NAME cli.render.policy_not_yet COMMAND bash ${CAC_EXPECT} 2 "--policy" -- ${CAC_BIN} render --policy p.json --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.policy_missing COMMAND bash ${CAC_EXPECT} 2 "--policy.*p.json" -- ${CAC_BIN} render --policy p.json --out ${CAC_RENDER_BAD_OUT} --quiet)
+add_test(NAME cli.render.policy_not_an_agent COMMAND bash ${CAC_EXPECT} 2 "--policy.*render_traj.csv" -- ${CAC_BIN} render --policy ${CAC_RENDER_TRAJ} --out ${CAC_RENDER_BAD_OUT} --quiet)
+# A trained policy (shipped in tests/data) rolled out and rendered: frames and episode.csv.
+add_test(NAME cli.render.policy_smoke
+         COMMAND ${CAC_BIN} render --policy ${CAC_TEST_DATA_DIR}/cartpole_policy.json
+                 --out ${CMAKE_BINARY_DIR}/test_out/render_policy --seconds 0.2 --fps 25
+                 --width 160 --height 120 --msaa 0 --quiet)
 add_test(NAME cli.render.policy_and_trajectory COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --policy p.json --trajectory ${CAC_RENDER_TRAJ} --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.no_input COMMAND bash ${CAC_EXPECT} 2 "policy|trajectory" -- ${CAC_BIN} render --out ${CAC_RENDER_BAD_OUT} --quiet)
 add_test(NAME cli.render.out_missing COMMAND bash ${CAC_EXPECT} 2 "--out" -- ${CAC_BIN} render --trajectory ${CAC_RENDER_TRAJ})
