@@ -54,6 +54,10 @@ void AgentConfig::validate() const {
     throw UsageError("critic_step_dt_ref: must be finite and > 0 [s], got " +
                      std::to_string(critic_step_dt_ref));
   }
+  if (!std::isfinite(critic_readout_step_ratio) || critic_readout_step_ratio < 0.0) {
+    throw UsageError("critic_readout_step_ratio: must be finite and >= 0, got " +
+                     std::to_string(critic_readout_step_ratio));
+  }
   if (!std::isfinite(pg_baseline_rate) || pg_baseline_rate < 0.0 || pg_baseline_rate > 1.0) {
     throw UsageError("pg_baseline_rate: must be in [0, 1], got " +
                      std::to_string(pg_baseline_rate));
@@ -71,7 +75,7 @@ CascadeCriticParams effective_critic_params(const AgentConfig& cfg, double dt) {
   if (cfg.critic_step_rule == "dt-scaled") {
     const double eps = cfg.critic_step_coef * (1.0 - p.gamma) * (dt / cfg.critic_step_dt_ref);
     p.hidden_step = eps;
-    p.output_step = eps;
+    p.output_step = cfg.critic_readout_step_ratio * eps;
   }
   p.validate("critic.");
   return p;

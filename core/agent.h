@@ -62,6 +62,9 @@ struct AgentConfig {
   std::string critic_step_rule = "dt-scaled";
   double critic_step_coef = 1e-2;    // [1] coefficient of the dt-scaled rule
   double critic_step_dt_ref = 0.01;  // [s] control period at which the coefficient was tuned
+  // Under the dt-scaled rule the readout (and the linear critic) gets
+  // critic_readout_step_ratio * eps, the hidden units eps. 1 = the same step for both.
+  double critic_readout_step_ratio = 1.0;
   double pg_baseline_rate = 1e-3;    // beta per step of the PG EWMA baseline; 0 = no baseline
   ActorParams actor;
   CascadeCriticParams critic = cartpole_critic_defaults();  // gamma ignored: derived from tau_c
@@ -80,6 +83,8 @@ struct AgentConfig {
     v("critic_step_coef", critic_step_coef, "coefficient of the dt-scaled critic step rule [1]");
     v("critic_step_dt_ref", critic_step_dt_ref,
       "reference control period of the dt-scaled rule [s]");
+    v("critic_readout_step_ratio", critic_readout_step_ratio,
+      "dt-scaled rule: readout step = ratio * hidden step (1 = equal) [1]");
     v("pg_baseline_rate", pg_baseline_rate,
       "pg: rate beta of the EWMA reward baseline, 0 = no baseline [per step]");
     v.nested("actor", actor);

@@ -36,6 +36,10 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
           "must be finite and >= 0, got " + std::to_string(hidden_init_range));
   require(std::isfinite(bias_input), prefix, "bias_input", "must be finite");
   require(std::isfinite(readout_bias), prefix, "readout_bias", "must be finite");
+  require(finite_nonneg(tail_gain_max), prefix, "tail_gain_max",
+          "must be finite and >= 0 (0 = unbounded), got " + std::to_string(tail_gain_max));
+  require(finite_nonneg(readout_gain_max), prefix, "readout_gain_max",
+          "must be finite and >= 0 (0 = off), got " + std::to_string(readout_gain_max));
   require(std::isfinite(readout_init_first), prefix, "readout_init_first", "must be finite");
   try {
     parse_activation(activation);
@@ -69,6 +73,7 @@ CascadeCritic::CascadeCritic(const CascadeCriticParams& p, int n_inputs, Rng& rn
   e2h_ = RowMatrix::Zero(hu, nb);
   e1o_ = Eigen::VectorXd::Zero(hu + 1);
   e2o_ = Eigen::VectorXd::Zero(hu + 1);
+  ph_ = Eigen::VectorXd::Zero(hu);
   xb_ = Eigen::VectorXd::Zero(nb);
   xb_[n_inputs] = p_.bias_input;
   h_ = Eigen::VectorXd::Zero(hu);
@@ -108,14 +113,27 @@ double CascadeCritic::step(std::span<const double> x, double reward) {
   }
   v_ = w_.dot(hb_);
   // Traces after the forward pass: e1 += y dy/dtheta, e2 += dy/dtheta (eqs. 2-3).
+  const double xb2 = xb_.squaredNorm();
   for (Eigen::Index k = 0; k < u_.rows(); ++k) {
     const double d = dh_[k];
     const double yd = h_[k] * d;
     e1h_.row(k) = g * e1h_.row(k) + yd * xb_.transpose();
     e2h_.row(k) = g * e2h_.row(k) + d * xb_.transpose();
+    ph_[k] = g * ph_[k] + d * d * xb2;
   }
-  e1o_ = g * e1o_ + v_ * hb_;
-  e2o_ = g * e2o_ + hb_;
+  const double f2 = hb_.squaredNorm();
+  po_ = g * po_ + f2;
+  if (p_.readout_gain_max > 0.0) {
+    // NLMS weight of this sample from the power up to and including it.
+    const double omega = 1.0 / (1.0 + eps_o_ * po_ / ((1.0 - g) * p_.readout_gain_max));
+    e1o_ = g * e1o_ + (omega * v_) * hb_;
+    e2o_ = g * e2o_ + omega * hb_;
+    pwo_ = g * pwo_ + omega * f2;
+  } else {
+    e1o_ = g * e1o_ + v_ * hb_;
+    e2o_ = g * e2o_ + hb_;
+    pwo_ = po_;
+  }
   return v_;
 }
 
@@ -125,13 +143,23 @@ void CascadeCritic::terminate(double reward) {
   // unit's output there is 0 (V(T) = 0), so each residual is 0 too. The later updates
   // -eps*gamma^n*e1 (n >= 1, traces decaying, no new terms) sum to -eps*gamma/(1-gamma)*e1.
   // Ridge is not applied over the tail: infinitely many decays would zero the weights.
+  // With tail_gain_max > 0 each unit's tail is scaled so that its gain on the predictions in
+  // its trace, at most eps*gamma/(1-gamma)*P, does not exceed tail_gain_max (docs/critic-study.md).
   const double tail = p_.terminal_tail ? p_.gamma / (1.0 - p_.gamma) : 0.0;
-  u_ -= (eps_h_ * tail) * e1h_;
-  w_ -= (eps_o_ * tail) * e1o_;
+  for (Eigen::Index k = 0; k < u_.rows(); ++k) {
+    u_.row(k) -= (eps_h_ * tail * tail_scale(eps_h_, ph_[k])) * e1h_.row(k);
+  }
+  w_ -= (eps_o_ * tail * tail_scale(eps_o_, pwo_)) * e1o_;
   clear_traces();
   h_.setZero();
   hb_.head(h_.size()).setZero();
   v_ = 0.0;
+}
+
+double CascadeCritic::tail_scale(double eps, double power) const {
+  if (p_.tail_gain_max <= 0.0) return 1.0;
+  const double gain = eps * p_.gamma / (1.0 - p_.gamma) * power;
+  return gain > p_.tail_gain_max ? p_.tail_gain_max / gain : 1.0;
 }
 
 void CascadeCritic::truncate() { clear_traces(); }
@@ -141,6 +169,9 @@ void CascadeCritic::clear_traces() {
   e2h_.setZero();
   e1o_.setZero();
   e2o_.setZero();
+  ph_.setZero();
+  po_ = 0.0;
+  pwo_ = 0.0;
 }
 
 double CascadeCritic::predict(std::span<const double> x) const {
@@ -165,7 +196,8 @@ void CascadeCritic::set_step_sizes(double hidden_step, double output_step) {
 
 bool CascadeCritic::finite() const {
   return u_.allFinite() && w_.allFinite() && e1h_.allFinite() && e2h_.allFinite() &&
-         e1o_.allFinite() && e2o_.allFinite() && std::isfinite(v_);
+         e1o_.allFinite() && e2o_.allFinite() && ph_.allFinite() && std::isfinite(po_) &&
+         std::isfinite(pwo_) && std::isfinite(v_);
 }
 
 void CascadeCritic::set_hidden_weights(const RowMatrix& u) {
@@ -194,7 +226,10 @@ nlohmann::json CascadeCritic::to_json() const {
        {{"hidden_e1", matrix_to_json(e1h_)},
         {"hidden_e2", matrix_to_json(e2h_)},
         {"readout_e1", vector_to_json(e1o_)},
-        {"readout_e2", vector_to_json(e2o_)}}},
+        {"readout_e2", vector_to_json(e2o_)},
+        {"hidden_power", vector_to_json(ph_)},
+        {"readout_power", po_},
+        {"readout_weighted_power", pwo_}}},
       {"last", {{"inputs", vector_to_json(xb_)}, {"hidden", vector_to_json(h_)}, {"value", v_}}}};
 }
 
@@ -211,12 +246,21 @@ void CascadeCritic::from_json(const nlohmann::json& j) {
   RowMatrix e2h = e1h;
   Eigen::VectorXd e1o = Eigen::VectorXd::Zero(w_.size());
   Eigen::VectorXd e2o = e1o;
+  Eigen::VectorXd ph = Eigen::VectorXd::Zero(ph_.size());
+  double po = 0.0;
+  double pwo = 0.0;
   if (j.contains("traces")) {  // optional: without them the critic resumes at an episode start
     const auto& t = j["traces"];
     matrix_from_json(t, "hidden_e1", e1h);
     matrix_from_json(t, "hidden_e2", e2h);
     vector_from_json(t, "readout_e1", e1o);
     vector_from_json(t, "readout_e2", e2o);
+    // The power traces came later; files without them load with P = 0 (used by
+    // tail_gain_max only).
+    if (t.contains("hidden_power")) vector_from_json(t, "hidden_power", ph);
+    if (t.contains("readout_power")) po = number_from_json(t, "readout_power");
+    pwo = po;
+    if (t.contains("readout_weighted_power")) pwo = number_from_json(t, "readout_weighted_power");
   }
   Eigen::VectorXd xb = xb_;
   Eigen::VectorXd h = Eigen::VectorXd::Zero(h_.size());
@@ -235,6 +279,9 @@ void CascadeCritic::from_json(const nlohmann::json& j) {
   e2h_ = e2h;
   e1o_ = e1o;
   e2o_ = e2o;
+  ph_ = ph;
+  po_ = po;
+  pwo_ = pwo;
   xb_ = xb;
   h_ = h;
   hb_.head(h_.size()) = h_;

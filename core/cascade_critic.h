@@ -32,6 +32,22 @@ struct CascadeCriticParams {
   std::string activation = "rational-tanh";
   bool reward_units = false;  // train toward r/(1-gamma): V in reward units
   bool terminal_tail = true;  // apply the absorbing zero-reward tail at terminal steps
+  // Bound on the gain of the terminal tail (docs/critic-study.md). 0 = unbounded: the
+  // first-order tail theta -= eps*gamma/(1-gamma)*e1 (the reference behaviour). > 0: each
+  // unit's tail is scaled by min(1, tail_gain_max / g), g = eps*gamma/(1-gamma)*P, where
+  // P = sum_i gamma^(T-i) |dy_i/dtheta|^2 is the unit's trace-weighted input power (one scalar
+  // trace per unit). g bounds the tail's gain on the predictions in the trace, so with
+  // tail_gain_max <= 1 the tail never overshoots (never flips the sign of) them, and with
+  // <= 2 it is a contraction, for any step size.
+  double tail_gain_max = 0.0;
+  // NLMS-like normalization of the readout (docs/critic-study.md). 0 = off (the reference
+  // behaviour). > 0: the sample of step t enters the readout's traces with weight
+  // 1 / (1 + eps_o P(t) / ((1-gamma) readout_gain_max)), P(t) = sum_{i<=t} gamma^(t-i)
+  // |[h(i), b]|^2 its trace-weighted input power. The readout's in-flight gain
+  // kappa = eps_o P / (1-gamma) (how far the pending updates of one trace window move V,
+  // relative to its error) becomes kappa / (1 + kappa / readout_gain_max) < readout_gain_max.
+  // A per-sample weight that depends on the past only: same fixed point.
+  double readout_gain_max = 0.0;
 
   // Throws cac::UsageError naming the first bad field as prefix + name.
   void validate(std::string_view prefix = "") const;
@@ -51,6 +67,12 @@ struct CascadeCriticParams {
     v("reward_units", reward_units, "train toward r/(1-gamma) so V is in reward units [bool]");
     v("terminal_tail", terminal_tail,
       "at a terminal step apply the zero-reward tail theta -= eps*gamma/(1-gamma)*e1 [bool]");
+    v("tail_gain_max", tail_gain_max,
+      "bound on the terminal tail's gain eps*gamma/(1-gamma)*P per unit (P: trace-weighted "
+      "input power); 0 = unbounded first-order tail, 1 = never overshoots [1]");
+    v("readout_gain_max", readout_gain_max,
+      "NLMS normalization of the readout: bound on its in-flight gain eps_o*P/(1-gamma); "
+      "0 = off [1]");
   }
 };
 
@@ -89,6 +111,14 @@ class CascadeCritic final : public Critic {
   const RowMatrix& hidden_trace2() const { return e2h_; }
   const Eigen::VectorXd& readout_trace1() const { return e1o_; }
   const Eigen::VectorXd& readout_trace2() const { return e2o_; }
+  // Trace-weighted input power sum_i gamma^(t-i) |dy_i/dtheta|^2 of each hidden unit and of
+  // the readout (maintained always; used by tail_gain_max).
+  const Eigen::VectorXd& hidden_power() const { return ph_; }
+  double readout_power() const { return po_; }
+  // The readout's power weighted as its traces are (= readout_power() without normalization).
+  double readout_weighted_power() const { return pwo_; }
+  // The factor the tail of a unit with step eps and power P is scaled by (1 when unbounded).
+  double tail_scale(double eps, double power) const;
   void set_hidden_weights(const RowMatrix& u);
   void set_readout_weights(const Eigen::VectorXd& w);
 
@@ -108,6 +138,9 @@ class CascadeCritic final : public Critic {
   Eigen::VectorXd w_;  // H+1 readout weights
   Eigen::VectorXd e1o_;
   Eigen::VectorXd e2o_;
+  Eigen::VectorXd ph_;  // per hidden unit: sum gamma^(t-i) |dh_k(i)/du_k|^2
+  double po_ = 0.0;     // readout: sum gamma^(t-i) |[h(i), b]|^2
+  double pwo_ = 0.0;    // readout: sum gamma^(t-i) omega_i |[h(i), b]|^2 (omega: NLMS weight)
   // Buffers of the last forward, preallocated so step() never allocates.
   Eigen::VectorXd xb_;  // [x, bias_input]
   Eigen::VectorXd h_;   // h_k = phi(u_k . xb)

@@ -36,13 +36,20 @@ double LinearCritic::step(std::span<const double> x, double reward) {
   v_ = w_.dot(xb_);
   e1_ = p_.gamma * e1_ + v_ * xb_;
   e2_ = p_.gamma * e2_ + xb_;
+  power_ = p_.gamma * power_ + xb_.squaredNorm();
   return v_;
 }
 
 void LinearCritic::terminate(double reward) {
   learn(reward);
-  // Absorbing zero-reward tail, as in CascadeCritic::terminate.
-  if (p_.terminal_tail) w_ -= (eps_ * p_.gamma / (1.0 - p_.gamma)) * e1_;
+  // Absorbing zero-reward tail, as in CascadeCritic::terminate (bounded by tail_gain_max).
+  if (p_.terminal_tail) {
+    const double a = eps_ * p_.gamma / (1.0 - p_.gamma);
+    const double gain = a * power_;
+    const double scale =
+        (p_.tail_gain_max > 0.0 && gain > p_.tail_gain_max) ? p_.tail_gain_max / gain : 1.0;
+    w_ -= (a * scale) * e1_;
+  }
   truncate();
   v_ = 0.0;
 }
@@ -50,6 +57,7 @@ void LinearCritic::terminate(double reward) {
 void LinearCritic::truncate() {
   e1_.setZero();
   e2_.setZero();
+  power_ = 0.0;
 }
 
 double LinearCritic::predict(std::span<const double> x) const {
@@ -70,7 +78,8 @@ void LinearCritic::set_step_sizes(double /*hidden_step*/, double output_step) {
 }
 
 bool LinearCritic::finite() const {
-  return w_.allFinite() && e1_.allFinite() && e2_.allFinite() && std::isfinite(v_);
+  return w_.allFinite() && e1_.allFinite() && e2_.allFinite() && std::isfinite(power_) &&
+         std::isfinite(v_);
 }
 
 void LinearCritic::set_weights(const Eigen::VectorXd& w) {
@@ -84,7 +93,8 @@ nlohmann::json LinearCritic::to_json() const {
           {"n_inputs", n_inputs_},
           {"output_step", eps_},
           {"weights", vector_to_json(w_)},
-          {"traces", {{"e1", vector_to_json(e1_)}, {"e2", vector_to_json(e2_)}}},
+          {"traces",
+           {{"e1", vector_to_json(e1_)}, {"e2", vector_to_json(e2_)}, {"power", power_}}},
           {"last", {{"inputs", vector_to_json(xb_)}, {"value", v_}}}};
 }
 
@@ -95,9 +105,11 @@ void LinearCritic::from_json(const nlohmann::json& j) {
   vector_from_json(j, "weights", w);
   Eigen::VectorXd e1 = Eigen::VectorXd::Zero(w_.size());
   Eigen::VectorXd e2 = e1;
+  double power = 0.0;
   if (j.contains("traces")) {
     vector_from_json(j["traces"], "e1", e1);
     vector_from_json(j["traces"], "e2", e2);
+    if (j["traces"].contains("power")) power = number_from_json(j["traces"], "power");
   }
   Eigen::VectorXd xb = xb_;
   double v = 0.0;
@@ -109,6 +121,7 @@ void LinearCritic::from_json(const nlohmann::json& j) {
   w_ = w;
   e1_ = e1;
   e2_ = e2;
+  power_ = power;
   xb_ = xb;
   v_ = v;
 }

@@ -1,6 +1,6 @@
 // One linear unit on [x, bias_input] trained by the supervised-trace rule: the "linear critic
 // on raw inputs" ablation. Uses CascadeCriticParams' gamma, output_step, ridge, bias_input and
-// reward_units; its weights start at 0.
+// reward_units, terminal_tail and tail_gain_max; its weights start at 0.
 #pragma once
 
 #include <span>
@@ -36,6 +36,7 @@ class LinearCritic final : public Critic {
   const Eigen::VectorXd& weights() const { return w_; }  // last entry multiplies bias_input
   const Eigen::VectorXd& trace1() const { return e1_; }
   const Eigen::VectorXd& trace2() const { return e2_; }
+  double power() const { return power_; }
   void set_weights(const Eigen::VectorXd& w);
 
  private:
@@ -48,6 +49,7 @@ class LinearCritic final : public Critic {
   Eigen::VectorXd w_;
   Eigen::VectorXd e1_;
   Eigen::VectorXd e2_;
+  double power_ = 0.0;  // sum gamma^(t-i) |xb(i)|^2, for tail_gain_max
   Eigen::VectorXd xb_;  // [x, bias_input], preallocated
   double v_ = 0.0;
 };

@@ -108,7 +108,21 @@ TEST(AgentConfig, DefaultsAreTheCartPolePrototypeValues) {
   EXPECT_EQ(cfg.critic_step_rule, "dt-scaled");
   const auto eff = effective_critic_params(cfg, 0.01);
   EXPECT_DOUBLE_EQ(eff.hidden_step, 1e-2 * (1 - std::exp(-0.02)));
+  EXPECT_EQ(eff.output_step, eff.hidden_step);  // critic_readout_step_ratio = 1
+  EXPECT_EQ(cfg.critic.tail_gain_max, 0.0);     // unbounded first-order tail by default
   cfg.validate();
+}
+
+TEST(AgentConfig, ReadoutStepRatioScalesOnlyTheReadout) {
+  AgentConfig cfg;
+  EXPECT_EQ(cfg.critic_readout_step_ratio, 1.0);
+  apply_setting(cfg, "critic_readout_step_ratio=0.25");
+  const auto eff = effective_critic_params(cfg, 0.02);
+  const double eps = 1e-2 * (1 - std::exp(-0.04)) * 2.0;
+  EXPECT_DOUBLE_EQ(eff.hidden_step, eps);
+  EXPECT_DOUBLE_EQ(eff.output_step, 0.25 * eps);
+  cfg.critic_readout_step_ratio = -1.0;
+  EXPECT_THROW(cfg.validate(), UsageError);
 }
 
 TEST(AgentConfig, SetKeysAndValidationNameTheKey) {

@@ -1,9 +1,12 @@
 // Tests of the neural cascade critic: trace identity (complex-step brute force), cascade
-// residual targets, terminal tail, DP fixed point on an episodic MRP, save/restore, validation.
+// residual targets, terminal tail (and its gain bound), DP fixed point on an episodic MRP,
+// save/restore, validation.
 #include "core/cascade_critic.h"
 
 #include <complex>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include <gtest/gtest.h>
 
@@ -193,6 +196,97 @@ TEST(CascadeCritic, TerminalTailAndTruncation) {
   EXPECT_EQ(twin.hidden_trace2().norm() + twin.readout_trace1().norm(), 0.0);
 }
 
+// tail_gain_max. The readout is frozen during the episode (steps 0), so every stored V_i is
+// the current w0 . f_i and the readout trace is e1 = M w0, M = sum_i gamma^(T-i) f_i f_i^T.
+// The tail alone (terminate minus a probe that only learns r(T)) is then w0 -> (I - a M) w0.
+// Claims: (1) readout_power() = tr M; (2) a tr M = min(g, tail_gain_max), g the unbounded
+// gain eps gamma/(1-gamma) tr M; (3) with tail_gain_max = 1 the eigenvalues of I - a M lie in
+// [0, 1] for every step size: the tail shrinks each eigen-component of the predictions without
+// flipping its sign, so it never overshoots the zero target and never increases the tail loss
+// sum_i gamma^(T-i) (w . f_i)^2; (4) unbounded, a large step does overshoot (eigenvalue < -1).
+TEST(CascadeCritic, BoundedTailNeverOvershootsForAnyStep) {
+  for (double eps : {1e-4, 1e-3, 1e-2, 1e-1, 1.0, 1e2}) {
+    for (double bound : {0.0, 1.0}) {
+      CascadeCriticParams p;
+      p.hidden_units = 3;
+      p.gamma = 0.95;
+      p.hidden_step = 0.0;
+      p.output_step = 0.0;
+      p.hidden_init_range = 1.0;
+      p.bias_input = 1.0;
+      p.activation = "tanh";
+      p.tail_gain_max = bound;
+      Rng rng(11);
+      CascadeCritic critic(p, 2, rng);
+      critic.set_readout_weights((Eigen::VectorXd(4) << 0.7, -0.4, 0.9, 0.3).finished());
+      Eigen::MatrixXd m = Eigen::MatrixXd::Zero(4, 4);
+      Rng xs(12);
+      for (int t = 0; t < 40; ++t) {
+        const double x[2] = {xs.uniform(-1.0, 1.0), xs.uniform(-1.0, 1.0)};
+        critic.step(x, 0.0);
+        Eigen::VectorXd f(4);
+        f << critic.hidden_outputs(), p.readout_bias;
+        m = p.gamma * m + f * f.transpose();
+      }
+      const Eigen::VectorXd w0 = critic.readout_weights();
+      EXPECT_NEAR(critic.readout_power(), m.trace(), 1e-12 * m.trace());
+      EXPECT_LE((critic.readout_trace1() - m * w0).norm(), 1e-12 * (m * w0).norm());
+      critic.set_step_sizes(0.0, eps);
+      CascadeCritic probe = critic;
+      probe.step(std::vector<double>{0.0, 0.0}, -1.0);  // the learn part of terminate(-1)
+      critic.terminate(-1.0);
+      const Eigen::VectorXd tail = critic.readout_weights() - probe.readout_weights();
+      // tail = -a e1 = -a M w0; recover a from it.
+      const double a = -tail.dot(m * w0) / (m * w0).squaredNorm();
+      EXPECT_LE((tail + a * (m * w0)).norm(), 1e-9 * tail.norm() + 1e-300);
+      const double g = eps * p.gamma / (1.0 - p.gamma) * m.trace();
+      const double expected_gain = bound > 0.0 ? std::min(g, bound) : g;
+      EXPECT_NEAR(a * m.trace(), expected_gain, 1e-9 * expected_gain) << "eps " << eps;
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(
+          Eigen::MatrixXd::Identity(4, 4) - a * m);
+      const double lo = es.eigenvalues().minCoeff();
+      const double loss0 = w0.dot(m * w0);
+      const Eigen::VectorXd w1 = w0 + tail;
+      if (bound > 0.0) {
+        EXPECT_GE(lo, -1e-12) << "eps " << eps;
+        EXPECT_LE(es.eigenvalues().maxCoeff(), 1.0 + 1e-12);
+        EXPECT_LE(w1.dot(m * w1), loss0 * (1.0 + 1e-12)) << "eps " << eps;
+      } else if (eps >= 1.0) {
+        EXPECT_LT(lo, -1.0) << "the first-order tail should overshoot at eps " << eps;
+        EXPECT_GT(w1.dot(m * w1), loss0);
+      }
+    }
+  }
+}
+
+// With tail_gain_max = 0 (the default) or a bound that is never reached, the tail is exactly
+// the first-order tail of TerminalTailAndTruncation: bit-identical weights.
+TEST(CascadeCritic, TailBoundOffOrInactiveIsTheFirstOrderTail) {
+  CascadeCriticParams p;
+  p.hidden_units = 3;
+  p.gamma = 0.9;
+  p.hidden_step = 0.01;
+  p.output_step = 0.05;
+  p.hidden_init_range = 0.5;
+  EXPECT_EQ(p.tail_gain_max, 0.0);
+  CascadeCriticParams q = p;
+  q.tail_gain_max = 1e300;
+  Rng r1(3);
+  Rng r2(3);
+  CascadeCritic a(p, 2, r1);
+  CascadeCritic b(q, 2, r2);
+  const double x[2] = {0.5, -0.5};
+  for (int ep = 0; ep < 3; ++ep) {
+    for (int t = 0; t < 7; ++t) {
+      EXPECT_EQ(a.step(x, 0.1 * t), b.step(x, 0.1 * t));
+    }
+    a.terminate(-1.0);
+    b.terminate(-1.0);
+    EXPECT_EQ((a.hidden_weights() - b.hidden_weights()).norm(), 0.0);
+    EXPECT_EQ((a.readout_weights() - b.readout_weights()).norm(), 0.0);
+  }
+}
+
 // On the episodic MRP with one-hot inputs and H = 7 >= 4 states, the readout's span contains
 // every tabular function, so the fixed point of V is exactly the normalized discounted return
 // (1-gamma) W(s) from DP. The constant inputs are 0 here (bias_input, readout_bias): a shared
@@ -205,7 +299,16 @@ TEST(CascadeCritic, TerminalTailAndTruncation) {
 // episode rewards instead of the discounted return).
 TEST(CascadeCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
   const test::Mrp mrp;
-  for (bool tail : {true, false}) {
+  // {terminal_tail, tail_gain_max, readout_gain_max}. The bounded tail and the NLMS readout
+  // must keep the fixed point: the tail bound binds early (gain up to ~7 at the initial steps)
+  // and not once the steps have decayed; the NLMS weights depend on the past only.
+  struct Case {
+    bool tail;
+    double tail_gain_max;
+    double readout_gain_max;
+  };
+  for (const Case c : {Case{true, 0.0, 0.0}, Case{false, 0.0, 0.0}, Case{true, 1.0, 0.0},
+                       Case{true, 1.0, 1.0}, Case{true, 0.0, 1.0}}) {
     CascadeCriticParams p;
     p.gamma = 0.8;
     p.hidden_units = 7;
@@ -213,7 +316,9 @@ TEST(CascadeCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
     p.bias_input = 0.0;
     p.readout_bias = 0.0;
     p.activation = "tanh";
-    p.terminal_tail = tail;
+    p.terminal_tail = c.tail;
+    p.tail_gain_max = c.tail_gain_max;
+    p.readout_gain_max = c.readout_gain_max;
     const double eps_h = 0.01;
     const double eps_o = 0.05;
     p.hidden_step = eps_h;
@@ -225,10 +330,42 @@ TEST(CascadeCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
         rng);
     const Eigen::Vector4d expected = mrp.normalized_return(p.gamma);
     const double err = (v - expected).cwiseAbs().maxCoeff();
-    if (tail) {
-      EXPECT_LT(err, 0.015) << "got " << v.transpose() << " expected " << expected.transpose();
+    if (c.tail) {
+      EXPECT_LT(err, 0.015) << "tail_gain_max " << c.tail_gain_max << " readout_gain_max "
+                            << c.readout_gain_max << ": got " << v.transpose() << " expected "
+                            << expected.transpose();
     } else {
       EXPECT_GT(err, 0.05) << "without the tail the fixed point should be wrong: " << v.transpose();
+    }
+  }
+}
+
+// readout_gain_max (NLMS): with a constant input the readout's in-flight gain
+// kappa = eps_o / (1-gamma) * (weighted power) is kappa0 / (1 + kappa0 / max) < max for every
+// step (kappa0: the unnormalized gain), and -> kappa0 for small steps. The weighted power is
+// also what the tail bound uses.
+TEST(CascadeCritic, NlmsReadoutBoundsTheInFlightGainForAnyStep) {
+  for (double eps : {1e-7, 1e-5, 1e-3, 1e-1, 10.0, 1e3}) {
+    CascadeCriticParams p;
+    p.hidden_units = 3;
+    p.gamma = 0.98;
+    p.hidden_step = 0.0;
+    p.output_step = eps;
+    p.hidden_init_range = 1.0;
+    p.bias_input = 1.0;
+    p.activation = "tanh";
+    p.readout_gain_max = 2.0;
+    Rng rng(4);
+    CascadeCritic critic(p, 2, rng);
+    const double x[2] = {0.3, -0.2};
+    for (int t = 0; t < 2000; ++t) critic.step(x, 0.0);  // steady state of the power traces
+    critic.set_step_sizes(0.0, eps);
+    const double kappa0 = eps / (1.0 - p.gamma) * critic.readout_power();
+    const double kappa = eps / (1.0 - p.gamma) * critic.readout_weighted_power();
+    EXPECT_LT(kappa, p.readout_gain_max) << "eps " << eps;
+    EXPECT_NEAR(kappa, kappa0 / (1.0 + kappa0 / p.readout_gain_max), 1e-9 * kappa) << eps;
+    if (eps <= 1e-7) {
+      EXPECT_NEAR(kappa / kappa0, 1.0, 1e-3);
     }
   }
 }
@@ -308,6 +445,9 @@ TEST(CascadeCritic, ValidationNamesTheField) {
   p = {};
   p.hidden_step = -1.0;
   EXPECT_NE(message(p).find("critic.hidden_step"), std::string::npos);
+  p = {};
+  p.tail_gain_max = -1.0;
+  EXPECT_NE(message(p).find("critic.tail_gain_max"), std::string::npos);
   p = {};
   p.activation = "relu";
   EXPECT_NE(message(p).find("critic.activation"), std::string::npos);
