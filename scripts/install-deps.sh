@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev libbullet-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libpng-dev
   libgtest-dev googletest libbenchmark-dev
-  ffmpeg gnuplot-nox
+  ffmpeg gnuplot-nox fonts-dejavu-core
 )
 
 missing=()
