@@ -11,14 +11,18 @@ rm -rf "$work"; mkdir -p "$work"
 max_ms=1000  # the promise: stopped within a second of the signal
 
 # interrupt SIGNAL CODE WAIT_FOR -- CMD...: starts CMD, waits until the file WAIT_FOR exists
-# (the command is under way), sends SIGNAL and checks the exit code, the time and stderr.
+# (the command is under way) and 0.3 s more, sends SIGNAL and checks the exit code, the time
+# and stderr. With READY_ROWS=N set, it waits instead until the CSV WAIT_FOR has N data rows,
+# and signals at once: a cut at a known point, however fast the machine.
 interrupt() {
   local sig=$1 want=$2 ready=$3; shift 4
   "$@" >"$work/stdout" 2>"$work/stderr" &
   local pid=$!
-  for _ in $(seq 1 6000); do [ -e "$ready" ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.01; done
-  [ -e "$ready" ] || { echo "never got under way ($ready)"; cat "$work/stderr"; return 1; }
-  sleep 0.3
+  local rows=${READY_ROWS:-0}
+  under_way() { [ -e "$ready" ] && [ "$(data_rows "$ready")" -ge "$rows" ]; }
+  for _ in $(seq 1 6000); do under_way && break; kill -0 $pid 2>/dev/null || break; sleep 0.01; done
+  under_way || { echo "never got under way ($ready, $rows rows)"; cat "$work/stderr"; return 1; }
+  [ "$rows" -gt 0 ] || sleep 0.3
   kill -0 $pid 2>/dev/null || { echo "finished before the signal: make the case longer"; return 1; }
   local t0; t0=$(date +%s%N)
   kill "-$sig" $pid
@@ -48,13 +52,18 @@ case $case in
     [ ! -e "$work/train/result.json" ] || { echo "an interrupted trial has no result"; exit 1; }
     no_temps "$work/train" ;;
   sweep)
-    # Three dts, so the sweep still runs 0.3 s after it starts on an idle machine too.
-    long=("${SWEEP_COMMON[@]}" --dts 0.02,0.01,0.005 --trials 8 --max-epochs 200)
+    # Learners that never learn (zero actor step) run every trial to its epoch cap: eight
+    # trials of equal length. The signal comes as the first row is written, so on any machine
+    # six or more trials are still to run: the cut is mid-sweep, and --resume must finish it.
+    long=("${SWEEP_COMMON[@]}" --dts 0.01 --trials 4 --max-epochs 1000
+          --set agent.actor.learning_rate=0)
     "$bin" sweep "${long[@]}" --threads 2 --out "$work/full" >/dev/null || exit 1
-    interrupt TERM 143 "$work/cut/trials.csv" -- \
+    READY_ROWS=1 interrupt TERM 143 "$work/cut/trials.csv" -- \
       "$bin" sweep "${long[@]}" --threads 2 --out "$work/cut" || exit 1
     whole_csv "$work/cut/trials.csv" || exit 1
-    echo "interrupted with $(data_rows "$work/cut/trials.csv") of $(data_rows "$work/full/trials.csv") trials written"
+    cut_rows=$(data_rows "$work/cut/trials.csv"); all_rows=$(data_rows "$work/full/trials.csv")
+    echo "interrupted with $cut_rows of $all_rows trials written"
+    [ "$cut_rows" -lt "$all_rows" ] || { echo "the signal came after the last trial"; exit 1; }
     no_temps "$work/cut" || exit 1
     "$bin" sweep --quiet --threads 2 --out "$work/cut" --resume >/dev/null || exit 1
     same_results "$work/full" "$work/cut" ;;
