@@ -6,7 +6,7 @@
 # (the tables) and the raw data beside it. Needs a Release build in build/ (scripts/build.sh).
 # Knobs (environment): BENCH_OUT (out/bench), BENCH_REPS (5), BENCH_MIN_TIME (0.5 s per
 # repetition), BENCH_SWEEP_TRIALS (20: the paper sweep, 200 trials, ~11 min on 2 threads;
-# smaller is quicker but noisier), BENCH_SKIP_SWEEP=1, BENCH_SKIP_PROFILE=1.
+# smaller is quicker but noisier), BENCH_SKIP_SWEEP=1, BENCH_SKIP_VIDEO=1, BENCH_SKIP_PROFILE=1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${CAC_BUILD_DIR:-build}
@@ -93,10 +93,31 @@ if [ "${BENCH_SKIP_SWEEP:-0}" != 1 ]; then
   fi
 fi
 
+if [ "${BENCH_SKIP_VIDEO:-0}" != 1 ] && command -v ffmpeg >/dev/null; then
+  # The video path: frames and video (the default), video only, and video only without MSAA,
+  # one of each per round so that all three see the same load.
+  log "video of a 10 s episode, $REPS alternating rounds"
+  : >"$OUT/video.txt"
+  for r in $(seq 1 "$REPS"); do
+    for v in "frames+video" "video-only:--no-frames" "video-only-msaa1:--no-frames --msaa 1"; do
+      name=${v%%:*}; extra=""; [ "$name" = "$v" ] || extra=${v#*:}
+      rm -rf "$OUT/video"; t0=$(now)
+      # shellcheck disable=SC2086
+      "$B/apps/cac" render --policy tests/data/cartpole_policy.json --seconds 10 --fps 50 \
+        --out "$OUT/video" --video "$OUT/video/episode.mp4" $extra --quiet
+      echo "$name $(echo "$(now) - $t0" | bc) load=$(load)" >>"$OUT/video.txt"
+    done
+  done
+  rm -rf "$OUT/video"
+  echo "video $(load)" >>"$OUT/load.txt"
+fi
+
 if [ "${BENCH_SKIP_PROFILE:-0}" != 1 ] && command -v perf >/dev/null; then
-  log "perf profile of one cac train trial"
-  perf record -q -g -o "$OUT/perf.data" -- "$B/apps/cac" train --algo cac --dt 0.01 --seed 1 \
-    --out "$OUT/train_perf" >/dev/null 2>&1
+  # The learning loop, not one short trial: a single fast trial is mostly process start-up
+  # (relocating OSMesa, LLVM and Bullet).
+  log "perf profile of the learning loop (a 12-trial sweep)"
+  perf record -q -F 500 -g -o "$OUT/perf.data" -- "$B/apps/cac" sweep --algos cac --dts 0.01 \
+    --trials 12 --threads 1 --quiet --out "$OUT/sweep_perf" >/dev/null 2>&1
   perf report -i "$OUT/perf.data" --no-children --percent-limit 1.5 --stdio -g none \
     2>/dev/null | grep -E '^ +[0-9]' >"$OUT/profile.txt" || true
 fi

@@ -15,10 +15,15 @@ def per_item_ns(path):
     res = {}
     with open(path) as f:
         data = json.load(f)
+    unit_ns = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
     for b in data["benchmarks"]:
-        if b.get("run_type") != "iteration" or "items_per_second" not in b:
+        if b.get("run_type") != "iteration":
             continue
-        res.setdefault(b["run_name"], []).append(1e9 / b["items_per_second"])
+        if "items_per_second" in b:
+            ns = 1e9 / b["items_per_second"]
+        else:  # one item per iteration (a rendered frame, a whole episode)
+            ns = b["real_time"] * unit_ns[b.get("time_unit", "ns")]
+        res.setdefault(b["run_name"].removesuffix("/real_time"), []).append(ns)
     return res
 
 
@@ -83,6 +88,9 @@ if bullet:
                    statistics.median(per_round)))
     ratios.append(("task step / bare Bullet step",
                    statistics.median([t / b for t, b in zip(task, bullet)])))
+    # Within one process, so robust to the VM changing speed between the two programs.
+    ratios.append(("full CAC control step / task step (same process, median over rounds)",
+                   statistics.median([t / k for t, k in zip(train, task)])))
 
 sweeps = {}
 for line in read("sweeps.txt").splitlines():
@@ -119,6 +127,18 @@ if sweeps:
             print(f"; the same on 2 threads: {t2:.2f} s, {ms2:.2f} ms", end="")
         print("\n")
 
+video = read("video.txt")
+if video:
+    print("Video of a 10 s, 50 fps episode (`cac render --policy`, 640×480), alternating rounds:\n")
+    print("| variant | wall times [s] | median |\n|---|---|---|")
+    runs = {}
+    for line in video.splitlines():
+        name, secs = line.split()[:2]
+        runs.setdefault(name, []).append(float(secs))
+    for name, xs in runs.items():
+        print(f"| {name} | {', '.join(f'{x:.1f}' for x in xs)} | {statistics.median(xs):.1f} s |")
+    print()
+
 if read("train_time.txt"):
     print(f"One `cac train --algo cac --dt 0.01 --seed 1`: {read('train_time.txt')}\n")
 
@@ -129,7 +149,7 @@ print()
 
 prof = read("profile.txt")
 if prof:
-    print("perf profile of one `cac train` trial (self time, symbols ≥ 1.5 %):\n")
+    print("perf profile of the learning loop, a 12-trial `cac sweep` (self time, symbols ≥ 1.5 %):\n")
     print("```")
     print(prof)
     print("```")
