@@ -2,9 +2,9 @@
 # E1 (docs/results.md, "Where the critic pays"): the dt sweep of the frozen -ct presets, OU
 # noise (the presets as frozen) and white noise (each preset's best tau_n = 0 setting of the
 # same tuning screen), full 40,000-epoch budget, on root seeds not tuned on (tuning: 11).
-# TRIALS per point and SEED: this run used TRIALS=20 with SEED=21 and SEED=22 (40 per point);
-# the full run is TRIALS=100. A sweep cannot be extended with --resume to more trials
-# (--resume requires the same --trials); a second root seed adds independent trials instead.
+# TRIALS per point and SEED: the published run is TRIALS=20 with SEED=21 and SEED=22, and
+# TRIALS=60 with SEED=24: 100 trials per point. (A folder can also be grown in place with
+# `cac sweep --out DIR --trials N --resume`, which runs only the new trial indices.)
 set -euo pipefail
 CAC=${CAC:-build/apps/cac}
 OUT=${OUT:-out/e1}
