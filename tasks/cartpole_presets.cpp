@@ -183,7 +183,7 @@ TrainConfig preset(std::string_view algo) {
   }
   if (const std::string_view base = swingup_base_preset(algo); !base.empty()) {
     TrainConfig c = preset(base);  // the swing-up presets: task and learner of docs/swingup.md
-    apply_swingup(c);
+    apply_swingup_preset(algo, c);
     return c;
   }
   std::string names;

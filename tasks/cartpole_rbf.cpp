@@ -1,8 +1,10 @@
-// The cart-pole's Gaussian grid: evenly spaced centres, widths equal to the spacing.
+// The cart-pole's Gaussian grid (evenly spaced centres, widths equal to the spacing) and the
+// gated upright linear features.
 #include "tasks/cartpole_rbf.h"
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,29 @@ void validate_rbf_grid(const RbfGrid& g) {
   require_count("theta_dot", g.theta_dot, kMinLineCentres);
   require_range("x_dot_max", g.x_dot_max);
   require_range("theta_dot_max", g.theta_dot_max);
+  require_range("gate_power", g.gate_power);
+  require_range("upright_theta_scale", g.upright_theta_scale);
+  require_range("upright_theta_dot_scale", g.upright_theta_dot_scale);
+}
+
+int rbf_code_dim(const RbfGrid& g) {
+  return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0);
+}
+
+double upright_gate(double theta, double power) {
+  return std::pow(0.5 * (1.0 + std::cos(theta)), power);
+}
+
+void upright_features(const RbfGrid& g, double fail_x, std::span<const double, 4> state,
+                      std::span<double> out) {
+  if (out.size() != kUprightFeatures) {
+    throw std::invalid_argument("upright_features: wrong output size");
+  }
+  const double gate = upright_gate(state[2], g.gate_power);
+  out[0] = gate * state[2] / g.upright_theta_scale;
+  out[1] = gate * state[3] / g.upright_theta_dot_scale;
+  out[2] = gate * state[0] / fail_x;
+  out[3] = gate * state[1] / g.x_dot_max;
 }
 
 core::RbfCode cartpole_rbf_code(const RbfGrid& g, double fail_x) {

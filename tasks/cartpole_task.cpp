@@ -80,7 +80,7 @@ void CartPoleTaskParams::validate() const {
 int CartPoleTaskParams::observation_dim() const {
   if (observation == Observation::Boxes) return kCartPoleBoxes;
   if (observation == Observation::Trig) return kTrigObservationDim;
-  if (observation == Observation::Rbf) return rbf.x * rbf.x_dot * rbf.theta * rbf.theta_dot;
+  if (observation == Observation::Rbf) return rbf_code_dim(rbf);
   return observe_cart ? 4 : 2;
 }
 
@@ -170,7 +170,15 @@ void CartPoleTask::observe_boxes(const sim::CartPoleState& s) {
   boxes_->encode(noisy_state(s), obs_);
 }
 
-void CartPoleTask::observe_rbf(const sim::CartPoleState& s) { rbf_->encode(noisy_state(s), obs_); }
+void CartPoleTask::observe_rbf(const sim::CartPoleState& s) {
+  const auto v = noisy_state(s);
+  const std::span<double> out(obs_);
+  const auto grid_units = static_cast<std::size_t>(rbf_->units());
+  rbf_->encode(v, out.first(grid_units));
+  if (params_.rbf.upright_linear) {
+    upright_features(params_.rbf, params_.fail_x, v, out.subspan(grid_units));
+  }
+}
 
 // (x, x_dot, sin theta, cos theta, theta_dot), scaled; the noise is added to the angle.
 void CartPoleTask::observe_trig(const sim::CartPoleState& s) {

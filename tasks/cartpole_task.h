@@ -35,7 +35,8 @@ enum class Observation {
   Scaled,  // (theta, theta_dot) [and (x, x_dot)] divided by their scales, plus noise
   Boxes,   // the one-hot code of the 162 boxes of 1983 (tasks/cartpole_boxes.h)
   Trig,    // (x, x_dot, sin theta, cos theta, theta_dot), x and the velocities scaled, plus noise
-  Rbf,     // a normalized Gaussian grid over (x, x_dot, wrapped theta, theta_dot) (cartpole_rbf.h)
+  Rbf,     // a normalized Gaussian grid over (x, x_dot, wrapped theta, theta_dot) (cartpole_rbf.h),
+           // optionally with the gated upright linear features
 };
 constexpr auto enum_names(Observation) {
   return std::array{EnumName{Observation::Scaled, "scaled"}, EnumName{Observation::Boxes, "boxes"},
@@ -63,6 +64,14 @@ struct RbfGrid {
   int theta_dot = 7;
   double x_dot_max = 3.0;      // [m/s] outer x_dot centres at +-this
   double theta_dot_max = 8.0;  // [rad/s] outer theta_dot centres (a full swing peaks at 7.7)
+  // The upright linear features (docs/swingup.md): with upright_linear the code gains four
+  // inputs g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), theta
+  // wrapped, g = ((1 + cos theta)/2)^gate_power a fixed bump around upright (1 there, 0
+  // hanging), so that one linear unit can express a balance controller near the top alone.
+  bool upright_linear = false;
+  double gate_power = 16.0;              // [1] g = exp(-gate_power theta^2 / 4) near upright
+  double upright_theta_scale = 0.2;      // [rad] theta_s
+  double upright_theta_dot_scale = 2.0;  // [rad/s] theta_dot_s
 
   template <class V>
   void visit(V& v) {
@@ -72,6 +81,12 @@ struct RbfGrid {
     v("theta_dot", theta_dot, "centres on theta_dot over +-theta_dot_max [count >= 2]");
     v("x_dot_max", x_dot_max, "outer x_dot centres [m/s]");
     v("theta_dot_max", theta_dot_max, "outer theta_dot centres [rad/s]");
+    v("upright_linear", upright_linear,
+      "append g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max)");
+    v("gate_power", gate_power, "k of the upright gate g = ((1 + cos theta)/2)^k [> 0]");
+    v("upright_theta_scale", upright_theta_scale, "theta_s of the upright features [rad]");
+    v("upright_theta_dot_scale", upright_theta_dot_scale,
+      "theta_dot_s of the upright features [rad/s]");
   }
 };
 

@@ -32,10 +32,13 @@ constexpr double kTauN = 0.1;            // [s] OU exploration time constant
 constexpr double kPgBaselineRate = 0.1;  // [1/s] PG baseline EWMA rate
 // Actor steps, each algorithm's best of the same grid (docs/swingup.md): 1, 3, 10, 30, 100
 // at tau_n 0.3 s, then the best two at tau_n 0.1 s (2 seeds, 600-1000 episodes each).
-constexpr double kCacActorStep = 10.0;
-constexpr double kLinearActorStep = 30.0;
-constexpr double kNoCriticActorStep = 10.0;
-constexpr double kPgActorStep = 30.0;
+struct ActorSteps {
+  double cac, linear, nocritic, pg;
+};
+constexpr ActorSteps kGridSteps{10.0, 30.0, 10.0, 30.0};
+// The gated presets (the grid code plus the upright linear features): each algorithm's best of
+// one equal grid (docs/swingup.md, docs/data/swingup/tune2.log).
+constexpr ActorSteps kGatedSteps{10.0, 30.0, 10.0, 30.0};
 constexpr double kCriticStepCoef = 0.3;  // dt-scaled rule coefficient
 // The cascade's readout sees its hidden units' outputs, of order 1 in every state: at the
 // hidden units' step its in-flight gain eps/(1-gamma) |h|^2 over a 1/(1-gamma)-step trace ran
@@ -43,10 +46,26 @@ constexpr double kCriticStepCoef = 0.3;  // dt-scaled rule coefficient
 constexpr double kCascadeReadoutRatio = 0.01;
 constexpr int kCascadeUnits = 3;
 
-constexpr std::array kNames{std::array<std::string_view, 2>{"cac-swingup", "cac"},
-                            std::array<std::string_view, 2>{"cac-linear-swingup", "cac-linear"},
-                            std::array<std::string_view, 2>{"cac-nocritic-swingup", "cac-nocritic"},
-                            std::array<std::string_view, 2>{"pg-swingup", "pg"}};
+struct SwingupPreset {
+  std::string_view name;
+  std::string_view base;  // the algorithm preset it starts from
+  bool gated;             // the grid code plus the upright linear features
+};
+constexpr std::array kPresets{SwingupPreset{"cac-swingup", "cac", false},
+                              SwingupPreset{"cac-linear-swingup", "cac-linear", false},
+                              SwingupPreset{"cac-nocritic-swingup", "cac-nocritic", false},
+                              SwingupPreset{"pg-swingup", "pg", false},
+                              SwingupPreset{"cac-swingup-gated", "cac", true},
+                              SwingupPreset{"cac-linear-swingup-gated", "cac-linear", true},
+                              SwingupPreset{"cac-nocritic-swingup-gated", "cac-nocritic", true},
+                              SwingupPreset{"pg-swingup-gated", "pg", true}};
+
+const SwingupPreset* find_preset(std::string_view name) {
+  for (const auto& p : kPresets) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
 
 void swingup_actor(core::ActorParams& a, double step) {
   a.hidden_units = 0;  // the Gaussian grid makes the one output unit's policy nonlinear
@@ -57,11 +76,11 @@ void swingup_actor(core::ActorParams& a, double step) {
   a.activation = core::Activation::Tanh;
 }
 
-double actor_step(const core::AgentConfig& a) {
-  if (a.algo == core::Algo::Pg) return kPgActorStep;
-  if (a.critic_kind == core::CriticKind::Linear) return kLinearActorStep;
-  if (a.critic_kind == core::CriticKind::None) return kNoCriticActorStep;
-  return kCacActorStep;
+double actor_step(const core::AgentConfig& a, const ActorSteps& steps) {
+  if (a.algo == core::Algo::Pg) return steps.pg;
+  if (a.critic_kind == core::CriticKind::Linear) return steps.linear;
+  if (a.critic_kind == core::CriticKind::None) return steps.nocritic;
+  return steps.cac;
 }
 
 }  // namespace
@@ -95,7 +114,8 @@ void swingup_task(CartPoleTaskParams& t) {
 void apply_swingup(TrainConfig& cfg) {
   swingup_task(cfg.task);
   core::AgentConfig& a = cfg.agent;
-  swingup_actor(a.actor, actor_step(a));
+  // The gated presets keep their steps when --task swingup applies this again.
+  swingup_actor(a.actor, actor_step(a, cfg.task.rbf.upright_linear ? kGatedSteps : kGridSteps));
   // Time constants in seconds (docs/learner.md 3.1): OU exploration, the exploration of a swing
   // needs pushes held for a good part of the 1.6 s period; white noise at 100 Hz averages out
   // (with it the pole never left the bottom: mean cos(theta) -0.99 over 300 episodes).
@@ -116,17 +136,29 @@ void apply_swingup(TrainConfig& cfg) {
   a.critic.readout_bias = 0.0;
 }
 
+void apply_swingup_gated(TrainConfig& cfg) {
+  cfg.task.rbf.upright_linear = true;
+  apply_swingup(cfg);
+}
+
 std::string_view swingup_base_preset(std::string_view name) {
-  for (const auto& [swingup, base] : kNames) {
-    if (name == swingup) return base;
+  const SwingupPreset* p = find_preset(name);
+  return p ? p->base : std::string_view{};
+}
+
+void apply_swingup_preset(std::string_view name, TrainConfig& cfg) {
+  const SwingupPreset* p = find_preset(name);
+  if (p && p->gated) {
+    apply_swingup_gated(cfg);
+  } else {
+    apply_swingup(cfg);
   }
-  return {};
 }
 
 std::vector<std::string> swingup_preset_names() {
   std::vector<std::string> names;
-  names.reserve(kNames.size());
-  for (const auto& n : kNames) names.emplace_back(n[0]);
+  names.reserve(kPresets.size());
+  for (const auto& p : kPresets) names.emplace_back(p.name);
   return names;
 }
 

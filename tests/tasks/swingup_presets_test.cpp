@@ -1,7 +1,8 @@
 // Tests of the swing-up task and presets: hanging start, the push limit (a constant full push
 // cannot lift the pole, against the closed-form bound 2 atan(a/g)), the free joint and the
 // wrapped angle, the cos(theta) dt reward, the track penalty, the 20 s time-out and the
-// upright hold, and the four presets' names.
+// upright hold, the presets' names, and the gated code: the task's observation is the grid
+// code followed by the upright features, and fixed weights on it express the hand catch.
 #include "tasks/swingup_presets.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "base/rng.h"
+#include "core/actor.h"
 #include "sim/cartpole_engine.h"
+#include "tasks/cartpole_rbf.h"
 #include "tasks/task_presets.h"
 
 namespace cac::tasks {
@@ -159,10 +163,19 @@ TEST(Swingup, HoldNeedsTheWrappedAngleInsideTheBand) {
   }
 }
 
+// The linear catch: a = -K (x, x_dot, wrapped theta, theta_dot) [m/s^2], gains by pole
+// placement at -2, -2.5, -6, -7 1/s on the linearized prescribed-acceleration model (computed
+// offline).
+constexpr std::array<double, 4> kCatchGain{-14.2857, -17.2789, -89.6571, -23.1859};
+
+double catch_accel(const sim::CartPoleState& s) {
+  return -(kCatchGain[0] * s.x + kCatchGain[1] * s.x_dot + kCatchGain[2] * wrap_angle(s.theta) +
+           kCatchGain[3] * s.theta_dot);
+}
+
 // The task is solvable under its limits: energy pumping (Astrom & Furuta 2000) with a cart-
-// centring term, then a linear catch near the top (gains by pole placement at -2, -2.5, -6,
-// -7 1/s on the linearized prescribed-acceleration model; computed offline), swings the pole
-// up within a few seconds and holds it on the track: a successful episode.
+// centring term, then the linear catch near the top, swings the pole up within a few seconds
+// and holds it on the track: a successful episode.
 double pump_and_catch(const sim::CartPoleState& s) {
   constexpr double kC = 1.5;  // 3 / (4 l) [1/m]
   constexpr double kG = 9.8;
@@ -170,12 +183,11 @@ double pump_and_catch(const sim::CartPoleState& s) {
   constexpr double kCentre = 2.0;       // [1/s^2], [1/s] on x and x_dot
   constexpr double kCatchAngle = 0.5;   // [rad]
   constexpr double kCatchEnergy = 8.0;  // [(rad/s)^2]
-  constexpr std::array<double, 4> kGain{-14.2857, -17.2789, -89.6571, -23.1859};
   const double w = wrap_angle(s.theta);
   const double energy = 0.5 * s.theta_dot * s.theta_dot + kC * kG * (std::cos(s.theta) - 1.0);
   double a = 0.0;
   if (std::abs(w) < kCatchAngle && std::abs(energy) < kCatchEnergy) {
-    a = -(kGain[0] * s.x + kGain[1] * s.x_dot + kGain[2] * w + kGain[3] * s.theta_dot);
+    a = catch_accel(s);
   } else {
     const double push = std::cos(s.theta) * s.theta_dot >= 0.0 ? -1.0 : 1.0;
     a = push * kSwingupAccel * std::min(1.0, kPumpGain * std::abs(energy)) - kCentre * s.x -
@@ -194,17 +206,80 @@ TEST(Swingup, AHandControllerSwingsUpAndHolds) {
   EXPECT_TRUE(r.success);
 }
 
+// The gated presets observe the grid code followed by the four upright features of the same
+// (wrapped) state.
+TEST(Swingup, GatedObservationIsTheGridCodeThenTheUprightFeatures) {
+  const TrainConfig gated = preset("cac-swingup-gated");
+  CartPoleTaskParams plain = gated.task;
+  plain.rbf.upright_linear = false;
+  CartPoleTask a(gated.task, kDt);
+  CartPoleTask b(plain, kDt);
+  const sim::CartPoleState s{0.3, -0.2, 0.2 + 2 * kPi, 1.5};
+  const auto oa = a.reset_to(s);
+  const auto ob = b.reset_to(s);
+  ASSERT_EQ(oa.size(), ob.size() + kUprightFeatures);
+  for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
+  std::array<double, kUprightFeatures> f{};
+  upright_features(gated.task.rbf, gated.task.fail_x, std::array{s.x, s.x_dot, 0.2, s.theta_dot},
+                   f);
+  for (int k = 0; k < kUprightFeatures; ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
+}
+
+// The gated code can express the hand catch: with zero weights on the grid units and the catch
+// gains, scaled to the features, on the four upright features, the actor's greedy action is
+// tanh(g(theta) a_catch / a_max) in every state, and it catches the pole from tilted and moving
+// starts and holds it for the whole 20 s episode: a successful episode.
+TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
+  const TrainConfig cfg = preset("cac-swingup-gated");
+  const RbfGrid& g = cfg.task.rbf;
+  CartPoleTask task(cfg.task, kDt);
+  const int n = task.observation_dim();
+  Rng rng(1);
+  core::Actor actor(cfg.agent.actor, n, 1, rng);
+  actor.set_exploration(false);
+  core::RowMatrix w = core::RowMatrix::Zero(1, n);
+  const int f = n - kUprightFeatures;  // the features' order: theta, theta_dot, x, x_dot
+  w(0, f) = -kCatchGain[2] / kSwingupAccel * g.upright_theta_scale;
+  w(0, f + 1) = -kCatchGain[3] / kSwingupAccel * g.upright_theta_dot_scale;
+  w(0, f + 2) = -kCatchGain[0] / kSwingupAccel * cfg.task.fail_x;
+  w(0, f + 3) = -kCatchGain[1] / kSwingupAccel * g.x_dot_max;
+  actor.set_output_weights(w);
+  const std::array<sim::CartPoleState, 4> starts{{{0.0, 0.0, 10 * kDeg, 0.0},
+                                                  {0.0, 0.0, -10 * kDeg, 0.5},
+                                                  {0.5, 0.3, 5 * kDeg, -0.5},
+                                                  {-0.5, 0.0, 2 * kPi + 8 * kDeg, 0.0}}};
+  for (const auto& start : starts) {
+    std::span<const double> obs = task.reset_to(start);
+    std::array<double, 1> a{};
+    StepResult r;
+    do {
+      actor.act(obs, a);
+      const auto s = task.state();
+      ASSERT_NEAR(a[0],
+                  std::tanh(upright_gate(s.theta, g.gate_power) * catch_accel(s) / kSwingupAccel),
+                  1e-12);
+      r = task.step(a);
+      obs = r.observation;
+    } while (!r.terminated && !r.truncated);
+    EXPECT_TRUE(r.success) << start.theta;
+  }
+}
+
 TEST(Swingup, PresetsAreNamedAndEqualToTheTask) {
   const auto names = preset_names();
   for (const auto& n : swingup_preset_names()) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
     const std::string base(swingup_base_preset(n));
     const TrainConfig a = preset(n);
-    const TrainConfig b = preset(base, "swingup");
+    // --task swingup turns the base preset into the plain one and leaves a gated one as it is.
+    const bool gated = n.ends_with("-gated");
+    const TrainConfig b = preset(gated ? n : base, "swingup");
     EXPECT_EQ(a.task.observation, Observation::Rbf);
     EXPECT_EQ(a.agent.algo, b.agent.algo);
     EXPECT_EQ(a.agent.critic_kind, b.agent.critic_kind);
     EXPECT_EQ(a.agent.actor.learning_rate, b.agent.actor.learning_rate);
+    EXPECT_EQ(a.task.rbf.upright_linear, gated) << n;
+    EXPECT_EQ(a.task.rbf.upright_linear, b.task.rbf.upright_linear) << n;
     a.validate();
   }
   EXPECT_TRUE(swingup_base_preset("cac").empty());
