@@ -32,13 +32,17 @@ constexpr double kTauN = 0.1;            // [s] OU exploration time constant
 constexpr double kPgBaselineRate = 0.1;  // [1/s] PG baseline EWMA rate
 // Actor steps, each algorithm's best of the same grid (docs/swingup.md): 1, 3, 10, 30, 100
 // at tau_n 0.3 s, then the best two at tau_n 0.1 s (2 seeds, 600-1000 episodes each).
-struct ActorSteps {
+// One value per learner: cac (cascade critic), cac-linear, cac-nocritic, pg.
+struct PerLearner {
   double cac, linear, nocritic, pg;
 };
-constexpr ActorSteps kGridSteps{10.0, 30.0, 10.0, 30.0};
-// The gated presets (the grid code plus the upright linear features): each algorithm's best of
-// one equal grid (docs/swingup.md, docs/data/swingup/tune2.log).
-constexpr ActorSteps kGatedSteps{10.0, 30.0, 10.0, 30.0};
+constexpr PerLearner kGridSteps{10.0, 30.0, 10.0, 30.0};
+// The -gated presets (the grid code plus the upright linear features): each learner's best of
+// one equal grid, actor step 1, 3, 10, 30 x gate power 16, 4 (2 seeds, 1000 episodes each;
+// docs/swingup.md, docs/data/swingup/tune2.log). The rule: most won trials, then most
+// successful episodes, then the highest mean cos(theta) over the last 50 episodes.
+constexpr PerLearner kGatedSteps{3.0, 10.0, 3.0, 3.0};
+constexpr PerLearner kGatePower{16.0, 16.0, 4.0, 4.0};
 constexpr double kCriticStepCoef = 0.3;  // dt-scaled rule coefficient
 // The cascade's readout sees its hidden units' outputs, of order 1 in every state: at the
 // hidden units' step its in-flight gain eps/(1-gamma) |h|^2 over a 1/(1-gamma)-step trace ran
@@ -76,11 +80,11 @@ void swingup_actor(core::ActorParams& a, double step) {
   a.activation = core::Activation::Tanh;
 }
 
-double actor_step(const core::AgentConfig& a, const ActorSteps& steps) {
-  if (a.algo == core::Algo::Pg) return steps.pg;
-  if (a.critic_kind == core::CriticKind::Linear) return steps.linear;
-  if (a.critic_kind == core::CriticKind::None) return steps.nocritic;
-  return steps.cac;
+double for_learner(const core::AgentConfig& a, const PerLearner& values) {
+  if (a.algo == core::Algo::Pg) return values.pg;
+  if (a.critic_kind == core::CriticKind::Linear) return values.linear;
+  if (a.critic_kind == core::CriticKind::None) return values.nocritic;
+  return values.cac;
 }
 
 }  // namespace
@@ -115,7 +119,7 @@ void apply_swingup(TrainConfig& cfg) {
   swingup_task(cfg.task);
   core::AgentConfig& a = cfg.agent;
   // The gated presets keep their steps when --task swingup applies this again.
-  swingup_actor(a.actor, actor_step(a, cfg.task.rbf.upright_linear ? kGatedSteps : kGridSteps));
+  swingup_actor(a.actor, for_learner(a, cfg.task.rbf.upright_linear ? kGatedSteps : kGridSteps));
   // Time constants in seconds (docs/learner.md 3.1): OU exploration, the exploration of a swing
   // needs pushes held for a good part of the 1.6 s period; white noise at 100 Hz averages out
   // (with it the pole never left the bottom: mean cos(theta) -0.99 over 300 episodes).
@@ -138,6 +142,7 @@ void apply_swingup(TrainConfig& cfg) {
 
 void apply_swingup_gated(TrainConfig& cfg) {
   cfg.task.rbf.upright_linear = true;
+  cfg.task.rbf.gate_power = for_learner(cfg.agent, kGatePower);
   apply_swingup(cfg);
 }
 

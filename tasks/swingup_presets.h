@@ -26,8 +26,9 @@ void swingup_task(CartPoleTaskParams& t);
 // already on, the actor steps tuned for the gated code. Idempotent.
 void apply_swingup(TrainConfig& cfg);
 
-// The upright linear features on the grid code (task.rbf.upright_linear), then apply_swingup,
-// which takes the actor steps tuned for them: the `-gated` presets.
+// The upright linear features on the grid code (task.rbf.upright_linear) with each learner's
+// tuned gate power, then apply_swingup, which takes the actor steps tuned for them: the
+// `-gated` presets.
 void apply_swingup_gated(TrainConfig& cfg);
 
 // "cac-swingup", ...: the base preset's name, or empty if `name` is not a swing-up preset.

@@ -280,6 +280,7 @@ TEST(Swingup, PresetsAreNamedAndEqualToTheTask) {
     EXPECT_EQ(a.agent.actor.learning_rate, b.agent.actor.learning_rate);
     EXPECT_EQ(a.task.rbf.upright_linear, gated) << n;
     EXPECT_EQ(a.task.rbf.upright_linear, b.task.rbf.upright_linear) << n;
+    EXPECT_EQ(a.task.rbf.gate_power, b.task.rbf.gate_power) << n;
     a.validate();
   }
   EXPECT_TRUE(swingup_base_preset("cac").empty());

@@ -1,21 +1,25 @@
 #!/usr/bin/env bash
 # The equal tuning grid of the -gated swing-up presets (docs/swingup.md, docs/tuning.md): every
-# algorithm gets the same settings on seeds 1 and 2, EPISODES episodes each (default 600), two
+# algorithm gets the same settings on seeds 1 and 2, EPISODES episodes each (default 1000), two
 # runs at a time under nice. One line per run is appended to docs/data/swingup/tune2.log:
 # episodes run, the first successful episode, successful episodes, mean cos(theta) over the
 # last 50 episodes and of the best episode (the crash penalty removed), the best return.
 # Usage: docs/data/swingup/tune2.sh [EPISODES]   (from the worktree root, after a build)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-episodes=${1:-600}
+episodes=${1:-1000}
 bin=${CAC_BIN:-build/apps/cac}
 root=${CAC_TUNE_DIR:-out/tune2}
 log=docs/data/swingup/tune2.log
 algos="cac-swingup-gated cac-linear-swingup-gated cac-nocritic-swingup-gated pg-swingup-gated"
 # label|--set arguments
 settings=(
+  "a1|agent.actor.learning_rate=1"
+  "a3|agent.actor.learning_rate=3"
   "a10|agent.actor.learning_rate=10"
   "a30|agent.actor.learning_rate=30"
+  "a1k4|agent.actor.learning_rate=1 task.rbf.gate_power=4"
+  "a3k4|agent.actor.learning_rate=3 task.rbf.gate_power=4"
   "a10k4|agent.actor.learning_rate=10 task.rbf.gate_power=4"
   "a30k4|agent.actor.learning_rate=30 task.rbf.gate_power=4"
 )
