@@ -2,6 +2,7 @@
 add_library(cac_core
   activation.cpp
   actor.cpp
+  actor_code.cpp
   actor_critic_agent.cpp
   actor_signal.cpp
   agent.cpp

@@ -29,7 +29,10 @@ ActorCriticAgent::ActorCriticAgent(const AgentConfig& cfg, double dt, int obs_di
       action_dim_(action_dim),
       seed_(seed),
       signal_(make_actor_signal(cfg, dt, obs_dim, seed)),
-      actor_(make_seeded_actor(effective_actor_params(cfg, dt), obs_dim, action_dim, seed)) {}
+      code_(make_actor_code(cfg.actor_code, obs_dim)),
+      coded_(static_cast<std::size_t>(code_ ? code_->dim() : 0), 0.0),
+      actor_(make_seeded_actor(effective_actor_params(cfg, dt), code_ ? code_->dim() : obs_dim,
+                               action_dim, seed)) {}
 
 void ActorCriticAgent::check_obs(std::span<const double> obs) const {
   if (static_cast<int>(obs.size()) != obs_dim_) {
@@ -61,7 +64,12 @@ void ActorCriticAgent::drive(double r_int) {
 void ActorCriticAgent::act(std::span<const double> obs, double reward, std::span<double> action) {
   check_obs(obs);
   drive(signal_->step(obs, reward, first_step_));
-  actor_.act(obs, action);
+  if (code_) {
+    code_->encode(obs, coded_);
+    actor_.act(coded_, action);
+  } else {
+    actor_.act(obs, action);
+  }
   first_step_ = false;
 }
 

@@ -5,8 +5,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "core/actor.h"
+#include "core/actor_code.h"
 #include "core/actor_signal.h"
 #include "core/agent.h"
 
@@ -49,6 +52,8 @@ class ActorCriticAgent final : public Agent {
   int action_dim_;
   std::uint64_t seed_;
   std::unique_ptr<ActorSignal> signal_;
+  std::optional<ActorCode> code_;  // the actor's input code (actor_code.kind != none)
+  std::vector<double> coded_;      // its output, the actor's input
   Actor actor_;
   bool first_step_ = true;  // t = 0 of an episode: no r_int yet
   double r_int_ = 0.0;

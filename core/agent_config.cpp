@@ -40,6 +40,7 @@ void AgentConfig::validate() const {
                      std::to_string(pg_baseline_rate_per_s));
   }
   actor.validate("actor.");
+  actor_code.validate("actor_code.");
   critic.validate("critic.");
   asace.validate("asace.");
 }

@@ -7,6 +7,7 @@
 
 #include "base/enum_names.h"
 #include "core/actor.h"
+#include "core/actor_code.h"
 #include "core/ase_ace_params.h"
 #include "core/cascade_critic.h"
 #include "core/critic.h"
@@ -72,6 +73,9 @@ struct AgentConfig {
   double tau_n = 0.0;                   // [s] exploration-noise time constant, 0 = white
   double pg_baseline_rate_per_s = 0.1;  // [1/s] PG baseline rate, 0 = no baseline
   ActorParams actor;
+  // A fixed local code of the observation that the actor reads instead of the observation
+  // (the critic still reads the observation); kind none = the paper. docs/learner.md §3.2.
+  ActorCodeParams actor_code;
   // gamma ignored (derived from tau_c); the task's presets set the rest (e.g. the cart-pole's).
   CascadeCriticParams critic;
   AseAceParams asace;  // of the asace agent only
@@ -105,6 +109,7 @@ struct AgentConfig {
     v("pg_baseline_rate_per_s", pg_baseline_rate_per_s,
       "continuous rule: PG baseline rate, beta = 1 - exp(-dt*rate), 0 = no baseline [1/s]");
     v.nested("actor", actor);
+    v.nested("actor_code", actor_code);
     v.nested("critic", critic);
     v.nested("asace", asace);
   }

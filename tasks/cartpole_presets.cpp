@@ -124,6 +124,27 @@ TrainConfig pg_ct_config() {
   return c;
 }
 
+// The local-code presets (issue 11, the slow mode): a -ct preset whose actor reads the odd
+// Gaussian code of the observation (core/actor_code.h, docs/learner.md 3.2) instead of the
+// observation; the critic reads the observation as before. Each was screened with the same 20
+// settings (40 trials, seed 11, dt 0.01, cap 2000; docs/tuning.md, "The local-code presets").
+struct RbfActor {
+  CtActor ct;
+  int centres;   // Gaussian centres per observation dimension [count]
+  double range;  // outer centres [observation units]
+};
+constexpr RbfActor kCacRbfActor{{8.0, 0.2, 0.1, 1.0}, 9, 2.0};
+constexpr RbfActor kPgRbfActor{{8.0, 0.2, 0.3, 1.0}, 9, 2.0};
+constexpr RbfActor kNoCriticRbfActor{{8.0, 0.2, 0.1, 0.9}, 9, 2.0};
+
+TrainConfig with_rbf_actor(TrainConfig c, const RbfActor& r) {
+  continuous_actor(c.agent, r.ct);
+  c.agent.actor_code.kind = core::ActorCodeKind::RbfOdd;
+  c.agent.actor_code.centres = r.centres;
+  c.agent.actor_code.range = r.range;
+  return c;
+}
+
 // Barto, Sutton & Anderson (1983): their ASE/ACE parameters (core::AseAceParams defaults) on
 // the 162 boxes of the cart-pole (tasks/cartpole_boxes.h).
 TrainConfig asace_config() {
@@ -138,9 +159,13 @@ TrainConfig asace_config() {
 }  // namespace
 
 std::vector<std::string> preset_names() {
-  std::vector<std::string> names{
-      "cac",   "pg",     "cac-nocritic", "cac-linear",      "cac-bias",     "pg-bias",
-      "asace", "cac-ct", "pg-ct",        "cac-nocritic-ct", "cac-linear-ct"};
+  std::vector<std::string> names{"cac",           "pg",
+                                 "cac-nocritic",  "cac-linear",
+                                 "cac-bias",      "pg-bias",
+                                 "asace",         "cac-ct",
+                                 "pg-ct",         "cac-nocritic-ct",
+                                 "cac-linear-ct", "cac-rbf-ct",
+                                 "pg-rbf-ct",     "cac-nocritic-rbf-ct"};
   for (auto& n : swingup_preset_names()) names.push_back(std::move(n));
   return names;
 }
@@ -179,6 +204,13 @@ TrainConfig preset(std::string_view algo) {
   if (algo == "cac-linear-ct") {
     TrainConfig c = cac_ct_config(kCacCtActor);  // the ablation of cac-ct's critic
     c.agent.critic_kind = core::CriticKind::Linear;
+    return c;
+  }
+  if (algo == "cac-rbf-ct") return with_rbf_actor(cac_config(), kCacRbfActor);
+  if (algo == "pg-rbf-ct") return with_rbf_actor(pg_ct_config(), kPgRbfActor);
+  if (algo == "cac-nocritic-rbf-ct") {
+    TrainConfig c = with_rbf_actor(cac_config(), kNoCriticRbfActor);
+    c.agent.critic_kind = core::CriticKind::None;
     return c;
   }
   if (const std::string_view base = swingup_base_preset(algo); !base.empty()) {

@@ -187,6 +187,30 @@ TEST(ActorCriticAgent, SameActorWhateverTheSignal) {
   EXPECT_EQ(a, b);
 }
 
+// With an actor code the actor reads f(x) (its input size is the code's), the critic the
+// observation itself: the same critic values as without a code, the actor's input the code.
+TEST(ActorCriticAgent, TheActorReadsTheCodeAndTheCriticTheObservation) {
+  AgentConfig cfg = test::toy_agent_config();
+  ActorCriticAgent plain(cfg, 0.01, 2, 1, 7);
+  cfg.actor_code.kind = ActorCodeKind::RbfOdd;
+  cfg.actor_code.centres = 5;
+  ActorCriticAgent coded(cfg, 0.01, 2, 1, 7);
+  const ActorCode code(cfg.actor_code, 2);
+  EXPECT_EQ(coded.actor().input_dim(), code.dim());
+  const double x[2] = {0.3, -0.4};
+  double a = 0, b = 0;
+  plain.begin_episode();
+  coded.begin_episode();
+  plain.act(x, 0.0, std::span<double>(&a, 1));
+  coded.act(x, 0.0, std::span<double>(&b, 1));
+  EXPECT_EQ(plain.value(), coded.value());
+  std::vector<double> f(static_cast<std::size_t>(code.dim()));
+  code.encode(x, f);
+  const Eigen::VectorXd& z = coded.actor().last_output_input();
+  ASSERT_EQ(z.size(), code.dim());
+  for (Eigen::Index i = 0; i < z.size(); ++i) EXPECT_EQ(z[i], f[static_cast<std::size_t>(i)]);
+}
+
 // Smoke test of the whole loop with the cart-pole-like configuration on the toy unstable task
 // (not a result): success = 3 consecutive 10 s episodes, within 2000 episodes. Measured: 10/10
 // seeds (median ~8 episodes); asserting >= 8/10 leaves room for the heavy tail of spec §5.

@@ -89,8 +89,8 @@ std::uint64_t trajectory_hash(const AgentConfig& cfg, std::uint64_t seed, int ep
 // bit-identical actions and values.
 TEST(Agent, SaveLoadRoundTripGivesIdenticalActionsAndValues) {
   const fs::path dir = temp_dir();
-  for (const char* setting :
-       {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none", "algo=pg"}) {
+  for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none",
+                              "algo=pg", "actor_code.kind=rbf-odd"}) {
     AgentConfig cfg = test::toy_agent_config();
     cfg.actor.init_weight_range = 0.2;
     cfg.actor.hidden_units = 2;

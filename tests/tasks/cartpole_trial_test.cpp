@@ -287,6 +287,22 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
   }
 }
 
+// The local-code presets (the slow mode) are -ct presets whose actor reads the odd Gaussian
+// code; the critic is untouched (cac-rbf-ct's is cac-ct's), and no other preset uses a code.
+TEST(CartPoleTrial, LocalCodePresetsGiveOnlyTheActorTheOddCode) {
+  for (const auto& name : preset_names()) {
+    const bool coded = name.find("-rbf-") != std::string::npos;
+    EXPECT_EQ(preset(name).agent.actor_code.kind,
+              coded ? core::ActorCodeKind::RbfOdd : core::ActorCodeKind::None)
+        << name;
+  }
+  EXPECT_EQ(params_to_json(preset("cac-rbf-ct").agent.critic),
+            params_to_json(preset("cac-ct").agent.critic));
+  EXPECT_EQ(preset("cac-rbf-ct").agent.critic_kind, core::CriticKind::Cascade);
+  EXPECT_EQ(preset("pg-rbf-ct").agent.algo, core::Algo::Pg);
+  EXPECT_EQ(preset("cac-nocritic-rbf-ct").agent.critic_kind, core::CriticKind::None);
+}
+
 TEST(CartPoleTrial, ConfigHasDottedKeys) {
   TrainConfig c = preset("cac");
   set_param(c, "task.a_max", "7.5");
