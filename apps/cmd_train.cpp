@@ -50,7 +50,7 @@ constexpr std::size_t kRecentEpochs = 100;
 constexpr const char* kRunKeys[] = {"algo", "task_preset", "dt", "seed", "max_epochs", "version"};
 
 struct TrainArgs {
-  std::string algo = "cac";
+  std::string algo;  // empty: the task's default algorithm
   std::string task{tasks::kDefaultTask};
   std::string dt_text;  // empty: the task preset's default
   std::string seed_text = "1";
@@ -149,6 +149,7 @@ RunSpec resolve(const TrainArgs& a) {
       r.task = file_task;
     }
     const tasks::TaskPreset& task = tasks::task_preset(r.task);
+    if (r.algo.empty()) r.algo = task.default_algo;  // neither --algo nor the file's
     // Flag > file > the task's default, as sweep.json for `cac sweep` (file_setting).
     r.dt = a.dt_opt->count() == 0 ? task.default_dt
                                   : check_dt(parse_double("--dt", a.dt_text), "--dt");
@@ -340,8 +341,9 @@ void setup_train(CLI::App& app) {
   for (const auto& n : tasks::preset_names()) algos += (algos.empty() ? "" : "|") + n;
   auto* sub = app.add_subcommand(
       "train", "Train one agent on the cart-pole (one trial of the paper's §IV-A)");
-  args->algo_opt =
-      sub->add_option("--algo", args->algo, "algorithm preset: " + algos + " (default cac)");
+  args->algo_opt = sub->add_option(
+      "--algo", args->algo,
+      "algorithm preset: " + algos + " (default: the task's, cac-rbf-ct for paper2014, else cac)");
   args->task_opt = sub->add_option("--task", args->task,
                                    "task preset: " + tasks::task_preset_list("|") +
                                        " (default paper2014), applied before "

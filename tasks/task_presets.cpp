@@ -57,7 +57,7 @@ void long_horizon(TrainConfig& cfg) {
 
 constexpr std::array kTasks{
     TaskPreset{"paper2014", "Johard & Ruffaldi 2014: 36 deg, 2.4 m from the start, 10 s, 3 wins",
-               0.01, "0.04,0.02,0.01,0.005,0.0025", paper2014},
+               0.01, "0.04,0.02,0.01,0.005,0.0025", paper2014, "cac-rbf-ct"},
     TaskPreset{"bsa1983",
                "Barto, Sutton & Anderson 1983: 12 deg, fixed 2.4 m track, +-10 N, 100,000 steps, "
                "100 failures",

@@ -18,6 +18,9 @@ struct TaskPreset {
   // Sets the task's fields (and any algorithm-specific adjustment on this task) in cfg, which
   // holds the algorithm's preset.
   void (*apply)(TrainConfig& cfg) = nullptr;
+  // The algorithm preset of `cac train` without --algo: where it was measured, the one without
+  // the slow mode (docs/results.md §5), else the paper's cac.
+  std::string_view default_algo = "cac";
 };
 
 inline constexpr std::string_view kDefaultTask = "paper2014";

@@ -59,7 +59,7 @@ def test_episode_k_starts_as_epoch_k_of_cac_train(tmp_path, run_cac):
     # A trial of `cac train` whose epochs all fail quickly (no learning to speak of in 3 epochs)
     # logs each epoch's length; our episodes with the same seed and the same agent seed match.
     out = tmp_path / "train"
-    run_cac("train", "--seed", 4, "--max-epochs", 3, "--quiet", "--out", out)
+    run_cac("train", "--algo", "cac", "--seed", 4, "--max-epochs", 3, "--quiet", "--out", out)
     lines = (out / "epochs.csv").read_text().strip().splitlines()[1:]
     steps = [int(line.split(",")[1]) for line in lines]
     env = cac.CartPoleEnv()

@@ -2,6 +2,8 @@
 // every preset is valid with every algorithm, and unknown names are usage errors.
 #include "tasks/task_presets.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "base/error.h"
@@ -16,6 +18,21 @@ TEST(TaskPresets, Paper2014IsTheDefaultTask) {
   }
   EXPECT_EQ(kDefaultTask, "paper2014");
   EXPECT_DOUBLE_EQ(task_preset("paper2014").default_dt, 0.01);
+}
+
+// `cac train` without --algo: on paper2014 the preset without the slow mode (docs/results.md
+// §5), on the other tasks, where it was not measured, the paper's cac.
+TEST(TaskPresets, DefaultAlgorithmIsTheLocalCodeCacOnThePaperTaskOnly) {
+  EXPECT_EQ(task_preset("paper2014").default_algo, "cac-rbf-ct");
+  for (const auto& task : task_preset_names()) {
+    if (task != "paper2014") {
+      EXPECT_EQ(task_preset(task).default_algo, "cac") << task;
+    }
+  }
+  const auto names = preset_names();
+  for (const auto& task : task_preset_names()) {
+    EXPECT_NE(std::find(names.begin(), names.end(), task_preset(task).default_algo), names.end());
+  }
 }
 
 TEST(TaskPresets, Bsa1983SetsTheRulesOf1983) {
