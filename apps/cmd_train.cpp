@@ -20,6 +20,7 @@
 #include "apps/gnuplot.h"
 #include "apps/plot_scripts.h"
 #include "base/csv.h"
+#include "base/enum_names.h"
 #include "base/error.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
@@ -195,12 +196,14 @@ nlohmann::json config_json(const RunSpec& r) {
 }
 
 std::string epochs_csv(const std::vector<tasks::EpochRecord>& log) {
-  // The return comes last, so that readers of the first four columns keep working.
-  CsvTable csv{"epoch", "steps", "balanced_s", "outcome", "return"};
+  // New columns come last (return, then failure), so that readers of the first ones keep
+  // working.
+  CsvTable csv{"epoch", "steps", "balanced_s", "outcome", "return", "failure"};
   for (const auto& e : log) {
     csv.add(e.epoch).add(e.steps).add(format_significant(e.balanced_s, kEpochsDigits));
     csv.add(e.success ? "success" : "fail");
     csv.add(format_significant(e.episode_return, kEpochsDigits));
+    csv.add(enum_name(e.failure));
     csv.end_row();
   }
   return csv.text();

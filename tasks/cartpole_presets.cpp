@@ -1,5 +1,6 @@
 // Named algorithm presets for the cart-pole: the tuned defaults of CAC and PG and the ablations
 // of spec §5. Values and the reasons for them are in docs/tuning.md.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "base/error.h"
 #include "tasks/cartpole_trial.h"
 #include "tasks/swingup_presets.h"
+#include "tasks/task_presets.h"
 
 namespace cac::tasks {
 
@@ -117,11 +119,48 @@ TrainConfig cac_ct_config(const CtActor& ct) {
   return c;
 }
 
-TrainConfig pg_ct_config() {
+TrainConfig pg_ct_config(const CtActor& ct) {
   TrainConfig c = pg_config();
-  continuous_actor(c.agent, kPgCtActor);
+  continuous_actor(c.agent, ct);
   c.agent.pg_baseline_rate_per_s = kPgCtBaselineRatePerS;
   return c;
+}
+
+TrainConfig with_critic(TrainConfig c, core::CriticKind kind) {
+  c.agent.critic_kind = kind;
+  return c;
+}
+
+// The long-horizon presets (issue 11, E2): the four -ct learners retuned on `--task long` with
+// one equal budget (docs/tuning.md, "The long-horizon presets"), the task's rules applied as by
+// --task long. tau_c is the critic's horizon [s] (the -ct presets': 0.5 s).
+struct CtLong {
+  CtActor actor;
+  double critic_tau;  // tau_c [s]
+};
+constexpr CtLong kCacCtLong{{4.0, 0.1, 0.1, 1.0}, 0.5};
+constexpr CtLong kLinearCtLong{{4.0, 0.1, 0.1, 1.0}, 0.5};
+constexpr CtLong kNoCriticCtLong{{2.0, 0.1, 0.1, 0.3}, 0.5};
+constexpr CtLong kPgCtLong{{1.0, 0.2, 0.3, 1.0}, 0.5};
+
+TrainConfig on_long_task(TrainConfig c, const CtLong& l) {
+  continuous_actor(c.agent, l.actor);
+  c.agent.tau_c = l.critic_tau;
+  long_horizon_task(c.task);
+  return c;
+}
+
+// The long-horizon preset `name`, if it is one.
+std::optional<TrainConfig> long_preset(std::string_view name) {
+  if (name == "cac-ct-long") return on_long_task(cac_config(), kCacCtLong);
+  if (name == "cac-linear-ct-long") {
+    return on_long_task(with_critic(cac_config(), core::CriticKind::Linear), kLinearCtLong);
+  }
+  if (name == "cac-nocritic-ct-long") {
+    return on_long_task(with_critic(cac_config(), core::CriticKind::None), kNoCriticCtLong);
+  }
+  if (name == "pg-ct-long") return on_long_task(pg_ct_config(kPgCtLong.actor), kPgCtLong);
+  return std::nullopt;
 }
 
 // Barto, Sutton & Anderson (1983): their ASE/ACE parameters (core::AseAceParams defaults) on
@@ -138,9 +177,21 @@ TrainConfig asace_config() {
 }  // namespace
 
 std::vector<std::string> preset_names() {
-  std::vector<std::string> names{
-      "cac",   "pg",     "cac-nocritic", "cac-linear",      "cac-bias",     "pg-bias",
-      "asace", "cac-ct", "pg-ct",        "cac-nocritic-ct", "cac-linear-ct"};
+  std::vector<std::string> names{"cac",
+                                 "pg",
+                                 "cac-nocritic",
+                                 "cac-linear",
+                                 "cac-bias",
+                                 "pg-bias",
+                                 "asace",
+                                 "cac-ct",
+                                 "pg-ct",
+                                 "cac-nocritic-ct",
+                                 "cac-linear-ct",
+                                 "cac-ct-long",
+                                 "cac-linear-ct-long",
+                                 "cac-nocritic-ct-long",
+                                 "pg-ct-long"};
   for (auto& n : swingup_preset_names()) names.push_back(std::move(n));
   return names;
 }
@@ -170,7 +221,7 @@ TrainConfig preset(std::string_view algo) {
   }
   if (algo == "asace") return asace_config();
   if (algo == "cac-ct") return cac_ct_config(kCacCtActor);
-  if (algo == "pg-ct") return pg_ct_config();
+  if (algo == "pg-ct") return pg_ct_config(kPgCtActor);
   if (algo == "cac-nocritic-ct") {
     TrainConfig c = cac_ct_config(kNoCriticCtActor);  // tuned on its own, like pg-ct
     c.agent.critic_kind = core::CriticKind::None;
@@ -181,6 +232,7 @@ TrainConfig preset(std::string_view algo) {
     c.agent.critic_kind = core::CriticKind::Linear;
     return c;
   }
+  if (auto c = long_preset(algo)) return *c;
   if (const std::string_view base = swingup_base_preset(algo); !base.empty()) {
     TrainConfig c = preset(base);  // the swing-up presets: task and learner of docs/swingup.md
     apply_swingup(c);

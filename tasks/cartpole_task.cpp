@@ -231,7 +231,13 @@ StepResult CartPoleTask::step(std::span<const double> action) {
   }
   StepResult r;
   const bool fell = !params_.free_joint && std::abs(s.theta) > fail_theta_rad_;
-  r.terminated = fell || std::abs(s.x - track_origin()) > params_.fail_x;
+  const bool off_track = std::abs(s.x - track_origin()) > params_.fail_x;
+  r.terminated = fell || off_track;
+  if (fell) {
+    r.failure = EpochFailure::Angle;
+  } else if (off_track) {
+    r.failure = EpochFailure::Track;
+  }
   // A failure on the last step is a failure: the success needs the whole time balanced.
   r.truncated = !r.terminated && steps_ >= success_steps_;
   if (!(std::abs(pole_angle(s)) < hold_theta_rad_)) last_unheld_step_ = steps_;

@@ -146,13 +146,26 @@ struct CartPoleTaskParams {
   void visit(V& v);
 };
 
+// Which failure limit ended an epoch (angle first when both are crossed on the same step).
+enum class EpochFailure {
+  None,   // not a failure: the epoch ran on or timed out
+  Angle,  // |theta| beyond fail_theta_deg: the pole fell
+  Track,  // the cart beyond fail_x from the track's origin
+};
+constexpr auto enum_names(EpochFailure) {
+  return std::array{EnumName{EpochFailure::None, "none"}, EnumName{EpochFailure::Angle, "angle"},
+                    EnumName{EpochFailure::Track, "track"}};
+}
+constexpr std::string_view enum_noun(EpochFailure) { return "failure"; }
+
 // One step's outcome. `observation` views the task's buffer: valid until the next reset/step.
 struct StepResult {
   std::span<const double> observation;
   double reward = 0.0;
-  bool terminated = false;  // failure: the pole fell or the cart left its track
-  bool truncated = false;   // time-out: balanced for more than success_s (the episode length)
-  bool success = false;     // the epoch succeeded: truncated and, with hold_s > 0, held upright
+  bool terminated = false;                    // failure: the pole fell or the cart left its track
+  EpochFailure failure = EpochFailure::None;  // which of the two (None unless terminated)
+  bool truncated = false;  // time-out: balanced for more than success_s (the episode length)
+  bool success = false;    // the epoch succeeded: truncated and, with hold_s > 0, held upright
 };
 
 class CartPoleTask {

@@ -95,7 +95,8 @@ EpochRecord run_epoch(core::Agent& agent, CartPoleTask& task, std::uint64_t seed
                         r.terminated ? core::EpisodeEnd::Terminated : core::EpisodeEnd::Truncated);
       if (!agent.finite()) diverged(epoch, task.steps(), "non-finite learner weights");
       if (observe) observe(step_view(agent, task, r.observation, {}, r.reward));
-      return EpochRecord{epoch, task.steps(), task.balanced_s(), r.success, episode_return};
+      return EpochRecord{epoch,     task.steps(),   task.balanced_s(),
+                         r.success, episode_return, r.failure};
     }
     obs = r.observation;
     reward = r.reward;

@@ -54,6 +54,8 @@ struct EpochRecord {
   bool success = false;         // the task's success (balanced for more than success_s; with hold_s
                                 // > 0 also held upright over the last hold_s)
   double episode_return = 0.0;  // the summed reward of the epoch (r(1) .. r(T))
+  EpochFailure failure = EpochFailure::None;  // the limit a failed epoch crossed (none if it
+                                              // timed out, successful or not)
 };
 
 struct TrialResult {

@@ -48,12 +48,7 @@ void bsa1983(TrainConfig& cfg) {
 // drift off the track, whose cause lies seconds back, becomes the main way to fail.
 constexpr double kLongSuccessS = 60.0;  // [s]
 
-void long_horizon(TrainConfig& cfg) {
-  CartPoleTaskParams& t = cfg.task;
-  t.track = Track::Absolute;
-  t.observe_cart = true;
-  t.success_s = kLongSuccessS;
-}
+void long_horizon(TrainConfig& cfg) { long_horizon_task(cfg.task); }
 
 constexpr std::array kTasks{
     TaskPreset{"paper2014", "Johard & Ruffaldi 2014: 36 deg, 2.4 m from the start, 10 s, 3 wins",
@@ -73,6 +68,12 @@ constexpr std::array kTasks{
 };
 
 }  // namespace
+
+void long_horizon_task(CartPoleTaskParams& t) {
+  t.track = Track::Absolute;
+  t.observe_cart = true;
+  t.success_s = kLongSuccessS;
+}
 
 std::vector<std::string> task_preset_names() {
   std::vector<std::string> names;

@@ -22,6 +22,10 @@ struct TaskPreset {
 
 inline constexpr std::string_view kDefaultTask = "paper2014";
 
+// The rules of `--task long` (issue 11, E2): the cart observed, a fixed +-2.4 m track, 60 s
+// balances. The long-horizon algorithm presets (`cac-ct-long`, ...) apply them too.
+void long_horizon_task(CartPoleTaskParams& t);
+
 // Throws UsageError "--task: unknown task 'NAME' (paper2014 | bsa1983 | swingup | long)".
 const TaskPreset& task_preset(std::string_view name);
 std::vector<std::string> task_preset_names();

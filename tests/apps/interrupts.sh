@@ -44,7 +44,7 @@ case $case in
     interrupt INT 130 "$work/train/config.json" -- "$bin" train --algo pg --max-epochs 100000000 \
       --set agent.actor.learning_rate=0 --quiet --out "$work/train" || exit 1
     whole_csv "$work/train/epochs.csv" || exit 1
-    [ "$(head -1 "$work/train/epochs.csv")" = "epoch,steps,balanced_s,outcome,return" ] || exit 1
+    [ "$(head -1 "$work/train/epochs.csv")" = "epoch,steps,balanced_s,outcome,return,failure" ] || exit 1
     [ ! -e "$work/train/result.json" ] || { echo "an interrupted trial has no result"; exit 1; }
     no_temps "$work/train" ;;
   sweep)

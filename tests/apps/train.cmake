@@ -20,11 +20,13 @@ for f in result.json epochs.csv policy.json config.json; do
   [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
 done
 if command -v gnuplot >/dev/null; then [ -s "$dir/a/learning_curve.png" ] || { echo "missing plot"; exit 1; }; fi
-[ "$(head -1 "$dir/a/epochs.csv")" = "epoch,steps,balanced_s,outcome,return" ] || { echo "bad csv header"; exit 1; }
+[ "$(head -1 "$dir/a/epochs.csv")" = "epoch,steps,balanced_s,outcome,return,failure" ] || { echo "bad csv header"; exit 1; }
 for k in '"algo"' '"dt"' '"seed"' '"success"' '"epochs_to_success"' '"epochs"' '"steps"' '"wall_s"' '"version"'; do
   grep -q "$k" "$dir/a/result.json" || { echo "result.json lacks $k"; exit 1; }
 done
 grep -Eq 'nan|NaN|inf' "$dir/a/result.json" "$dir/a/epochs.csv" && { echo "non-finite output"; exit 1; }
+# The last column names the limit a failed epoch crossed; a success crossed none.
+awk -F, 'NR > 1 && !(($4 == "success" && $6 == "none") || ($4 == "fail" && ($6 == "angle" || $6 == "track"))) { bad = 1 } END { exit bad }' "$dir/a/epochs.csv" || { echo "bad failure column"; exit 1; }
 "$bin" train --config "$dir/a/config.json" --out "$dir/b" --quiet || { echo "rerun from config failed"; exit 1; }
 cmp -s "$dir/a/epochs.csv" "$dir/b/epochs.csv" || { echo "config.json does not reproduce the run"; exit 1; }
 "$bin" train --config "$dir/a/config.json" --algo cac --seed 4 --max-epochs 2 --out "$dir/b2" --quiet || { echo "same --algo as the config must be accepted"; exit 1; }
@@ -94,7 +96,7 @@ rm -rf "$dir/su" "$dir/su2" "$dir/su3"
 "$bin" train --task swingup --max-epochs 2 --out "$dir/su" --quiet || { echo "train failed"; exit 1; }
 grep -q '"task_preset": "swingup"' "$dir/su/config.json" || { echo "no task_preset"; exit 1; }
 grep -q '"free_joint": true' "$dir/su/config.json" || { echo "not the swing-up rules"; exit 1; }
-[ "$(head -1 "$dir/su/epochs.csv")" = "epoch,steps,balanced_s,outcome,return" ] || { echo "bad csv header"; exit 1; }
+[ "$(head -1 "$dir/su/epochs.csv")" = "epoch,steps,balanced_s,outcome,return,failure" ] || { echo "bad csv header"; exit 1; }
 [ "$(head -1 "$dir/su/value_map.csv")" = "theta,theta_dot,value,action" ] || { echo "no value map"; exit 1; }
 "$bin" train --config "$dir/su/config.json" --out "$dir/su2" --quiet || { echo "rerun failed"; exit 1; }
 cmp -s "$dir/su/epochs.csv" "$dir/su2/epochs.csv" || { echo "config.json does not reproduce"; exit 1; }

@@ -126,6 +126,7 @@ TEST(CartPoleTask, FailsBeyond36Degrees) {
   task.reset_to({0.0, 0.0, 30.0 * kDeg, 0.0});
   const StepResult r = run_constant(task, 0.0);
   EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.failure, EpochFailure::Angle);
   EXPECT_FALSE(r.truncated);
   EXPECT_DOUBLE_EQ(r.reward, -1.0);
   EXPECT_GT(task.state().theta, 36.0 * kDeg);
@@ -140,6 +141,7 @@ TEST(CartPoleTask, FailsAt24MetresFromItsOwnStart) {
     task.reset_to({0.8 * dir, 1.0 * dir, 0.0, 0.0});
     const StepResult r = run_constant(task, 0.0);
     ASSERT_TRUE(r.terminated) << "dir " << dir;
+    EXPECT_EQ(r.failure, EpochFailure::Track) << "dir " << dir;
     const double travelled = std::abs(task.state().x - 0.8 * dir);
     EXPECT_GT(travelled, 2.4);
     EXPECT_LT(travelled, 2.4 + 1.0 * kDt + 1e-9);
@@ -153,6 +155,7 @@ TEST(CartPoleTask, TenSecondsBalancedIsATruncatedSuccess) {
   const StepResult r = run_constant(task, 0.0);
   EXPECT_TRUE(r.truncated);
   EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(r.failure, EpochFailure::None);
   EXPECT_DOUBLE_EQ(r.reward, 0.0);
   EXPECT_EQ(task.steps(), 1001);  // "more than 10 s"
   EXPECT_GT(task.balanced_s(), 10.0);
@@ -268,6 +271,7 @@ TEST(CartPoleTask, AbsoluteTrackFailsAt24MetresFromTheCentre) {
   task.reset_to({0.8, 1.0, 0.0, 0.0});
   const StepResult r = run_constant(task, 0.0);
   ASSERT_TRUE(r.terminated);
+  EXPECT_EQ(r.failure, EpochFailure::Track);
   EXPECT_GT(task.state().x, 2.4);
   EXPECT_LT(task.state().x, 2.4 + 1.0 * kDt + 1e-9);
 }

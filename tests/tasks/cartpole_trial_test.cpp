@@ -80,6 +80,8 @@ void expect_consistent(const TrialResult& t, int max_epochs) {
     EXPECT_EQ(e.epoch, static_cast<int>(i) + 1);
     EXPECT_DOUBLE_EQ(e.balanced_s, e.steps * kDt);
     EXPECT_EQ(e.success, e.steps == success_steps_for(10.0, kDt)) << "epoch " << e.epoch;
+    // On the paper's task an epoch that did not fail timed out, which is a success.
+    EXPECT_EQ(e.failure == EpochFailure::None, e.success) << "epoch " << e.epoch;
     steps += e.steps;
     streak = e.success ? streak + 1 : 0;
     if (i + 1 < t.log.size()) {
@@ -114,7 +116,11 @@ TEST(CartPoleTrial, OnlyConsecutiveSuccessesCount) {
   expect_consistent(t, 100);
   EXPECT_TRUE(t.success());
   EXPECT_EQ(t.epochs_to_success, 10);
-  for (std::size_t i = 0; i < pattern.size(); ++i) EXPECT_EQ(t.log[i].success, pattern[i]);
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    EXPECT_EQ(t.log[i].success, pattern[i]);
+    // Pushed flat out, the pole falls within a second, long before the cart runs 2.4 m.
+    EXPECT_EQ(t.log[i].failure, pattern[i] ? EpochFailure::None : EpochFailure::Angle);
+  }
 }
 
 TEST(CartPoleTrial, RejectedAfterMaxEpochsWithoutAStreak) {
@@ -280,7 +286,8 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
             params_to_json(preset("cac-linear-ct")));
   for (const auto& name : preset_names()) {
     // The swing-up presets (docs/swingup.md) are continuous-time too.
-    const bool continuous = name.ends_with("-ct") || name.ends_with("-swingup");
+    const bool continuous =
+        name.ends_with("-ct") || name.ends_with("-ct-long") || name.ends_with("-swingup");
     EXPECT_EQ(preset(name).agent.actor_time_rule,
               continuous ? core::ActorTimeRule::Continuous : core::ActorTimeRule::PerStep)
         << name;

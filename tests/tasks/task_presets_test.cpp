@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "base/error.h"
 #include "base/params.h"
 
@@ -49,6 +53,26 @@ TEST(TaskPresets, LongIsThePaperTaskWithACartOnAFixedTrackAndLongBalances) {
     paper.task.observe_cart = c.task.observe_cart;
     paper.task.success_s = c.task.success_s;
     EXPECT_EQ(params_to_json(c), params_to_json(paper)) << algo;
+  }
+}
+
+// The long-horizon presets (E2) are their -ct family's learners on the long task: the same as
+// --task long with their algorithm and critic, whatever --task is given.
+TEST(TaskPresets, LongHorizonPresetsApplyTheLongTask) {
+  const std::vector<std::pair<std::string, std::string>> family{
+      {"cac-ct-long", "cac-ct"},
+      {"cac-linear-ct-long", "cac-linear-ct"},
+      {"cac-nocritic-ct-long", "cac-nocritic-ct"},
+      {"pg-ct-long", "pg-ct"}};
+  for (const auto& [name, base] : family) {
+    const TrainConfig c = preset(name);
+    const TrainConfig ct = preset(base, "long");
+    EXPECT_EQ(params_to_json(c.task), params_to_json(ct.task)) << name;
+    EXPECT_EQ(params_to_json(preset(name, "long")), params_to_json(c)) << name;
+    EXPECT_EQ(c.agent.algo, ct.agent.algo) << name;
+    EXPECT_EQ(c.agent.critic_kind, ct.agent.critic_kind) << name;
+    EXPECT_EQ(c.agent.actor_time_rule, core::ActorTimeRule::Continuous) << name;
+    EXPECT_EQ(c.agent.pg_baseline_rate_per_s, ct.agent.pg_baseline_rate_per_s) << name;
   }
 }
 

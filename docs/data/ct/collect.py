@@ -2,15 +2,21 @@
 """Tabulates the -ct tuning screen (tuning-trials.csv, made from the screen.sh / screen2.sh
 sweeps): one row per (stage, setting, algo) with the trials solved within the cap, the median
 and p90 epochs over all trials (a capped trial counts as inf) and the p90 over the solved.
-Ranked per algo by solved, then p90, then median. Usage: collect.py tuning-trials.csv [TOP]"""
+Ranked per algo by solved, then p90, then median (E1), or with --rank median by solved, then
+median, then p90 (E2). Usage: collect.py [--rank p90|median] tuning-trials.csv [TOP]"""
+import argparse
 import csv
-import sys
 
 import numpy as np
 
-top = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
+ap = argparse.ArgumentParser()
+ap.add_argument("--rank", choices=("p90", "median"), default="p90")
+ap.add_argument("csv")
+ap.add_argument("top", nargs="?", type=int, default=1000)
+args = ap.parse_args()
+top = args.top
 cells = {}
-for r in csv.DictReader(open(sys.argv[1])):
+for r in csv.DictReader(open(args.csv)):
     cells.setdefault((r["algo"], r["stage"], r["setting"]), []).append(r)
 rows = {}
 for (algo, stage, setting), rs in cells.items():
@@ -20,7 +26,8 @@ for (algo, stage, setting), rs in cells.items():
         stage, setting, len(ok), len(e), np.median(e), np.percentile(e, 90, method="higher"),
         np.percentile(ok, 90, method="higher") if len(ok) else np.inf))
 for algo, rs in rows.items():
-    rs.sort(key=lambda r: (-r[2], r[5], r[4]))
+    rs.sort(key=(lambda r: (-r[2], r[5], r[4])) if args.rank == "p90" else
+            (lambda r: (-r[2], r[4], r[5])))
     print(f"\n{algo}: {len(rs)} settings\n")
     print("| stage | setting | solved | median (all) | p90 (all) | p90 (solved) |")
     print("|---|---|---:|---:|---:|---:|")
