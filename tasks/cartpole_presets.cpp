@@ -138,10 +138,13 @@ struct CtLong {
   CtActor actor;
   double critic_tau;  // tau_c [s]
 };
-constexpr CtLong kCacCtLong{{4.0, 0.1, 0.1, 1.0}, 0.5};
-constexpr CtLong kLinearCtLong{{4.0, 0.1, 0.1, 1.0}, 0.5};
-constexpr CtLong kNoCriticCtLong{{2.0, 0.1, 0.1, 0.3}, 0.5};
-constexpr CtLong kPgCtLong{{1.0, 0.2, 0.3, 1.0}, 0.5};
+// Frozen from 24 settings x 20 trials each (dt 0.01, seed 32, cap 3000). A longer critic
+// horizon (tau_c 2 or 5 s) solved at most 9 of 20 with either critic; tau_c stays 0.5 s.
+constexpr double kCtCriticTau = 0.5;  // [s]
+constexpr CtLong kCacCtLong{{1.0, 0.1, 0.1, 1.0}, kCtCriticTau};
+constexpr CtLong kLinearCtLong{{0.25, 0.1, 0.1, 0.3}, kCtCriticTau};
+constexpr CtLong kNoCriticCtLong{{0.25, 0.2, 0.1, 0.3}, kCtCriticTau};
+constexpr CtLong kPgCtLong{{0.5, 0.2, 0.3, 3.0}, kCtCriticTau};
 
 TrainConfig on_long_task(TrainConfig c, const CtLong& l) {
   continuous_actor(c.agent, l.actor);

@@ -19,8 +19,8 @@ screen() {  # stage algo lr sd tn ta [taucs]
 num() { echo "$1" | bc -l | sed 's/\.\([0-9]*[1-9]\)0*$/.\1/;s/\.0*$//;s/^\./0./'; }
 case $1 in
   1)
-    for a in cac-ct cac-linear-ct cac-nocritic-ct; do screen 1 "$a" "1 2 4" 0.1 0.1 "0.3 1 3 10"; done
-    screen 1 pg-ct "1 2 4" 0.2 0.3 "0.3 1 3 10" ;;
+    for a in cac-ct cac-linear-ct cac-nocritic-ct; do screen 1 "$a" "0.25 0.5 1 2 4" 0.1 0.1 "0.3 1 3 10"; done
+    screen 1 pg-ct "0.25 0.5 1 2 4" 0.2 0.3 "0.3 1 3 10" ;;
   2)
     a=$2 lr=$3 sd=$4 tn=$5 ta=$6
     screen 2 "$a" "$lr" "$sd" "$(num "$tn*3")" "$ta"
