@@ -19,6 +19,7 @@
 #include "apps/commands.h"
 #include "apps/plot_scripts.h"
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/json_input.h"
@@ -101,7 +102,7 @@ std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& alg
         list += k;
       }
       std::string msg = "--algos: unknown algorithm '";
-      msg += algo;
+      msg += excerpt(algo);
       msg += "' (known: ";
       msg += list;
       msg += ")";

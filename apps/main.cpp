@@ -28,8 +28,9 @@ int& exit_code() {
 namespace {
 
 // Characters of an error message printed at most: the rest of a message that quotes too much
-// of a bad input is cut.
-constexpr std::size_t kMaxMessageChars = 400;
+// of a bad input is cut. Room for the longest legitimate message: an unknown --algo lists every
+// preset (26 names, about 560 characters).
+constexpr std::size_t kMaxMessageChars = 1000;
 
 // CLI11 messages can span lines; the contract is one readable stderr line, so bytes of a bad
 // input that reached the message unescaped (e.g. through a JSON parser's) are escaped here.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "tasks/cartpole_trial.h"
 #include "tasks/swingup_presets.h"
 #include "tasks/task_presets.h"
@@ -274,7 +275,7 @@ TrainConfig preset(std::string_view algo) {
   }
   std::string names;
   for (const auto& n : preset_names()) names += (names.empty() ? "" : " | ") + n;
-  throw UsageError("--algo: unknown algorithm '" + std::string(algo) + "' (" + names + ")");
+  throw UsageError("--algo: unknown algorithm '" + excerpt(algo) + "' (" + names + ")");
 }
 
 }  // namespace cac::tasks

@@ -19,7 +19,8 @@ if [ -n "$pattern" ]; then
   if ! grep -Eq -- "$pattern" "$err"; then echo "stderr does not match /$pattern/:"; cat "$err"; rm -f "$err"; exit 1; fi
   if [ "${CAC_EXPECT_CLEAN:-0}" = "1" ]; then
     if LC_ALL=C grep -q '[^ -~]' "$err"; then echo "stderr has non-printable bytes:"; cat -v "$err"; rm -f "$err"; exit 1; fi
-    if [ "$(wc -c <"$err")" -gt 421 ]; then echo "stderr line too long: $(wc -c <"$err") bytes"; rm -f "$err"; exit 1; fi
+    if [ "$(wc -c <"$err")" -gt 1021 ]; then  # "cac: error: " + main.cpp's 1,000 + newline
+      echo "stderr line too long: $(wc -c <"$err") bytes"; rm -f "$err"; exit 1; fi
   fi
 fi
 rm -f "$err"
