@@ -8,9 +8,58 @@
 
 #include "base/error.h"
 #include "base/excerpt.h"
+#include "base/fileio.h"
 #include "base/number.h"
 
 namespace cac::app {
+
+namespace {
+std::filesystem::path created(const std::filesystem::path& dir) {
+  ensure_directory(dir);
+  return dir;
+}
+}  // namespace
+
+namespace {
+// The entries of DIR that `name` matches: the file itself, or with a trailing '*' every file
+// whose name starts with what precedes it.
+std::vector<std::filesystem::path> matching(const std::filesystem::path& dir,
+                                            const std::string& name) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  if (name.empty() || name.back() != '*') {
+    if (std::filesystem::exists(dir / name, ec)) found.push_back(dir / name);
+    return found;
+  }
+  const std::string prefix = name.substr(0, name.size() - 1);
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path());
+  }
+  return found;
+}
+}  // namespace
+
+OutDir::OutDir(const std::filesystem::path& dir, std::string_view command,
+               const std::vector<std::string>& results, bool overwrite)
+    : dir_(dir), lock_(created(dir), command) {
+  std::string found;
+  std::vector<std::filesystem::path> old;
+  for (const auto& f : results) {
+    const auto m = matching(dir, f);
+    if (!m.empty()) found += (found.empty() ? "" : ", ") + f;
+    old.insert(old.end(), m.begin(), m.end());
+  }
+  if (found.empty()) return;
+  if (!overwrite) {
+    throw UsageError("--out " + dir.string() + ": holds an earlier run's results (" + found +
+                     "); --overwrite replaces them, or choose another --out");
+  }
+  for (const auto& f : old) {
+    std::error_code ec;
+    std::filesystem::remove(f, ec);
+    if (ec) throw RuntimeFailure("cannot remove " + f.string() + ": " + ec.message());
+  }
+}
 
 double parse_double(std::string_view flag, std::string_view text) {
   double v = 0.0;

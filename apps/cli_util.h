@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tasks/sweep_lock.h"
+
 namespace cac::app {
 
 // Parses a finite double; throws UsageError "FLAG: 'TEXT' is not a finite number".
@@ -25,6 +27,23 @@ std::uint64_t parse_seed(std::string_view flag, std::string_view text);
 // The output directory of FLAG; throws UsageError for an empty path, which would write into
 // the current folder.
 std::filesystem::path out_dir(std::string_view flag, const std::string& text);
+// An output folder claimed by one run: created if missing, locked for the claim's lifetime (two
+// runs on one folder cannot interleave their files), and holding no earlier run's results.
+class OutDir {
+ public:
+  // Throws UsageError "--out DIR: holds an earlier run's results (F, ...); --overwrite replaces
+  // them" if any of `results` (names inside DIR; "frame_*" matches by prefix) exists and
+  // !overwrite; with overwrite, removes them first, so that the folder never mixes two runs.
+  // `command` names the lock's holder.
+  OutDir(const std::filesystem::path& dir, std::string_view command,
+         const std::vector<std::string>& results, bool overwrite);
+  const std::filesystem::path& path() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  tasks::DirLock lock_;
+};
+
 // Parses "a,b,c" into finite doubles; `expected` > 0 requires exactly that many.
 std::vector<double> parse_double_list(std::string_view flag, std::string_view text,
                                       std::size_t expected = 0);

@@ -45,6 +45,7 @@ struct CuesOptions {
   std::string out = "out/cues";
   std::vector<std::string> sets;
   bool quiet = false;
+  bool overwrite = false;
 };
 
 // Nine significant digits: the files' format since their first version.
@@ -196,8 +197,11 @@ void run_cues(const CuesOptions& opt) {
   for (const std::string& s : opt.sets) apply_setting(params, s);
   params.validate();
 
-  const std::filesystem::path out = out_dir("--out", opt.out);
-  ensure_directory(out);
+  const OutDir claim(out_dir("--out", opt.out), "cues",
+                     {"config.json", "td.csv", "summary.csv", "timeline.json", "result.json",
+                      "fig3.png", "omission.png"},
+                     opt.overwrite);
+  const std::filesystem::path& out = claim.path();
   nlohmann::json config = {{"command", "cues"},    {"version", CAC_VERSION},
                            {"critic", opt.critic}, {"seed", run.seed},
                            {"nets", run.nets},     {"early", run.early},
@@ -249,6 +253,8 @@ void setup_cues(CLI::App& app) {
   cmd->add_option("--set", opt->sets,
                   "KEY=VALUE parameter override, repeatable (task.*, cascade.*, tdlambda.*)");
   cmd->add_flag("--quiet", opt->quiet, "no progress line and no plot warning");
+  cmd->add_flag("--overwrite", opt->overwrite,
+                "replace the results of an earlier run in --out (refused otherwise)");
   cmd->callback([opt] { run_cues(*opt); });
 }
 

@@ -29,7 +29,8 @@
 #include "sim/cartpole_types.h"
 #include "tasks/cartpole_task.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
+#include "tasks/run_resolver.h"
 #include "tasks/trial_limits.h"
 
 namespace cac::app {
@@ -57,6 +58,7 @@ struct RenderArgs {
   bool no_overlay = false;
   bool no_frames = false;
   bool quiet = false;
+  bool overwrite = false;
 };
 
 // Flag values checked and converted, each error naming its flag.
@@ -179,7 +181,7 @@ std::string policy_task_name(const RenderArgs& a, const nlohmann::json& j,
     }
   }
   if (!a.task.empty()) name = a.task;
-  tasks::task_preset(name);  // UsageError "--task: unknown task ..."
+  tasks::PresetStore::shipped().task(name);  // UsageError "--task: unknown task ..."
   return name;
 }
 
@@ -205,8 +207,9 @@ PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
   const std::string name = policy_task_name(a, j, cfg_file.string());
   PolicyTask out;
   // The algorithm's preset decides the observation (boxes for asace); saved agents name one.
-  out.task = tasks::preset(algo, name).task;
-  out.dt = tasks::task_preset(name).default_dt;
+  const tasks::PresetStore& store = tasks::PresetStore::shipped();
+  out.task = tasks::resolve_learner(store, algo, name, std::nullopt, "--policy's algorithm").cfg.task;
+  out.dt = store.task(name).default_dt;
   if (cfg_file.empty()) return out;
   if (!j.contains("task")) {
     throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
@@ -293,6 +296,7 @@ void run(const RenderArgs& a) {
   if (a.policy.empty() == a.trajectory.empty()) {
     throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
   }
+  const OutDir claim(plan.episode.out_dir, "render", {"episode.csv", "frame_*"}, a.overwrite);
   if (!a.policy.empty()) {
     std::unique_ptr<core::Agent> agent;
     try {
@@ -347,8 +351,8 @@ void setup_render(CLI::App& app) {
                   "Training config.json whose \"task\" the policy is rolled out on "
                   "(default: config.json beside the policy)");
   cmd->add_option("--task", args->task,
-                  "Task preset of the roll-out: " + tasks::task_preset_list("|") +
-                      " (default: the config's task_preset, else paper2014)");
+                  "Task of the roll-out: paper2014 | bsa1983 | swingup | long (`cac presets` "
+                  "lists them; default: the config's task_preset, else paper2014)");
   cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")
       ->type_name("INT")
       ->capture_default_str();
@@ -368,6 +372,8 @@ void setup_render(CLI::App& app) {
   cmd->add_flag("--no-frames", args->no_frames,
                 "With --video: write only the MP4 (and episode.csv), no PNG frames");
   cmd->add_flag("--quiet", args->quiet, "No progress line or summary");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an earlier render's episode.csv and frames in --out (refused otherwise)");
   cmd->callback([args] { run(*args); });
 }
 

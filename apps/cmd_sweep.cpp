@@ -27,7 +27,8 @@
 #include "tasks/cartpole_trial.h"
 #include "tasks/sweep.h"
 #include "tasks/sweep_files.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
+#include "tasks/run_resolver.h"
 #include "tasks/trial_limits.h"
 #ifdef CAC_WITH_MPI
 #include "tasks/sweep_mpi.h"
@@ -46,6 +47,7 @@ constexpr int kSecondsPerHour = 3600;
 struct SweepArgs {
   std::string algos = kDefaultAlgos;
   std::string task{tasks::kDefaultTask};
+  std::string tuned_for;
   std::string dts;  // empty: the task preset's default
   int trials = kDefaultTrials;
   std::string seed = "1";  // text: a negative or overflowing seed must not wrap around
@@ -88,38 +90,60 @@ std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgre
   return line;
 }
 
-// Each algorithm's effective configuration: its preset, the task's, then every --set in order.
-std::vector<tasks::TrainConfig> make_configs(const std::vector<std::string>& algos,
+// Each algorithm's preset on the task, then every --set in order.
+std::vector<tasks::LearnerRun> make_learners(const std::vector<std::string>& algos,
                                              const std::string& task,
+                                             const std::optional<std::string>& tuned_for,
                                              const std::vector<std::string>& sets) {
-  const std::vector<std::string> known = tasks::preset_names();
-  std::vector<tasks::TrainConfig> configs;
+  const tasks::PresetStore& store = tasks::PresetStore::shipped();
+  std::vector<tasks::LearnerRun> learners;
   for (const auto& algo : algos) {
-    if (std::find(known.begin(), known.end(), algo) == known.end()) {
-      std::string list;
-      for (const auto& k : known) {
-        if (!list.empty()) list += ", ";
-        list += k;
-      }
-      std::string msg = "--algos: unknown algorithm '";
-      msg += excerpt(algo);
-      msg += "' (known: ";
-      msg += list;
-      msg += ")";
-      throw UsageError(msg);
-    }
-    tasks::TrainConfig cfg = tasks::preset(algo, task);
-    const core::Algo learner = cfg.agent.algo;
-    for (const auto& s : sets) apply_setting(cfg, s);
+    tasks::LearnerRun l = tasks::resolve_learner(store, algo, task, tuned_for, "--algos");
+    const core::Algo learner = l.cfg.agent.algo;
+    for (const auto& s : sets) apply_setting(l.cfg, s);
     // One --set for every algorithm must not turn them all into the same learner: rows
     // labelled "cac" would then come from another algorithm.
-    if (cfg.agent.algo != learner) {
+    if (l.cfg.agent.algo != learner) {
       throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
     }
-    cfg.validate();
-    configs.push_back(cfg);
+    l.cfg.validate();
+    learners.push_back(std::move(l));
   }
-  return configs;
+  // A --set that no algorithm of the sweep uses is a mistake (one that some use is not: it is
+  // given to all of them).
+  for (const auto& s : sets) {
+    const std::string key = s.substr(0, s.find('='));
+    std::optional<std::string> why;
+    bool used = false;
+    for (const auto& l : learners) {
+      const auto r = tasks::inert_reason(l.cfg, key);
+      if (!r) used = true;
+      if (!why) why = r;
+    }
+    if (!used) throw UsageError("--set " + key + ": has no effect on any algorithm here: " + *why);
+  }
+  return learners;
+}
+
+// The task of a sweep without --task: the one its algorithms run on by default (an alias's
+// pinned task, else paper2014); algorithms that disagree are refused, since one sweep is one
+// task.
+std::string default_task(const std::vector<std::string>& algos) {
+  const tasks::PresetStore& store = tasks::PresetStore::shipped();
+  std::string task;
+  std::string first;
+  for (const auto& algo : algos) {
+    const std::string t =
+        tasks::resolve_learner(store, algo, std::nullopt, std::nullopt, "--algos").task;
+    if (task.empty()) {
+      task = t;
+      first = algo;
+    } else if (t != task) {
+      throw UsageError("--algos: " + first + " runs on task " + task + ", " + algo + " on " + t +
+                       ": one sweep is one task (give --task, or sweep them apart)");
+    }
+  }
+  return task;
 }
 
 // DIR/sweep.json parsed, if there is one (for --resume).
@@ -162,12 +186,21 @@ tasks::SweepPlan make_plan(const SweepArgs& args, const std::function<bool(const
   plan.algos = plan_value<std::vector<std::string>>(stored, dir, given, "--algos", "algos", [&] {
     return parse_string_list("--algos", args.algos);
   });
-  plan.task =
-      plan_value<std::string>(stored, dir, given, "--task", "task", [&] { return args.task; });
-  const tasks::TaskPreset& task = tasks::task_preset(plan.task);
-  plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts", [&] {
-    return parse_double_list("--dts", args.dts.empty() ? std::string(task.default_dts) : args.dts);
+  plan.task = plan_value<std::string>(stored, dir, given, "--task", "task", [&] {
+    return given("--task") ? args.task : default_task(plan.algos);
   });
+  const tasks::TaskDef& task = tasks::PresetStore::shipped().task(plan.task);
+  plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts", [&] {
+    return args.dts.empty() ? task.default_dts : parse_double_list("--dts", args.dts);
+  });
+  if (const nlohmann::json* j = file_setting(given("--tuned-for"), stored, "tuned_for")) {
+    if (!j->is_string()) {
+      throw UsageError((dir / tasks::kSweepJson).string() + ": bad value of 'tuned_for'");
+    }
+    plan.tuned_for = j->get<std::string>();
+  } else if (given("--tuned-for")) {
+    plan.tuned_for = args.tuned_for;
+  }
   plan.trials =
       plan_value<int>(stored, dir, given, "--trials", "trials", [&] { return args.trials; });
   plan.seed = plan_value<std::uint64_t>(stored, dir, given, "--seed", "seed",
@@ -234,18 +267,33 @@ void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
             << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
 }
 
+// The configurations the plan stores (what every rank runs: resolved once, on rank 0).
+std::vector<tasks::TrainConfig> stored_configs(const tasks::SweepPlan& plan) {
+  std::vector<tasks::TrainConfig> configs;
+  for (const auto& algo : plan.algos) {
+    tasks::TrainConfig cfg;
+    params_from_json(cfg, plan.configs.at(algo));
+    configs.push_back(cfg);
+  }
+  return configs;
+}
+
 std::string threads_text(int n) { return std::to_string(n) + (n == 1 ? " thread" : " threads"); }
 
 // The plan with every algorithm's effective configuration stored in it.
 tasks::SweepPlan configured_plan(const SweepArgs& args,
                                  const std::function<bool(const char*)>& given) {
   tasks::SweepPlan plan = make_plan(args, given);
-  const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.task, plan.sets);
+  const std::vector<tasks::LearnerRun> learners =
+      make_learners(plan.algos, plan.task, plan.tuned_for, plan.sets);
   for (std::size_t a = 0; a < plan.algos.size(); ++a) {
     // Every trial's refusal now, before DIR holds anything: a sweep that stopped at its first
     // trial would leave a sweep.json that refuses every later run.
-    for (const double dt : plan.dts) tasks::check_trial(configs[a], dt, "--dts");
-    plan.configs[plan.algos[a]] = params_to_json(configs[a]);
+    for (const double dt : plan.dts) tasks::check_trial(learners[a].cfg, dt, "--dts");
+    plan.configs[plan.algos[a]] = params_to_json(learners[a].cfg);
+    plan.presets[plan.algos[a]] = {{"preset", learners[a].preset},
+                                   {"task", learners[a].task},
+                                   {"tuned_for", learners[a].tuned_for}};
   }
   return plan;
 }
@@ -296,7 +344,7 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
   const std::string text = job.broadcast(tasks::plan_to_json(plan).dump());
   if (text.empty()) return;
   plan = tasks::plan_from_json(nlohmann::json::parse(text));
-  const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.task, plan.sets);
+  const std::vector<tasks::TrainConfig> configs = stored_configs(plan);
   const tasks::TrialFn trial = trial_fn(plan, configs);
   if (job.rank() != 0) {
     tasks::mpi::serve_trials(job, plan, threads, trial);
@@ -321,7 +369,7 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
   const tasks::SweepPlan plan = configured_plan(args, given);
   const int threads = thread_count(
       args, given, static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
-  const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.task, plan.sets);
+  const std::vector<tasks::TrainConfig> configs = stored_configs(plan);
   Progress progress(args.quiet);
   const tasks::SweepRun run =
       tasks::run_sweep(plan, sweep_options(args, plan, progress, threads), trial_fn(plan, configs));
@@ -341,12 +389,16 @@ void setup_sweep(CLI::App& app) {
       "sweep.json; --trials may grow) and refused without it. See "
       "docs/sweep.md.");
   auto args = std::make_shared<SweepArgs>();
-  cmd->add_option("--algos", args->algos, "Comma-separated algorithm presets")
+  cmd->add_option("--algos", args->algos,
+                  "Comma-separated learner presets: names (`cac presets` lists them) or preset "
+                  "files NAME.json")
       ->capture_default_str();
   cmd->add_option("--task", args->task,
-                  "Task preset: " + tasks::task_preset_list("|") +
-                      ", applied after each algorithm's preset and before --set")
-      ->capture_default_str();
+                  "Task: paper2014 | bsa1983 | swingup | long (default: the algorithms' own, "
+                  "paper2014 unless an old alias names another), applied after each "
+                  "algorithm's preset and before --set");
+  cmd->add_option("--tuned-for", args->tuned_for,
+                  "Use each preset's values tuned for this task (default: --task's own)");
   cmd->add_option("--dts", args->dts,
                   "Comma-separated time steps [s] (default: the task's, "
                   "0.04,0.02,0.01,0.005,0.0025 for paper2014, 0.02 for bsa1983)");

@@ -29,7 +29,7 @@
 #include "base/params.h"
 #include "core/agent.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/run_resolver.h"
 #include "tasks/trial_limits.h"
 #include "tasks/value_map.h"
 
@@ -43,157 +43,48 @@ namespace fs = std::filesystem;
 constexpr int kStreamDigits = 6;
 // epochs.csv's balance times in 10 significant digits, the file's format since its first version.
 constexpr int kEpochsDigits = 10;
-// nlohmann's id of a type error ("type must be number"), for an integer key holding a fraction.
-constexpr int kNotAnIntegerError = 302;
+// What a run writes into --out: an earlier run's are refused (or removed with --overwrite).
+const std::vector<std::string> kTrainFiles{"config.json",   "epochs.csv",        "result.json",
+                                           "policy.json",   "learning_curve.png", "value_map.csv",
+                                           "value_map.png"};
 // Epochs averaged for the "recent" balance time of the progress line.
 constexpr std::size_t kRecentEpochs = 100;
-// Top-level keys of config.json besides the parameter tree ("task", "agent").
-constexpr const char* kRunKeys[] = {"algo", "task_preset", "dt", "seed", "max_epochs", "version"};
 
 struct TrainArgs {
   std::string algo;  // empty: the task's default algorithm
   std::string task{tasks::kDefaultTask};
   std::string dt_text;  // empty: the task preset's default
   std::string seed_text = "1";
-  std::string max_epochs_text = std::to_string(tasks::kDefaultMaxEpochs);
+  std::string max_epochs_text;
+  std::string tuned_for;
   std::string config_file;
   std::vector<std::string> sets;
   std::string out = "out/train";
   bool quiet = false;
+  bool overwrite = false;
   bool list_params = false;
   CLI::Option* algo_opt = nullptr;
   CLI::Option* task_opt = nullptr;
   CLI::Option* dt_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
   CLI::Option* max_epochs_opt = nullptr;
+  CLI::Option* tuned_for_opt = nullptr;
 };
 
-// What a run is: algorithm, dt, seed, epoch budget and every parameter.
-struct RunSpec {
-  std::string algo;
-  std::string task;  // the task preset
-  double dt = 0.0;
-  std::uint64_t seed = 0;
-  int max_epochs = 0;
-  tasks::TrainConfig cfg;
-};
+using RunSpec = tasks::ResolvedRun;
 
-double check_dt(double dt, const std::string& where) {
-  tasks::check_dt(dt, where);
-  return dt;
-}
-
-int check_max_epochs(long long n, const std::string& where) {
-  if (n < 1 || n > 1000000000LL) {
-    throw UsageError(where + ": max epochs must be in [1, 1e9], got " + std::to_string(n));
-  }
-  return static_cast<int>(n);
-}
-
-std::uint64_t check_seed(long long s, const std::string& where) {
-  if (s < 0) throw UsageError(where + ": seed must be >= 0, got " + std::to_string(s));
-  return static_cast<std::uint64_t>(s);
-}
-
-// An integer setting of the config file; a fraction (1.5) would otherwise be cut silently.
-long long integer_of(const nlohmann::json& j) {
-  if (!j.is_number_integer()) {
-    throw nlohmann::json::type_error::create(kNotAnIntegerError, "not an integer", &j);
-  }
-  return j.get<long long>();
-}
-
-nlohmann::json read_config(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const UsageError& e) {
-    throw UsageError(std::string("--config: ") + e.what());
-  }
-  nlohmann::json j;
-  try {
-    j = parse_json_input(text);
-  } catch (const UsageError& e) {
-    throw UsageError("--config " + path + ": malformed JSON: " + e.what());
-  }
-  if (!j.is_object()) throw UsageError("--config " + path + ": expected a JSON object");
-  return j;
-}
-
-// Precedence: flags > config file > preset defaults; --set applies last, in order.
-RunSpec resolve(const TrainArgs& a) {
-  RunSpec r;
-  std::optional<nlohmann::json> file;
-  if (!a.config_file.empty()) file = read_config(a.config_file);
-  const std::string where = "--config " + a.config_file;
-  try {
-    r.algo = a.algo;
-    // The algorithm is not a plain setting: the file's may replace the default, never --algo.
-    if (const auto* j = file_setting(false, file, "algo")) {
-      const auto file_algo = j->get<std::string>();
-      // The file's parameters would override the preset of --algo, silently mislabelling the
-      // run; a different algorithm is therefore asked for with --algo alone.
-      if (a.algo_opt->count() > 0 && file_algo != a.algo) {
-        throw UsageError("--algo " + a.algo + " conflicts with " + where + " (algo " + file_algo +
-                         "); drop one of them");
-      }
-      r.algo = file_algo;
-    }
-    // Like the algorithm: a file's task preset may replace the default, never --task.
-    r.task = a.task;
-    if (const auto* j = file_setting(false, file, "task_preset")) {
-      const auto file_task = j->get<std::string>();
-      if (a.task_opt->count() > 0 && file_task != a.task) {
-        throw UsageError("--task " + a.task + " conflicts with " + where + " (task_preset " +
-                         file_task + "); drop one of them");
-      }
-      r.task = file_task;
-    }
-    const tasks::TaskPreset& task = tasks::task_preset(r.task);
-    if (r.algo.empty()) r.algo = task.default_algo;  // neither --algo nor the file's
-    // Flag > file > the task's default, as sweep.json for `cac sweep` (file_setting).
-    r.dt = a.dt_opt->count() == 0 ? task.default_dt
-                                  : check_dt(parse_double("--dt", a.dt_text), "--dt");
-    if (const auto* j = file_setting(a.dt_opt->count() > 0, file, "dt")) {
-      r.dt = check_dt(j->get<double>(), where + " key dt");
-    }
-    r.seed = check_seed(parse_int("--seed", a.seed_text), "--seed");
-    if (const auto* j = file_setting(a.seed_opt->count() > 0, file, "seed")) {
-      r.seed = check_seed(integer_of(*j), where + " key seed");
-    }
-    r.max_epochs = check_max_epochs(parse_int("--max-epochs", a.max_epochs_text), "--max-epochs");
-    if (const auto* j = file_setting(a.max_epochs_opt->count() > 0, file, "max_epochs")) {
-      r.max_epochs = check_max_epochs(integer_of(*j), where + " key max_epochs");
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(where +
-                     ": wrong type of algo, task_preset, dt, seed or max_epochs: " + e.what());
-  }
-  r.cfg = tasks::preset(r.algo, r.task);
-  if (file) {
-    nlohmann::json params = *file;
-    for (const char* k : kRunKeys) params.erase(k);
-    try {
-      params_from_json(r.cfg, params);
-    } catch (const UsageError& e) {
-      throw UsageError(where + ": " + e.what());
-    }
-  }
-  for (const auto& s : a.sets) apply_setting(r.cfg, s);
-  // Every refusal of the trial now, before config.json is written.
-  tasks::check_trial(r.cfg, r.dt, "--dt");
-  return r;
-}
-
-nlohmann::json config_json(const RunSpec& r) {
-  nlohmann::json j = params_to_json(r.cfg);
-  j["algo"] = r.algo;
-  j["task_preset"] = r.task;
-  j["dt"] = r.dt;
-  j["seed"] = r.seed;
-  j["max_epochs"] = r.max_epochs;
-  j["version"] = CAC_VERSION;
-  return j;
+// The command line as the resolver's request: a flag counts only where it was given.
+tasks::RunRequest request(const TrainArgs& a) {
+  tasks::RunRequest q;
+  if (a.algo_opt->count() > 0) q.algo = a.algo;
+  if (a.task_opt->count() > 0) q.task = a.task;
+  if (a.tuned_for_opt->count() > 0) q.tuned_for = a.tuned_for;
+  if (a.dt_opt->count() > 0) q.dt = parse_double("--dt", a.dt_text);
+  if (a.seed_opt->count() > 0) q.seed = parse_seed("--seed", a.seed_text);
+  if (a.max_epochs_opt->count() > 0) q.max_epochs = parse_int("--max-epochs", a.max_epochs_text);
+  if (!a.config_file.empty()) q.config_file = a.config_file;
+  q.sets = a.sets;
+  return q;
 }
 
 std::string epochs_csv(const std::vector<tasks::EpochRecord>& log) {
@@ -214,7 +105,7 @@ std::string epochs_csv(const std::vector<tasks::EpochRecord>& log) {
 // with the cart at rest in the middle, as value_map.csv and value_map.png. Read after saving:
 // the map changes the agent's traces, not its weights.
 void write_value_map(const RunSpec& r, core::Agent& agent, const fs::path& out, bool quiet) {
-  tasks::CartPoleTask task(r.cfg.task, r.dt);
+  tasks::CartPoleTask task(r.cfg().task, r.dt);
   CsvTable csv{"theta", "theta_dot", "value", "action"};
   for (const auto& p : tasks::value_map(agent, task, tasks::ValueMapGrid{})) {
     csv.add(format_significant(p.theta, kEpochsDigits))
@@ -225,9 +116,17 @@ void write_value_map(const RunSpec& r, core::Agent& agent, const fs::path& out, 
   }
   write_file_atomic(out / "value_map.csv", csv.text());
   const std::string why = run_gnuplot(
-      value_map_script(out / "value_map.csv", r.algo + ", seed " + std::to_string(r.seed)),
+      value_map_script(out / "value_map.csv", r.algo() + ", seed " + std::to_string(r.seed)),
       out / "value_map.png");
   if (!why.empty() && !quiet) std::cerr << "cac train: warning: " << why << "\n";
+}
+
+// "cac on paper2014" or "cac-swingup = cac on swingup", "tuned for T" when it differs.
+std::string run_label(const RunSpec& r) {
+  const tasks::LearnerRun& l = r.learner;
+  std::string s = (l.preset != l.algo ? l.preset + " " : std::string()) + "on " + l.task;
+  if (l.tuned_for != l.task) s += ", tuned for " + l.tuned_for;
+  return s;
 }
 
 // "success after N epochs" | "no success in N epochs".
@@ -237,13 +136,13 @@ std::string outcome_text(const tasks::TrialResult& t) {
 }
 
 std::string curve_title(const RunSpec& r, const tasks::TrialResult& t) {
-  return r.algo + ", dt = " + format_significant(r.dt, kStreamDigits) + " s, seed " +
+  return r.algo() + ", dt = " + format_significant(r.dt, kStreamDigits) + " s, seed " +
          std::to_string(r.seed) + ": " + outcome_text(t);
 }
 
 // Every --set key with its effective value and its documentation, one per line.
 void print_params(const RunSpec& r) {
-  tasks::TrainConfig cfg = r.cfg;
+  tasks::TrainConfig cfg = r.cfg();
   const nlohmann::json values = params_to_json(cfg);
   for (const auto& [key, doc] : param_keys(cfg)) {
     std::string path = "/" + key;
@@ -255,7 +154,9 @@ void print_params(const RunSpec& r) {
 
 nlohmann::json result_json(const RunSpec& r, const tasks::TrialResult& t) {
   nlohmann::json res;
-  res["algo"] = r.algo;
+  res["algo"] = r.algo();
+  res["preset"] = r.learner.preset;
+  res["task"] = r.learner.task;
   res["dt"] = r.dt;
   res["seed"] = r.seed;
   res["success"] = t.success();
@@ -271,15 +172,15 @@ nlohmann::json result_json(const RunSpec& r, const tasks::TrialResult& t) {
 }
 
 void run_train(const TrainArgs& a) {
-  const RunSpec r = resolve(a);
+  const RunSpec r = tasks::resolve_run(request(a));
   if (a.list_params) {
     print_params(r);
     return;
   }
-  const fs::path out = out_dir("--out", a.out);
-  ensure_directory(out);
+  const OutDir claim(out_dir("--out", a.out), "train", kTrainFiles, a.overwrite);
+  const fs::path& out = claim.path();
   // Written first, so that even a diverged run leaves what is needed to reproduce it.
-  write_file_atomic(out / "config.json", config_json(r).dump(2) + "\n");
+  write_file_atomic(out / "config.json", r.config_json(CAC_VERSION).dump(2) + "\n");
 
   Progress progress(a.quiet);
   double best_s = 0.0;
@@ -310,7 +211,7 @@ void run_train(const TrainArgs& a) {
   };
   tasks::TrialResult t;
   try {
-    t = tasks::run_trial(r.cfg, r.dt, r.seed, r.max_epochs, record);
+    t = tasks::run_trial(r.cfg(), r.dt, r.seed, r.max_epochs, record);
   } catch (const RuntimeFailure&) {
     progress.finish();
     // The finished epochs are all finite; no result.json or policy.json: there is no result.
@@ -326,31 +227,34 @@ void run_train(const TrainArgs& a) {
   write_file_atomic(out / "epochs.csv", epochs_csv(t.log));
   core::save_agent(*t.agent, out / "policy.json");
   write_file_atomic(out / "result.json", result_json(r, t).dump(2) + "\n");
-  if (r.cfg.task.free_joint) write_value_map(r, *t.agent, out, a.quiet);
+  if (r.cfg().task.free_joint) write_value_map(r, *t.agent, out, a.quiet);
 
   const std::string why = run_gnuplot(
-      learning_curve_script(out / "epochs.csv", curve_title(r, t), r.cfg.task.success_s, t.epochs),
+      learning_curve_script(out / "epochs.csv", curve_title(r, t), r.cfg().task.success_s, t.epochs),
       out / "learning_curve.png");
   if (!why.empty() && !a.quiet) std::cerr << "cac train: warning: " << why << "\n";
   if (!a.quiet) {
-    std::cout << r.algo << " dt=" << r.dt << " seed=" << r.seed << ": " << outcome_text(t) << ", "
+    std::cout << r.algo() << " (" << run_label(r) << ") dt=" << r.dt << " seed=" << r.seed << ": " << outcome_text(t) << ", "
               << t.steps << " steps, " << t.wall_s << " s -> " << out.string() << "\n";
   }
 }
 
 void setup_train(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
-  std::string algos;
-  for (const auto& n : tasks::preset_names()) algos += (algos.empty() ? "" : "|") + n;
   auto* sub = app.add_subcommand(
       "train", "Train one agent on the cart-pole (one trial of the paper's §IV-A)");
   args->algo_opt = sub->add_option(
       "--algo", args->algo,
-      "algorithm preset: " + algos + " (default: the task's, cac-rbf-ct for paper2014, else cac)");
+      "learner preset: a name (`cac presets` lists them) or a preset file NAME.json (default: "
+      "the task's, cac-rbf-ct for paper2014, else cac)");
   args->task_opt = sub->add_option("--task", args->task,
-                                   "task preset: " + tasks::task_preset_list("|") +
-                                       " (default paper2014), applied before "
-                                       "--config and --set");
+                                   "task: paper2014 | bsa1983 | swingup | long (`cac presets` "
+                                   "lists them; default paper2014, or the one an old alias "
+                                   "names), applied before --config and --set");
+  args->tuned_for_opt =
+      sub->add_option("--tuned-for", args->tuned_for,
+                      "use the preset's values tuned for this task (default: --task's own; e.g. "
+                      "cac-ct's paper2014 values on --task long)");
   args->dt_opt = sub->add_option("--dt", args->dt_text,
                                  "control step [s] (default: the task's, 0.01 for paper2014 and "
                                  "0.02 for bsa1983)");
@@ -363,6 +267,8 @@ void setup_train(CLI::App& app) {
                   "override one parameter, KEY=VALUE (e.g. agent.actor.noise_std=0.05)");
   sub->add_option("--out", args->out, "output directory (default out/train)");
   sub->add_flag("--quiet", args->quiet, "no progress or summary output");
+  sub->add_flag("--overwrite", args->overwrite,
+                "replace the results of an earlier run in --out (refused otherwise)");
   sub->add_flag("--list-params", args->list_params,
                 "print every --set key with its effective value and units, then exit");
   sub->callback([args]() { run_train(*args); });

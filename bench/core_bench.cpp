@@ -8,6 +8,7 @@
 #include "base/params.h"
 #include "core/agent.h"
 #include "core/cascade_critic.h"
+#include "tasks/run_resolver.h"
 #include "tasks/cartpole_trial.h"
 
 namespace {

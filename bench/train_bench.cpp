@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/agent.h"
+#include "tasks/run_resolver.h"
 #include "tasks/cartpole_task.h"
 #include "tasks/cartpole_trial.h"
 

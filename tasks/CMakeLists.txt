@@ -4,9 +4,7 @@ add_library(cac_tasks
   cartpole_trial.cpp
   cartpole_boxes.cpp
   cartpole_rbf.cpp
-  swingup_presets.cpp
   value_map.cpp
-  cartpole_presets.cpp
   cue_code.cpp
   cue_encoder.cpp
   sweep.cpp
@@ -16,7 +14,8 @@ add_library(cac_tasks
   sweep_resume.cpp
   sweep_seeds.cpp
   sweep_stats.cpp
-  task_presets.cpp
+  preset_store.cpp
+  run_resolver.cpp
   trial_limits.cpp
   two_cue.cpp
   two_cue_experiment.cpp

@@ -35,12 +35,6 @@ struct TrainConfig {
   }
 };
 
-// The tuned configuration of a named algorithm: "cac", "pg", and the ablations
-// "cac-nocritic" (critic none), "cac-linear" (linear critic on raw inputs), "cac-bias" and
-// "pg-bias" (actor bias input on). Throws UsageError for an unknown name.
-TrainConfig preset(std::string_view algo);
-std::vector<std::string> preset_names();
-
 // Consecutive successful epochs that make a successful trial (paper: three); the default of
 // CartPoleTaskParams::successes_to_win.
 inline constexpr int kSuccessesToWin = 3;

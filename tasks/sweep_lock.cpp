@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <string>
 #include <system_error>
 
 #include "base/error.h"
@@ -17,13 +18,14 @@ constexpr const char* kTempMarker = ".tmp.";
 constexpr mode_t kLockFileMode = 0644;  // rw-r--r--
 }  // namespace
 
-DirLock::DirLock(const std::filesystem::path& dir) {
+DirLock::DirLock(const std::filesystem::path& dir, std::string_view command) {
   const std::filesystem::path p = dir / kLockFile;
   fd_ = ::open(p.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, kLockFileMode);
   if (fd_ < 0) throw RuntimeFailure("cannot open lock file " + p.string());
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
-    throw UsageError("--out " + dir.string() + ": another cac sweep is running there");
+    throw UsageError("--out " + dir.string() + ": another cac " + std::string(command) +
+                     " is running there (or another cac run that writes this folder)");
   }
 }
 

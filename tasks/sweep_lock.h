@@ -4,16 +4,18 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cac::tasks {
 
-// Holds an advisory lock on DIR/.sweep.lock, so two processes never write the same files.
-// flock dies with the process, so a kill -9 leaves nothing to clean. Throws UsageError
-// "--out DIR: another cac sweep is running there" if another process holds it.
+// Holds an advisory lock on DIR/.sweep.lock, so two processes never write the same files (every
+// command that writes a folder takes it, not only the sweep). flock dies with the process, so a
+// kill -9 leaves nothing to clean. Throws UsageError "--out DIR: another cac COMMAND (or another
+// cac run) is running there" if another process holds it.
 class DirLock {
  public:
-  explicit DirLock(const std::filesystem::path& dir);
+  explicit DirLock(const std::filesystem::path& dir, std::string_view command = "sweep");
   ~DirLock();  // closing releases the lock
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;

@@ -60,6 +60,8 @@ nlohmann::json plan_to_json(const SweepPlan& plan) {
   j["task"] = plan.task;
   j["sets"] = plan.sets;
   j["configs"] = plan.configs;
+  j["presets"] = plan.presets;
+  if (plan.tuned_for) j["tuned_for"] = *plan.tuned_for;
   j["seed_derivation"] = kTrialSeedDerivation;
   return j;
 }
@@ -74,6 +76,8 @@ SweepPlan plan_from_json(const nlohmann::json& j) {
   if (j.contains("task")) plan.task = j.at("task").get<std::string>();
   plan.sets = j.at("sets").get<std::vector<std::string>>();
   plan.configs = j.at("configs");
+  if (j.contains("presets")) plan.presets = j.at("presets");
+  if (j.contains("tuned_for")) plan.tuned_for = j.at("tuned_for").get<std::string>();
   plan.version = j.at("version").get<std::string>();
   return plan;
 }

@@ -27,9 +27,12 @@ struct SweepPlan {
   int trials = 20;                 // trials per (algo, dt) cell
   std::uint64_t seed = 1;          // root seed; trial seeds derive from it (trial_seed)
   int max_epochs = 40000;          // a trial without success by then is rejected as stuck
-  std::string task = "paper2014";  // the task preset (tasks/task_presets.h), before the sets
+  std::string task = "paper2014";  // the task every algorithm runs on
+  std::optional<std::string> tuned_for;  // the task whose preset sections apply, if not `task`
   std::vector<std::string> sets;   // --set KEY=VALUE, applied to every algo after its preset
   nlohmann::json configs = nlohmann::json::object();  // algo -> full effective configuration
+  // algo -> {"preset", "task", "tuned_for"}: what each name resolved to (an alias's target).
+  nlohmann::json presets = nlohmann::json::object();
   std::string version;                                // of the program that ran the sweep
 
   // Throws UsageError naming the bad value: no algos, duplicate algos or dts, a dt that is

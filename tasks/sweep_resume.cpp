@@ -8,7 +8,7 @@
 #include "base/params.h"
 #include "tasks/cartpole_trial.h"
 #include "tasks/sweep_files.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
 
 namespace cac::tasks {
 
@@ -70,6 +70,11 @@ void fill_missing(nlohmann::json& stored, const nlohmann::json& defaults,
 void fill_added_keys(nlohmann::json& stored, const nlohmann::json& requested) {
   if (!stored.is_object()) return;
   if (!stored.contains("task")) stored["task"] = std::string(kDefaultTask);
+  // What the names resolved to is recorded since the presets became data; the configurations
+  // below still decide whether the folder holds this sweep.
+  if (!stored.contains("presets") && requested.contains("presets")) {
+    stored["presets"] = requested["presets"];
+  }
   const auto configs = stored.find("configs");
   const auto wanted = requested.find("configs");
   if (configs == stored.end() || wanted == requested.end()) return;

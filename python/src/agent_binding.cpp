@@ -16,7 +16,8 @@
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
+#include "tasks/run_resolver.h"
 
 namespace cac::python {
 
@@ -76,11 +77,21 @@ class AgentHandle {
   bool in_episode_ = false;
 };
 
-// The algorithm preset (on a task preset, for its adjustments) with `--set agent.*` keywords.
-AgentHandle make(const std::string& algo, int obs_dim, int action_dim, double dt,
-                 const py::object& seed, const std::string& task, const py::kwargs& params) {
-  tasks::TrainConfig cfg = tasks::preset(algo, task);
-  apply_kwargs(cfg, params, "agent.");
+// The learner preset on a task (for its tuned section), resolved as `cac train` resolves
+// --algo and --task (None = the default: the task's learner, paper2014), with `--set agent.*`
+// keywords.
+AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, double dt,
+                 const py::object& seed, const py::object& task_arg, const py::kwargs& params) {
+  const tasks::PresetStore& store = tasks::PresetStore::shipped();
+  std::optional<std::string> task;
+  if (!task_arg.is_none()) task = task_arg.cast<std::string>();
+  const std::string algo =
+      algo_arg.is_none() ? store.task(task.value_or(std::string(tasks::kDefaultTask))).default_algo
+                         : algo_arg.cast<std::string>();
+  tasks::TrainConfig cfg = tasks::resolve_learner(store, algo, task, std::nullopt, "algo").cfg;
+  const std::vector<std::string> sets = kwargs_as_sets(params, "agent.");
+  for (const auto& s : sets) apply_setting(cfg, s);
+  tasks::check_effective_sets(cfg, sets);
   cfg.validate();
   const auto s = read_seed(seed);
   if (!s) throw UsageError("seed: the agent needs an integer seed >= 0");
@@ -93,8 +104,9 @@ AgentHandle make(const std::string& algo, int obs_dim, int action_dim, double dt
 
 void bind_agent(py::module_& m) {
   py::class_<AgentHandle>(m, "Agent", "The connectionist actor-critic learner (core::Agent)")
-      .def(py::init(&make), py::arg("algo") = "cac", py::arg("obs_dim"), py::arg("action_dim") = 1,
-           py::arg("dt") = 0.01, py::arg("seed") = 1, py::arg("task") = "paper2014")
+      .def(py::init(&make), py::arg("algo") = py::none(), py::arg("obs_dim"),
+           py::arg("action_dim") = 1, py::arg("dt") = 0.01, py::arg("seed") = 1,
+           py::arg("task") = py::none())
       .def("act", &AgentHandle::act, py::arg("obs"), py::arg("reward"))
       .def("end_episode", &AgentHandle::end_episode, py::arg("obs"), py::arg("reward"),
            py::arg("terminated"))

@@ -15,7 +15,7 @@
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
 
 namespace cac::python {
 
@@ -86,8 +86,12 @@ void bind_env(py::module_& m) {
       .def_property_readonly("done", &EnvCore::done)
       .def_property_readonly(
           "params_json", [](const EnvCore& e) { return params_to_json(e.task().params()).dump(); });
-  m.def("task_names", &tasks::task_preset_names, "The task presets (--task)");
-  m.def("algo_names", &tasks::preset_names, "The algorithm presets (--algo)");
+  m.def(
+      "task_names", [] { return tasks::PresetStore::shipped().task_names(); },
+      "The tasks (--task)");
+  m.def(
+      "algo_names", [] { return tasks::PresetStore::shipped().learner_names(); },
+      "The learner presets (--algo)");
 }
 
 }  // namespace cac::python

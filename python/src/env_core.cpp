@@ -11,7 +11,7 @@
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
 
 namespace cac::python {
 
@@ -22,7 +22,7 @@ tasks::CartPoleTaskParams task_params(const std::string& task, const std::string
   // The task preset on its own, without an algorithm's adjustment (asace's boxes are
   // observation="boxes").
   tasks::TrainConfig cfg;
-  tasks::task_preset(task).apply(cfg);
+  tasks::apply_keys(cfg, tasks::PresetStore::shipped().task(task).set, "task " + task);
   set_param(cfg, "task.engine", engine);
   apply_kwargs(cfg, params, "task.");
   cfg.task.validate();
@@ -30,7 +30,7 @@ tasks::CartPoleTaskParams task_params(const std::string& task, const std::string
 }
 
 double task_dt(const std::string& task, const py::object& dt) {
-  const tasks::TaskPreset& preset = tasks::task_preset(task);
+  const tasks::TaskDef& preset = tasks::PresetStore::shipped().task(task);
   if (dt.is_none()) return preset.default_dt;
   const double v = dt.cast<double>();
   if (!(std::isfinite(v) && v > 0.0)) {

@@ -15,7 +15,7 @@
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
 #include "tasks/cartpole_trial.h"
-#include "tasks/task_presets.h"
+#include "tasks/run_resolver.h"
 #include "tasks/two_cue_experiment.h"
 
 namespace cac::python {
@@ -47,29 +47,38 @@ py::dict epoch_columns(const std::vector<tasks::EpochRecord>& log) {
 }
 
 // `cac train --task TASK --algo ALGO --dt DT --seed SEED --max-epochs N --set KEY=VALUE...`
-// without the files: keys are full ("task.a_max", "agent.actor.noise_std").
-py::dict train(const std::string& task, const std::string& algo, const py::object& dt_arg,
-               const py::object& seed_arg, int max_epochs, const py::kwargs& params) {
-  tasks::TrainConfig cfg = tasks::preset(algo, task);
-  const double dt = task_dt(task, dt_arg);
+// without the files: keys are full ("task.a_max", "agent.actor.noise_std"). The run resolver
+// of the CLI decides everything, defaults included (None = the flag not given).
+py::dict train(const py::object& task_arg, const py::object& algo_arg, const py::object& dt_arg,
+               const py::object& seed_arg, const py::object& max_epochs_arg,
+               const py::object& tuned_for_arg, const py::kwargs& params) {
+  tasks::RunRequest q;
+  if (!task_arg.is_none()) q.task = task_arg.cast<std::string>();
+  if (!algo_arg.is_none()) q.algo = algo_arg.cast<std::string>();
+  if (!tuned_for_arg.is_none()) q.tuned_for = tuned_for_arg.cast<std::string>();
+  if (!dt_arg.is_none()) q.dt = dt_arg.cast<double>();
   const auto seed = read_seed(seed_arg);
   if (!seed) throw UsageError("seed: a trial needs an integer seed >= 0");
-  if (max_epochs < 1) {
-    throw UsageError("--max-epochs: max epochs must be in [1, 1e9], got " +
-                     std::to_string(max_epochs));
-  }
-  apply_kwargs(cfg, params, "");
-  cfg.validate();
+  q.seed = *seed;
+  if (!max_epochs_arg.is_none()) q.max_epochs = max_epochs_arg.cast<long long>();
+  q.sets = kwargs_as_sets(params, "");
+  const tasks::ResolvedRun run = tasks::resolve_run(q);
+  const tasks::TrainConfig& cfg = run.cfg();
+  const double dt = run.dt;
+  const int max_epochs = run.max_epochs;
   tasks::TrialResult t;
   {
     const py::gil_scoped_release release;
-    t = tasks::run_trial(cfg, dt, *seed, max_epochs);
+    t = tasks::run_trial(cfg, dt, run.seed, max_epochs);
   }
   py::dict out;
-  out["algo"] = algo;
-  out["task"] = task;
+  out["algo"] = run.algo();
+  out["preset"] = run.learner.preset;
+  out["task"] = run.learner.task;
+  out["tuned_for"] = run.learner.tuned_for;
   out["dt"] = dt;
-  out["seed"] = *seed;
+  out["seed"] = run.seed;
+  out["max_epochs"] = max_epochs;
   out["success"] = t.success();
   out["epochs_to_success"] =
       t.epochs_to_success ? py::object(py::int_(*t.epochs_to_success)) : py::object(py::none());
@@ -132,9 +141,9 @@ py::dict two_cue(const std::string& critic_name, int nets, int early, int late,
 }  // namespace
 
 void bind_experiments(py::module_& m) {
-  m.def("train", &train, py::arg("task") = "paper2014", py::arg("algo") = "cac",
-        py::arg("dt") = py::none(), py::arg("seed") = 1,
-        py::arg("max_epochs") = tasks::kDefaultMaxEpochs,
+  m.def("train", &train, py::arg("task") = py::none(), py::arg("algo") = py::none(),
+        py::arg("dt") = py::none(), py::arg("seed") = 1, py::arg("max_epochs") = py::none(),
+        py::arg("tuned_for") = py::none(),
         "One training trial, as `cac train` (keys of --set as keyword arguments)");
   m.def("two_cue", &two_cue, py::arg("critic") = "cascade", py::arg("nets") = 100,
         py::arg("early") = 100, py::arg("late") = 400, py::arg("seed") = 1,

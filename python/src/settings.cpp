@@ -40,4 +40,13 @@ std::string setting_key(std::string_view name) {
   return key;
 }
 
+std::vector<std::string> kwargs_as_sets(const py::kwargs& kwargs, std::string_view prefix) {
+  std::vector<std::string> sets;
+  for (const auto& [name, value] : kwargs) {
+    const std::string key = std::string(prefix) + setting_key(py::str(name).cast<std::string>());
+    sets.push_back(key + "=" + setting_text(key, value));
+  }
+  return sets;
+}
+
 }  // namespace cac::python

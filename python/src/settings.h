@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <pybind11/pybind11.h>
 
@@ -22,6 +23,9 @@ std::string setting_key(std::string_view name);
 // "agent." or "" for full keys).
 template <class P>
 void apply_kwargs(P& params, const pybind11::kwargs& kwargs, std::string_view prefix);
+
+// The keyword arguments as `--set PREFIX<key>=<value>` lines, in order (for the run resolver).
+std::vector<std::string> kwargs_as_sets(const pybind11::kwargs& kwargs, std::string_view prefix);
 
 }  // namespace cac::python
 

@@ -6,6 +6,7 @@
 #include "base/json_input.h"
 #include "base/number.h"
 #include "base/params.h"
+#include "tasks/run_resolver.h"
 #include "tasks/trial_limits.h"
 #include "tests/fuzz/fuzz_target.h"
 

@@ -1,6 +1,7 @@
 // Tests of the trial protocol: third consecutive success ends the trial, epochs are counted
 // including the successful ones, rejection after max_epochs, determinism by seed, divergence
 // reporting, and that a policy learned by `cac train` balances for 10 s without noise.
+#include "tasks/run_resolver.h"
 #include "tasks/cartpole_trial.h"
 
 #include <gtest/gtest.h>

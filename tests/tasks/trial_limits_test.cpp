@@ -1,5 +1,6 @@
 // Tests of tasks/trial_limits.h: each limit is refused with a message naming the flag or key
 // and the limit, and the paper presets at every paper dt pass.
+#include "tasks/run_resolver.h"
 #include "tasks/trial_limits.h"
 
 #include <string>

@@ -1,10 +1,8 @@
-// Tests of the swing-up task and presets: hanging start, the push limit (a constant full push
+// Tests of the swing-up task (presets/tasks/swingup.json) and its learners: hanging start, the push limit (a constant full push
 // cannot lift the pole, against the closed-form bound 2 atan(a/g)), the free joint and the
 // wrapped angle, the cos(theta) dt reward, the track penalty, the 20 s time-out and the
 // upright hold, the presets' names, and the gated code: the task's observation is the grid
 // code followed by the upright features, and fixed weights on it express the hand catch.
-#include "tasks/swingup_presets.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,11 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+#include "base/params.h"
 #include "base/rng.h"
 #include "core/actor.h"
 #include "sim/cartpole_engine.h"
 #include "tasks/cartpole_rbf.h"
-#include "tasks/task_presets.h"
+#include "tasks/preset_store.h"
+#include "tasks/run_resolver.h"
 
 namespace cac::tasks {
 namespace {
@@ -29,10 +30,13 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
 CartPoleTaskParams swingup() {
-  CartPoleTaskParams t;
-  swingup_task(t);
-  return t;
+  TrainConfig cfg;
+  apply_keys(cfg, PresetStore::shipped().task("swingup").set, "swingup");
+  return cfg.task;
 }
+
+// The largest cart acceleration of the task [m/s^2].
+const double kSwingupAccel = swingup().a_max;
 
 StepResult step(CartPoleTask& task, double u) {
   const std::array<double, 1> a{u};
@@ -265,25 +269,22 @@ TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
   }
 }
 
-TEST(Swingup, PresetsAreNamedAndEqualToTheTask) {
-  const auto names = preset_names();
-  for (const auto& n : swingup_preset_names()) {
-    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
-    const std::string base(swingup_base_preset(n));
-    const TrainConfig a = preset(n);
-    // --task swingup turns the base preset into the plain one and leaves a gated one as it is.
-    const bool gated = n.ends_with("-gated");
-    const TrainConfig b = preset(gated ? n : base, "swingup");
-    EXPECT_EQ(a.task.observation, Observation::Rbf);
-    EXPECT_EQ(a.agent.algo, b.agent.algo);
-    EXPECT_EQ(a.agent.critic_kind, b.agent.critic_kind);
-    EXPECT_EQ(a.agent.actor.learning_rate, b.agent.actor.learning_rate);
-    EXPECT_EQ(a.task.rbf.upright_linear, gated) << n;
-    EXPECT_EQ(a.task.rbf.upright_linear, b.task.rbf.upright_linear) << n;
-    EXPECT_EQ(a.task.rbf.gate_power, b.task.rbf.gate_power) << n;
-    a.validate();
+// The old swing-up names are aliases of their learner on the task; the gated presets run on the
+// swing-up only, with the upright features on.
+TEST(Swingup, OldNamesAreTheirLearnerOnTheTaskAndGatedOnesRunThereOnly) {
+  const PresetStore& store = PresetStore::shipped();
+  for (const char* learner : {"cac", "cac-linear", "cac-nocritic", "pg"}) {
+    const std::string alias = std::string(learner) + "-swingup";
+    EXPECT_EQ(params_to_json(preset(alias)), params_to_json(preset(learner, "swingup"))) << alias;
+    const LearnerRun gated = resolve_learner(store, alias + "-gated", std::nullopt, std::nullopt);
+    EXPECT_EQ(gated.task, "swingup");
+    EXPECT_TRUE(gated.cfg.task.rbf.upright_linear) << alias;
+    EXPECT_EQ(gated.cfg.task.observation, Observation::Rbf);
+    EXPECT_EQ(gated.cfg.agent.algo, preset(learner, "swingup").agent.algo);
+    EXPECT_EQ(gated.cfg.agent.critic_kind, preset(learner, "swingup").agent.critic_kind);
+    EXPECT_THROW(resolve_learner(store, alias + "-gated", "paper2014", std::nullopt), UsageError);
+    gated.cfg.validate();
   }
-  EXPECT_TRUE(swingup_base_preset("cac").empty());
 }
 
 }  // namespace
