@@ -299,7 +299,8 @@ LearnerPreset PresetStore::learner(std::string_view name_or_file, std::string_vi
     check_learner(j, file.string());
     return build(j, file, flag, 0);
   }
-  return build(raw(name_or_file, flag), files_.at(std::string(name_or_file)), flag, 0);
+  const nlohmann::json& j = raw(name_or_file, flag);  // first: it names an unknown preset
+  return build(j, files_.find(name_or_file)->second, flag, 0);
 }
 
 LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path& file,
@@ -331,9 +332,8 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   // replace, objects merge, null removes (a task the parent runs on and this one does not).
   nlohmann::json body = {{"set", nlohmann::json::object()}, {"tasks", nlohmann::json::object()}};
   if (const std::string parent = string_key(raw_json, "extends", where, false); !parent.empty()) {
-    const LearnerPreset base =
-        build(raw(parent, where + ": extends"), files_.count(parent) ? files_.at(parent) : file,
-              flag, depth + 1);
+    const nlohmann::json& parent_json = raw(parent, where + ": extends");
+    const LearnerPreset base = build(parent_json, files_.find(parent)->second, flag, depth + 1);
     if (base.is_alias()) throw UsageError(where + ": extends an alias (" + parent + ")");
     body["set"] = base.set;
     body["tasks"] = base.tasks;

@@ -257,9 +257,13 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
     tuned_for = file_string(*j, where, "tuned_for");
   }
   if (!algo) algo = store.task(task.value_or(std::string(kDefaultTask))).default_algo;
-  // A file of an earlier version recorded paper2014 for an alias pinned elsewhere (the bug of
-  // `--algo cac-swingup-gated`): its parameter tree is what ran, so the alias's task wins.
-  if (!q.task && file && store.learner(*algo, "--algo").is_alias()) task.reset();
+  // A file of an earlier version (no `preset` key) may record paper2014 for a learner that ran
+  // elsewhere (the bug of `--algo cac-swingup-gated`): its parameter tree is what ran, so the
+  // learner's own task wins over the label.
+  if (!q.task && task && file && !file->contains("preset")) {
+    const LearnerPreset p = store.learner(*algo, "--algo");
+    if (p.is_alias() ? p.alias_task != *task : !p.supports(*task)) task.reset();
+  }
   r.learner = resolve_learner(store, *algo, task, tuned_for, "--algo");
 
   const TaskDef& def = store.task(r.learner.task);

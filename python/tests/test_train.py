@@ -36,6 +36,23 @@ def test_train_gives_the_epochs_of_cac_train(tmp_path, run_cac):
         np.testing.assert_array_equal(ours["log"]["steps"], [int(s.split(",")[1]) for s in lines])
 
 
+def test_defaults_are_the_clis(tmp_path, run_cac):
+    """No algo, task, dt or epoch limit: the CLI's defaults, through the same resolver (the
+    task's learner, cac-rbf-ct on paper2014; its dt; here a short run on the swing-up too)."""
+    for task_args, kwargs in (((), {}), (("--task", "bsa1983"), {"task": "bsa1983"})):
+        out = tmp_path / ("default" + "".join(task_args))
+        run_cac("train", *task_args, "--seed", 3, "--max-epochs", 40, "--quiet", "--out", out)
+        cli = json.loads((out / "result.json").read_text())
+        config = json.loads((out / "config.json").read_text())
+        ours = cac.train(seed=3, max_epochs=40, **kwargs)
+        assert (ours["algo"], ours["preset"], ours["task"], ours["dt"]) == (
+            config["algo"], config["preset"], config["task_preset"], config["dt"])
+        assert (ours["epochs"], ours["steps"]) == (cli["epochs"], cli["steps"])
+        lines = (out / "epochs.csv").read_text().strip().splitlines()[1:]
+        np.testing.assert_array_equal(ours["log"]["steps"], [int(s.split(",")[1]) for s in lines])
+    assert cac.train(seed=3, max_epochs=1)["algo"] == "cac-rbf-ct"
+
+
 def greedy_balances(agent, seed):
     """Whether the agent, exploration off, balances a whole episode from seed's start."""
     agent.set_exploration(False)

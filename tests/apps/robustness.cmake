@@ -86,7 +86,7 @@ set(rows
   "sweep_trials_huge ~ 2 ~ --trials: 2147483647 trials x 1 algorithms x 1 time steps exceeds the limit of 100000 ~ sweep --quiet --algos cac --threads 1 --out @O@ --dts 0.02 --trials 2147483647"
   "sweep_trials_overflow ~ 2 ~ --trials ~ sweep --quiet --out @O@ --trials 99999999999"
   "sweep_set_substeps ~ 2 ~ task.substeps: 1000000000 exceeds the limit ~ ${ROB_SWEEP} --out @O@ --set task.substeps=1000000000"
-  "sweep_algos_binary ~ 2 ~ --algos: unknown algorithm '\\\\x01\\\\xff ~ sweep --quiet --trials 1 --out @O@ --algos @BINARY@"
+  "sweep_algos_binary ~ 2 ~ --algos: unknown preset '\\\\x01\\\\xff ~ sweep --quiet --trials 1 --out @O@ --algos @BINARY@"
   "sweep_set_tau_tiny ~ 2 ~ agent.critic.gamma.*derived from dt ~ ${ROB_SWEEP} --out @O@ --set agent.tau_c=1e-9"
   # Sweep directories (sweep.json, trials.csv, the lock) under --resume.
   "sweep_json_binary ~ 2 ~ sweep.json: not valid JSON ~ ${ROB_SWEEP} --resume --out @D@/sweeps/json_binary"

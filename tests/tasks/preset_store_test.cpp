@@ -100,11 +100,14 @@ TEST_F(PresetDir, ExtendsIsAMergePatch) {
 }
 
 TEST_F(PresetDir, APresetFileWorksLikeAName) {
-  write("mine.json", R"({"extends": "a", "summary": "mine", "provenance": {"tuned": false},
-                         "set": {"agent.actor.learning_rate": 8.0}})");
   const PresetStore store(dir_);
-  const LearnerPreset p = store.learner((dir_ / "mine.json").string(), "--algo");
-  EXPECT_EQ(p.name, "mine");  // the file's stem, as it has no name
+  // Outside the store's folder, where a name is optional.
+  const fs::path mine = dir_.string() + "_mine.json";
+  std::ofstream(mine) << R"({"extends": "a", "summary": "mine", "provenance": {"tuned": false},
+                            "set": {"agent.actor.learning_rate": 8.0}})";
+  const LearnerPreset p = store.learner(mine.string(), "--algo");
+  fs::remove(mine);
+  EXPECT_EQ(p.name, mine.stem().string());  // the file's stem, as it has no name
   EXPECT_EQ(p.set.at("agent.actor.learning_rate"), 8.0);
   EXPECT_TRUE(p.supports("u"));
 }

@@ -27,6 +27,14 @@ std::string error_of(const std::function<void()>& f) {
   return "";
 }
 
+// A request for `algo` and nothing else. (Assigning to a default-constructed request's optional
+// string trips GCC 12's -Wmaybe-uninitialized, a known false positive.)
+RunRequest for_algo(const std::string& algo) {
+  RunRequest q;
+  q.algo.emplace(algo);
+  return q;
+}
+
 // The item of issue 21: `cac train --algo A --task T` for every shipped A and T either trains
 // (here: one epoch of the real trial) or is refused before anything runs, with one line naming
 // the tasks A runs on.
@@ -110,8 +118,7 @@ TEST(RunResolver, DefaultsAreTheTasks) {
 }
 
 TEST(RunResolver, KeysTheRulesIgnoreAreRefusedNamingTheRule) {
-  RunRequest q;
-  q.algo = "cac";
+  RunRequest q = for_algo("cac");
   q.sets = {"agent.critic.gamma=0.9"};
   EXPECT_NE(error_of([&] { resolve_run(q); }).find("derived from agent.tau_c"), std::string::npos);
   q.sets = {"agent.critic.hidden_step=0.1"};
@@ -145,8 +152,7 @@ class ConfigFile : public ::testing::Test {
 // config.json holds everything: read back, it reproduces the run exactly, whatever chose the
 // task (here an alias).
 TEST_F(ConfigFile, ConfigJsonReproducesItsRun) {
-  RunRequest q;
-  q.algo = "cac-swingup-gated";
+  RunRequest q = for_algo("cac-swingup-gated");
   q.seed = 7;
   q.sets = {"agent.actor.noise_std=0.25"};
   const ResolvedRun r = resolve_run(q);
@@ -165,8 +171,7 @@ TEST_F(ConfigFile, ConfigJsonReproducesItsRun) {
 // Earlier versions recorded "task_preset": "paper2014" for an alias pinned to another task; such
 // a file still loads, on the alias's task.
 TEST_F(ConfigFile, AnEarlierVersionsMislabelledFileStillLoads) {
-  RunRequest q;
-  q.algo = "cac-swingup-gated";
+  const RunRequest q = for_algo("cac-swingup-gated");
   nlohmann::json j = resolve_run(q).config_json("0.1.0");
   j["task_preset"] = "paper2014";
   j.erase("preset");
