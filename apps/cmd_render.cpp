@@ -61,6 +61,10 @@ struct RenderArgs {
   bool overwrite = false;
 };
 
+// What a render writes into --out: an earlier render's are refused (or removed with
+// --overwrite), once every input has been read.
+const std::vector<std::string> kRenderFiles{"episode.csv", "frame_*"};
+
 // Flag values checked and converted, each error naming its flag.
 struct RenderPlan {
   render::EpisodeOptions episode;
@@ -296,7 +300,6 @@ void run(const RenderArgs& a) {
   if (a.policy.empty() == a.trajectory.empty()) {
     throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
   }
-  const OutDir claim(plan.episode.out_dir, "render", {"episode.csv", "frame_*"}, a.overwrite);
   if (!a.policy.empty()) {
     std::unique_ptr<core::Agent> agent;
     try {
@@ -313,10 +316,12 @@ void run(const RenderArgs& a) {
     policy_plan.episode.action_label = force ? "F" : "A";
     policy_plan.episode.action_max = action_max(pt.task);
     if (pt.task.track == tasks::Track::Absolute) show_whole_track(a, pt.task, policy_plan.episode);
+    const OutDir claim(plan.episode.out_dir, "render", kRenderFiles, a.overwrite);
     render_samples(samples, pt.task.physics, policy_plan);
     return;
   }
   const std::vector<render::FrameInfo> samples = render::read_trajectory_csv(a.trajectory);
+  const OutDir claim(plan.episode.out_dir, "render", kRenderFiles, a.overwrite);
   render_samples(samples, sim::CartPoleParams{}, plan);
 }
 

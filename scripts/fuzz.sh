@@ -16,7 +16,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-1
   -DCAC_BUILD_FUZZ=ON -DCAC_BUILD_TESTS=OFF -DCAC_BUILD_BENCH=OFF -DCAC_WITH_RENDER=OFF \
   -DCAC_WITH_MPI=OFF >/dev/null
 cmake --build "$build" -j "${CAC_FUZZ_JOBS:-2}" --target fuzz_all >/dev/null
-targets=(policy config forces trajectory trials_csv sweep_json)
+targets=(policy config forces trajectory trials_csv sweep_json preset)
 per=$(( total / ${#targets[@]} )); [ "$per" -ge 1 ] || per=1
 status=0
 for t in "${targets[@]}"; do

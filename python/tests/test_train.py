@@ -70,7 +70,7 @@ def test_a_python_loop_over_the_env_learns_to_balance(tmp_path):
     assert not any(greedy_balances(fresh, seed) for seed in (101, 102))  # nothing learnt yet
     epochs, agent = python_trial(SEED)
     assert epochs is not None  # three consecutive 10 s balances
-    assert epochs == cac.train(seed=SEED)["epochs_to_success"]  # the C++ loop, step for step
+    assert epochs == cac.train(algo="cac", seed=SEED)["epochs_to_success"]  # the C++ loop, step for step
     # The saved agent balances without exploration, on starts it never trained on.
     path = tmp_path / "policy.json"
     agent.save(str(path))

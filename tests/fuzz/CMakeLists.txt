@@ -2,7 +2,7 @@
 # clang-14, -fsanitize=fuzzer) each is a libFuzzer program; in the ordinary test build each is
 # linked to replay_main.cpp instead and replays its corpus tests/fuzz/<target>/ (the seeds and
 # every past crash) as the CTest test fuzz.<target>.corpus.
-set(CAC_FUZZ_TARGETS policy config forces trials_csv sweep_json)
+set(CAC_FUZZ_TARGETS policy config forces trials_csv sweep_json preset)
 if(CAC_WITH_RENDER OR CAC_BUILD_FUZZ)
   list(APPEND CAC_FUZZ_TARGETS trajectory)
 endif()

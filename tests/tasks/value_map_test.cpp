@@ -1,5 +1,6 @@
 // Tests of the value map: grid layout, reading without learning (the agent's weights, saved
 // before and after, are identical, and a second map equals the first), and bad grids.
+#include "tasks/run_resolver.h"
 #include "tasks/value_map.h"
 
 #include <gtest/gtest.h>
