@@ -1,6 +1,8 @@
 # cac: connectionist actor-critic simulation suite (Johard & Ruffaldi, ICRA 2014).
 cmake_minimum_required(VERSION 3.20)
-project(cac VERSION 0.1.0 LANGUAGES CXX)
+# The one version: `cac --version`, config.json, cac.__version__, the CMake package, the .deb and
+# the wheel all read it from here (CHANGELOG.md says what each version changed).
+project(cac VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +55,7 @@ if(CAC_WITH_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(sim)
@@ -92,6 +95,9 @@ if(CAC_WITH_PYTHON)
   endif()
   add_subdirectory(python)
 endif()
+
+# Installed files, the CMake package and the Debian package (cmake/install.cmake).
+include(cmake/install.cmake)
 
 if(CAC_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 # params visitor, number text, CSV tables and child processes. It depends on no other module.
 add_library(cac_base
   csv.cpp
+  data_dir.cpp
   excerpt.cpp
   fileio.cpp
   interrupt.cpp
@@ -9,6 +10,10 @@ add_library(cac_base
   number.cpp
   subprocess.cpp
 )
-target_include_directories(cac_base PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cac_base PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE cac_warnings)
+target_include_directories(cac_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cac>)
+# data_dir.cpp's fallback when no installed share/cac is found: the tree this build came from.
+set_source_files_properties(data_dir.cpp PROPERTIES
+                            COMPILE_DEFINITIONS CAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cac_base PUBLIC nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS}
+                      PRIVATE $<BUILD_INTERFACE:cac_warnings>)

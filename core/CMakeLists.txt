@@ -17,5 +17,5 @@ add_library(cac_core
   supervised_trace.cpp
   td_lambda.cpp
 )
-target_include_directories(cac_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cac_core PUBLIC cac_base Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE cac_warnings)
+target_include_directories(cac_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(cac_core PUBLIC cac_base Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:cac_warnings>)

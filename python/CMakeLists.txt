@@ -16,6 +16,7 @@ pybind11_add_module(cac_python_core MODULE
 )
 set_target_properties(cac_python_core PROPERTIES OUTPUT_NAME _cac LIBRARY_OUTPUT_DIRECTORY
                                                                   ${CAC_PYTHON_DIR})
+target_compile_definitions(cac_python_core PRIVATE CAC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cac_python_core PRIVATE cac_tasks cac_core cac_sim cac_base cac_warnings)
 if(CAC_WITH_RENDER)
   target_link_libraries(cac_python_core PRIVATE cac_render)
@@ -43,15 +44,27 @@ add_dependencies(cac_python_core cac_python_files)
 
 # `cmake --install` puts the package in the interpreter's site directory under the prefix
 # (Debian's python3 reads PREFIX/lib/python3.X/dist-packages for PREFIX /usr/local).
-if(NOT DEFINED CAC_PYTHON_INSTALL_DIR)
-  set(cac_site_py "import sysconfig as s"
-                  "p = s.get_path('platlib', 'posix_prefix', vars={'platbase': '', 'base': ''})"
-                  "debian = s.get_default_scheme() == 'posix_local'"
-                  "print((p.replace('site-packages', 'dist-packages') if debian else p).lstrip('/'))")
-  string(REPLACE ";" "\n" cac_site_py "${cac_site_py}")
-  execute_process(COMMAND ${Python_EXECUTABLE} -c "${cac_site_py}" OUTPUT_VARIABLE cac_site
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(CAC_PYTHON_INSTALL_DIR ${cac_site} CACHE PATH "Where the cac package goes, under the prefix")
+set(cac_site_py "import sysconfig as s"
+                "p = s.get_path('platlib', 'posix_prefix', vars={'platbase': '', 'base': ''})"
+                "debian = s.get_default_scheme() == 'posix_local'"
+                "print((p.replace('site-packages', 'dist-packages') if debian else p).lstrip('/'))")
+string(REPLACE ";" "\n" cac_site_py "${cac_site_py}")
+execute_process(COMMAND ${Python_EXECUTABLE} -c "${cac_site_py}" OUTPUT_VARIABLE cac_site
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(CAC_PYTHON_INSTALL_DIR ${cac_site} CACHE PATH "Where the cac package goes, under the prefix")
+# A value of its own (-DCAC_PYTHON_INSTALL_DIR=...) is kept for every prefix.
+set(CAC_PYTHON_INSTALL_DIR_SET FALSE)
+if(NOT CAC_PYTHON_INSTALL_DIR STREQUAL cac_site)
+  set(CAC_PYTHON_INSTALL_DIR_SET TRUE)
 endif()
-install(TARGETS cac_python_core LIBRARY DESTINATION ${CAC_PYTHON_INSTALL_DIR}/cac)
-install(FILES ${CAC_PYTHON_SOURCES} DESTINATION ${CAC_PYTHON_INSTALL_DIR}/cac)
+# Under the prefix /usr (the Debian package: cpack stages it with DESTDIR) the package goes where
+# Debian's python3 looks for packaged modules, /usr/lib/python3/dist-packages; the prefix is
+# only known at install time, hence install(CODE).
+install(CODE "
+  set(cac_py_dir \"${CAC_PYTHON_INSTALL_DIR}\")
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\" AND NOT \"${CAC_PYTHON_INSTALL_DIR_SET}\")
+    set(cac_py_dir lib/python3/dist-packages)
+  endif()
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${cac_py_dir}/cac\" TYPE FILE
+       FILES \"$<TARGET_FILE:cac_python_core>\" ${CAC_PYTHON_SOURCES})
+")

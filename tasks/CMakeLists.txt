@@ -21,11 +21,11 @@ add_library(cac_tasks
   two_cue.cpp
   two_cue_experiment.cpp
 )
-target_include_directories(cac_tasks PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cac_tasks PUBLIC cac_base cac_core cac_sim PRIVATE Threads::Threads cac_warnings)
+target_include_directories(cac_tasks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(cac_tasks PUBLIC cac_base cac_core cac_sim PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
 
 # The sweep's MPI transport, a target of its own so that the build without MPI is unchanged.
 if(CAC_WITH_MPI)
   add_library(cac_sweep_mpi sweep_mpi.cpp)
-  target_link_libraries(cac_sweep_mpi PUBLIC cac_tasks PRIVATE MPI::MPI_CXX Threads::Threads cac_warnings)
+  target_link_libraries(cac_sweep_mpi PUBLIC cac_tasks PRIVATE MPI::MPI_CXX Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
 endif()

@@ -10,6 +10,8 @@ namespace py = pybind11;
 
 PYBIND11_MODULE(_cac, m) {
   m.doc() = "cac: the Bullet cart-pole and the connectionist actor-critic (compiled core)";
+  // CMake's project version, as `cac --version` prints it.
+  m.attr("__version__") = CAC_VERSION;
   // By value: pybind11 takes a plain `void (*)(std::exception_ptr)`.
   // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr p) {

@@ -1,0 +1,77 @@
+# `cmake --install`: the cac binary, its run-time data (share/cac), the static libraries and
+# public headers with a CMake package (find_package(cac CONFIG) -> cac::base, cac::core, cac::sim,
+# cac::tasks, cac::render), the docs; and the CPack settings of the Debian package.
+include(CMakePackageConfigHelpers)
+
+set(CAC_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cac)
+set(CAC_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/cac)
+
+# The libraries under their package names; the aliases let the build tree say the same names.
+set(cac_exported cac_base cac_core cac_sim cac_tasks)
+if(CAC_WITH_RENDER)
+  list(APPEND cac_exported cac_render)
+endif()
+foreach(lib ${cac_exported})
+  string(REPLACE "cac_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+  add_library(cac::${short} ALIAS ${lib})
+endforeach()
+
+install(TARGETS cac RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${cac_exported} EXPORT cacTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac)
+# Headers keep their module folder: #include "core/agent.h" as inside the tree.
+foreach(module base core sim tasks)
+  install(DIRECTORY ${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac FILES_MATCHING
+          PATTERN "*.h")
+endforeach()
+if(CAC_WITH_RENDER)
+  install(DIRECTORY render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac FILES_MATCHING
+          PATTERN "*.h")
+endif()
+
+install(EXPORT cacTargets NAMESPACE cac:: DESTINATION ${CAC_CMAKE_INSTALL_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cacConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cacConfig.cmake
+                              INSTALL_DESTINATION ${CAC_CMAKE_INSTALL_DIR})
+# 0.x: a minor version may change the API, so only the same minor version is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cacConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cacConfig.cmake ${PROJECT_BINARY_DIR}/cacConfigVersion.cmake
+        DESTINATION ${CAC_CMAKE_INSTALL_DIR})
+
+# Run-time data, found by base/data_dir.h relative to the binary or the Python module. The
+# gnuplot scripts are compiled into the binary (apps/plot_scripts.cpp): no file needed.
+if(EXISTS ${PROJECT_SOURCE_DIR}/presets)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/presets DESTINATION ${CAC_DATA_INSTALL_DIR})
+endif()
+install(FILES README.md CHANGELOG.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# ---- The Debian package: cpack -G DEB in the build folder -> cac_<version>_<arch>.deb ----
+set(CPACK_PACKAGE_NAME cac)
+set(CPACK_PACKAGE_VENDOR "cac")
+set(CPACK_PACKAGE_CONTACT "cac maintainers <cac@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Connectionist actor-critic on a Bullet cart-pole (Johard & Ruffaldi, ICRA 2014)")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# DESTDIR staging, so that install(CODE) below sees the package's prefix (/usr) as it is.
+set(CPACK_SET_DESTDIR ON)
+set(CPACK_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/cac")
+# The shared libraries of the binary and the module (Bullet, OSMesa, libpng, Open MPI) are
+# found by dpkg-shlibdeps; the Python module needs numpy at import.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3-numpy")
+# Plots and videos call these programs; without them `cac` says so and skips the figure.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")
+# The headers and the CMake package need the dependencies' headers to compile against;
+# Gymnasium (not packaged in Debian 12) turns on the registry and base classes.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS
+    "cmake, pkg-config, libeigen3-dev, nlohmann-json3-dev, libbullet-dev, libosmesa6-dev, libpng-dev")
+set(CPACK_GENERATOR DEB)
+include(CPack)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# ctest install.deb: `cpack -G DEB` in the build folder, then the package's control fields and,
+# unpacked into a scratch root (dpkg -x: no change to the machine), its `cac` (version, a short
+# `cac train`, data folder) and its Python module, run from outside the source and build trees.
+# Usage: deb_test.sh BUILD_DIR VERSION PYTHON
+set -euo pipefail
+build=$1; version=$2; python=${3:-}
+command -v dpkg-deb > /dev/null || { echo "install.deb: skipped: no dpkg-deb (not Debian)"; exit 0; }
+work=$(mktemp -d /tmp/cac_deb_test.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+(cd "$build" && cpack -G DEB > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
+arch=$(dpkg --print-architecture)
+deb=$build/cac_${version}_${arch}.deb
+[ -f "$deb" ] || { echo "cpack made no $deb"; ls "$build"/*.deb 2>/dev/null; exit 1; }
+
+# Control fields: the version, and the run-time dependencies dpkg-shlibdeps found plus ours.
+dpkg-deb -f "$deb" Package Version Depends > "$work/control"
+grep -qx "Package: cac" "$work/control" || { cat "$work/control"; echo "bad Package"; exit 1; }
+grep -qx "Version: $version" "$work/control" || { cat "$work/control"; echo "bad Version"; exit 1; }
+for dep in libbullet python3-numpy libc6; do
+  grep -q "$dep" "$work/control" || { cat "$work/control"; echo "Depends lacks $dep"; exit 1; }
+done
+
+root=$work/root
+dpkg -x "$deb" "$root"
+for f in usr/bin/cac usr/include/cac/core/agent.h usr/lib/cmake/cac/cacConfig.cmake \
+         usr/share/doc/cac/LICENSE usr/lib/python3/dist-packages/cac/__init__.py; do
+  [ -e "$root/$f" ] || { echo "package lacks /$f"; exit 1; }
+done
+cd "$work"
+got=$("$root/usr/bin/cac" --version)
+[ "$got" = "cac $version" ] || { echo "packaged cac --version says '$got'"; exit 1; }
+"$root/usr/bin/cac" train --seed 4 --max-epochs 3 --out "$work/train" --quiet
+[ -s "$work/train/epochs.csv" ] || { echo "packaged cac train wrote no epochs.csv"; exit 1; }
+if [ -n "$python" ]; then
+  got=$(PYTHONPATH=$root/usr/lib/python3/dist-packages "$python" -c \
+        "import cac; e = cac.CartPoleEnv(); e.reset(seed=1); e.step([0.0]); print(cac.__version__, cac.__file__)")
+  case "$got" in
+    "$version $root/usr/lib/python3/dist-packages/cac/"*) ;;
+    *) echo "import cac from the package says '$got'"; exit 1 ;;
+  esac
+fi
+echo "install.deb: ok ($(basename "$deb"), $(du -h "$deb" | cut -f1))"

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# ctest install.consumer: `cmake --install` into a scratch prefix, then, from outside the source
+# and build trees, the installed `cac` (version, a short `cac train`), `import cac` from the
+# installed module, and a consumer project built with find_package(cac) against that prefix.
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR VERSION PYTHON
+set -euo pipefail
+build=$1; src=$2; version=$3; python=${4:-}
+work=$(mktemp -d /tmp/cac_install_test.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$work/install.log"; exit 1; }
+cd "$work"
+
+for f in bin/cac include/cac/core/agent.h include/cac/sim/cartpole_engine.h \
+         lib/cmake/cac/cacConfig.cmake lib/cmake/cac/cacConfigVersion.cmake \
+         share/doc/cac/LICENSE share/doc/cac/CHANGELOG.md; do
+  [ -e "$prefix/$f" ] || { echo "install lacks $f"; exit 1; }
+done
+if [ -d "$src/presets" ]; then
+  [ -d "$prefix/share/cac/presets" ] || { echo "install lacks share/cac/presets"; exit 1; }
+fi
+got=$("$prefix/bin/cac" --version)
+[ "$got" = "cac $version" ] || { echo "cac --version says '$got', expected 'cac $version'"; exit 1; }
+"$prefix/bin/cac" train --seed 2 --max-epochs 3 --out "$work/train" --quiet
+grep -q "\"version\": \"$version\"" "$work/train/config.json" || { echo "config.json lacks version $version"; exit 1; }
+
+if [ -n "$python" ]; then
+  module=$(find "$prefix" -name '_cac*.so' | head -1)
+  [ -n "$module" ] || { echo "install lacks the Python module"; exit 1; }
+  got=$(PYTHONPATH=$(dirname "$(dirname "$module")") "$python" -c "import cac; print(cac.__version__, cac.__file__)")
+  case "$got" in
+    "$version $prefix"/*) ;;
+    *) echo "import cac from the install says '$got'"; exit 1 ;;
+  esac
+fi
+
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$src/tests/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" "${launcher[@]}" > "$work/configure.log" \
+  || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/consumer" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+out=$("$work/consumer/consumer")
+echo "$out" | tail -2
+echo "$out" | grep -qx "cac package $version" || { echo "consumer saw another version"; exit 1; }
+echo "install.consumer: ok"
