@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Speed of the Python module, side by side in one run: cac.CartPoleEnv.step (Bullet and
-analytic engines), the vector env on 64 environments, and, as a same-machine anchor for
-Gymnasium's CartPole-v1 (not installed here), a pure-Python cart-pole step written from the
-classic equations (Barto, Sutton & Anderson 1983; explicit Euler, dt 0.02 s) with a step API
-like Gymnasium's. The measurements alternate round by round, so every ratio sees the same load.
+analytic engines), the vector env on 64 environments, Gymnasium's own CartPole-v1 step when
+gymnasium is importable (raw, and both envs through gymnasium.make's wrappers), and a
+pure-Python cart-pole step written from the classic equations (Barto, Sutton & Anderson 1983;
+explicit Euler, dt 0.02 s) with a step API like Gymnasium's, the anchor where Gymnasium is
+absent. The measurements alternate round by round, so every ratio sees the same load.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--rounds 5] [--steps 20000]
+    PYTHONPATH=build/python[:GYMNASIUM_SRC] /usr/bin/python3 bench/python_bench.py \
+        [--rounds 5] [--steps 20000]
 
 Prints a Markdown table (median per step over the rounds, min - max) and the ratios.
 """
@@ -20,6 +22,11 @@ import numpy as np
 
 import cac
 
+try:
+    import gymnasium
+except ImportError:
+    gymnasium = None
+
 # Episodes that never end, so the loops time steps only: the cart-pole starts at rest upright
 # (an equilibrium it stays in under action 0) and success is 10^9 s away. The physics costs the
 # same in any state.
@@ -28,6 +35,9 @@ VECTOR_ENVS = 64
 GYMNASIUM_QUOTED_US = 9.5  # the issue's figure for Gymnasium's CartPole-v1 raw step here
 ANCHOR = "pure-Python CartPole-v1-like step, numpy state (anchor)"
 FAST_PYTHON = "pure-Python cart-pole step, float state"
+GYM_RAW = "Gymnasium CartPole-v1 step (unwrapped)"
+GYM_MADE = "Gymnasium CartPole-v1 step through gymnasium.make"
+CAC_MADE = "cac/CartPole-v0 step through gymnasium.make, Bullet"
 
 
 class ClassicCartPole:
@@ -103,6 +113,19 @@ def measure(steps):
     for numpy_state, name in ((True, ANCHOR), (False, FAST_PYTHON)):
         classic = ClassicCartPole(numpy_state)
         out[name] = per_step_us(classic.step, 1, steps)
+    if gymnasium is not None:
+        # Constant push: the pole falls and the episode is over after some steps, but
+        # Gymnasium's step computes the same equations in any state (it warns once, silenced).
+        gymnasium.logger.min_level = 50
+        raw = gymnasium.make("CartPole-v1").unwrapped
+        raw.reset(seed=1)
+        out[GYM_RAW] = per_step_us(raw.step, 1, steps)
+        made = gymnasium.make("CartPole-v1", max_episode_steps=10**9)
+        made.reset(seed=1)
+        out[GYM_MADE] = per_step_us(made.step, 1, steps)
+        ours = gymnasium.make("cac/CartPole-v0", max_episode_steps=10**9, **ENDLESS)
+        ours.reset(seed=1)
+        out[CAC_MADE] = per_step_us(ours.step, action, steps)
     vec = cac.CartPoleVectorEnv(VECTOR_ENVS, engine="bullet", **ENDLESS)
     vec.reset(seed=1)
     actions = np.zeros((VECTOR_ENVS, 1))
@@ -143,6 +166,13 @@ def main():
           f"{ratio(ANCHOR, 'CartPoleEnv.step, Bullet'):.2f}x | >= 4x (against Gymnasium) |")
     print(f"| pure-Python step on floats / CartPoleEnv.step (Bullet) | "
           f"{ratio(FAST_PYTHON, 'CartPoleEnv.step, Bullet'):.2f}x | — |")
+    if gymnasium is not None:
+        print(f"| Gymnasium {gymnasium.__version__} CartPole-v1 step / CartPoleEnv.step (Bullet) | "
+              f"{ratio(GYM_RAW, 'CartPoleEnv.step, Bullet'):.2f}x | >= 4x |")
+        print(f"| the same, analytic engine | "
+              f"{ratio(GYM_RAW, 'CartPoleEnv.step, analytic'):.2f}x | — |")
+        print(f"| both through gymnasium.make: CartPole-v1 / cac/CartPole-v0 | "
+              f"{ratio(GYM_MADE, CAC_MADE):.2f}x | — |")
     print(f"| Gymnasium's quoted {GYMNASIUM_QUOTED_US} µs (not re-measured) / CartPoleEnv.step "
           f"(Bullet) | {GYMNASIUM_QUOTED_US / ours:.2f}x | >= 4x |")
     print(f"| CartPoleEnv.step (Bullet) | {ours:.3f} µs | <= 2 µs |")

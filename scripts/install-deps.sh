@@ -12,6 +12,10 @@ PACKAGES=(
   ffmpeg gnuplot-nox fonts-dejavu-core
   clang-format-14 clang-tidy-14
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # the wheel and pip install tests (no network: --no-isolation), cpack's dpkg-shlibdeps
+  python3-setuptools python3-wheel python3-build python3-venv python3-pip dpkg-dev
+  # what Gymnasium's source (../shared/third_party, the python.gymnasium tests) imports
+  python3-cloudpickle python3-typing-extensions
   clang-14 libclang-rt-14-dev
 )
 

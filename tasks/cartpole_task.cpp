@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "base/error.h"
 #include "base/number.h"
@@ -144,6 +145,27 @@ std::span<const double> CartPoleTask::reset_to(const sim::CartPoleState& start) 
 }
 
 sim::CartPoleState CartPoleTask::state() const { return engine_->state(); }
+
+CartPoleTaskSnapshot CartPoleTask::snapshot() const {
+  return {engine_->state(), rng_.state(), start_, steps_, last_unheld_step_, done_, obs_};
+}
+
+void CartPoleTask::restore(const CartPoleTaskSnapshot& s) {
+  if (s.observation.size() != obs_.size()) {
+    throw UsageError("state: observation of " + std::to_string(s.observation.size()) +
+                     " values, the task has " + std::to_string(obs_.size()));
+  }
+  if (!sim::finite(s.physics) || !sim::finite(s.start)) {
+    throw UsageError("state: the physics state must be finite");
+  }
+  engine_->reset(s.physics);
+  rng_.set_state(s.rng);
+  start_ = s.start;
+  steps_ = s.steps;
+  last_unheld_step_ = s.last_unheld_step;
+  done_ = s.done;
+  obs_ = s.observation;
+}
 
 double CartPoleTask::track_origin() const {
   return params_.track == Track::Relative ? start_.x : 0.0;

@@ -183,6 +183,19 @@ struct StepResult {
   bool success = false;    // the epoch succeeded: truncated and, with hold_s > 0, held upright
 };
 
+// Everything a CartPoleTask carries from step to step: restore() of a snapshot continues bit
+// for bit as the task it was taken from (physics, input-noise generator, epoch counters and the
+// current observation). Plain data, for get_state()/set_state() and pickling in Python.
+struct CartPoleTaskSnapshot {
+  sim::CartPoleState physics;  // the engine's state (engines have no other history)
+  RngState rng;
+  sim::CartPoleState start;  // the epoch's start (the relative track's origin)
+  long long steps = 0;
+  long long last_unheld_step = 0;
+  bool done = true;
+  std::vector<double> observation;
+};
+
 class CartPoleTask {
  public:
   // Builds the engine named in params (validated first; throws UsageError).
@@ -215,6 +228,11 @@ class CartPoleTask {
   int observation_dim() const { return params_.observation_dim(); }
   static constexpr int action_dim() { return 1; }
   double track_origin() const;  // x from which fail_x is measured [m]
+
+  CartPoleTaskSnapshot snapshot() const;
+  // Puts this task where `s` was taken. Throws UsageError if the observation length differs
+  // from this task's or the physics state is not finite.
+  void restore(const CartPoleTaskSnapshot& s);
 
  private:
   void observe(const sim::CartPoleState& s);

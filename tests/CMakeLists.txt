@@ -41,9 +41,16 @@ if(CAC_WITH_PYTHON)
   endif()
   add_test(NAME python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${PROJECT_SOURCE_DIR}/python/tests)
+                   ${PROJECT_SOURCE_DIR}/python/tests
+                   --ignore=${PROJECT_SOURCE_DIR}/python/tests/gymnasium)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAC_BIN=$<TARGET_FILE:cac>;PYTHONDONTWRITEBYTECODE=1")
+  # The same module against the real Gymnasium, from ../shared/third_party (skipped without).
+  add_test(NAME python.gymnasium
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_gymnasium.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${Python_EXECUTABLE})
+  set_tests_properties(python.gymnasium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "CAC_BIN=$<TARGET_FILE:cac>")
 endif()
 # The fuzz targets' corpus replays (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
@@ -51,3 +58,27 @@ add_subdirectory(fuzz)
 # Layering: only sim includes Bullet, only render includes GL, core includes no other module.
 add_test(NAME layering.includes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
+
+# `cmake --install` into a scratch prefix and a find_package(cac) consumer built against it
+# (tests/install/): about 30 s, most of it the consumer's compile.
+set(cac_install_python "")
+if(CAC_WITH_PYTHON)
+  set(cac_install_python ${Python_EXECUTABLE})
+endif()
+add_test(NAME install.consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${cac_install_python}")
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The Debian package (cpack -G DEB), unpacked into a scratch root and run from there.
+add_test(NAME install.deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_VERSION} "${cac_install_python}")
+set_tests_properties(install.deb PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
+# and the libraries once more, in build-pip/).
+if(CAC_WITH_PYTHON)
+  add_test(NAME install.wheel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/wheel_test.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION} ${Python_EXECUTABLE})
+  set_tests_properties(install.wheel PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

@@ -5,6 +5,8 @@ The physics, the reward, termination and truncation, the observation and the see
 Gymnasium base class and rgb_array frames.
 """
 
+import json
+
 import numpy as np
 
 from cac import _cac
@@ -38,12 +40,58 @@ else:
             return False
 
 
-def spaces_of(core):
-    """(observation_space, action_space) of one CartPoleCore: scaled observations are unbounded
-    (noise), the boxes' one-hot code is in [0, 1]; the action is in [-1, 1]."""
+# The Gaussian input noise is drawn by the polar method from 53-bit uniforms, so one draw is
+# never beyond this many standard deviations (sqrt(-2 ln 2^-106) = 12.1).
+NOISE_MAX_SIGMAS = 12.2
+# Angle and track components are bounded at this multiple of their failure limits, as
+# Gymnasium's CartPole bounds x and theta: the failing step ends beyond the limit by at most one
+# step's motion, which stays far below the limit itself at any dt the tasks allow.
+FAILURE_LIMIT_MARGIN = 2.0
+
+
+def observation_bounds(core):
+    """(low, high) of one CartPoleCore's observation: finite for positions, angles, sin/cos, the
+    box and grid codes; infinite for the velocities, which nothing in the task bounds (a cart
+    under acceleration control and a pole on a free joint can go arbitrarily fast within an
+    episode). Noise of the scaled variables is included (NOISE_MAX_SIGMAS)."""
+    p = json.loads(core.params_json)
     d = core.observation_dim
-    low, high = (0.0, 1.0) if core.boxes else (-np.inf, np.inf)
-    obs = Box(low=low, high=high, shape=(d,), dtype=np.float64)
+    inf = np.inf
+    noise = NOISE_MAX_SIGMAS * p["obs_noise_std"]
+    kind = p["observation"]
+    if kind == "boxes":
+        return np.zeros(d), np.ones(d)
+    x_max = FAILURE_LIMIT_MARGIN * p["fail_x"] / p["x_scale"] + noise
+    if p["free_joint"]:
+        theta_max = np.pi / p["theta_scale"] + noise
+    else:
+        theta_max = FAILURE_LIMIT_MARGIN * np.radians(p["fail_theta_deg"]) / p["theta_scale"] + noise
+    if kind == "scaled":
+        high = ([x_max, inf] if p["observe_cart"] else []) + [theta_max, inf]
+    elif kind == "trig":  # noise is added to the angle before sin and cos
+        high = [x_max, inf, 1.0, 1.0, inf]
+    elif kind == "rbf":  # normalized grid activations, then the gated upright features
+        grid = p["rbf"]
+        n_upright = 4 if grid["upright_linear"] else 0
+        # gate * theta / theta_s with theta wrapped into [-pi, pi] plus noise; gate * x / fail_x
+        up_theta = (np.pi + noise * p["theta_scale"]) / grid["upright_theta_scale"]
+        up_x = (FAILURE_LIMIT_MARGIN * p["fail_x"] + noise * p["x_scale"]) / p["fail_x"]
+        high = [1.0] * (d - n_upright) + ([up_theta, inf, up_x, inf] if n_upright else [])
+    else:
+        high = [inf] * d
+    high = np.array(high, dtype=np.float64)
+    low = -high
+    if kind == "rbf":
+        low[: d - (4 if p["rbf"]["upright_linear"] else 0)] = 0.0
+    if high.shape != (d,):
+        raise AssertionError(f"observation bounds of {high.shape[0]} values for {d} inputs")
+    return low, high
+
+
+def spaces_of(core):
+    """(observation_space, action_space) of one CartPoleCore; the action is in [-1, 1]."""
+    low, high = observation_bounds(core)
+    obs = Box(low=low, high=high, shape=low.shape, dtype=np.float64)
     action = Box(low=-1.0, high=1.0, shape=(1,), dtype=np.float64)
     return obs, action
 
@@ -86,6 +134,9 @@ class CartPoleEnv(EnvBase):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: '{render_mode}' is not None or 'rgb_array'")
         self._core = _cac.CartPoleCore(task, dt, engine, **params)
+        self._init = dict(task=task, dt=dt, engine=engine, render_mode=render_mode,
+                          render_width=render_width, render_height=render_height,
+                          render_overlay=render_overlay, render_camera=render_camera, **params)
         self.task = task
         self.dt = self._core.dt
         self.metadata = {"render_modes": ["rgb_array"], "render_fps": 1.0 / self.dt}
@@ -119,6 +170,35 @@ class CartPoleEnv(EnvBase):
         return self._frames.frame(self._core)
 
     def close(self):
+        self._frames = None
+
+    def get_state(self):
+        """Everything the environment carries from step to step, as a dict of Python numbers:
+        physics, input-noise generator, episode and step counters, seed root, observation.
+        set_state() of it continues bit for bit."""
+        return self._core.get_state()
+
+    def set_state(self, state):
+        """Restores a get_state() of an environment built with the same arguments."""
+        self._core.set_state(state)
+
+    def __getstate__(self):
+        # The compiled core is rebuilt from the constructor's arguments and then restored;
+        # frames (an OSMesa context) are remade on the next render().
+        d = {k: v for k, v in self.__dict__.items() if k not in ("_core", "_frames")}
+        d["_core_state"] = self._core.get_state()
+        return d
+
+    def __setstate__(self, d):
+        d = dict(d)
+        core_state = d.pop("_core_state")
+        init = d["_init"]
+        params = {k: v for k, v in init.items()
+                  if k not in ("task", "dt", "engine", "render_mode", "render_width",
+                               "render_height", "render_overlay", "render_camera")}
+        self.__dict__.update(d)
+        self._core = _cac.CartPoleCore(init["task"], init["dt"], init["engine"], **params)
+        self._core.set_state(core_state)
         self._frames = None
 
     @property

@@ -62,7 +62,26 @@ class CartPoleVectorEnv(VectorBase):
     def unwrapped(self):
         return self
 
+    def __repr__(self):
+        return f"CartPoleVectorEnv({self.num_envs}, task={self.task!r}, dt={self.dt})"
+
     @property
     def episodes(self):
         """Per environment: episodes started since its last seed."""
         return np.array(self._core.episodes)
+
+
+def make_vector_env(num_envs, task="paper2014", dt=None, engine="bullet", max_episode_steps=None,
+                    render_mode=None, **params):
+    """The vector_entry_point of the registry (gymnasium.make_vec(id, num_envs=n,
+    vectorization_mode="vector_entry_point")): the native CartPoleVectorEnv. make_vec passes the
+    id's max_episode_steps, the task's episode length at its default dt: that one leaves the
+    task as it is (at another dt too: the task truncates at its own success length); any other
+    value becomes task.success_steps."""
+    if render_mode is not None:
+        raise ValueError(f"render_mode: the vector env does not render (got '{render_mode}')")
+    if max_episode_steps is not None:
+        registered = _cac.CartPoleCore(task, None, engine, **params).success_steps
+        if int(max_episode_steps) != registered:
+            params["success_steps"] = int(max_episode_steps)
+    return CartPoleVectorEnv(num_envs, task=task, dt=dt, engine=engine, **params)

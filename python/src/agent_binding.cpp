@@ -1,5 +1,6 @@
 // cac._cac.Agent: the learner of core/ (make_agent, the save format of policy.json) with the
 // episode protocol of tasks::run_epoch, for a training loop over any Gymnasium-style env.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -39,9 +40,16 @@ class AgentHandle {
       agent_->begin_episode();
       in_episode_ = true;
     }
+    ++step_;
     agent_->act(obs_, reward, action_);
     for (const double a : action_) {
-      if (!std::isfinite(a)) throw RuntimeFailure("learner diverged: non-finite action");
+      if (!std::isfinite(a)) diverged("non-finite action");
+    }
+    // As run_epoch: a value beyond any possible return is a runaway critic, hundreds of episodes
+    // before it overflows into NaN; the reward bound is the largest |reward| seen so far.
+    const double v = agent_->value();
+    if (!(std::abs(v) <= kValueDivergenceFactor * max_abs_reward_)) {
+      diverged("value estimate " + format_double(v) + " beyond any possible return");
     }
     return to_numpy(action_);
   }
@@ -53,7 +61,9 @@ class AgentHandle {
     agent_->end_episode(obs_, reward,
                         terminated ? core::EpisodeEnd::Terminated : core::EpisodeEnd::Truncated);
     in_episode_ = false;
-    if (!agent_->finite()) throw RuntimeFailure("learner diverged: non-finite learner weights");
+    if (!agent_->finite()) diverged("non-finite learner weights");
+    ++episode_;
+    step_ = 0;
   }
 
   void begin_episode() {
@@ -66,9 +76,22 @@ class AgentHandle {
   double dt() const { return agent_->to_json().at("dt").get<double>(); }
 
  private:
-  static void check_reward(double r) {
+  void check_reward(double r) {
     if (!std::isfinite(r)) throw UsageError("reward: " + format_double(r) + " is not finite");
+    max_abs_reward_ = std::max(max_abs_reward_, std::abs(r));
   }
+  // "learner diverged at episode E, step S: WHAT", as the CLI names the epoch and step.
+  [[noreturn]] void diverged(const std::string& what) const {
+    throw RuntimeFailure("learner diverged at episode " + std::to_string(episode_) + ", step " +
+                         std::to_string(step_) + ": " + what);
+  }
+
+  // The CLI's factor (tasks/cartpole_trial.cpp): a converged critic stays within
+  // max|r| / (1 - gamma_c), orders of magnitude below this many times max|r|.
+  static constexpr double kValueDivergenceFactor = 1e9;
+  double max_abs_reward_ = 1.0;  // the bound's reward scale, at least 1 as the CLI's
+  int episode_ = 1;              // episodes ended by end_episode() so far, plus one
+  long long step_ = 0;           // act() calls in this episode
 
   std::unique_ptr<core::Agent> agent_;
   std::vector<double> obs_;

@@ -10,7 +10,9 @@
 #include <pybind11/stl.h>
 #include <nlohmann/json.hpp>
 
+#include "base/error.h"
 #include "base/params.h"
+#include "base/rng.h"
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
@@ -51,6 +53,62 @@ py::tuple step(EnvCore& env, py::handle action) {
   return py::reinterpret_steal<py::tuple>(t);
 }
 
+// The snapshot as a dict of Python numbers (exact: floats are doubles, ints unbounded).
+py::dict state_dict(const EnvSnapshot& s) {
+  py::dict d;
+  d["physics"] = state_tuple(s.task.physics);
+  d["start"] = state_tuple(s.task.start);
+  const RngState& r = s.task.rng;
+  d["rng"] = py::make_tuple(py::make_tuple(r.words[0], r.words[1], r.words[2], r.words[3]), r.spare,
+                            r.has_spare);
+  d["steps"] = s.task.steps;
+  d["last_unheld_step"] = s.task.last_unheld_step;
+  d["task_done"] = s.task.done;
+  d["observation"] = s.task.observation;
+  d["root_seed"] = s.root;
+  d["seeded"] = s.seeded;
+  d["episode"] = s.episode;
+  d["done"] = s.done;
+  d["last_input"] = s.last_input;
+  return d;
+}
+
+sim::CartPoleState state_of(const py::handle& h, const char* what) {
+  std::array<double, 4> v{};
+  read_numbers(h, v, what);
+  return sim::CartPoleState{v[0], v[1], v[2], v[3]};
+}
+
+EnvSnapshot snapshot_of(const py::dict& d) {
+  static constexpr const char* kKeys[] = {
+      "physics",   "start",  "rng",     "steps", "last_unheld_step", "task_done", "observation",
+      "root_seed", "seeded", "episode", "done",  "last_input"};
+  for (const char* k : kKeys) {
+    if (!d.contains(k)) throw UsageError(std::string("state: missing key '") + k + "'");
+  }
+  EnvSnapshot s;
+  s.task.physics = state_of(d["physics"], "state['physics']");
+  s.task.start = state_of(d["start"], "state['start']");
+  const auto rng = d["rng"].cast<py::tuple>();
+  const auto words = rng[0].cast<py::tuple>();
+  if (rng.size() != 3 || words.size() != 4) {
+    throw UsageError("state['rng']: expected ((w0, w1, w2, w3), spare, has_spare)");
+  }
+  for (std::size_t i = 0; i < 4; ++i) s.task.rng.words[i] = words[i].cast<std::uint64_t>();
+  s.task.rng.spare = rng[1].cast<double>();
+  s.task.rng.has_spare = rng[2].cast<bool>();
+  s.task.steps = d["steps"].cast<long long>();
+  s.task.last_unheld_step = d["last_unheld_step"].cast<long long>();
+  s.task.done = d["task_done"].cast<bool>();
+  s.task.observation = d["observation"].cast<std::vector<double>>();
+  s.root = d["root_seed"].cast<std::uint64_t>();
+  s.seeded = d["seeded"].cast<bool>();
+  s.episode = d["episode"].cast<int>();
+  s.done = d["done"].cast<bool>();
+  s.last_input = d["last_input"].cast<double>();
+  return s;
+}
+
 }  // namespace
 
 void bind_env(py::module_& m) {
@@ -67,6 +125,10 @@ void bind_env(py::module_& m) {
           },
           py::arg("seed") = py::none(), py::arg("state") = py::none())
       .def("step", &step, py::arg("action"))
+      .def("get_state", [](const EnvCore& e) { return state_dict(e.snapshot()); })
+      .def(
+          "set_state", [](EnvCore& e, const py::dict& d) { e.restore(snapshot_of(d)); },
+          py::arg("state"))
       .def_property_readonly("dt", [](const EnvCore& e) { return e.task().dt(); })
       .def_property_readonly("observation_dim",
                              [](const EnvCore& e) { return e.task().observation_dim(); })

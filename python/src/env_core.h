@@ -22,6 +22,17 @@ tasks::CartPoleTaskParams task_params(const std::string& task, const std::string
 // dt as given, or the task preset's default when none; throws UsageError unless finite > 0.
 double task_dt(const std::string& task, const pybind11::object& dt);
 
+// Everything an EnvCore carries between calls: restore() continues bit for bit (get_state(),
+// set_state() and pickling of cac.CartPoleEnv).
+struct EnvSnapshot {
+  tasks::CartPoleTaskSnapshot task;
+  std::uint64_t root = 0;
+  bool seeded = false;
+  int episode = 0;
+  bool done = true;
+  double last_input = 0.0;
+};
+
 class EnvCore {
  public:
   EnvCore(const tasks::CartPoleTaskParams& params, double dt) : task_(params, dt) {}
@@ -34,6 +45,19 @@ class EnvCore {
                                 const std::optional<sim::CartPoleState>& start);
   // Throws std::logic_error after the episode ended, UsageError for a non-finite action.
   tasks::StepResult step(double action);
+
+  EnvSnapshot snapshot() const {
+    return {task_.snapshot(), root_, seeded_, episode_, done_, last_input_};
+  }
+  // Throws UsageError (from tasks::CartPoleTask::restore) for a snapshot of another shape.
+  void restore(const EnvSnapshot& s) {
+    task_.restore(s.task);
+    root_ = s.root;
+    seeded_ = s.seeded;
+    episode_ = s.episode;
+    done_ = s.done;
+    last_input_ = s.last_input;
+  }
 
   const tasks::CartPoleTask& task() const { return task_; }
   bool done() const { return done_; }

@@ -24,24 +24,35 @@ namespace py = pybind11;
 
 namespace {
 
-// The epochs as columns, the names of epochs.csv.
+// The epochs as columns, the names of epochs.csv (outcome "success" | "fail", failure "none" |
+// "angle" | "track"), and success as a bool array beside outcome.
 py::dict epoch_columns(const std::vector<tasks::EpochRecord>& log) {
   const auto n = static_cast<py::ssize_t>(log.size());
   py::array_t<int> epoch(n);
   py::array_t<long long> steps(n);
   py::array_t<double> balanced(n);
   py::array_t<bool> success(n);
+  py::array_t<double> episode_return(n);
+  py::list outcome;
+  py::list failure;
   for (py::ssize_t i = 0; i < n; ++i) {
     const tasks::EpochRecord& e = log[static_cast<std::size_t>(i)];
     epoch.mutable_at(i) = e.epoch;
     steps.mutable_at(i) = e.steps;
     balanced.mutable_at(i) = e.balanced_s;
     success.mutable_at(i) = e.success;
+    episode_return.mutable_at(i) = e.episode_return;
+    outcome.append(e.success ? "success" : "fail");
+    failure.append(std::string(enum_name(e.failure)));
   }
+  const py::module_ np = py::module_::import("numpy");
   py::dict d;
   d["epoch"] = epoch;
   d["steps"] = steps;
   d["balanced_s"] = balanced;
+  d["outcome"] = np.attr("array")(outcome);
+  d["return"] = episode_return;
+  d["failure"] = np.attr("array")(failure);
   d["success"] = success;
   return d;
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "base/error.h"
 #include "base/params.h"
@@ -317,6 +318,49 @@ TEST(CartPoleTask, NewParametersAreValidatedAndReadByName) {
   q.observation = Observation::Boxes;
   q.init_x = 2.4;  // would start outside the outer x edges
   EXPECT_THROW(q.validate(), UsageError);
+}
+
+// A snapshot taken mid-epoch, restored into a second task after the first ran on, replays the
+// first task's steps bit for bit: observations (with their noise), rewards and ends; for both
+// engines, and across the epoch's end and the next reset.
+TEST(CartPoleTask, SnapshotRestoresTheFutureBitForBit) {
+  for (const sim::Engine engine : {sim::Engine::Bullet, sim::Engine::Analytic}) {
+    CartPoleTaskParams p;  // with the input noise: the generator must come back too
+    p.engine = engine;
+    p.observe_cart = true;
+    CartPoleTask a(p, kDt);
+    CartPoleTask b(p, kDt);
+    a.reset(7);
+    const std::array<double, 1> push{0.3};
+    for (int i = 0; i < 20; ++i) a.step(push);
+    const CartPoleTaskSnapshot snap = a.snapshot();
+    std::vector<std::vector<double>> first;
+    auto run = [&](CartPoleTask& t, std::vector<std::vector<double>>& out) {
+      for (int i = 0; i < 1000; ++i) {
+        const std::array<double, 1> u{std::sin(0.05 * i)};
+        const StepResult r = t.step(u);
+        std::vector<double> row(r.observation.begin(), r.observation.end());
+        row.push_back(r.reward);
+        row.push_back(r.terminated ? 1.0 : 0.0);
+        out.push_back(row);
+        if (r.terminated || r.truncated) t.reset(static_cast<std::uint64_t>(100 + i));
+      }
+    };
+    run(a, first);
+    b.restore(snap);
+    std::vector<std::vector<double>> second;
+    run(b, second);
+    EXPECT_EQ(first, second) << enum_name(engine);
+  }
+}
+
+TEST(CartPoleTask, SnapshotOfAnotherShapeIsAUsageError) {
+  CartPoleTaskParams with_cart;
+  with_cart.observe_cart = true;
+  CartPoleTask a(with_cart, kDt);
+  a.reset(1);
+  CartPoleTask b(CartPoleTaskParams{}, kDt);
+  EXPECT_THROW(b.restore(a.snapshot()), UsageError);
 }
 
 }  // namespace

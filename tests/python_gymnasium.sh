@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# ctest python.gymnasium: extracts Gymnasium's source from ../shared/third_party into the build
+# folder (once) and runs python/tests/gymnasium and the examples' CI runs against it. Without
+# ../shared the test is skipped (exit 77) and says so.
+# Usage: python_gymnasium.sh SOURCE_DIR BUILD_DIR PYTHON
+set -euo pipefail
+src=$1; build=$2; python=$3
+tarball=$(ls "$src"/../shared/third_party/gymnasium-*.tar.gz 2>/dev/null | head -1 || true)
+if [ -z "$tarball" ]; then
+  echo "python.gymnasium: skipped: no ../shared/third_party/gymnasium-*.tar.gz beside $src"
+  exit 77
+fi
+dest=$build/third_party/$(basename "$tarball" .tar.gz)
+if [ ! -f "$dest/gymnasium/__init__.py" ]; then
+  rm -rf "$dest" && mkdir -p "$dest"
+  tar xzf "$tarball" -C "$dest"
+fi
+export PYTHONPATH=$build/python:$dest PYTHONDONTWRITEBYTECODE=1
+"$python" -c "import gymnasium, cloudpickle" || {
+  echo "python.gymnasium: Gymnasium needs python3-cloudpickle and python3-typing-extensions" \
+       "(scripts/install-deps.sh)"; exit 1; }
+"$python" -m pytest -q -p no:cacheprovider "$src/python/tests/gymnasium"
