@@ -42,7 +42,7 @@ if(CAC_WITH_PYTHON)
   add_test(NAME python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${PROJECT_SOURCE_DIR}/python/tests
-                   --ignore=${PROJECT_SOURCE_DIR}/python/tests/gymnasium)
+                   --ignore=${PROJECT_SOURCE_DIR}/python/tests/with_gymnasium)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAC_BIN=$<TARGET_FILE:cac>;PYTHONDONTWRITEBYTECODE=1")
   # The same module against the real Gymnasium, from ../shared/third_party (skipped without).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ctest python.gymnasium: extracts Gymnasium's source from ../shared/third_party into the build
-# folder (once) and runs python/tests/gymnasium and the examples' CI runs against it. Without
+# folder (once) and runs python/tests/with_gymnasium (the example's CI run included). Without
 # ../shared the test is skipped (exit 77) and says so.
 # Usage: python_gymnasium.sh SOURCE_DIR BUILD_DIR PYTHON
 set -euo pipefail
@@ -19,4 +19,4 @@ export PYTHONPATH=$build/python:$dest PYTHONDONTWRITEBYTECODE=1
 "$python" -c "import gymnasium, cloudpickle" || {
   echo "python.gymnasium: Gymnasium needs python3-cloudpickle and python3-typing-extensions" \
        "(scripts/install-deps.sh)"; exit 1; }
-"$python" -m pytest -q -p no:cacheprovider "$src/python/tests/gymnasium"
+"$python" -m pytest -q -p no:cacheprovider "$src/python/tests/with_gymnasium"

@@ -172,3 +172,20 @@ def test_gymnasium_cartpole_v1_trajectories_match():
             if t_gym or tr_gym:
                 break
     assert compared > 100
+
+
+def test_gymnasium_example_beats_a_random_policy(tmp_path):
+    """examples/gymnasium_cartpole.py, short: 200 episodes of the default learner on
+    Gymnasium's CartPole-v1 must end at least 3x longer than the random policy's episodes
+    (its exit code says so)."""
+    import os
+    import pathlib
+    import subprocess
+    import sys
+
+    example = pathlib.Path(__file__).resolve().parents[3] / "examples" / "gymnasium_cartpole.py"
+    p = subprocess.run([sys.executable, str(example), "--episodes", "200", "--seed", "1",
+                        "--beat", "3"], capture_output=True, text=True, env=dict(os.environ),
+                       cwd=tmp_path)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "random" in p.stdout
