@@ -60,25 +60,28 @@ add_test(NAME layering.includes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 
 # `cmake --install` into a scratch prefix and a find_package(cac) consumer built against it
-# (tests/install/): about 30 s, most of it the consumer's compile.
-set(cac_install_python "")
-if(CAC_WITH_PYTHON)
-  set(cac_install_python ${Python_EXECUTABLE})
-endif()
-add_test(NAME install.consumer
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${cac_install_python}")
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-# The Debian package (cpack -G DEB), unpacked into a scratch root and run from there.
-add_test(NAME install.deb
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_VERSION} "${cac_install_python}")
-set_tests_properties(install.deb PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-# The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
-# and the libraries once more, in build-pip/).
-if(CAC_WITH_PYTHON)
-  add_test(NAME install.wheel
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/wheel_test.sh ${PROJECT_SOURCE_DIR}
-                   ${PROJECT_VERSION} ${Python_EXECUTABLE})
-  set_tests_properties(install.wheel PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+# (tests/install/): about 30 s, most of it the consumer's compile. Not in the sanitizer build:
+# its instrumented libraries are not what an install ships (nor link without -fsanitize).
+if(NOT CAC_SANITIZE)
+  set(cac_install_python "")
+  if(CAC_WITH_PYTHON)
+    set(cac_install_python ${Python_EXECUTABLE})
+  endif()
+  add_test(NAME install.consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${cac_install_python}")
+  set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)
+  # The Debian package (cpack -G DEB), unpacked into a scratch root and run from there.
+  add_test(NAME install.deb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_VERSION} "${cac_install_python}")
+  set_tests_properties(install.deb PROPERTIES TIMEOUT 300)
+  # The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
+  # and the libraries once more, in build-pip/).
+  if(CAC_WITH_PYTHON)
+    add_test(NAME install.wheel
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/wheel_test.sh ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_VERSION} ${Python_EXECUTABLE})
+    set_tests_properties(install.wheel PROPERTIES TIMEOUT 1200)
+  endif()
 endif()
