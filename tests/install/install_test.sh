@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest install.consumer: `cmake --install` into a scratch prefix, then, from outside the source
-# and build trees, the installed `cac` (version, a short `cac train`), `import cac` from the
-# installed module, and a consumer project built with find_package(cac) against that prefix.
+# and build trees, the installed `cac` (version, a short `cac train`, `cac render` of its
+# policy), `import cac` from the installed module, and a consumer project built with
+# find_package(cac) against that prefix.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR VERSION PYTHON
 set -euo pipefail
 build=$1; src=$2; version=$3; python=${4:-}
@@ -23,6 +24,11 @@ got=$("$prefix/bin/cac" --version)
 [ "$got" = "cac $version" ] || { echo "cac --version says '$got', expected 'cac $version'"; exit 1; }
 "$prefix/bin/cac" train --seed 2 --max-epochs 3 --out "$work/train" --quiet
 grep -q "\"version\": \"$version\"" "$work/train/config.json" || { echo "config.json lacks version $version"; exit 1; }
+if "$prefix/bin/cac" render --help > /dev/null 2>&1; then  # built with the renderer
+  "$prefix/bin/cac" render --policy "$work/train/policy.json" --seconds 0.1 --fps 20 \
+    --width 160 --height 120 --out "$work/render" --quiet
+  ls "$work"/render/*.png > /dev/null || { echo "installed cac render wrote no frame"; exit 1; }
+fi
 
 if [ -n "$python" ]; then
   module=$(find "$prefix" -name '_cac*.so' | head -1)
