@@ -1,5 +1,6 @@
 # cac_base: the bottom layer every module may use — error types, the RNG, whole-file I/O, the
-# params visitor, number text, CSV tables, child processes and the run-time data folder. It depends on no other module.
+# params visitor, number text, CSV tables, child processes and the run-time data folder. It
+# depends on no other module.
 add_library(cac_base
   csv.cpp
   data_dir.cpp
