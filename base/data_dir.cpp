@@ -1,62 +1,71 @@
-// The data directory: the environment, then next to the object holding this code, then the
-// source tree.
+// The run-time data folder: found from the path of the loaded image (dladdr), so an install
+// into any prefix works without configuration, with the source tree as the build tree's answer.
 #include "base/data_dir.h"
 
 #include <dlfcn.h>
 
 #include <cstdlib>
 #include <string>
-#include <vector>
+#include <system_error>
 
 #include "base/error.h"
 
 #ifndef CAC_SOURCE_DIR
-#define CAC_SOURCE_DIR ""
+#error "CAC_SOURCE_DIR must name the source tree (base/CMakeLists.txt defines it)"
 #endif
 
 namespace cac {
 
-namespace {
-
 namespace fs = std::filesystem;
 
-bool holds_presets(const fs::path& dir) {
+namespace {
+
+bool is_dir(const fs::path& p) {
   std::error_code ec;
-  return !dir.empty() && fs::is_directory(dir / "presets", ec);
+  return fs::is_directory(p, ec);
 }
 
-// The file of the executable or shared object this function was linked into.
-fs::path own_object_dir() {
+// The file this function's code was loaded from: the executable, or the Python extension
+// module when the library is linked into one. /proc/self/exe is the answer for the executable
+// (dladdr may give it as typed on the command line); empty when neither can be read.
+fs::path loaded_image() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<const void*>(&own_object_dir), &info) == 0 ||
-      info.dli_fname == nullptr) {
-    return {};
-  }
   std::error_code ec;
-  const fs::path file = fs::canonical(info.dli_fname, ec);
-  return ec ? fs::path{} : file.parent_path();
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): dladdr takes a code address.
+  const void* self = reinterpret_cast<const void*>(&loaded_image);
+  if (dladdr(self, &info) != 0 && info.dli_fname != nullptr && info.dli_fname[0] == '/') {
+    fs::path p = fs::canonical(info.dli_fname, ec);
+    if (!ec) return p;
+  }
+  fs::path exe = fs::canonical("/proc/self/exe", ec);
+  return ec ? fs::path{} : exe;
 }
 
 }  // namespace
 
+fs::path find_data_dir(const fs::path& image, const fs::path& source_dir) {
+  if (!image.empty()) {
+    fs::path dir = image.parent_path();
+    for (int level = 0; level < kDataDirSearchDepth && dir.has_relative_path(); ++level) {
+      dir = dir.parent_path();
+      fs::path candidate = dir / "share" / "cac";
+      if (is_dir(candidate)) return candidate;
+    }
+  }
+  if (!source_dir.empty() && is_dir(source_dir)) return source_dir;
+  throw RuntimeFailure("data folder not found: no share/cac within " +
+                       std::to_string(kDataDirSearchDepth) + " levels above '" +
+                       image.parent_path().string() + "' and no source tree at '" +
+                       source_dir.string() + "' (reinstall cac, or run it from its build tree)");
+}
+
 fs::path data_dir() {
-  std::vector<fs::path> tried;
+  // An explicit folder (a copy of the presets under test, an unusual install) wins.
   if (const char* env = std::getenv("CAC_DATA_DIR"); env != nullptr && *env != '\0') {
-    if (holds_presets(env)) return env;
+    if (is_dir(fs::path(env) / "presets")) return env;
     throw RuntimeFailure(std::string("CAC_DATA_DIR=") + env + ": no presets/ folder there");
   }
-  const fs::path own = own_object_dir();
-  if (!own.empty()) {
-    tried = {own.parent_path() / "share" / "cac", own / "data"};
-  }
-  tried.emplace_back(CAC_SOURCE_DIR);
-  for (const auto& dir : tried) {
-    if (holds_presets(dir)) return dir;
-  }
-  std::string where;
-  for (const auto& dir : tried) where += (where.empty() ? "" : ", ") + dir.string();
-  throw RuntimeFailure("no presets/ folder found (looked in " + where +
-                       "; set CAC_DATA_DIR to the folder that holds presets/)");
+  return find_data_dir(loaded_image(), CAC_SOURCE_DIR);
 }
 
 }  // namespace cac
