@@ -55,6 +55,7 @@ struct SweepArgs {
   bool resume = false;
   std::vector<std::string> sets;
   bool quiet = false;
+  std::string baseline;  // empty: the first algorithm
 };
 
 std::string duration_text(double s) {
@@ -216,7 +217,8 @@ tasks::TrialRecord cartpole_trial(tasks::TrainConfig cfg, const tasks::TrialTask
 // The warning about diverged trials, the summary table, fig2.png and the closing line.
 // `workers`: where the trials ran ("2 threads", "2 ranks x 1 thread").
 void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
-                  const std::filesystem::path& dir, const std::string& workers) {
+                  const std::filesystem::path& dir, const std::string& workers,
+                  const std::string& baseline) {
   int diverged = 0;
   for (const auto& r : run.results) diverged += (r && r->diverged()) ? 1 : 0;
   if (diverged > 0) {
@@ -224,13 +226,13 @@ void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
               << " trials diverged (outcome 'diverged' in trials.csv), counted as failures; "
                  "rerun one with cac train --seed to see where\n";
   }
-  std::cout << tasks::format_summary_markdown(plan, run.results);
+  std::cout << tasks::format_summary_markdown(plan, run.results, baseline);
   const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
   if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
   std::cout << "\nsweep: " << run.results.size() << " trials (" << run.resumed
             << " from a previous run, " << run.ran << " run now on " << workers << ") in "
             << duration_text(run.wall_s) << "; wrote " << dir.string()
-            << "/{sweep.json,trials.csv,summary.csv,summary.md"
+            << "/{sweep.json,trials.csv,summary.csv,summary.md,comparison.csv"
             << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
 }
 
@@ -257,12 +259,22 @@ int thread_count(const SweepArgs& args, const std::function<bool(const char*)>& 
   return threads;
 }
 
+// --baseline, which must name one of the sweep's algorithms.
+std::string checked_baseline(const SweepArgs& args, const tasks::SweepPlan& plan) {
+  if (args.baseline.empty()) return args.baseline;
+  if (std::find(plan.algos.begin(), plan.algos.end(), args.baseline) == plan.algos.end()) {
+    throw UsageError("--baseline: '" + excerpt(args.baseline) + "' is not one of --algos");
+  }
+  return args.baseline;
+}
+
 tasks::SweepOptions sweep_options(const SweepArgs& args, const tasks::SweepPlan& plan,
                                   Progress& progress, int threads) {
   tasks::SweepOptions options;
   options.out = args.out;
   options.resume = args.resume;
   options.threads = threads;
+  options.baseline = checked_baseline(args, plan);
   options.on_progress = [&plan, &progress](const tasks::SweepProgress& p) {
     if (progress.due() || p.done == p.total) progress.print(progress_line(plan, p));
   };
@@ -288,6 +300,7 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
   if (job.rank() == 0) {
     try {
       plan = configured_plan(args, given);
+      checked_baseline(args, plan);
     } catch (...) {
       job.broadcast("");
       throw;
@@ -307,7 +320,7 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
       job, plan, sweep_options(args, plan, progress, threads), threads, trial);
   progress.finish();
   report_sweep(plan, run, args.out,
-               std::to_string(job.size()) + " ranks x " + threads_text(threads));
+               std::to_string(job.size()) + " ranks x " + threads_text(threads), args.baseline);
 }
 #endif
 
@@ -319,6 +332,7 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
   }
 #endif
   const tasks::SweepPlan plan = configured_plan(args, given);
+  checked_baseline(args, plan);
   const int threads = thread_count(
       args, given, static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
   const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.task, plan.sets);
@@ -326,7 +340,7 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
   const tasks::SweepRun run =
       tasks::run_sweep(plan, sweep_options(args, plan, progress, threads), trial_fn(plan, configs));
   progress.finish();
-  report_sweep(plan, run, args.out, threads_text(threads));
+  report_sweep(plan, run, args.out, threads_text(threads), args.baseline);
 }
 
 void setup_sweep(CLI::App& app) {
@@ -334,8 +348,10 @@ void setup_sweep(CLI::App& app) {
       "sweep", "Figure 2 reproduction: trials of algorithms x time steps, parallel, resumable");
   cmd->footer(
       "Writes DIR/sweep.json (the full configuration), DIR/trials.csv (one row per finished "
-      "trial), DIR/summary.csv and DIR/summary.md (per algo and dt: success rate, mean, median, "
-      "p10, p90 epochs to success over successful trials) and DIR/fig2.png. Trial seeds derive "
+      "trial), DIR/summary.csv and DIR/summary.md (per algo and dt: successes with a Wilson "
+      "interval, median and p90 epochs and seconds to success over all trials with bootstrap "
+      "intervals; and over successful trials only), DIR/comparison.csv (per dt, median ratio "
+      "and Fisher test against --baseline) and DIR/fig2.png. Trial seeds derive "
       "from --seed, algo, dt and trial index only, so results do not depend on --threads. An "
       "existing sweep in DIR is continued with --resume (flags left out come from its "
       "sweep.json; --trials may grow) and refused without it. See "
@@ -364,6 +380,9 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--set", args->sets,
                   "KEY=VALUE applied to every algorithm after its preset (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->add_option("--baseline", args->baseline,
+                  "Reference algorithm of the comparisons in summary.md and comparison.csv "
+                  "(default: the first of --algos)");
   cmd->callback([args, cmd]() {
     run_sweep_command(*args, [cmd](const char* flag) { return cmd->count(flag) > 0; });
   });

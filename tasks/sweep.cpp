@@ -28,6 +28,10 @@ using Clock = std::chrono::steady_clock;
 // kill -9 loses at most this much finished work) are written within it, and the progress line
 // refreshes at it.
 constexpr double kTickS = 0.5;
+// The summary files (bootstrap intervals: milliseconds per changed cell) are rewritten at most
+// every this many times their last cost, so they take at most about a tenth of the writer's
+// time however often trials.csv is rewritten (after every trial under MPI).
+constexpr double kSummaryCostFactor = 10.0;
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -85,6 +89,7 @@ class SweepQueue {
     run_pool();
     // Also after a failed trial: what finished is kept for --resume.
     if (unwritten_) write_results();
+    if (summary_stale_) write_summary();
     if (error_) std::rethrow_exception(error_);
     run_.wall_s = seconds_since(start_);
     return std::move(run_);  // the queue is done with it
@@ -98,13 +103,31 @@ class SweepQueue {
     if (r.diverged()) ++progress_.algo_diverged[a];
   }
 
+  // trials.csv now, the summary files when due.
   void write_results() {
-    const std::filesystem::path& dir = options_.out;
-    write_file_atomic(dir / kTrialsCsv, format_trials_csv(plan_, run_.results));
-    write_file_atomic(dir / kSummaryCsv, format_summary_csv(plan_, run_.results));
-    write_file_atomic(dir / kSummaryMd, format_summary_markdown(plan_, run_.results));
+    write_file_atomic(options_.out / kTrialsCsv, format_trials_csv(plan_, run_.results));
     last_write_ = Clock::now();
     unwritten_ = false;
+    summary_stale_ = true;
+    write_summary_if_due();
+  }
+
+  void write_summary_if_due() {
+    const double wait = std::max(options_.rewrite_interval_s, kSummaryCostFactor * summary_cost_s_);
+    if (summary_stale_ && seconds_since(last_summary_) >= wait) write_summary();
+  }
+
+  void write_summary() {
+    const auto t0 = Clock::now();
+    const std::filesystem::path& dir = options_.out;
+    const SummaryFiles summary =
+        format_summary_files(plan_, run_.results, options_.baseline, &summary_cache_);
+    write_file_atomic(dir / kSummaryCsv, summary.csv);
+    write_file_atomic(dir / kSummaryMd, summary.markdown);
+    write_file_atomic(dir / kComparisonCsv, summary.comparison);
+    last_summary_ = Clock::now();
+    summary_cost_s_ = seconds_since(t0);
+    summary_stale_ = false;
   }
 
   void write_results_if_due() {
@@ -177,6 +200,7 @@ class SweepQueue {
     while (!workers_done.wait_for(lk, tick, [&] { return live_workers == 0; })) {
       try {
         if (unwritten_) write_results_if_due();
+        write_summary_if_due();
         report();
       } catch (...) {
         if (!error_) error_ = std::current_exception();
@@ -201,6 +225,10 @@ class SweepQueue {
   std::exception_ptr error_;
   Clock::time_point last_write_ = Clock::now();
   bool unwritten_ = false;  // results newer than the files
+  SummaryCache summary_cache_;
+  Clock::time_point last_summary_;  // the epoch at first: the first summary is due at once
+  double summary_cost_s_ = 0.0;     // of the last summary write [s]
+  bool summary_stale_ = false;      // trials.csv newer than the summary files
 };
 
 }  // namespace
@@ -217,7 +245,8 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Wor
   const auto start = Clock::now();
   ensure_directory(options.out);
   const DirLock lock(options.out);
-  remove_stale_temps(options.out, {kSweepJson, kTrialsCsv, kSummaryCsv, kSummaryMd, kFigurePng});
+  remove_stale_temps(options.out,
+                     {kSweepJson, kTrialsCsv, kSummaryCsv, kSummaryMd, kComparisonCsv, kFigurePng});
   SweepQueue queue(plan, options, trial, open_sweep(plan, options.out, options.resume), start);
   return queue.run();
 }

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "tasks/sweep_plan.h"
@@ -36,6 +37,9 @@ using WorkerTrialFn = std::function<TrialRecord(int worker, const TrialTask&)>;
 struct SweepOptions {
   std::filesystem::path out;  // DIR: sweep.json, trials.csv, summary.csv, summary.md
   bool resume = false;
+  // The reference of summary.md's and comparison.csv's comparisons (empty: the first algo).
+  // A reporting choice, not part of the plan: it changes no trial.
+  std::string baseline;
   int threads = 1;  // worker threads (capped at the number of trials left)
   // Result files are rewritten at most this often [s] (and always at the end). 0 = after every
   // trial: an MPI job whose rank 0 is killed when another rank dies loses no finished trial.

@@ -139,4 +139,33 @@ SweepResults open_sweep(const SweepPlan& plan, const std::filesystem::path& dir,
   return results;
 }
 
+StoredSweep read_sweep_dir(const std::filesystem::path& dir) {
+  const std::filesystem::path json_path = dir / kSweepJson;
+  if (!std::filesystem::exists(json_path)) {
+    throw UsageError(json_path.string() + ": no such file (not a sweep folder)");
+  }
+  StoredSweep s;
+  try {
+    s.json = parse_json_input(read_file(json_path));
+  } catch (const UsageError& e) {
+    throw UsageError(json_path.string() + ": not valid JSON: " + e.what());
+  }
+  if (!s.json.is_object()) throw UsageError(json_path.string() + ": not a sweep configuration");
+  try {
+    s.plan = plan_from_json(s.json);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(json_path.string() + ": not a sweep configuration (" + e.what() + ")");
+  }
+  try {
+    s.plan.validate();
+  } catch (const UsageError& e) {
+    throw UsageError(json_path.string() + ": " + e.what());
+  }
+  const std::filesystem::path trials_path = dir / kTrialsCsv;
+  s.results = std::filesystem::exists(trials_path)
+                  ? parse_trials_csv(s.plan, read_file(trials_path), trials_path.string())
+                  : SweepResults(s.plan.tasks());
+  return s;
+}
+
 }  // namespace cac::tasks

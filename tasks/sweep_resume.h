@@ -32,4 +32,15 @@ std::optional<JsonDifference> first_difference(const nlohmann::json& stored,
 // without a sweep starts one. Writes DIR/sweep.json for a new or grown sweep.
 SweepResults open_sweep(const SweepPlan& plan, const std::filesystem::path& dir, bool resume);
 
+// A sweep folder read for reporting (`cac compare`): its sweep.json as stored, the plan in it,
+// and the finished trials of trials.csv (none if the file is missing). Throws UsageError naming
+// the file: no sweep.json, invalid JSON, a missing or mistyped key, a plan that does not
+// validate, or a trials.csv that parse_trials_csv refuses.
+struct StoredSweep {
+  nlohmann::json json;
+  SweepPlan plan;
+  SweepResults results;
+};
+StoredSweep read_sweep_dir(const std::filesystem::path& dir);
+
 }  // namespace cac::tasks

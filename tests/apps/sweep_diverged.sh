@@ -12,7 +12,7 @@ args=(sweep --algos cac --dts 0.01 --trials 2 --max-epochs 50 --quiet
 bash "$expect" 0 "warning: 2 of 2 trials diverged" -- "$bin" "${args[@]}"
 grep -Eq '^cac,0.01,0,[0-9]+,0,,[0-9]+,[0-9]+,[0-9.]+,diverged$' "$work/d/trials.csv" \
   || { echo "no diverged row:"; cat "$work/d/trials.csv"; exit 1; }
-grep -q '^cac,0.01,2,0,0,,,,,2$' "$work/d/summary.csv" \
+grep -q '^cac,0.01,2,0,0,,,,,2,' "$work/d/summary.csv" \
   || { echo "summary does not count them:"; cat "$work/d/summary.csv"; exit 1; }
 out=$("$bin" "${args[@]}" --resume 2>/dev/null)
 echo "$out" | grep -q "(2 from a previous run, 0 run now" || { echo "resume reran them: $out"; exit 1; }

@@ -10,14 +10,14 @@ SWEEP_LONG_ARGS=("${SWEEP_COMMON[@]}" --dts 0.02,0.01 --trials 8 --max-epochs 20
 # trials.csv without its 9th column, wall_s: the only one allowed to differ between runs.
 strip_wall() { cut -d, -f1-8,10- "$1"; }
 
-# same_results DIR_A DIR_B: trials.csv equal but for wall_s; summary.csv, summary.md and
-# sweep.json byte-identical.
+# same_results DIR_A DIR_B: trials.csv equal but for wall_s; summary.csv, summary.md,
+# comparison.csv and sweep.json byte-identical.
 same_results() {
   local a=$1 b=$2 f
   if ! diff <(strip_wall "$a/trials.csv") <(strip_wall "$b/trials.csv"); then
     echo "trials.csv differs between $a and $b (wall_s ignored)"; return 1
   fi
-  for f in summary.csv summary.md sweep.json; do
+  for f in summary.csv summary.md comparison.csv sweep.json; do
     cmp -s "$a/$f" "$b/$f" || { echo "$f differs between $a and $b"; diff "$a/$f" "$b/$f"; return 1; }
   done
 }

@@ -14,7 +14,7 @@ same_results "$work/t1" "$work/t2"
 # The contract's columns first (docs/cli.md), then ours.
 [ "$(head -1 "$work/t1/trials.csv")" = "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome" ] \
   || { echo "bad trials.csv header"; exit 1; }
-[ "$(head -1 "$work/t1/summary.csv")" = "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,p90_epochs,diverged" ] \
+[ "$(head -1 "$work/t1/summary.csv" | cut -d, -f1-10)" = "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,p90_epochs,diverged" ] \
   || { echo "bad summary.csv header"; exit 1; }
 # Canonical order: algo in --algos order, dt in --dts order (printed as given), trial index.
 order=$(cut -d, -f1-3 "$work/t1/trials.csv" | tail -n +2 | tr '\n' ' ')

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 #include "tasks/sweep_seeds.h"
 #include "tests/tasks/sweep_fixture.h"
 
@@ -50,9 +51,58 @@ TEST(SweepFormat, SummaryCsvOnAKnownCell) {
   fail.epochs = 7;
   fail.outcome = TrialOutcome::Diverged;
   r[4] = fail;
-  EXPECT_EQ(format_summary_csv(p, r),
+  const std::string csv = format_summary_csv(p, r);
+  // The contract's columns first and unchanged, then ours.
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "algo,dt,trials,successes,success_rate,mean_epochs,median_epochs,p10_epochs,"
-            "p90_epochs,diverged\ncac,0.01,5,4,0.8,18,15,12.6,25.8,1\n");
+            "p90_epochs,diverged,success_rate_lo,success_rate_hi,median_all_epochs,"
+            "median_all_epochs_lo,median_all_epochs_hi,p90_all_epochs,p90_all_epochs_lo,"
+            "p90_all_epochs_hi,median_seconds,median_seconds_lo,median_seconds_hi,p90_seconds,"
+            "p90_seconds_lo,p90_seconds_hi");
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(row.rfind("cac,0.01,5,4,0.8,18,15,12.6,25.8,1,", 0), 0U) << row;
+  // Over all five trials (sorted 12 14 16 30 fail): median 16; p90 (h = 3.6) touches the
+  // failure, so it is beyond the cap of 60; steps are 0, so seconds are 0 or inf.
+  const auto cells = split(row.substr(0, row.size() - 1), ',');
+  ASSERT_EQ(cells.size(), 24U);
+  EXPECT_EQ(cells[12], "16");
+  EXPECT_EQ(cells[15], ">60");
+  EXPECT_EQ(cells[17], ">60");
+  EXPECT_EQ(cells[18], "0");
+  EXPECT_EQ(cells[21], "inf");
+  const Interval w = wilson_interval(4, 5);
+  EXPECT_NEAR(std::stod(std::string(cells[10])), w.lo, 1e-5);
+  EXPECT_NEAR(std::stod(std::string(cells[11])), w.hi, 1e-5);
+  // Deterministic: the same folder gives the same intervals.
+  EXPECT_EQ(format_summary_csv(p, r), csv);
+}
+
+TEST(SweepFormat, ComparisonAgainstTheBaseline) {
+  SweepPlan p = small_plan();
+  p.dts = {0.01};
+  p.trials = 3;
+  SweepResults r(6);
+  for (int i = 0; i < 6; ++i) {
+    TrialRecord o;
+    o.outcome = TrialOutcome::Success;
+    o.epochs_to_success = i < 3 ? 40 : 10;  // cac 40 40 40, pg 10 10 10
+    o.epochs = *o.epochs_to_success;
+    r[static_cast<std::size_t>(i)] = o;
+  }
+  EXPECT_EQ(format_comparison_csv(p, r),
+            "dt,algo,baseline,median_ratio,median_ratio_lo,median_ratio_hi,algo_successes,"
+            "algo_trials,baseline_successes,baseline_trials,fisher_p\n"
+            "0.01,pg,cac,4,4,4,3,3,3,3,1\n");
+  EXPECT_EQ(format_comparison_csv(p, r, "pg"),
+            "dt,algo,baseline,median_ratio,median_ratio_lo,median_ratio_hi,algo_successes,"
+            "algo_trials,baseline_successes,baseline_trials,fisher_p\n"
+            "0.01,cac,pg,0.25,0.25,0.25,3,3,3,3,1\n");
+  const std::string md = format_summary_markdown(p, r);
+  EXPECT_NE(md.find("| 0.01 | pg | 4 [4, 4] | 3/3 | 3/3 | 1 |"), std::string::npos) << md;
+  const SummaryFiles files = format_summary_files(p, r);
+  EXPECT_EQ(files.markdown, md);
+  EXPECT_EQ(files.comparison, format_comparison_csv(p, r));
+  EXPECT_EQ(files.csv, format_summary_csv(p, r));
 }
 
 TEST(SweepFormat, ParseRejectsForeignOrMalformedRows) {
