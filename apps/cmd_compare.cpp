@@ -1,0 +1,112 @@
+// `cac compare DIR [DIR ...]`: the interval and comparison tables of `cac sweep` across sweep
+// folders of one plan (two builds, or a sweep and its re-run), read from sweep.json and
+// trials.csv; folders whose plans differ in more than the algorithms are refused.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "base/error.h"
+#include "base/excerpt.h"
+#include "base/fileio.h"
+#include "tasks/sweep_files.h"
+#include "tasks/sweep_resume.h"
+
+namespace cac::app {
+namespace {
+
+struct CompareArgs {
+  std::vector<std::string> dirs;
+  std::string baseline;  // a label; empty: the first folder's first algorithm
+  std::string csv;       // comparison.csv written here if given
+};
+
+// What may differ between compared folders: the algorithms (and so their configurations) and
+// the program version (comparing builds is the point). Everything else is the plan.
+nlohmann::json comparable_plan(const tasks::SweepPlan& plan) {
+  nlohmann::json j = tasks::plan_to_json(plan);
+  for (const char* key : {"algos", "configs", "version"}) j.erase(key);
+  return j;
+}
+
+// The folder as named on the command line, without trailing slashes ("runs/a/" -> "runs/a").
+std::string dir_label(std::string dir) {
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
+}
+
+void run_compare(const CompareArgs& args) {
+  std::vector<tasks::StoredSweep> sweeps;
+  for (const auto& dir : args.dirs) sweeps.push_back(tasks::read_sweep_dir(dir));
+  const nlohmann::json reference = comparable_plan(sweeps.front().plan);
+  for (std::size_t i = 1; i < sweeps.size(); ++i) {
+    if (const auto d = tasks::first_difference(reference, comparable_plan(sweeps[i].plan))) {
+      throw UsageError("compare: " + dir_label(args.dirs.front()) + " and " +
+                       dir_label(args.dirs[i]) + " are different sweeps: '" + d->path + "' is " +
+                       excerpt(d->stored.dump()) + " against " + excerpt(d->requested.dump()) +
+                       " (only the algorithms may differ)");
+    }
+  }
+  // An algorithm in more than one folder is labelled DIR:algo everywhere it appears.
+  std::map<std::string, int> seen;
+  for (const auto& s : sweeps) {
+    for (const auto& a : s.plan.algos) ++seen[a];
+  }
+  std::vector<tasks::LabelledCell> cells;
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    for (auto& c : tasks::labelled_cells(sweeps[i].plan, sweeps[i].results)) {
+      if (seen[c.label] > 1) c.label = dir_label(args.dirs[i]) + ":" + c.label;
+      cells.push_back(std::move(c));
+    }
+  }
+  std::string baseline = args.baseline.empty() ? cells.front().label : args.baseline;
+  if (std::none_of(cells.begin(), cells.end(),
+                   [&](const tasks::LabelledCell& c) { return c.label == baseline; })) {
+    std::string labels;
+    for (const auto& c : cells) {
+      if (labels.find("'" + c.label + "'") == std::string::npos) {
+        labels += (labels.empty() ? "" : ", ") + std::string("'") + c.label + "'";
+      }
+    }
+    throw UsageError("--baseline: '" + excerpt(baseline) + "' is not one of " + labels);
+  }
+  const int cap = sweeps.front().plan.max_epochs;
+  std::cout << "Sweeps:";
+  for (const auto& d : args.dirs) std::cout << " " << dir_label(d);
+  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, cap) << "\n";
+  const std::string table = tasks::format_comparison_markdown(cells, baseline, cap);
+  std::cout << (table.empty() ? "No cell to compare with " + baseline + ".\n" : table);
+  if (!args.csv.empty()) {
+    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, cap));
+  }
+}
+
+void setup_compare(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "compare", "Comparison table (intervals, median ratios, Fisher tests) across sweep folders");
+  cmd->footer(
+      "Reads DIR/sweep.json and DIR/trials.csv of each folder (finished trials only) and prints "
+      "the tables of summary.md over all of them: per algorithm and dt the successes with a "
+      "Wilson interval, median and p90 epochs and seconds over all trials with bootstrap "
+      "intervals (seeded as in the folder's own summary), then per dt each algorithm against "
+      "--baseline. The folders' plans must agree in everything but the algorithms and the "
+      "program version; an algorithm present in several folders is labelled DIR:algo. See "
+      "docs/sweep.md.");
+  auto args = std::make_shared<CompareArgs>();
+  cmd->add_option("dirs", args->dirs, "Sweep folders (cac sweep --out)")->required();
+  cmd->add_option("--baseline", args->baseline,
+                  "Reference label (an algorithm, or DIR:algo; default: the first folder's "
+                  "first algorithm)");
+  cmd->add_option("--csv", args->csv, "Also write the comparison as CSV to this file");
+  cmd->callback([args]() { run_compare(*args); });
+}
+
+}  // namespace
+
+CAC_REGISTER_COMMAND("compare", 45, setup_compare)
+
+}  // namespace cac::app
