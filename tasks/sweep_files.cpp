@@ -62,7 +62,7 @@ std::string bounded_text(const std::optional<Bounded>& b, int digits = kStatDigi
   out += format_significant(b->value, digits);
   return out;
 }
-std::string dash_if_empty(std::string s) { return s.empty() ? "–" : s; }
+std::string dash_if_empty(const std::string& s) { return s.empty() ? "–" : s; }
 
 const LabelledCell* find_cell(const std::vector<LabelledCell>& cells, const std::string& label,
                               double dt) {
