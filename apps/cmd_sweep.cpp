@@ -217,8 +217,7 @@ tasks::TrialRecord cartpole_trial(tasks::TrainConfig cfg, const tasks::TrialTask
 // The warning about diverged trials, the summary table, fig2.png and the closing line.
 // `workers`: where the trials ran ("2 threads", "2 ranks x 1 thread").
 void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
-                  const std::filesystem::path& dir, const std::string& workers,
-                  const std::string& baseline) {
+                  const std::filesystem::path& dir, const std::string& workers) {
   int diverged = 0;
   for (const auto& r : run.results) diverged += (r && r->diverged()) ? 1 : 0;
   if (diverged > 0) {
@@ -226,7 +225,9 @@ void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
               << " trials diverged (outcome 'diverged' in trials.csv), counted as failures; "
                  "rerun one with cac train --seed to see where\n";
   }
-  std::cout << tasks::format_summary_markdown(plan, run.results, baseline);
+  // The engine's last write holds these results: printed from the file, not recomputed
+  // (its bootstraps are the summary's main cost).
+  std::cout << read_file(dir / tasks::kSummaryMd);
   const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
   if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
   std::cout << "\nsweep: " << run.results.size() << " trials (" << run.resumed
@@ -320,7 +321,7 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
       job, plan, sweep_options(args, plan, progress, threads), threads, trial);
   progress.finish();
   report_sweep(plan, run, args.out,
-               std::to_string(job.size()) + " ranks x " + threads_text(threads), args.baseline);
+               std::to_string(job.size()) + " ranks x " + threads_text(threads));
 }
 #endif
 
@@ -340,7 +341,7 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
   const tasks::SweepRun run =
       tasks::run_sweep(plan, sweep_options(args, plan, progress, threads), trial_fn(plan, configs));
   progress.finish();
-  report_sweep(plan, run, args.out, threads_text(threads), args.baseline);
+  report_sweep(plan, run, args.out, threads_text(threads));
 }
 
 void setup_sweep(CLI::App& app) {
