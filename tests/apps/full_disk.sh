@@ -53,9 +53,9 @@ INNER
 case $case in
   results)  # nothing fits: the first file written (config.json) fails, named
     run_case 4k "write failed for .*/disk/out/(config.json|epochs.csv)$" -- "$bin" train --max-epochs 2 --quiet --out "$work/disk/out" ;;
-  train_plot)  # the results fit, the plot does not
+  train_plot)  # the results fit (5 pages of 4k), the plot (about 14k) does not
     command -v gnuplot >/dev/null || { echo "no gnuplot: skipped"; exit 77; }
-    run_case 40k "learning_curve.png" result.json policy.json epochs.csv -- \
+    run_case 28k "learning_curve.png" result.json policy.json epochs.csv -- \
       "$bin" train --max-epochs 2 --quiet --out "$work/disk/out" ;;
   sweep_plot)
     command -v gnuplot >/dev/null || { echo "no gnuplot: skipped"; exit 77; }
