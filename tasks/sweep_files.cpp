@@ -41,9 +41,11 @@ constexpr int kWallDecimals = 3;
 // Summary statistics are for reading and plotting; six significant digits hide float noise
 // (e.g. 0.30000000000000004) while keeping every epoch count up to 999999 exact.
 constexpr int kStatDigits = 6;
-// Markdown is read, not parsed: rates to two decimals, seconds, ratios and p to 3 digits.
+// Markdown is read, not parsed: rates to two decimals, ratios and p to 3 digits.
 constexpr int kRateDecimals = 2;
 constexpr int kShortDigits = 3;
+// Seconds of experience run from tens to tens of thousands: fixed decimals, no exponents.
+constexpr int kSecondsDecimals = 1;
 
 // An epoch statistic that falls on a failed trial is only known to exceed the cap.
 std::string epochs_text(double v, int cap, int digits = kStatDigits) {
@@ -293,8 +295,10 @@ std::string format_intervals_markdown(const std::vector<LabelledCell>& cells, in
                     epochs_text(b.interval.hi, cap));
   };
   const auto seconds = [&](const Bootstrap& b) {
-    return interval(seconds_text(b.value, kShortDigits), seconds_text(b.interval.lo, kShortDigits),
-                    seconds_text(b.interval.hi, kShortDigits));
+    const auto text = [](double v) {
+      return std::isinf(v) ? std::string("inf") : format_fixed(v, kSecondsDecimals);
+    };
+    return interval(text(b.value), text(b.interval.lo), text(b.interval.hi));
   };
   std::string out =
       "Over all trials, a failed one (stuck or diverged) counted as beyond the cap of " +
