@@ -307,6 +307,7 @@ void run(const RenderArgs& a) {
     // The task actuates the cart's acceleration, or a force on it.
     const bool force = pt.task.actuation == sim::Actuation::Force;
     policy_plan.episode.action_label = force ? "F" : "A";
+    policy_plan.episode.action_unit = force ? "N" : "M/S^2";
     policy_plan.episode.action_max = action_max(pt.task);
     if (pt.task.track == tasks::Track::Absolute) show_whole_track(a, pt.task, policy_plan.episode);
     render_samples(samples, pt.task.physics, policy_plan);

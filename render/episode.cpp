@@ -87,6 +87,7 @@ EpisodeResult render_episode(const std::vector<FrameInfo>& samples,
   scene.action_max = options.action_max;
   scene.caption = options.caption;
   scene.action_label = options.action_label;
+  scene.action_unit = options.action_unit;
   value_range(frames, scene.value_min, scene.value_max);
   CameraFollow camera(scene.track_origin);
   const double frame_dt = 1.0 / options.fps;

@@ -27,10 +27,11 @@ struct EpisodeOptions {
   CameraMode camera = CameraMode::Follow;
   double track_limit = 2.4;                    // [m] failure distance from the track origin
   std::optional<double> track_origin;          // [m] none: the first sample's x (relative track)
-  double action_max = 10.0;                    // [N] |action| that fills the overlay's bar
+  double action_max = 10.0;                    // |action| that fills the bar, in action_unit
   double trace_seconds = 4.0;                  // [s] of V history in the overlay's trace
   std::string caption;                         // optional top-right label
   std::string action_label = "F";              // "F" force [N] or "A" acceleration [m/s^2]
+  std::string action_unit = "N";               // the overlay's unit: "N" or "M/S^2"
   std::optional<std::filesystem::path> video;  // MP4 to encode, if any
   bool write_frames = true;                    // false: no PNGs (needs a video)
   VideoOptions video_options;

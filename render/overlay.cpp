@@ -1,6 +1,6 @@
-// Overlay layout: a readout panel top-left, an optional caption top-right, a V trace
-// bottom-left and an action bar bottom-right. Numbers use fixed formats so frames of the
-// same episode are byte-identical.
+// Overlay layout: a readout panel top-left, an optional caption top-right, a V trace with its
+// scale bottom-left and an action bar with the action's unit bottom-right. Numbers use fixed
+// formats so frames of the same episode are byte-identical.
 #include "render/overlay.h"
 
 #include <algorithm>
@@ -41,21 +41,43 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
+// A trace scale value in at most six characters: two decimals below 10, fewer above.
+std::string scale_label(double v) {
+  constexpr double kTwoDecimalsBelow = 9.995;  // rounds to 10.00 from here on
+  constexpr double kOneDecimalBelow = 99.95;
+  if (std::abs(v) < kTwoDecimalsBelow) return format("%+.2f", v);
+  if (std::abs(v) < kOneDecimalBelow) return format("%+.1f", v);
+  return format("%+.2g", v);
+}
+
 void add_trace(std::vector<ColoredRect>& out, const SceneContext& scene, int width, int height,
                int s) {
-  const int w = static_cast<int>(width * kTraceWidthFraction);
+  const double lo = scene.value_min;
+  const double hi = scene.value_max > scene.value_min ? scene.value_max : scene.value_min + 1.0;
+  // The scale: the plot's top and bottom values left of it, "V" between them (no trace, no
+  // scale: "V" on top). The panel grows by the labels' width, so the plot keeps its size.
+  const bool scaled = !scene.value_trace.empty();
+  const std::string top_label = scaled ? scale_label(hi) : "";
+  const std::string bottom_label = scaled ? scale_label(lo) : "";
+  const int label_w = std::max({font::text_width("V", s), font::text_width(top_label, s),
+                                font::text_width(bottom_label, s)});
+  const int w = static_cast<int>(width * kTraceWidthFraction) + label_w - font::kGlyphWidth * s;
   const int h = static_cast<int>(height * kTraceHeightFraction);
   const int x0 = kMargin * s;
   const int y0 = height - kMargin * s - h;
   out.push_back({{x0, y0, w, h}, kPanel});
-  add_text(out, "V", x0 + kPad * s, y0 + kPad * s, s, kDim);
-
-  const double lo = scene.value_min;
-  const double hi = scene.value_max > scene.value_min ? scene.value_max : scene.value_min + 1.0;
-  const int plot_x = x0 + (kPad + font::kAdvance + 1) * s;
+  const int plot_x = x0 + kPad * s + label_w + 2 * s;
   const int plot_w = w - (plot_x - x0) - kPad * s;
   const int plot_top = y0 + kPad * s;
   const int plot_h = h - 2 * kPad * s;
+  const int label_x = x0 + kPad * s;
+  if (scaled) {
+    add_text(out, top_label, label_x, plot_top, s, kDim);
+    add_text(out, "V", label_x, plot_top + (plot_h - font::kGlyphHeight * s) / 2, s, kDim);
+    add_text(out, bottom_label, label_x, plot_top + plot_h - font::kGlyphHeight * s, s, kDim);
+  } else {
+    add_text(out, "V", label_x, plot_top, s, kDim);
+  }
   auto to_y = [&](double v) {
     const double u = std::clamp((v - lo) / (hi - lo), 0.0, 1.0);
     return plot_top + static_cast<int>(std::lround((1.0 - u) * (plot_h - s)));
@@ -94,18 +116,23 @@ void add_trace(std::vector<ColoredRect>& out, const SceneContext& scene, int wid
 
 void add_action_bar(std::vector<ColoredRect>& out, const FrameInfo& frame,
                     const SceneContext& scene, int width, int height, int s) {
-  const int w = static_cast<int>(width * kBarWidthFraction);
+  const double max = scene.action_max > 0.0 ? scene.action_max : 1.0;
+  auto label = [&](double a) {
+    return scene.action_label + format(" %+6.2f", a) +
+           (scene.action_unit.empty() ? "" : " " + scene.action_unit);
+  };
+  // Wide enough for the label at either end of the bar, so the panel keeps one width.
+  const int w = std::max(static_cast<int>(width * kBarWidthFraction),
+                         font::text_width(label(-max), s) + 2 * kPad * s);
   const int h = (kBarHeight + 2 * kPad + font::kLineAdvance) * s;
   const int x0 = width - kMargin * s - w;
   const int y0 = height - kMargin * s - h;
   out.push_back({{x0, y0, w, h}, kPanel});
-  add_text(out, scene.action_label + format(" %+6.2f", frame.action), x0 + kPad * s, y0 + kPad * s,
-           s, kDim);
+  add_text(out, label(frame.action), x0 + kPad * s, y0 + kPad * s, s, kDim);
   const int bar_y = y0 + (kPad + font::kLineAdvance) * s;
   const int bar_w = w - 2 * kPad * s;
   const int centre = x0 + kPad * s + bar_w / 2;
   out.push_back({{x0 + kPad * s, bar_y + kBarHeight * s / 2, bar_w, 1}, kZeroLine});
-  const double max = scene.action_max > 0.0 ? scene.action_max : 1.0;
   const double u = std::clamp(frame.action / max, -1.0, 1.0);
   const int len = static_cast<int>(std::lround(std::abs(u) * bar_w / 2));
   if (len > 0) {

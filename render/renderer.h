@@ -40,9 +40,11 @@ struct SceneContext {
   std::vector<double> value_trace;
   double value_min = -1.0;  // plot range of the trace and of the V bar
   double value_max = 1.0;
-  double action_max = 10.0;        // |action| that fills the action bar [N]
+  // |action| that fills the action bar, in action_unit: the task's f_max [N] or a_max [m/s^2].
+  double action_max = 10.0;
   std::string caption;             // optional top-right label, e.g. "CAC DT 0.01"
-  std::string action_label = "F";  // "F" force [N] or "A" cart acceleration [m/s^2]
+  std::string action_label = "F";  // "F" force or "A" cart acceleration
+  std::string action_unit = "N";   // printed after the action: "N" or "M/S^2" (the font's case)
 };
 
 class Renderer {

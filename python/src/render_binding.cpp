@@ -92,7 +92,9 @@ class Frames {
     scene.track_limit = task.params().fail_x;
     scene.camera_x = camera_x;
     scene.action_max = action_max(task.params());
-    scene.action_label = task.params().actuation == sim::Actuation::Force ? "F" : "A";
+    const bool force = task.params().actuation == sim::Actuation::Force;
+    scene.action_label = force ? "F" : "A";
+    scene.action_unit = force ? "N" : "M/S^2";
     renderer_for(options_, task.params().physics).render_into(f, scene, image_);
     py::array_t<std::uint8_t> out({image_.height, image_.width, render::Image::kChannels});
     std::memcpy(out.mutable_data(), image_.rgb.data(), image_.rgb.size());

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 namespace cac::render {
 namespace {
 
@@ -52,6 +55,69 @@ TEST(Overlay, ActionBarSideFollowsSign) {
   EXPECT_GT(half.w, 0);
   EXPECT_NEAR(full.w, 2 * half.w, 1);
   EXPECT_EQ(bar(-5.0).w, 0);  // negative actions use the other colour
+}
+
+// The panel drawn behind the action bar: the panel-coloured rectangle that reaches the right
+// margin at the bottom.
+font::PixelRect action_panel(const std::vector<ColoredRect>& rects, int w) {
+  font::PixelRect best;
+  for (const auto& cr : rects) {
+    if (cr.color.a < 1.0F && cr.rect.x + cr.rect.w > w / 2 && cr.rect.y > 0 && cr.rect.x > 0 &&
+        cr.rect.y >= best.y && cr.rect.x + cr.rect.w >= best.x + best.w) {
+      best = cr.rect;
+    }
+  }
+  return best;
+}
+
+TEST(Overlay, ActionLabelCarriesItsUnitAndFitsItsPanel) {
+  for (const auto& [label, unit] : {std::pair{"A", "M/S^2"}, std::pair{"F", "N"}}) {
+    SceneContext s;
+    s.action_label = label;
+    s.action_unit = unit;
+    s.action_max = 10.0;
+    FrameInfo f;
+    f.action = -10.0;  // the widest label: "A -10.00 M/S^2"
+    for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 240}}) {
+      const auto rects = build_overlay(f, s, w, h);
+      expect_inside(rects, w, h);
+      const int scale = overlay_scale(h);
+      const std::string text = std::string(label) + " -10.00 " + unit;
+      const font::PixelRect panel = action_panel(rects, w);
+      EXPECT_GE(panel.w, font::text_width(text, scale)) << text;
+      // The unit's glyphs are drawn: the panel holds exactly the text's lit pixel runs, plus the
+      // bar's zero line, bar and centre mark.
+      std::vector<font::PixelRect> glyphs;
+      font::layout_text(text, 0, 0, scale, glyphs);
+      int inside = 0;
+      for (const auto& cr : rects) {
+        const auto& r = cr.rect;
+        inside += r.x >= panel.x && r.x + r.w <= panel.x + panel.w && r.y >= panel.y &&
+                  r.y + r.h <= panel.y + panel.h && !(r.x == panel.x && r.w == panel.w);
+      }
+      EXPECT_EQ(inside, static_cast<int>(glyphs.size()) + 3) << text;
+    }
+  }
+}
+
+TEST(Overlay, TraceScaleKeepsThePlotSize) {
+  const Rgba trace{0.45F, 0.85F, 1.0F, 1.0F};
+  auto plot_columns = [&](double lo, double hi) {
+    SceneContext s;
+    s.value_min = lo;
+    s.value_max = hi;
+    s.value_trace = {lo, hi, 0.5 * (lo + hi)};
+    int columns = 0;
+    for (const auto& cr : build_overlay(FrameInfo{}, s, 640, 480)) {
+      columns += cr.color.r == trace.r && cr.color.g == trace.g && cr.color.b == trace.b;
+    }
+    return columns;
+  };
+  // One trace rectangle per plot column, whatever the labels' widths ("+0.02" or "-1.2e+03").
+  const int narrow = plot_columns(-0.04, 0.02);
+  EXPECT_GT(narrow, 100);
+  EXPECT_EQ(plot_columns(-1234.0, 5.0), narrow);
+  EXPECT_EQ(plot_columns(-20.0, 20.0), narrow);
 }
 
 TEST(Overlay, UnknownValueAndEmptyTrace) {
