@@ -75,15 +75,17 @@ class SupervisedTrace {
   double weighted_power_ = 0.0;
 };
 
-// learn() and accumulate() run for every unit at every step: inline, so that a critic's loop
-// over its units compiles to straight-line code.
-inline void SupervisedTrace::learn(double target) {
+// learn() and accumulate() run for every unit at every step: forced inline (GCC declined on its
+// own), so that a critic's loop over its units compiles to straight-line code; with calls the
+// two-cue run was 15 % slower than with the pre-unit cascade code.
+[[gnu::always_inline]] inline void SupervisedTrace::learn(double target) {
   const double decay = 1.0 - eps_ * rule_.ridge;
   theta_ = decay * theta_ - eps_ * (e1_ - target * e2_);
 }
 
-inline void SupervisedTrace::accumulate(double y, double slope, const Eigen::VectorXd& x,
-                                        double x_norm2) {
+[[gnu::always_inline]] inline void SupervisedTrace::accumulate(double y, double slope,
+                                                               const Eigen::VectorXd& x,
+                                                               double x_norm2) {
   const double g = rule_.gamma;
   const double sample_power = slope * slope * x_norm2;
   power_ = g * power_ + sample_power;
