@@ -55,6 +55,7 @@ struct RenderArgs {
   std::string camera;  // empty: fixed on an absolute track (swing-up), else follow
   std::string caption;
   bool no_overlay = false;
+  bool msaa_edges = false;
   bool no_frames = false;
   bool quiet = false;
 };
@@ -96,6 +97,7 @@ RenderPlan make_plan(const RenderArgs& a) {
   const long long msaa = parse_int("--msaa", a.msaa);
   if (msaa < 0 || msaa > 16) throw UsageError("--msaa: " + a.msaa + " must be in 0..16");
   e.render.msaa = static_cast<int>(msaa);
+  e.render.msaa_edges_only = a.msaa_edges;
   e.render.overlay = !a.no_overlay;
   if (a.camera.empty() || a.camera == "follow") {
     e.camera = render::CameraMode::Follow;
@@ -359,6 +361,8 @@ void setup_render(CLI::App& app) {
   cmd->add_option("--msaa", args->msaa, "Multisample anti-aliasing samples (0 = off)")
       ->type_name("N")
       ->capture_default_str();
+  cmd->add_flag("--msaa-edges", args->msaa_edges,
+                "Multisample only the boxes around edges (same image; on llvmpipe no quicker)");
   cmd->add_option("--camera", args->camera,
                   "follow (eases after the cart) or fixed (on the track origin); default: fixed "
                   "on the whole track for the swing-up, else follow")

@@ -1,6 +1,7 @@
 // Where the time of `cac render` goes at 640x480, side by side: render only (MSAA, shadows and
-// overlay toggled), PNG encode, x264 fed PNG files vs raw frames on a pipe, and whole 10 s,
-// 50 fps episodes through render_episode (frames + video, frames only, video only).
+// overlay toggled; MSAA over the whole frame or around the edges only), PNG encode, x264 fed PNG
+// files vs raw frames on a pipe, and whole 10 s, 50 fps episodes through render_episode (frames +
+// video, frames only, video only).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -79,6 +80,24 @@ const std::filesystem::path& rendered_episode() {
 void BM_RenderOnly(benchmark::State& state) {
   cac::render::Renderer renderer(
       options(static_cast<int>(state.range(0)), state.range(1) != 0, state.range(2) != 0), {});
+  const SceneContext scene = scene_with_trace();
+  Image image;
+  int k = 0;
+  for (auto _ : state) {
+    renderer.render_into(frame_at(k++ / kFps), scene, image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The anti-aliasing choices at full settings (shadows, overlay). Args: msaa, edges only (0/1).
+// Process CPU time, so llvmpipe's rasteriser threads count: on 2 shared cores that, not the
+// wall time, is what the encoder has to share.
+void BM_RenderAntiAliasing(benchmark::State& state) {
+  RenderOptions o = options(static_cast<int>(state.range(0)));
+  o.msaa_edges_only = state.range(1) != 0;
+  cac::render::Renderer renderer(o, {});
   const SceneContext scene = scene_with_trace();
   Image image;
   int k = 0;
@@ -170,6 +189,14 @@ BENCHMARK(BM_RenderOnly)
     ->Args({0, 0, 0})
     ->ArgNames({"msaa", "shadows", "overlay"})
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RenderAntiAliasing)
+    ->Args({4, 0})
+    ->Args({4, 1})
+    ->Args({0, 0})
+    ->ArgNames({"msaa", "edges"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_RenderPng)
     ->Arg(0)

@@ -1,6 +1,7 @@
 # render: OSMesa off-screen renderer, PNG frames, video. The only module that includes GL.
 add_library(cac_render
   camera.cpp
+  edge_boxes.cpp
   episode.cpp
   font.cpp
   frame_pipeline.cpp

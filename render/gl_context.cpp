@@ -167,10 +167,12 @@ MultisampleTarget::MultisampleTarget(int width, int height, int samples)
 
 void MultisampleTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get()); }
 
-void MultisampleTarget::resolve() const {
+void MultisampleTarget::resolve() const { resolve(0, 0, width_, height_); }
+
+void MultisampleTarget::resolve(int x0, int y0, int x1, int y1) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -102,6 +102,8 @@ class MultisampleTarget {
   void bind() const;
   // Resolves the samples into the default framebuffer (the OSMesa buffer).
   void resolve() const;
+  // The same for the pixels x0 <= x < x1, y0 <= y < y1 only (window coordinates, bottom-up).
+  void resolve(int x0, int y0, int x1, int y1) const;
 
  private:
   int width_;

@@ -2,12 +2,14 @@
 // cart with wheels, pole, planar shadows, then the overlay; read back as top-down RGB.
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
+#include "render/edge_boxes.h"
 #include "render/gl_context.h"
 #include "render/math3d.h"
 #include "render/meshes.h"
@@ -75,14 +77,27 @@ constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0F;
 constexpr int kMaxMsaaSamples = 16;
 constexpr int kRgbaBytes = 4;
 
+// Pixels around a body's projected bounding box that are multisampled too: the box's corners are
+// rounded outwards already, this keeps the edge pixels' neighbours (where MSAA and one sample
+// per pixel agree) inside the box as well, against rounding in the rasteriser.
+constexpr int kEdgeMarginPx = 2;
+
 struct Mesh {
   gl::VertexArray vao;
   gl::Buffer vbo;
   GLsizei count = 0;
+  Vec3 lo{}, hi{};  // bounding box of the vertices [model units]
 };
 
 Mesh upload(const std::vector<Vertex>& vertices) {
   Mesh m;
+  if (!vertices.empty()) {
+    m.lo = m.hi = {vertices[0].px, vertices[0].py, vertices[0].pz};
+    for (const Vertex& v : vertices) {
+      m.lo = {std::min(m.lo.x, v.px), std::min(m.lo.y, v.py), std::min(m.lo.z, v.pz)};
+      m.hi = {std::max(m.hi.x, v.px), std::max(m.hi.y, v.py), std::max(m.hi.z, v.pz)};
+    }
+  }
   m.vao = gl::make_vertex_array();
   m.vbo = gl::make_buffer();
   m.count = static_cast<GLsizei>(vertices.size());
@@ -268,14 +283,10 @@ struct Renderer::Impl {
     glDrawArrays(GL_TRIANGLES, 0, mesh.count);
   }
 
-  void render_into(const FrameInfo& frame, const SceneContext& scene_ctx, Image& out) {
-    context.make_current();
+  // Sky, ground, shadows and bodies into the bound framebuffer (cleared first; a scissor box
+  // limits both the clear and the drawing).
+  void draw_world(const Mat4& view_proj, Vec3 eye, const std::vector<Draw>& draws) {
     const int w = options.width, h = options.height;
-    if (msaa_target) {
-      msaa_target->bind();
-    } else {
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    }
     glViewport(0, 0, w, h);
     glClearColor(kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b, 1.0F);
     glClearStencil(0);
@@ -288,16 +299,6 @@ struct Renderer::Impl {
               kSkyHorizon);
     draw_flat();
 
-    // Camera: distance chosen so view_width_m of track spans the image at the rail's depth.
-    const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    const float fovy = kFovYDeg * kDegToRad;
-    const float distance =
-        static_cast<float>(options.view_width_m) / 2.0F / (std::tan(fovy / 2) * aspect);
-    const auto cam_x = static_cast<float>(scene_ctx.camera_x);
-    const Vec3 eye{cam_x, kEyeHeight, distance};
-    const Mat4 view = m3d::look_at(eye, {cam_x, kTargetHeight, 0}, {0, 1, 0});
-    const Mat4 view_proj = m3d::perspective(fovy, aspect, kNear, kFar) * view;
-
     glUseProgram(scene.get());
     glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.m.data());
     glUniform3f(u_light_dir, kLightDir.x, kLightDir.y, kLightDir.z);
@@ -309,7 +310,6 @@ struct Renderer::Impl {
 
     draw_mesh(ground, Mat4::identity(), kGroundColor, 0.0F, shaders::kModeGround);
 
-    const std::vector<Draw> draws = build_scene(frame, scene_ctx);
     // Shadows before the objects: each ground pixel is darkened once (stencil), whatever
     // how many shadow triangles overlap it.
     glEnable(GL_BLEND);
@@ -330,6 +330,76 @@ struct Renderer::Impl {
     for (const Draw& dr : draws) {
       draw_mesh(*dr.mesh, dr.model, dr.color, dr.specular, shaders::kModeLit);
     }
+  }
+
+  // The screen boxes holding every edge: of the bodies, of their shadows and of the ground's far
+  // side (the ground's own triangles meet inside it, under one colour).
+  std::vector<PixelBox> edge_boxes(const Mat4& view, const Mat4& view_proj,
+                                   const std::vector<Draw>& draws) const {
+    const Mat4 flatten = m3d::planar_shadow(kLightDir, kShadowLift);
+    std::vector<PixelBox> boxes;
+    for (const Draw& dr : draws) {
+      boxes.push_back(screen_box(view_proj * dr.model, dr.mesh->lo, dr.mesh->hi, options.width,
+                                 options.height, kEdgeMarginPx));
+      if (dr.casts_shadow && options.shadows) {
+        boxes.push_back(screen_box(view_proj * flatten * dr.model, dr.mesh->lo, dr.mesh->hi,
+                                   options.width, options.height, kEdgeMarginPx));
+      }
+    }
+    // The ground's far side against the sky: a thin band across the image where the far clip
+    // plane cuts the ground (the camera has no roll, so eye depth does not depend on x and the
+    // cut is the line z = z_far), and one at the ground's far edge, if nearer.
+    const float z_far = (-kFar - view.at(2, 3)) / view.at(2, 2);
+    for (const float z : {z_far, -kGroundHalfSize}) {
+      boxes.push_back(screen_box(view_proj, {-kGroundHalfSize, 0, z}, {kGroundHalfSize, 0, z},
+                                 options.width, options.height, kEdgeMarginPx));
+    }
+    return merge_boxes(std::move(boxes));
+  }
+
+  void render_into(const FrameInfo& frame, const SceneContext& scene_ctx, Image& out) {
+    context.make_current();
+    const int w = options.width, h = options.height;
+
+    // Camera: distance chosen so view_width_m of track spans the image at the rail's depth.
+    const float aspect = static_cast<float>(w) / static_cast<float>(h);
+    const float fovy = kFovYDeg * kDegToRad;
+    const float distance =
+        static_cast<float>(options.view_width_m) / 2.0F / (std::tan(fovy / 2) * aspect);
+    const auto cam_x = static_cast<float>(scene_ctx.camera_x);
+    const Vec3 eye{cam_x, kEyeHeight, distance};
+    const Mat4 view = m3d::look_at(eye, {cam_x, kTargetHeight, 0}, {0, 1, 0});
+    const Mat4 view_proj = m3d::perspective(fovy, aspect, kNear, kFar) * view;
+    const std::vector<Draw> draws = build_scene(frame, scene_ctx);
+
+    const bool edges_only = msaa_target && options.msaa_edges_only;
+    if (msaa_target && !edges_only) {
+      msaa_target->bind();
+    } else {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    draw_world(view_proj, eye, draws);
+    if (edges_only) {
+      // The same world again, multisampled, in the boxes around the edges only; each box's
+      // samples then replace its single-sample pixels.
+      const std::vector<PixelBox> boxes = edge_boxes(view, view_proj, draws);
+      glEnable(GL_SCISSOR_TEST);
+      for (const PixelBox& b : boxes) {
+        // llvmpipe leaves some samples of a multisampled scissor box's border pixels undrawn:
+        // draw one pixel beyond the box and resolve the box alone, before the next box's ring
+        // of such pixels can land in it.
+        const int x0 = std::max(b.x0 - 1, 0), y0 = std::max(b.y0 - 1, 0);
+        const int x1 = std::min(b.x1 + 1, w), y1 = std::min(b.y1 + 1, h);
+        msaa_target->bind();
+        glScissor(x0, y0, x1 - x0, y1 - y0);
+        draw_world(view_proj, eye, draws);
+        glDisable(GL_SCISSOR_TEST);  // the blit is scissored too
+        msaa_target->resolve(b.x0, b.y0, b.x1, b.y1);
+        glEnable(GL_SCISSOR_TEST);
+      }
+      glDisable(GL_SCISSOR_TEST);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
 
     if (options.overlay) {
       glDisable(GL_DEPTH_TEST);
@@ -344,7 +414,7 @@ struct Renderer::Impl {
       glDisable(GL_BLEND);
     }
 
-    if (msaa_target) msaa_target->resolve();
+    if (msaa_target && !edges_only) msaa_target->resolve();
     glFinish();  // the OSMesa buffer now holds the frame
 
     // OSMesa's buffer is bottom-up RGBA; the Image is top-down RGB.

@@ -18,6 +18,11 @@ struct RenderOptions {
   // MSAA samples; 0 or 1 draws straight into the OSMesa buffer. 4 smooths the thin pole's
   // edges at about a third of the render-only frame rate (see docs/rendering.md).
   int msaa = 4;
+  // With msaa > 1: multisample only the screen boxes that hold geometric edges (cart, wheels,
+  // pole, rail, marks, their shadows, the horizon), after drawing the frame once per pixel. The
+  // same image as the whole frame multisampled (PSNR >= 80 dB), but on llvmpipe no quicker:
+  // each box's pass costs about 1 ms whatever its size (docs/rendering.md). Off by default.
+  bool msaa_edges_only = false;
   bool overlay = true;  // time, theta, V text, V trace and action bar
   bool shadows = true;  // planar ground shadows (off only to measure their cost: no CLI flag)
   // Track length [m] visible across the image at the rail's depth. 6.0 m shows both failure

@@ -30,8 +30,8 @@ namespace {
 
 // What the renderer is built from: image options and the pole's geometry.
 auto renderer_key(const render::RenderOptions& o, const sim::CartPoleParams& p) {
-  return std::make_tuple(o.width, o.height, o.msaa, o.overlay, o.shadows, o.view_width_m,
-                         p.cart_mass, p.pole_mass, p.pole_half_length, p.gravity);
+  return std::make_tuple(o.width, o.height, o.msaa, o.msaa_edges_only, o.overlay, o.shadows,
+                         o.view_width_m, p.cart_mass, p.pole_mass, p.pole_half_length, p.gravity);
 }
 using RendererKey = decltype(renderer_key(render::RenderOptions{}, sim::CartPoleParams{}));
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include <cmath>
 #include <optional>
 
@@ -183,6 +186,36 @@ TEST(RendererOptions, OverlayAndMsaaRender) {
   EXPECT_GT(differ_corner, 200);
   EXPECT_EQ(a.pixel(kWidth / 2, kHeight / 2)[0], b.pixel(kWidth / 2, kHeight / 2)[0]);
   EXPECT_TRUE(with.render(f, s) == a);
+}
+
+// Multisampling only the boxes around edges gives the whole-frame MSAA image: every pixel
+// within one level (rounding inside the ground's shading), while no anti-aliasing differs by far
+// more along the edges.
+TEST(RendererOptions, MsaaAroundEdgesMatchesWholeFrameMsaa) {
+  RenderOptions o;
+  o.width = kWidth;
+  o.height = kHeight;
+  o.msaa = 4;
+  Renderer full(o, sim::CartPoleParams{});
+  o.msaa_edges_only = true;
+  Renderer edges(o, sim::CartPoleParams{});
+  o.msaa = 0;
+  Renderer none(o, sim::CartPoleParams{});
+  FrameInfo f;
+  f.state = {0.4, 0.0, 0.3, 0.0};  // a leaning pole: slanted edges
+  f.action = 5.0;
+  SceneContext s;
+  s.camera_x = 0.2;
+  const Image a = full.render(f, s);
+  const Image b = edges.render(f, s);
+  const Image c = none.render(f, s);
+  int worst_edges = 0, worst_none = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    worst_edges = std::max(worst_edges, std::abs(int{a.rgb[i]} - int{b.rgb[i]}));
+    worst_none = std::max(worst_none, std::abs(int{a.rgb[i]} - int{c.rgb[i]}));
+  }
+  EXPECT_LE(worst_edges, 1);
+  EXPECT_GT(worst_none, 20);
 }
 
 // A shadow only darkens the ground: without shadows no pixel is darker, and some are lighter.
