@@ -56,6 +56,7 @@ struct RenderArgs {
   std::string camera;  // empty: fixed on an absolute track (swing-up), else follow
   std::string caption;
   bool no_overlay = false;
+  bool msaa_edges = false;
   bool no_frames = false;
   bool quiet = false;
   bool overwrite = false;
@@ -102,6 +103,7 @@ RenderPlan make_plan(const RenderArgs& a) {
   const long long msaa = parse_int("--msaa", a.msaa);
   if (msaa < 0 || msaa > 16) throw UsageError("--msaa: " + a.msaa + " must be in 0..16");
   e.render.msaa = static_cast<int>(msaa);
+  e.render.msaa_edges_only = a.msaa_edges;
   e.render.overlay = !a.no_overlay;
   if (a.camera.empty() || a.camera == "follow") {
     e.camera = render::CameraMode::Follow;
@@ -314,6 +316,7 @@ void run(const RenderArgs& a) {
     // The task actuates the cart's acceleration, or a force on it.
     const bool force = pt.task.actuation == sim::Actuation::Force;
     policy_plan.episode.action_label = force ? "F" : "A";
+    policy_plan.episode.action_unit = force ? "N" : "M/S^2";
     policy_plan.episode.action_max = action_max(pt.task);
     if (pt.task.track == tasks::Track::Absolute) show_whole_track(a, pt.task, policy_plan.episode);
     const OutDir claim(plan.episode.out_dir, "render", kRenderFiles, a.overwrite);
@@ -367,6 +370,8 @@ void setup_render(CLI::App& app) {
   cmd->add_option("--msaa", args->msaa, "Multisample anti-aliasing samples (0 = off)")
       ->type_name("N")
       ->capture_default_str();
+  cmd->add_flag("--msaa-edges", args->msaa_edges,
+                "Multisample only the boxes around edges (same image; on llvmpipe no quicker)");
   cmd->add_option("--camera", args->camera,
                   "follow (eases after the cart) or fixed (on the track origin); default: fixed "
                   "on the whole track for the swing-up, else follow")

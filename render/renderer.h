@@ -18,6 +18,11 @@ struct RenderOptions {
   // MSAA samples; 0 or 1 draws straight into the OSMesa buffer. 4 smooths the thin pole's
   // edges at about a third of the render-only frame rate (see docs/rendering.md).
   int msaa = 4;
+  // With msaa > 1: multisample only the screen boxes that hold geometric edges (cart, wheels,
+  // pole, rail, marks, their shadows, the horizon), after drawing the frame once per pixel. The
+  // same image as the whole frame multisampled (PSNR >= 80 dB), but on llvmpipe no quicker:
+  // each box's pass costs about 1 ms whatever its size (docs/rendering.md). Off by default.
+  bool msaa_edges_only = false;
   bool overlay = true;  // time, theta, V text, V trace and action bar
   bool shadows = true;  // planar ground shadows (off only to measure their cost: no CLI flag)
   // Track length [m] visible across the image at the rail's depth. 6.0 m shows both failure
@@ -40,9 +45,11 @@ struct SceneContext {
   std::vector<double> value_trace;
   double value_min = -1.0;  // plot range of the trace and of the V bar
   double value_max = 1.0;
-  double action_max = 10.0;        // |action| that fills the action bar [N]
+  // |action| that fills the action bar, in action_unit: the task's f_max [N] or a_max [m/s^2].
+  double action_max = 10.0;
   std::string caption;             // optional top-right label, e.g. "CAC DT 0.01"
-  std::string action_label = "F";  // "F" force [N] or "A" cart acceleration [m/s^2]
+  std::string action_label = "F";  // "F" force or "A" cart acceleration
+  std::string action_unit = "N";   // printed after the action: "N" or "M/S^2" (the font's case)
 };
 
 class Renderer {

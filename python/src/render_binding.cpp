@@ -30,8 +30,8 @@ namespace {
 
 // What the renderer is built from: image options and the pole's geometry.
 auto renderer_key(const render::RenderOptions& o, const sim::CartPoleParams& p) {
-  return std::make_tuple(o.width, o.height, o.msaa, o.overlay, o.shadows, o.view_width_m,
-                         p.cart_mass, p.pole_mass, p.pole_half_length, p.gravity);
+  return std::make_tuple(o.width, o.height, o.msaa, o.msaa_edges_only, o.overlay, o.shadows,
+                         o.view_width_m, p.cart_mass, p.pole_mass, p.pole_half_length, p.gravity);
 }
 using RendererKey = decltype(renderer_key(render::RenderOptions{}, sim::CartPoleParams{}));
 
@@ -92,7 +92,9 @@ class Frames {
     scene.track_limit = task.params().fail_x;
     scene.camera_x = camera_x;
     scene.action_max = action_max(task.params());
-    scene.action_label = task.params().actuation == sim::Actuation::Force ? "F" : "A";
+    const bool force = task.params().actuation == sim::Actuation::Force;
+    scene.action_label = force ? "F" : "A";
+    scene.action_unit = force ? "N" : "M/S^2";
     renderer_for(options_, task.params().physics).render_into(f, scene, image_);
     py::array_t<std::uint8_t> out({image_.height, image_.width, render::Image::kChannels});
     std::memcpy(out.mutable_data(), image_.rgb.data(), image_.rgb.size());
