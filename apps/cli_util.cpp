@@ -1,8 +1,10 @@
-// Strict number parsing for flags, the settings precedence, and the terminal progress line.
+// Strict number parsing for flags, the settings precedence, and progress on stderr.
 #include "apps/cli_util.h"
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -75,27 +77,120 @@ const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann
   return it == file->end() ? nullptr : &*it;
 }
 
-Progress::Progress(bool quiet, double interval_s)
-    : enabled_(!quiet && ::isatty(::fileno(stderr)) != 0), interval_s_(interval_s) {}
+double parse_progress_interval(std::string_view flag, std::string_view text) {
+  // A day at most: a longer interval is no log at all, and the clock arithmetic stays in range.
+  constexpr double kMaxIntervalS = 86400.0;
+  const double s = parse_double(flag, text);
+  if (!(s > 0.0 && s <= kMaxIntervalS)) {
+    throw UsageError(std::string(flag) + ": must be in (0, 86400] seconds, got '" + excerpt(text) +
+                     "'");
+  }
+  return s;
+}
+
+void add_progress_interval_option(CLI::App* cmd, std::string& target) {
+  cmd->add_option("--progress-interval", target,
+                  "Seconds between progress records when stderr is not a terminal (a batch "
+                  "job's log; default 30)")
+      ->type_name("SECONDS");
+}
+
+double progress_interval(const std::string& text) {
+  return text.empty() ? kDefaultProgressIntervalS
+                      : parse_progress_interval("--progress-interval", text);
+}
+
+std::string duration_text(double seconds) {
+  constexpr long long kSecondsPerMinute = 60;
+  constexpr long long kSecondsPerHour = 3600;
+  const long long t = std::llround(std::max(0.0, seconds));
+  char buf[48];
+  if (t >= kSecondsPerHour) {
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / kSecondsPerHour,
+                  (t % kSecondsPerHour) / kSecondsPerMinute);
+  } else if (t >= kSecondsPerMinute) {
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / kSecondsPerMinute, t % kSecondsPerMinute);
+  } else {
+    std::snprintf(buf, sizeof buf, "%llds", t);
+  }
+  return buf;
+}
+
+namespace {
+
+// The terminal line's refresh period [s]: fast enough to look live, slow enough to cost nothing.
+constexpr double kLiveIntervalS = 0.25;
+
+// A rate with the digits that mean something: "3.1", "0.042", "850".
+std::string rate_text(double per_s) {
+  constexpr double kWholeFrom = 100.0;  // from here on, decimals are noise
+  constexpr double kOneDecimalFrom = 1.0;
+  char buf[32];
+  if (per_s >= kWholeFrom) {
+    std::snprintf(buf, sizeof buf, "%.0f", per_s);
+  } else if (per_s >= kOneDecimalFrom) {
+    std::snprintf(buf, sizeof buf, "%.1f", per_s);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.2g", per_s);
+  }
+  return buf;
+}
+
+}  // namespace
+
+Progress::Progress(Options options)
+    : options_(std::move(options)),
+      live_(!options_.quiet && ::isatty(::fileno(stderr)) != 0),
+      record_(!options_.quiet && !live_),
+      next_record_(start_ + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(options_.record_interval_s))) {}
 
 Progress::~Progress() { finish(); }
 
-bool Progress::due() {
-  if (!enabled_) return false;
-  const auto now = std::chrono::steady_clock::now();
-  if (printed_ && std::chrono::duration<double>(now - last_).count() < interval_s_) return false;
-  last_ = now;
-  return true;
+std::string Progress::record(const Options& options, long long done, long long total,
+                             long long done_before, double elapsed_s) {
+  std::string out = options.command + ": " + std::to_string(done) + "/" + std::to_string(total) +
+                    " " + options.unit;
+  const long long ran = done - done_before;
+  if (ran > 0 && elapsed_s > 0.0) {
+    const double rate = static_cast<double>(ran) / elapsed_s;
+    out += ", " + rate_text(rate) + " " + options.unit + "/s";
+    // This run's mean pace: rough for units of unequal length, but the best a log line has.
+    out += std::string(", ETA ") + (options.eta_bound ? "at most " : "") +
+           duration_text(static_cast<double>(total - done) / rate);
+  } else {
+    out += ", " + duration_text(elapsed_s) + " in, none finished yet";
+  }
+  return out;
 }
 
-void Progress::print(const std::string& line) {
-  if (!enabled_) return;
-  std::cerr << "\r\033[K" << line << std::flush;
-  printed_ = true;
+void Progress::update(long long done, long long total, const std::function<std::string()>& line,
+                      long long done_before, bool last) {
+  if (!live_ && !record_) return;
+  const auto now = Clock::now();
+  if (live_) {
+    if (!last && printed_ &&
+        std::chrono::duration<double>(now - last_live_).count() < kLiveIntervalS) {
+      return;
+    }
+    last_live_ = now;
+    std::cerr << "\r\033[K" << line() << std::flush;
+    printed_ = true;
+    return;
+  }
+  if (now < next_record_) return;
+  // The next record one interval after this one's due time: a fixed cadence while updates come
+  // often; after a long silence (a long epoch) the cadence restarts from now.
+  const auto interval = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.record_interval_s));
+  next_record_ += interval;
+  if (next_record_ <= now) next_record_ = now + interval;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  std::cerr << record(options_, done, total, done_before, elapsed) << "\n" << std::flush;
 }
 
 void Progress::finish() {
-  if (enabled_ && printed_) std::cerr << "\n" << std::flush;
+  if (live_ && printed_) std::cerr << "\n" << std::flush;
   printed_ = false;
 }
 

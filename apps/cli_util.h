@@ -1,16 +1,18 @@
 // Small helpers shared by the subcommands: strict number parsing with errors that name the
-// flag, the flag > file > default precedence of settings, and a progress line on stderr that
-// shows only when stderr is a terminal.
+// flag, the flag > file > default precedence of settings, and progress on stderr: a live line
+// on a terminal, periodic one-line records in a batch job's log.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 namespace cac::app {
@@ -38,23 +40,60 @@ std::vector<std::string> parse_string_list(std::string_view flag, std::string_vi
 const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann::json>& file,
                                    const char* key);
 
-// Rewrites one status line on stderr at most every `interval` seconds, if stderr is a tty
-// and not quiet. finish() ends the line.
+// The default of --progress-interval [s]: a batch job's log shows a record every half minute,
+// often enough to follow a sweep of hours (and the "at least once a minute").
+inline constexpr double kDefaultProgressIntervalS = 30.0;
+
+// Parses --progress-interval: a finite number of seconds > 0; throws UsageError naming the flag.
+double parse_progress_interval(std::string_view flag, std::string_view text);
+
+// Adds --progress-interval SECONDS to `cmd`, its text into `target` (empty: not given).
+void add_progress_interval_option(CLI::App* cmd, std::string& target);
+// The interval from that text: kDefaultProgressIntervalS when empty, else parsed.
+double progress_interval(const std::string& text);
+
+// "45s", "8m32s", "2h05m": a duration for a progress line [s, rounded].
+std::string duration_text(double seconds);
+
+// Progress on stderr, in the form that suits where stderr goes. On a terminal: one status line
+// rewritten in place at most every kLiveIntervalS (the caller's text). Elsewhere (a file or a
+// pipe: a batch job, nohup): one record line every `record_interval_s`, e.g.
+//   cac sweep: 412/2000 trials, 3.1 trials/s, ETA 8m32s
+// with the rate and the ETA from this run's pace. `quiet` silences both.
 class Progress {
  public:
-  explicit Progress(bool quiet, double interval_s = 0.25);
+  struct Options {
+    bool quiet = false;
+    double record_interval_s = kDefaultProgressIntervalS;
+    std::string command;     // "cac sweep"
+    std::string unit;        // "trials"
+    bool eta_bound = false;  // the total is a cap the run may stop short of (train's epochs)
+  };
+  explicit Progress(Options options);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
-  bool due();  // true when an update should be printed now (rate-limited)
-  void print(const std::string& line);
+  // Reports `done` of `total` units, `done_before` of them from before this run (a resumed
+  // sweep's: left out of the rate). `line` builds the terminal's text, called only when it is
+  // printed; `last` forces it out (the final state). Cheap when nothing is due.
+  void update(long long done, long long total, const std::function<std::string()>& line,
+              long long done_before = 0, bool last = false);
+  // Ends the terminal line.
   void finish();
-  bool enabled() const { return enabled_; }
+  bool live() const { return live_; }
+
+  // The record line for these counts after `elapsed_s` of this run.
+  static std::string record(const Options& options, long long done, long long total,
+                            long long done_before, double elapsed_s);
 
  private:
-  bool enabled_;
-  double interval_s_;
-  std::chrono::steady_clock::time_point last_{};
+  using Clock = std::chrono::steady_clock;
+  Options options_;
+  bool live_;    // stderr is a terminal: the rewritten line
+  bool record_;  // stderr is not: the periodic records
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_live_{};
+  Clock::time_point next_record_;
   bool printed_ = false;
 };
 

@@ -45,6 +45,7 @@ struct CuesOptions {
   std::string out = "out/cues";
   std::vector<std::string> sets;
   bool quiet = false;
+  std::string progress_interval;  // empty: the default
 };
 
 // Nine significant digits: the files' format since their first version.
@@ -188,6 +189,7 @@ void run_cues(const CuesOptions& opt) {
   }
   run.early = parse_count("--early", opt.early);
   run.late = parse_count("--late", opt.late);
+  const double record_interval = progress_interval(opt.progress_interval);
   const long long seed = parse_int("--seed", opt.seed);
   if (seed < 0) throw UsageError("--seed: must be >= 0, got " + opt.seed);
   run.seed = static_cast<std::uint64_t>(seed);
@@ -205,15 +207,18 @@ void run_cues(const CuesOptions& opt) {
   write_file_atomic(out / "config.json", config.dump(2) + "\n");
 
   std::vector<CueResult> results;
-  Progress progress(opt.quiet);
+  Progress progress({opt.quiet, record_interval, "cac cues", "nets"});
+  const long long all_nets = static_cast<long long>(critics.size()) * run.nets;
+  long long nets_before = 0;  // of the critics already run
   for (CueCritic c : critics) {
     const std::string name(enum_name(c));
     results.push_back(tasks::run_cue_experiment(params, c, run, [&](int done) {
       throw_if_interrupted();  // nothing is written before every net finished
-      if (progress.due())
-        progress.print("cues: " + name + " net " + std::to_string(done) + "/" +
-                       std::to_string(run.nets));
+      progress.update(nets_before + done, all_nets, [&] {
+        return "cues: " + name + " net " + std::to_string(done) + "/" + std::to_string(run.nets);
+      });
     }));
+    nets_before += run.nets;
   }
   progress.finish();
 
@@ -249,6 +254,7 @@ void setup_cues(CLI::App& app) {
   cmd->add_option("--set", opt->sets,
                   "KEY=VALUE parameter override, repeatable (task.*, cascade.*, tdlambda.*)");
   cmd->add_flag("--quiet", opt->quiet, "no progress line and no plot warning");
+  add_progress_interval_option(cmd, opt->progress_interval);
   cmd->callback([opt] { run_cues(*opt); });
 }
 

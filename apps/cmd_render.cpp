@@ -57,6 +57,7 @@ struct RenderArgs {
   bool no_overlay = false;
   bool no_frames = false;
   bool quiet = false;
+  std::string progress_interval;  // empty: the default
 };
 
 // Flag values checked and converted, each error naming its flag.
@@ -64,6 +65,7 @@ struct RenderPlan {
   render::EpisodeOptions episode;
   std::uint64_t seed = 1;
   bool quiet = false;
+  double progress_interval_s = kDefaultProgressIntervalS;
 };
 
 // Frames one render writes at most (a bit over 5 hours at 50 fps), and steps of a policy's
@@ -120,21 +122,25 @@ RenderPlan make_plan(const RenderArgs& a) {
   e.caption = a.caption;
   p.seed = parse_seed("--seed", a.seed);
   p.quiet = a.quiet;
+  p.progress_interval_s = progress_interval(a.progress_interval);
   return p;
 }
 
 // Renders a trajectory sampled at any dt: the single entry point for both input paths.
 void render_samples(const std::vector<render::FrameInfo>& samples,
                     const sim::CartPoleParams& params, const RenderPlan& plan) {
-  Progress progress(plan.quiet);
+  Progress progress({plan.quiet, plan.progress_interval_s, "cac render", "frames"});
   const auto on_frame = [&](int done, int total) {
     throw_if_interrupted();  // the frames written so far are whole; the video is dropped
-    if (progress.due() || done == total) {
-      // After the last frame the PNG writer and ffmpeg catch up without further updates.
-      const bool encoding_next = done == total && plan.episode.video.has_value();
-      progress.print("render: frame " + std::to_string(done) + "/" + std::to_string(total) +
-                     (encoding_next ? ", encoding video" : ""));
-    }
+    progress.update(
+        done, total,
+        [&] {
+          // After the last frame the PNG writer and ffmpeg catch up without further updates.
+          const bool encoding_next = done == total && plan.episode.video.has_value();
+          return "render: frame " + std::to_string(done) + "/" + std::to_string(total) +
+                 (encoding_next ? ", encoding video" : "");
+        },
+        0, done == total);
   };
   const render::EpisodeResult r = render::render_episode(samples, params, plan.episode, on_frame);
   progress.finish();
@@ -368,6 +374,7 @@ void setup_render(CLI::App& app) {
   cmd->add_flag("--no-frames", args->no_frames,
                 "With --video: write only the MP4 (and episode.csv), no PNG frames");
   cmd->add_flag("--quiet", args->quiet, "No progress line or summary");
+  add_progress_interval_option(cmd, args->progress_interval);
   cmd->callback([args] { run(*args); });
 }
 

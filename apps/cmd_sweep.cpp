@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,8 +42,6 @@ constexpr const char* kDefaultAlgos = "cac,pg";
 constexpr int kDefaultTrials = 20;        // per (algo, dt): the paper's n
 constexpr int kDefaultMaxEpochs = 40000;  // the paper's "stuck" limit (spec §5)
 constexpr const char* kDefaultOutDir = "out/sweep";
-constexpr int kSecondsPerMinute = 60;
-constexpr int kSecondsPerHour = 3600;
 
 struct SweepArgs {
   std::string algos = kDefaultAlgos;
@@ -55,21 +55,9 @@ struct SweepArgs {
   bool resume = false;
   std::vector<std::string> sets;
   bool quiet = false;
+  std::string progress_interval;  // empty: the default
+  bool stats = false;
 };
-
-std::string duration_text(double s) {
-  const long long t = std::llround(s);
-  char buf[48];
-  if (t >= kSecondsPerHour) {
-    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / kSecondsPerHour,
-                  (t % kSecondsPerHour) / kSecondsPerMinute);
-  } else if (t >= kSecondsPerMinute) {
-    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / kSecondsPerMinute, t % kSecondsPerMinute);
-  } else {
-    std::snprintf(buf, sizeof buf, "%llds", t);
-  }
-  return buf;
-}
 
 // "sweep 12/80 (2 running) | cac 6/6 ok | pg 4/6 ok | 1m23s, ETA 5m10s"
 std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgress& p) {
@@ -234,6 +222,26 @@ void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
             << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
 }
 
+// --stats: what coordinating the sweep cost the process that owns DIR, per trial run now.
+void print_stats(const tasks::SweepRun& run, bool mpi) {
+  constexpr double kMicro = 1e6;  // seconds to microseconds
+  constexpr double kMilli = 1e3;  // seconds to milliseconds
+  const double n = std::max(1, run.ran);
+  const tasks::SweepCosts& c = run.costs;
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "sweep stats: " << run.ran << " trials; recording "
+     << c.record_s / n * kMicro << " us per trial (journal append, counts); " << c.rewrites
+     << " rewrites of trials.csv and summaries, " << c.rewrite_s * kMilli << " ms in all";
+  if (mpi) {
+    os << "; rank 0 dispatcher awake " << c.dispatch_busy_s / n * kMicro << " us per trial, "
+       << static_cast<double>(c.messages) / n << " messages per trial; remote slots waited "
+       << c.handouts << " times for work, " << c.handout_wait_s * kMilli << " ms in all ("
+       << (c.handouts > 0 ? c.handout_wait_s / static_cast<double>(c.handouts) * kMicro : 0.0)
+       << " us each), against " << c.remote_run_s << " s of trials run";
+  }
+  std::cerr << os.str() << "\n";
+}
+
 std::string threads_text(int n) { return std::to_string(n) + (n == 1 ? " thread" : " threads"); }
 
 // The plan with every algorithm's effective configuration stored in it.
@@ -264,7 +272,9 @@ tasks::SweepOptions sweep_options(const SweepArgs& args, const tasks::SweepPlan&
   options.resume = args.resume;
   options.threads = threads;
   options.on_progress = [&plan, &progress](const tasks::SweepProgress& p) {
-    if (progress.due() || p.done == p.total) progress.print(progress_line(plan, p));
+    progress.update(
+        p.done, p.total, [&] { return progress_line(plan, p); }, p.done - p.done_this_run,
+        p.done == p.total);
   };
   return options;
 }
@@ -285,8 +295,10 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
   const tasks::mpi::Job job;
   const int threads = thread_count(args, given, 1);
   tasks::SweepPlan plan;
+  double record_interval = kDefaultProgressIntervalS;  // rank 0's: the others print nothing
   if (job.rank() == 0) {
     try {
+      record_interval = progress_interval(args.progress_interval);
       plan = configured_plan(args, given);
     } catch (...) {
       job.broadcast("");
@@ -300,14 +312,18 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
   const tasks::TrialFn trial = trial_fn(plan, configs);
   if (job.rank() != 0) {
     tasks::mpi::serve_trials(job, plan, threads, trial);
+    // Stopped by SIGINT/SIGTERM: exit as rank 0 does (128 + the signal), so that the job's exit
+    // code says so whichever rank the launcher reports; rank 0 alone prints the line.
+    if (const int sig = interrupt_signal(); sig != 0) exit_code() = Interrupted(sig).exit_code();
     return;
   }
-  Progress progress(args.quiet);
+  Progress progress({args.quiet, record_interval, "cac sweep", "trials"});
   const tasks::SweepRun run = tasks::mpi::coordinate(
       job, plan, sweep_options(args, plan, progress, threads), threads, trial);
   progress.finish();
   report_sweep(plan, run, args.out,
                std::to_string(job.size()) + " ranks x " + threads_text(threads));
+  if (args.stats) print_stats(run, job.size() > 1);
 }
 #endif
 
@@ -318,15 +334,17 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
     return;
   }
 #endif
+  const double record_interval = progress_interval(args.progress_interval);
   const tasks::SweepPlan plan = configured_plan(args, given);
   const int threads = thread_count(
       args, given, static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
   const std::vector<tasks::TrainConfig> configs = make_configs(plan.algos, plan.task, plan.sets);
-  Progress progress(args.quiet);
+  Progress progress({args.quiet, record_interval, "cac sweep", "trials"});
   const tasks::SweepRun run =
       tasks::run_sweep(plan, sweep_options(args, plan, progress, threads), trial_fn(plan, configs));
   progress.finish();
   report_sweep(plan, run, args.out, threads_text(threads));
+  if (args.stats) print_stats(run, false);
 }
 
 void setup_sweep(CLI::App& app) {
@@ -363,7 +381,11 @@ void setup_sweep(CLI::App& app) {
                 "from DIR/sweep.json");
   cmd->add_option("--set", args->sets,
                   "KEY=VALUE applied to every algorithm after its preset (repeatable)");
-  cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->add_flag("--quiet", args->quiet, "No progress line or records on stderr");
+  add_progress_interval_option(cmd, args->progress_interval);
+  cmd->add_flag("--stats", args->stats,
+                "At the end, print on stderr what coordinating the sweep cost per trial (rank 0 "
+                "under MPI: recording, messages, the other ranks' waits for work)");
   cmd->callback([args, cmd]() {
     run_sweep_command(*args, [cmd](const char* flag) { return cmd->count(flag) > 0; });
   });

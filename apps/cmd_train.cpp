@@ -60,6 +60,7 @@ struct TrainArgs {
   std::vector<std::string> sets;
   std::string out = "out/train";
   bool quiet = false;
+  std::string progress_interval;  // empty: the default
   bool list_params = false;
   CLI::Option* algo_opt = nullptr;
   CLI::Option* task_opt = nullptr;
@@ -271,6 +272,7 @@ nlohmann::json result_json(const RunSpec& r, const tasks::TrialResult& t) {
 }
 
 void run_train(const TrainArgs& a) {
+  const double record_interval = progress_interval(a.progress_interval);
   const RunSpec r = resolve(a);
   if (a.list_params) {
     print_params(r);
@@ -281,7 +283,8 @@ void run_train(const TrainArgs& a) {
   // Written first, so that even a diverged run leaves what is needed to reproduce it.
   write_file_atomic(out / "config.json", config_json(r).dump(2) + "\n");
 
-  Progress progress(a.quiet);
+  // The epoch budget is a cap: most runs stop at success long before it.
+  Progress progress({a.quiet, record_interval, "cac train", "epochs", true});
   double best_s = 0.0;
   double recent_sum = 0.0;
   std::deque<double> recent;
@@ -294,13 +297,15 @@ void run_train(const TrainArgs& a) {
       recent_sum -= recent.front();
       recent.pop_front();
     }
-    if (!progress.due()) return;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(2) << "epoch " << e.epoch << "  best " << best_s
-       << " s  recent " << recent_sum / static_cast<double>(recent.size()) << " s  "
-       << std::setprecision(0) << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
-    progress.print(os.str());
+    progress.update(e.epoch, r.max_epochs, [&] {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::ostringstream os;
+      os << std::fixed << std::setprecision(2) << "epoch " << e.epoch << "  best " << best_s
+         << " s  recent " << recent_sum / static_cast<double>(recent.size()) << " s  "
+         << std::setprecision(0) << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
+      return os.str();
+    });
   };
   std::vector<tasks::EpochRecord> log;  // kept here too, to write what ran if the learner diverges
   auto record = [&](const tasks::EpochRecord& e) {
@@ -363,6 +368,7 @@ void setup_train(CLI::App& app) {
                   "override one parameter, KEY=VALUE (e.g. agent.actor.noise_std=0.05)");
   sub->add_option("--out", args->out, "output directory (default out/train)");
   sub->add_flag("--quiet", args->quiet, "no progress or summary output");
+  add_progress_interval_option(sub, args->progress_interval);
   sub->add_flag("--list-params", args->list_params,
                 "print every --set key with its effective value and units, then exit");
   sub->callback([args]() { run_train(*args); });

@@ -11,6 +11,7 @@ add_library(cac_tasks
   cue_encoder.cpp
   sweep.cpp
   sweep_files.cpp
+  sweep_journal.cpp
   sweep_lock.cpp
   sweep_plan.cpp
   sweep_resume.cpp

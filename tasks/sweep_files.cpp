@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "base/csv.h"
@@ -92,21 +94,36 @@ TrialRecord parse_record(const std::vector<std::string_view>& f, bool legacy,
 
 }  // namespace
 
+namespace {
+
+void add_trial_row(CsvTable& csv, const TrialTask& task, const TrialRecord& r) {
+  csv.add(task.algo).add(task.dt).add(task.trial).add(static_cast<unsigned long long>(task.seed));
+  csv.add(r.success() ? "1" : "0");
+  if (r.epochs_to_success) {
+    csv.add(*r.epochs_to_success);
+  } else {
+    csv.add("");
+  }
+  csv.add(r.epochs).add(r.steps).add(format_fixed(r.wall_s, kWallDecimals));
+  csv.add(enum_name(r.outcome));
+  csv.end_row();
+}
+
+}  // namespace
+
+std::string trials_csv_header() { return std::string(kTrialsHeader) + "\n"; }
+
+std::string format_trial_row(const TrialTask& task, const TrialRecord& record) {
+  CsvTable csv(columns(kTrialsHeader));
+  add_trial_row(csv, task, record);
+  return csv.text().substr(std::char_traits<char>::length(kTrialsHeader) + 1);
+}
+
 std::string format_trials_csv(const SweepPlan& plan, const SweepResults& results) {
   CsvTable csv(columns(kTrialsHeader));
   for (const auto& task : make_tasks(plan)) {
     const auto& r = results.at(task.index);
-    if (!r) continue;
-    csv.add(task.algo).add(task.dt).add(task.trial).add(static_cast<unsigned long long>(task.seed));
-    csv.add(r->success() ? "1" : "0");
-    if (r->epochs_to_success) {
-      csv.add(*r->epochs_to_success);
-    } else {
-      csv.add("");
-    }
-    csv.add(r->epochs).add(r->steps).add(format_fixed(r->wall_s, kWallDecimals));
-    csv.add(enum_name(r->outcome));
-    csv.end_row();
+    if (r) add_trial_row(csv, task, *r);
   }
   return csv.text();
 }
@@ -148,6 +165,41 @@ std::string format_summary_markdown(const SweepPlan& plan, const SweepResults& r
   return out;
 }
 
+std::pair<std::size_t, TrialRecord> parse_trials_row(const SweepPlan& plan, std::string_view line,
+                                                     bool legacy, const std::string& where) {
+  const std::size_t n_columns = legacy ? kLegacyColumns : kColumns;
+  const auto f = split(strip_cr(line), ',');
+  if (f.size() != n_columns) {
+    throw UsageError(where + "expected " + std::to_string(n_columns) + " columns, got " +
+                     std::to_string(f.size()));
+  }
+  const auto algo_it = std::find(plan.algos.begin(), plan.algos.end(), f[0]);
+  if (algo_it == plan.algos.end()) {
+    throw UsageError(where + "algo '" + excerpt(f[0]) + "' is not in this sweep");
+  }
+  double dt = 0.0;
+  if (!parse_number(f[1], dt)) throw UsageError(where + "bad dt '" + excerpt(f[1]) + "'");
+  const auto dt_it = std::find(plan.dts.begin(), plan.dts.end(), dt);
+  if (dt_it == plan.dts.end()) {
+    throw UsageError(where + "dt " + excerpt(f[1]) + " is not in this sweep");
+  }
+  int trial = 0;
+  if (!parse_number(f[2], trial) || trial < 0 || trial >= plan.trials) {
+    throw UsageError(where + "trial '" + excerpt(f[2]) + "' is not in 0.." +
+                     std::to_string(plan.trials - 1));
+  }
+  std::uint64_t seed = 0;
+  const std::uint64_t want = trial_seed(plan.seed, *algo_it, dt, trial);
+  if (!parse_number(f[3], seed) || seed != want) {
+    throw UsageError(where + "seed '" + excerpt(f[3]) + "' is not this sweep's seed " +
+                     std::to_string(want) + " for that trial");
+  }
+  const std::size_t idx =
+      plan.task_index(static_cast<std::size_t>(algo_it - plan.algos.begin()),
+                      static_cast<std::size_t>(dt_it - plan.dts.begin()), trial);
+  return {idx, parse_record(f, legacy, where)};
+}
+
 SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
                               const std::string& file) {
   SweepResults results(plan.tasks());
@@ -157,39 +209,9 @@ SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
   if (lines.empty() || (strip_cr(lines[0]) != kTrialsHeader && !legacy)) {
     throw UsageError(file + ": not a trials.csv (expected header " + kTrialsHeader + ")");
   }
-  const std::size_t n_columns = legacy ? kLegacyColumns : kColumns;
   for (std::size_t li = 1; li < lines.size(); ++li) {
     const std::string where = file + " line " + std::to_string(li + 1) + ": ";
-    const auto f = split(strip_cr(lines[li]), ',');
-    if (f.size() != n_columns) {
-      throw UsageError(where + "expected " + std::to_string(n_columns) + " columns, got " +
-                       std::to_string(f.size()));
-    }
-    const auto algo_it = std::find(plan.algos.begin(), plan.algos.end(), f[0]);
-    if (algo_it == plan.algos.end()) {
-      throw UsageError(where + "algo '" + excerpt(f[0]) + "' is not in this sweep");
-    }
-    double dt = 0.0;
-    if (!parse_number(f[1], dt)) throw UsageError(where + "bad dt '" + excerpt(f[1]) + "'");
-    const auto dt_it = std::find(plan.dts.begin(), plan.dts.end(), dt);
-    if (dt_it == plan.dts.end()) {
-      throw UsageError(where + "dt " + excerpt(f[1]) + " is not in this sweep");
-    }
-    int trial = 0;
-    if (!parse_number(f[2], trial) || trial < 0 || trial >= plan.trials) {
-      throw UsageError(where + "trial '" + excerpt(f[2]) + "' is not in 0.." +
-                       std::to_string(plan.trials - 1));
-    }
-    std::uint64_t seed = 0;
-    const std::uint64_t want = trial_seed(plan.seed, *algo_it, dt, trial);
-    if (!parse_number(f[3], seed) || seed != want) {
-      throw UsageError(where + "seed '" + excerpt(f[3]) + "' is not this sweep's seed " +
-                       std::to_string(want) + " for that trial");
-    }
-    const std::size_t idx =
-        plan.task_index(static_cast<std::size_t>(algo_it - plan.algos.begin()),
-                        static_cast<std::size_t>(dt_it - plan.dts.begin()), trial);
-    TrialRecord o = parse_record(f, legacy, where);
+    const auto [idx, o] = parse_trials_row(plan, lines[li], legacy, where);
     if (results[idx]) throw UsageError(where + "trial listed twice");
     results[idx] = o;
   }

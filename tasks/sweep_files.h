@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "tasks/sweep_plan.h"
 
@@ -15,6 +16,11 @@ inline constexpr const char* kTrialsCsv = "trials.csv";
 inline constexpr const char* kSummaryCsv = "summary.csv";
 inline constexpr const char* kSummaryMd = "summary.md";
 inline constexpr const char* kFigurePng = "fig2.png";  // drawn by the app, not the engine
+
+// trials.csv's header line (with its '\n'), and one row of it (with its '\n'): the journal's
+// lines (sweep_journal.h) are these, byte for byte.
+std::string trials_csv_header();
+std::string format_trial_row(const TrialTask& task, const TrialRecord& record);
 
 // trials.csv: header, then a row per finished trial in canonical order. Columns: the contract's
 // algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s, then outcome
@@ -31,5 +37,9 @@ std::string format_summary_markdown(const SweepPlan& plan, const SweepResults& r
 // that is not the one the plan derives (the file then belongs to another sweep).
 SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
                               const std::string& file);
+// One such row (without its '\n'; `legacy`: the 9-column form): its canonical index and record.
+// Throws UsageError prefixed with `where` ("FILE line N: ").
+std::pair<std::size_t, TrialRecord> parse_trials_row(const SweepPlan& plan, std::string_view line,
+                                                     bool legacy, const std::string& where);
 
 }  // namespace cac::tasks

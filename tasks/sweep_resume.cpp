@@ -1,5 +1,5 @@
 // The resume check of a sweep directory: existing files, the stored plan against the requested
-// one, and the finished trials read back from trials.csv.
+// one, and the finished trials read back from trials.csv and the journal.
 #include "tasks/sweep_resume.h"
 
 #include "base/error.h"
@@ -8,6 +8,7 @@
 #include "base/params.h"
 #include "tasks/cartpole_trial.h"
 #include "tasks/sweep_files.h"
+#include "tasks/sweep_journal.h"
 #include "tasks/task_presets.h"
 
 namespace cac::tasks {
@@ -116,16 +117,22 @@ std::optional<JsonDifference> first_difference(const nlohmann::json& stored,
 SweepResults open_sweep(const SweepPlan& plan, const std::filesystem::path& dir, bool resume) {
   const std::filesystem::path json_path = dir / kSweepJson;
   const std::filesystem::path trials_path = dir / kTrialsCsv;
+  const std::filesystem::path journal_path = dir / kTrialsJournal;
   const nlohmann::json requested = plan_to_json(plan);
   const bool has_json = std::filesystem::exists(json_path);
   const bool has_trials = std::filesystem::exists(trials_path);
-  if (!resume && (has_json || has_trials)) {
+  const bool has_journal = std::filesystem::exists(journal_path);
+  if (!resume && (has_json || has_trials || has_journal)) {
     throw UsageError("--out " + dir.string() + " already holds a sweep (" +
-                     (has_json ? json_path : trials_path).string() +
+                     (has_json     ? json_path
+                      : has_trials ? trials_path
+                                   : journal_path)
+                         .string() +
                      "); pass --resume to continue it or choose another --out");
   }
-  if (resume && has_trials && !has_json) {
-    throw UsageError("--resume: " + trials_path.string() + " exists but " + json_path.string() +
+  if (resume && (has_trials || has_journal) && !has_json) {
+    throw UsageError("--resume: " + (has_trials ? trials_path : journal_path).string() +
+                     " exists but " + json_path.string() +
                      " is missing, so the sweep it belongs to is unknown");
   }
   if (!(resume && has_json)) {
@@ -135,6 +142,9 @@ SweepResults open_sweep(const SweepPlan& plan, const std::filesystem::path& dir,
   const bool more_trials = check_stored_plan(json_path, plan, requested);
   SweepResults results(plan.tasks());
   if (has_trials) results = parse_trials_csv(plan, read_file(trials_path), trials_path.string());
+  // Trials finished after trials.csv was last rewritten (a crash, a kill -9, an MPI job ended by
+  // a dead rank) are only in the journal.
+  if (has_journal) merge_journal(plan, read_file(journal_path), journal_path.string(), results);
   if (more_trials) write_file_atomic(json_path, requested.dump(2) + "\n");
   return results;
 }

@@ -24,8 +24,9 @@ struct JsonDifference {
 std::optional<JsonDifference> first_difference(const nlohmann::json& stored,
                                                const nlohmann::json& requested);
 
-// Prepares `dir` (which must exist) for `plan` and returns the trials already finished there.
-// Without resume, a DIR that already holds a sweep (sweep.json or trials.csv) is refused with
+// Prepares `dir` (which must exist) for `plan` and returns the trials already finished there
+// (in trials.csv and in the journal, sweep_journal.h). Without resume, a DIR that already
+// holds a sweep (sweep.json, trials.csv or the journal) is refused with
 // UsageError (say --resume); with resume, the stored sweep.json must equal plan_to_json(plan)
 // (UsageError naming the first difference), except that plan.trials may be larger than the
 // stored one (the sweep then grows: seeds do not depend on the trial count); --resume on a DIR

@@ -32,3 +32,15 @@ mpi_run() {
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
     "$mpirun" --oversubscribe -np "$n" "$@"
 }
+
+# finished_rows DIR: trials DIR holds as finished, as --resume reads them: the rows of trials.csv
+# and of the journal (trials.journal.csv, appended as each trial finishes), each trial once; a
+# journal's last line without its newline (an append cut short) does not count.
+finished_rows() {
+  local f
+  for f in "$1/trials.csv" "$1/trials.journal.csv"; do
+    [ -s "$f" ] || continue
+    if [ "$(tail -c 1 "$f" | od -An -tx1 | tr -d ' ')" = "0a" ]; then tail -n +2 "$f"
+    else tail -n +2 "$f" | sed '$d'; fi
+  done | cut -d, -f1-3 | sort -u | grep -c . || true
+}

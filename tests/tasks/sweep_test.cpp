@@ -1,5 +1,6 @@
 // Tests of the sweep's work queue (tasks/sweep.cpp) on a fake trial: thread-count determinism,
-// resume after an interruption, growth, the lock, timely writes and inconsistent results.
+// resume after an interruption (also from the journal), growth, the lock, timely writes,
+// workers that take batches, and inconsistent results.
 #include "tasks/sweep.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "base/error.h"
 #include "base/fileio.h"
 #include "tasks/sweep_files.h"
+#include "tasks/sweep_journal.h"
 #include "tests/tasks/sweep_fixture.h"
 
 namespace cac::tasks {
@@ -167,35 +169,113 @@ TEST_F(SweepDir, FinishedTrialIsWrittenWhileAnotherStillRuns) {
   sweep.join();
 }
 
-TEST_F(SweepDir, ZeroRewriteIntervalWritesEveryTrialBeforeTheNextStarts) {
-  // On one thread, trial number k of the run starts after the k before it finished: with
-  // rewrite_interval_s = 0 (MPI sweeps) they must all be in trials.csv by then.
+// DIR's finished trials as --resume sees them: trials.csv and the journal.
+SweepResults finished_in(const SweepPlan& p, const fs::path& d) {
+  SweepResults r = fs::exists(d / kTrialsCsv)
+                       ? parse_trials_csv(p, read_file(d / kTrialsCsv), "trials.csv")
+                       : SweepResults(p.tasks());
+  if (fs::exists(d / kTrialsJournal)) {
+    merge_journal(p, read_file(d / kTrialsJournal), "journal", r);
+  }
+  return r;
+}
+
+std::size_t count(const SweepResults& r) {
+  return static_cast<std::size_t>(
+      std::count_if(r.begin(), r.end(), [](const auto& x) { return x.has_value(); }));
+}
+
+TEST_F(SweepDir, EveryFinishedTrialIsOnDiskBeforeTheNextStarts) {
+  // On one thread, trial number k of the run starts after the k before it finished: they must
+  // all be on disk by then (in the journal, if trials.csv was not rewritten since), so a
+  // kill -9 at any moment loses only the running trial.
   const SweepPlan p = small_plan();
   SweepOptions o = opts(dir("z"), 1);
-  o.rewrite_interval_s = 0.0;
-  std::atomic<int> started{0};
-  std::atomic<bool> all_written{true};
+  o.rewrite_interval_s = 60.0;  // trials.csv only at the start and the end
+  std::size_t started = 0;
+  bool all_on_disk = true;
   const TrialFn check = [&](const TrialTask& t) {
-    const std::string csv = read_file(dir("z") / kTrialsCsv);
-    if (std::count(csv.begin(), csv.end(), '\n') != 1 + started++) all_written = false;
+    if (count(finished_in(p, dir("z"))) != started++) all_on_disk = false;
     return fake_trial(t);
   };
   run_sweep(p, o, check);
-  EXPECT_TRUE(all_written);
-  EXPECT_EQ(started, static_cast<int>(p.tasks()));
+  EXPECT_TRUE(all_on_disk);
+  EXPECT_EQ(started, p.tasks());
+  // At the end trials.csv holds every trial and the journal is gone.
+  EXPECT_FALSE(fs::exists(dir("z") / kTrialsJournal));
+  EXPECT_EQ(count(parse_trials_csv(p, read_file(dir("z") / kTrialsCsv), "t")), p.tasks());
 }
 
-TEST_F(SweepDir, WorkerTrialFnIsToldItsWorker) {
+TEST_F(SweepDir, ResumeReadsTheJournalOfAKilledSweep) {
+  // A sweep killed after some trials: trials.csv rewritten after the first 3 only, the journal
+  // holding those and 4 more, its last append cut. --resume keeps the 7 and runs the rest.
   const SweepPlan p = small_plan();
-  constexpr int kThreads = 3;
-  std::atomic<int> bad{0};
-  const WorkerTrialFn fn = [&](int worker, const TrialTask& t) {
-    if (worker < 0 || worker >= kThreads) ++bad;
+  run_sweep(p, opts(dir("full"), 2), fake_trial);
+  const std::string full = read_file(dir("full") / kTrialsCsv);
+  std::vector<std::string> rows;
+  for (std::size_t pos = full.find('\n') + 1; pos < full.size();) {
+    const std::size_t end = full.find('\n', pos) + 1;
+    rows.push_back(full.substr(pos, end - pos));
+    pos = end;
+  }
+  fs::create_directories(dir("cut"));
+  fs::copy_file(dir("full") / kSweepJson, dir("cut") / kSweepJson);
+  write_file_atomic(dir("cut") / kTrialsCsv, trials_csv_header() + rows[0] + rows[1] + rows[2]);
+  std::string journal = trials_csv_header();
+  for (const std::size_t i : {6, 1, 0, 2, 9, 4, 3}) journal += rows[i];  // finishing order
+  journal += rows[5].substr(0, rows[5].size() / 2);                      // cut by a crash
+  write_file_atomic(dir("cut") / kTrialsJournal, journal);
+  std::size_t calls = 0;
+  const TrialFn counting = [&](const TrialTask& t) {
+    ++calls;
     return fake_trial(t);
   };
-  const SweepRun run = run_sweep(p, opts(dir("w"), kThreads), fn);
-  EXPECT_EQ(bad, 0);
+  const SweepRun r = run_sweep(p, opts(dir("cut"), 1, true), counting);
+  EXPECT_EQ(r.resumed, 7);
+  EXPECT_EQ(calls, p.tasks() - 7);
+  EXPECT_EQ(without_wall(read_file(dir("cut") / kTrialsCsv)), without_wall(full));
+  EXPECT_EQ(read_file(dir("cut") / kSummaryCsv), read_file(dir("full") / kSummaryCsv));
+  EXPECT_FALSE(fs::exists(dir("cut") / kTrialsJournal));
+}
+
+TEST_F(SweepDir, AJournalAloneMarksTheDirAsASweep) {
+  const SweepPlan p = small_plan();
+  fs::create_directories(dir("j"));
+  write_file_atomic(dir("j") / kTrialsJournal, trials_csv_header());
+  EXPECT_THROW(run_sweep(p, opts(dir("j"), 1), fake_trial), UsageError);
+}
+
+TEST_F(SweepDir, WorkersThatTakeBatchesGiveTheSameFiles) {
+  // A worker standing for a transport: takes 5 trials at a time, runs them, hands each back.
+  const SweepPlan p = small_plan();
+  const Worker batches = [](TrialQueue& q) {
+    while (true) {
+      const std::vector<std::size_t> next = q.take(5);
+      if (next.empty()) return;
+      for (const std::size_t i : next) q.finished(i, fake_trial(q.task(i)));
+    }
+  };
+  SweepOptions o = opts(dir("b"), 3);
+  const SweepRun run =
+      run_sweep(p, o, std::vector<Worker>{batches, batches, trial_worker(fake_trial)});
   EXPECT_EQ(run.ran, static_cast<int>(p.tasks()));
+  run_sweep(p, opts(dir("t"), 1), fake_trial);
+  EXPECT_EQ(without_wall(read_file(dir("b") / kTrialsCsv)),
+            without_wall(read_file(dir("t") / kTrialsCsv)));
+  EXPECT_EQ(read_file(dir("b") / kSummaryMd), read_file(dir("t") / kSummaryMd));
+}
+
+TEST_F(SweepDir, AWorkerThatFailsStopsTheSweepAndKeepsWhatFinished) {
+  const SweepPlan p = small_plan();
+  const Worker failing = [](TrialQueue& q) {
+    const std::vector<std::size_t> next = q.take(3);
+    q.finished(next[0], fake_trial(q.task(next[0])));
+    q.dropped(2);
+    throw RuntimeFailure("transport lost");
+  };
+  EXPECT_THROW(run_sweep(p, opts(dir("f"), 1), std::vector<Worker>{failing}), RuntimeFailure);
+  EXPECT_EQ(count(finished_in(p, dir("f"))), 1U);
+  EXPECT_FALSE(fs::exists(dir("f") / kTrialsJournal));  // trials.csv was written at the end
 }
 
 TEST_F(SweepDir, InconsistentTrialResultIsARuntimeFailure) {
