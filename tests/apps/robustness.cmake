@@ -177,3 +177,10 @@ foreach(c ${interrupt_cases})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupts.sh ${CAC_BIN}
                    ${CMAKE_BINARY_DIR}/test_out/interrupts/${c} ${c})
 endforeach()
+
+# Progress records in a batch job's log (stderr not a terminal), --quiet, bad intervals.
+foreach(c ${interrupt_cases})
+  add_test(NAME cli.progress_records.${c}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/progress_records.sh ${CAC_BIN}
+                   ${CMAKE_BINARY_DIR}/test_out/progress_records/${c} ${c})
+endforeach()

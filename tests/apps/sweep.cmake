@@ -12,6 +12,8 @@ add_test(NAME cli.sweep.threads_agree
          COMMAND bash ${SWEEP_TESTS}/sweep_threads.sh ${CAC_BIN} ${SWEEP_DIR}/threads)
 add_test(NAME cli.sweep.resume
          COMMAND bash ${SWEEP_TESTS}/sweep_resume.sh ${CAC_BIN} ${SWEEP_DIR}/resume)
+add_test(NAME cli.sweep.kill9_threads
+         COMMAND bash ${SWEEP_TESTS}/sweep_kill9.sh ${CAC_BIN} ${SWEEP_DIR}/kill9_threads threads)
 
 # Bad input is rejected before any trial runs or any file is written.
 set(SWEEP_BAD_OUT ${SWEEP_DIR}/bad)
@@ -56,6 +58,12 @@ add_test(NAME cli.sweep.diverged
 if(CAC_WITH_MPI)
   add_test(NAME cli.sweep.mpi_agrees
            COMMAND bash ${SWEEP_TESTS}/sweep_mpi.sh ${CAC_BIN} ${MPIEXEC_EXECUTABLE} ${SWEEP_DIR}/mpi)
+  add_test(NAME cli.sweep.kill9_mpi
+           COMMAND bash ${SWEEP_TESTS}/sweep_kill9.sh ${CAC_BIN} ${SWEEP_DIR}/kill9_mpi mpi
+                   ${MPIEXEC_EXECUTABLE})
+  add_test(NAME cli.sweep.mpi_sigterm
+           COMMAND bash ${SWEEP_TESTS}/sweep_mpi_term.sh ${CAC_BIN} ${MPIEXEC_EXECUTABLE}
+                   ${SWEEP_DIR}/mpi_term)
   add_test(NAME cli.sweep.mpi_rank_dies
            COMMAND bash ${SWEEP_TESTS}/sweep_mpi_die.sh ${CAC_BIN} ${MPIEXEC_EXECUTABLE}
                    ${SWEEP_DIR}/mpi_die)
