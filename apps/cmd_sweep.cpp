@@ -234,10 +234,12 @@ void print_stats(const tasks::SweepRun& run, bool mpi) {
      << " rewrites of trials.csv and summaries, " << c.rewrite_s * kMilli << " ms in all";
   if (mpi) {
     os << "; rank 0 dispatcher awake " << c.dispatch_busy_s / n * kMicro << " us per trial, "
-       << static_cast<double>(c.messages) / n << " messages per trial; remote slots waited "
-       << c.handouts << " times for work, " << c.handout_wait_s * kMilli << " ms in all ("
+       << std::setprecision(3) << static_cast<double>(c.messages) / n << std::setprecision(1)
+       << " messages per trial; " << c.remote_trials
+       << " trials ran on other ranks; their threads waited " << c.handouts << " times for work, "
+       << c.handout_wait_s * kMilli << " ms in all ("
        << (c.handouts > 0 ? c.handout_wait_s / static_cast<double>(c.handouts) * kMicro : 0.0)
-       << " us each), against " << c.remote_run_s << " s of trials run";
+       << " us each), against " << c.remote_run_s << " s of trial time";
   }
   std::cerr << os.str() << "\n";
 }

@@ -89,6 +89,7 @@ struct SweepCosts {
   long long handouts = 0;        // times a remote slot ran out of work and waited for more
   double handout_wait_s = 0.0;   // their total wait [s]
   double remote_run_s = 0.0;     // trial time on remote slots [s, total]
+  long long remote_trials = 0;   // trials run on remote slots
 };
 
 struct SweepRun {

@@ -43,6 +43,11 @@ constexpr auto kLongestPoll = std::chrono::microseconds(1000);
 // thread's mean trial time, in trials; more is sent when half of it is left.
 constexpr double kQueuedS = 0.05;
 constexpr std::size_t kMaxWindow = 512;  // 4 KiB of indices: one eager message
+// A thread whose trials are shorter than this [s] gets one more trial queued besides the window,
+// so that a hand-out's round trip (1-2 ms on an idle machine, tens of ms on a loaded one)
+// overlaps a running trial; longer trials go one at a time, since a queued one could leave its
+// thread's rank busy at the end of the sweep for its whole length while others idle.
+constexpr double kPrefetchBelowS = 1.0;
 // A serving thread sends its records back when it has this much trial time unsent [s], this
 // many records, or no queued work left: rank 0 gets a message per ~10 ms or per 32 trials of a
 // thread rather than one per trial (and a rank that dies loses at most that much besides its
@@ -343,7 +348,7 @@ class Dispatcher {
  private:
   std::size_t window_of(const Slot& s) const {
     if (s.mean_s <= 0.0) return 1;  // unknown: one trial, whose record tells
-    const double w = std::ceil(kQueuedS / s.mean_s);
+    const double w = std::ceil(kQueuedS / s.mean_s) + (s.mean_s < kPrefetchBelowS ? 1.0 : 0.0);
     return static_cast<std::size_t>(std::clamp(w, 1.0, static_cast<double>(kMaxWindow)));
   }
 
@@ -398,6 +403,7 @@ class Dispatcher {
       const TrialRecord r = unpack(p);
       --s.outstanding;
       costs_.remote_run_s += r.wall_s;
+      ++costs_.remote_trials;
       s.mean_s = s.mean_s < 0.0 ? r.wall_s : s.mean_s + kMeanWeight * (r.wall_s - s.mean_s);
       try {
         queue.finished(static_cast<std::size_t>(p[0]), r);
@@ -476,6 +482,7 @@ SweepRun coordinate(const Job& job, const SweepPlan& plan, SweepOptions options,
     run.costs.handouts = dispatch_costs.handouts;
     run.costs.handout_wait_s = dispatch_costs.handout_wait_s;
     run.costs.remote_run_s = dispatch_costs.remote_run_s;
+    run.costs.remote_trials = dispatch_costs.remote_trials;
   };
   try {
     SweepRun run = run_sweep(plan, options, workers);

@@ -1,5 +1,5 @@
 // The sweep's MPI transport: under mpirun or srun, rank 0 runs the sweep engine of sweep.h and
-// hands its trials out one at a time to its own worker threads and to those of the other ranks;
+// hands its trials to its own worker threads and, in batches, to those of the other ranks;
 // only rank 0 touches DIR. Built only with CAC_WITH_MPI (docs/sweep.md, "Clusters").
 #pragma once
 
@@ -32,15 +32,19 @@ class Job {
 };
 
 // Rank 0: runs the plan as run_sweep does, on threads_per_rank worker threads here and as many
-// on every other rank (which must be in serve_trials). A trial is handed to whichever thread
-// is free, so long and short trials balance. Every finished trial is written to DIR at once
-// (rewrite_interval_s = 0): if another rank dies, mpirun kills this one too, and --resume then
-// loses no trial that reached rank 0. Tells the other ranks to stop, also when it throws.
+// on every other rank (which must be in serve_trials), those fed by one dispatcher thread here:
+// each remote thread is kept about 50 ms of trial time ahead (a window of trials sized from its
+// mean trial time), so long and short trials balance and no thread waits for rank 0. Every
+// record that reaches rank 0 is in the journal at once: if another rank dies, mpirun kills this
+// one too, and --resume then loses no such trial. A signal stops every rank; rank 0 waits at
+// most half a second for the others' last records, then writes DIR. Tells the other ranks to
+// stop, also when it throws.
 SweepRun coordinate(const Job& job, const SweepPlan& plan, SweepOptions options,
                     int threads_per_rank, const TrialFn& trial);
 
-// Ranks > 0: run the trials rank 0 sends on `threads` threads, send back each record (or the
-// error it threw), until rank 0 says stop.
+// Ranks > 0: run the trials rank 0 sends on `threads` threads, send back their records in
+// batches (and the error a trial threw, or the signal that stopped them), until rank 0 says
+// stop, a signal arrives or a trial fails.
 void serve_trials(const Job& job, const SweepPlan& plan, int threads, const TrialFn& trial);
 
 }  // namespace cac::tasks::mpi
