@@ -392,7 +392,9 @@ class Dispatcher {
   void handle(TrialQueue& queue, int rank, const std::vector<char>& buf) {
     Header h;
     std::memcpy(&h, buf.data(), sizeof(Header));
-    Slot& s = slots_.at(static_cast<std::size_t>((rank - 1) * threads_per_rank_ + h.thread));
+    Slot& s =
+        slots_.at(static_cast<std::size_t>(rank - 1) * static_cast<std::size_t>(threads_per_rank_) +
+                  static_cast<std::size_t>(h.thread));
     costs_.handouts += h.waits;
     costs_.handout_wait_s += h.waited_s;
     for (std::int64_t i = 0; i < h.records; ++i) {
@@ -468,8 +470,7 @@ SweepRun coordinate(const Job& job, const SweepPlan& plan, SweepOptions options,
   options.threads = threads_per_rank * job.size();
   SweepCosts dispatch_costs;
   bool dispatched = false;
-  std::vector<Worker> workers;
-  for (int t = 0; t < threads_per_rank; ++t) workers.push_back(trial_worker(trial));
+  std::vector<Worker> workers(static_cast<std::size_t>(threads_per_rank), trial_worker(trial));
   if (job.size() > 1) {
     workers.emplace_back([&](TrialQueue& queue) {
       dispatched = true;
