@@ -62,6 +62,7 @@ struct TrainArgs {
   std::string out = "out/train";
   bool quiet = false;
   bool overwrite = false;
+  std::string progress_interval;  // empty: the default
   bool list_params = false;
   CLI::Option* algo_opt = nullptr;
   CLI::Option* task_opt = nullptr;
@@ -172,6 +173,7 @@ nlohmann::json result_json(const RunSpec& r, const tasks::TrialResult& t) {
 }
 
 void run_train(const TrainArgs& a) {
+  const double record_interval = progress_interval(a.progress_interval);
   const RunSpec r = tasks::resolve_run(request(a));
   if (a.list_params) {
     print_params(r);
@@ -182,7 +184,8 @@ void run_train(const TrainArgs& a) {
   // Written first, so that even a diverged run leaves what is needed to reproduce it.
   write_file_atomic(out / "config.json", r.config_json(CAC_VERSION).dump(2) + "\n");
 
-  Progress progress(a.quiet);
+  // The epoch budget is a cap: most runs stop at success long before it.
+  Progress progress({a.quiet, record_interval, "cac train", "epochs", true});
   double best_s = 0.0;
   double recent_sum = 0.0;
   std::deque<double> recent;
@@ -195,13 +198,15 @@ void run_train(const TrainArgs& a) {
       recent_sum -= recent.front();
       recent.pop_front();
     }
-    if (!progress.due()) return;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(2) << "epoch " << e.epoch << "  best " << best_s
-       << " s  recent " << recent_sum / static_cast<double>(recent.size()) << " s  "
-       << std::setprecision(0) << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
-    progress.print(os.str());
+    progress.update(e.epoch, r.max_epochs, [&] {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::ostringstream os;
+      os << std::fixed << std::setprecision(2) << "epoch " << e.epoch << "  best " << best_s
+         << " s  recent " << recent_sum / static_cast<double>(recent.size()) << " s  "
+         << std::setprecision(0) << (el > 0 ? e.epoch / el : 0.0) << " epochs/s";
+      return os.str();
+    });
   };
   std::vector<tasks::EpochRecord> log;  // kept here too, to write what ran if the learner diverges
   auto record = [&](const tasks::EpochRecord& e) {
@@ -269,6 +274,7 @@ void setup_train(CLI::App& app) {
   sub->add_flag("--quiet", args->quiet, "no progress or summary output");
   sub->add_flag("--overwrite", args->overwrite,
                 "replace the results of an earlier run in --out (refused otherwise)");
+  add_progress_interval_option(sub, args->progress_interval);
   sub->add_flag("--list-params", args->list_params,
                 "print every --set key with its effective value and units, then exit");
   sub->callback([args]() { run_train(*args); });
