@@ -34,12 +34,25 @@ cmp -s "$dir/a/epochs.csv" "$dir/b/epochs.csv" || { echo "config.json does not r
 [ $? -eq 2 ] || { echo "--algo conflicting with the config must exit 2"; exit 1; }
 "$bin" train --algo pg --seed 3 --max-epochs 4 --set agent.actor.noise_std=0.04 --out "$dir/c" --quiet || exit 1
 grep -q '"noise_std": 0.04' "$dir/c/config.json" || { echo "--set not in config.json"; exit 1; }
+# A folder holding a run is refused (exit 2, one line naming --overwrite) and left as it was;
+# --overwrite replaces it whole.
+before=$(cat "$dir/c/epochs.csv")
+err=$("$bin" train --algo pg --seed 5 --max-epochs 2 --out "$dir/c" --quiet 2>&1)
+[ $? -eq 2 ] || { echo "a second run into one folder must exit 2"; exit 1; }
+case "$err" in *"--overwrite"*) ;; *) echo "the refusal does not name --overwrite: $err"; exit 1;; esac
+[ "$(cat "$dir/c/epochs.csv")" = "$before" ] || { echo "a refused run changed the folder"; exit 1; }
+"$bin" train --algo pg --seed 5 --max-epochs 2 --out "$dir/c" --quiet --overwrite || { echo "--overwrite failed"; exit 1; }
+grep -q '"seed": 5' "$dir/c/config.json" || { echo "--overwrite kept the old run"; exit 1; }
+# config.json names the learner and the task that ran, whatever chose them (an alias here).
+"$bin" train --algo cac-swingup-gated --max-epochs 1 --out "$dir/d" --quiet --overwrite || exit 1
+grep -q '"task_preset": "swingup"' "$dir/d/config.json" || { echo "config.json names another task"; exit 1; }
+grep -q '"preset": "cac-swingup-gated"' "$dir/d/config.json" || { echo "config.json lacks the preset"; exit 1; }
 exit 0
 ]=])
 
-set(T ${CAC_BIN} train --quiet --out ${TRAIN_DIR}/bad)
+set(T ${CAC_BIN} train --overwrite --quiet --out ${TRAIN_DIR}/bad)
 add_test(NAME cli.train.smoke COMMAND bash ${TRAIN_DIR}/check_smoke.sh ${CAC_BIN} ${TRAIN_DIR})
-add_test(NAME cli.train.help COMMAND ${CAC_BIN} train --help)
+add_test(NAME cli.train.help COMMAND ${CAC_BIN} train --overwrite --help)
 
 # A short epoch budget unless the case is about it, so an undetected bad input fails fast.
 function(cac_train_bad name pattern)

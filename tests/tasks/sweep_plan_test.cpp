@@ -64,10 +64,10 @@ TEST(SweepPlan, TrialNameHasWhatRerunsIt) {
 TEST(SweepPlan, JsonRecordsEveryField) {
   const nlohmann::json j = plan_to_json(small_plan());
   for (const char* key : {"version", "algos", "dts", "trials", "seed", "max_epochs", "task", "sets",
-                          "configs", "seed_derivation"}) {
+                          "configs", "presets", "seed_derivation"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
-  EXPECT_EQ(j.size(), 10U);
+  EXPECT_EQ(j.size(), 11U);
   EXPECT_EQ(j.at("dts").at(1).get<double>(), 0.01);
 }
 
