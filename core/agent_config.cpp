@@ -55,6 +55,9 @@ CascadeCriticParams effective_critic_params(const AgentConfig& cfg, double dt) {
   check_control_period(dt);
   CascadeCriticParams p = cfg.critic;
   p.gamma = std::exp(-dt / cfg.tau_c);
+  // lambda per bootstrap_dt_ref seconds -> per step, so that tau_lambda is the same at every
+  // dt (pow(1, .) = 1 exactly: no bootstrapping stays bit-identical).
+  p.bootstrap_lambda = std::pow(cfg.critic.bootstrap_lambda, dt / cfg.critic.bootstrap_dt_ref);
   switch (cfg.critic_step_rule) {
     case CriticStepRule::DtScaled: {
       const double eps = cfg.critic_step_coef * (1.0 - p.gamma) * (dt / cfg.critic_step_dt_ref);

@@ -76,7 +76,8 @@ struct AgentConfig {
   // A fixed local code of the observation that the actor reads instead of the observation
   // (the critic still reads the observation); kind none = the paper. docs/learner.md §3.2.
   ActorCodeParams actor_code;
-  // gamma ignored (derived from tau_c); the task's presets set the rest (e.g. the cart-pole's).
+  // gamma ignored (derived from tau_c), bootstrap_lambda read per bootstrap_dt_ref seconds
+  // (effective_critic_params); the task's presets set the rest (e.g. the cart-pole's).
   CascadeCriticParams critic;
   AseAceParams asace;  // of the asace agent only
 

@@ -58,6 +58,10 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
   require(finite_nonneg(readout_gain_max), prefix, "readout_gain_max",
           "must be finite and >= 0 (0 = off), got " + format_double(readout_gain_max));
   require(std::isfinite(readout_init_first), prefix, "readout_init_first", "must be finite");
+  require(std::isfinite(bootstrap_lambda) && bootstrap_lambda >= 0.0 && bootstrap_lambda <= 1.0,
+          prefix, "bootstrap_lambda", "must be in [0, 1], got " + format_double(bootstrap_lambda));
+  require(std::isfinite(bootstrap_dt_ref) && bootstrap_dt_ref > 0.0, prefix, "bootstrap_dt_ref",
+          "must be finite and > 0 [s], got " + format_double(bootstrap_dt_ref));
 }
 
 TraceRule CascadeCriticParams::trace_rule(double nlms_gain_max, TailRounding rounding) const {
@@ -68,6 +72,7 @@ TraceRule CascadeCriticParams::trace_rule(double nlms_gain_max, TailRounding rou
   r.tail_gain_max = tail_gain_max;
   r.nlms_gain_max = nlms_gain_max;
   r.tail_rounding = rounding;
+  r.bootstrap_lambda = bootstrap_lambda;
   return r;
 }
 
@@ -96,25 +101,37 @@ CascadeCritic::CascadeCritic(const CascadeCriticParams& p, int n_inputs, Rng& rn
   dh_ = Eigen::VectorXd::Zero(hu);
   hb_ = Eigen::VectorXd::Zero(hu + 1);
   hb_[hu] = p_.readout_bias;
+  hb_boot_ = hb_;
 }
 
-void CascadeCritic::learn(double reward) {
+void CascadeCritic::learn(double reward, double bootstrap) {
   const double target = target_scale_ * reward;
   // Hidden unit k is regressed on the residual rho_k = target - sum_{j<k} h_j, using the
   // siblings' current outputs (those of the last forward pass): the cascade-correlation step.
+  // Bootstrapped, every unit's target is z = (target + a V(t)) / (1 + a) with the readout's
+  // V(t) broadcast like the reward, and unit k's residual is z - sum_{j<k} h_j; the unit's
+  // rule carries the factor 1 + a (1 + a = 1 exactly when lambda = 1).
+  const double a = readout_.bootstrap_weight();
   double predecessors = 0.0;
   for (std::size_t k = 0; k < hidden_.size(); ++k) {
-    const double rho = target - predecessors;
+    const double rho = target - (1.0 + a) * predecessors;
     predecessors += h_[static_cast<Eigen::Index>(k)];
-    hidden_[k].learn(rho);
+    hidden_[k].learn(rho, bootstrap);
   }
-  readout_.learn(target);
+  readout_.learn(target, bootstrap);
+}
+
+double CascadeCritic::value_at_input() const {
+  for (std::size_t k = 0; k < hidden_.size(); ++k)
+    hb_boot_[static_cast<Eigen::Index>(k)] = activate(act_, hidden_[k].net(xb_));
+  return readout_.net(hb_boot_);
 }
 
 double CascadeCritic::step(std::span<const double> x, double reward) {
   check_inputs(x);
-  learn(reward);
   for (int i = 0; i < input_dim(); ++i) xb_[i] = x[static_cast<std::size_t>(i)];
+  // The bootstrap V(t) by the weights before this update, as TD's r + gamma V(s').
+  learn(reward, readout_.bootstraps() ? value_at_input() : 0.0);
   for (std::size_t k = 0; k < hidden_.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     const double z = hidden_[k].net(xb_);
@@ -136,7 +153,7 @@ double CascadeCritic::step(std::span<const double> x, double reward) {
 }
 
 void CascadeCritic::terminate(double reward) {
-  learn(reward);
+  learn(reward, 0.0);  // the terminal state's value is 0
   // Absorbing zero-reward tail (SupervisedTrace::apply_tail): every unit's output after a
   // terminal step is 0 (V(T) = 0), so each residual is 0 too. With tail_gain_max > 0 each
   // unit's tail is bounded by its own power (docs/critic-study.md).

@@ -49,6 +49,15 @@ struct CascadeCriticParams {
   // relative to its error) becomes kappa / (1 + kappa / readout_gain_max) < readout_gain_max.
   // A per-sample weight that depends on the past only: same fixed point.
   double readout_gain_max = 0.0;
+  // Bootstrapping of every unit's target (docs/learner.md §1.1), one group: bootstrap_*.
+  // bootstrap_lambda in [0, 1]: 1 = the Monte-Carlo-like rule of §1 (the reference
+  // behaviour, bit for bit); < 1: each target mixes the reward with the discounted next
+  // prediction (the readout's V for the cascade, the unit's own output for the linear critic),
+  // the TD(lambda) fixed point. A critic used on its own takes it per step; agents read it as
+  // lambda per bootstrap_dt_ref seconds and use lambda^(dt/bootstrap_dt_ref) per step, i.e. a
+  // bootstrap time constant tau_lambda = -bootstrap_dt_ref/ln(lambda) at every dt.
+  double bootstrap_lambda = 1.0;
+  double bootstrap_dt_ref = 0.02;  // [s] the control period at which agents read the lambda
 
   // Throws cac::UsageError naming the first bad field as prefix + name.
   void validate(std::string_view prefix = "") const;
@@ -77,6 +86,11 @@ struct CascadeCriticParams {
     v("readout_gain_max", readout_gain_max,
       "NLMS normalization of the readout: bound on its in-flight gain eps_o*P/(1-gamma); "
       "0 = off [1]");
+    v("bootstrap_lambda", bootstrap_lambda,
+      "bootstrapped target: lambda in [0,1], 1 = Monte-Carlo-like (no bootstrapping); agents: "
+      "per bootstrap_dt_ref seconds, lambda^(dt/bootstrap_dt_ref) per step [1]");
+    v("bootstrap_dt_ref", bootstrap_dt_ref,
+      "agents: the control period at which bootstrap_lambda is given [s]");
   }
 };
 
@@ -124,7 +138,10 @@ class CascadeCritic final : public Critic {
   void set_readout_weights(const Eigen::VectorXd& w);
 
  private:
-  void learn(double reward);  // the update with r(t), using the traces up to t-1
+  // The update with r(t), using the traces up to t-1; `bootstrap` is V(t) by the weights
+  // before it (used when bootstrap_lambda < 1).
+  void learn(double reward, double bootstrap);
+  double value_at_input() const;  // V of xb_ without touching the forward buffers
   void clear_traces();
 
   CascadeCriticParams p_;
@@ -138,6 +155,7 @@ class CascadeCritic final : public Critic {
   Eigen::VectorXd h_;   // h_k = phi(u_k . xb)
   Eigen::VectorXd dh_;  // phi'(u_k . xb)
   Eigen::VectorXd hb_;  // [h, readout_bias]
+  mutable Eigen::VectorXd hb_boot_;  // scratch of value_at_input()
 };
 
 }  // namespace cac::core

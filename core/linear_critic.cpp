@@ -29,15 +29,16 @@ LinearCritic::LinearCritic(const CascadeCriticParams& p, int n_inputs)
 
 double LinearCritic::step(std::span<const double> x, double reward) {
   check_inputs(x);
-  unit_.learn(target_scale_ * reward);
   for (int i = 0; i < input_dim(); ++i) xb_[i] = x[static_cast<std::size_t>(i)];
+  // Bootstrapped: the unit's own prediction of x(t) by the weights before this update.
+  unit_.learn(target_scale_ * reward, unit_.bootstraps() ? unit_.net(xb_) : 0.0);
   v_ = unit_.net(xb_);
   unit_.accumulate(v_, 1.0, xb_, xb_.squaredNorm());
   return v_;
 }
 
 void LinearCritic::terminate(double reward) {
-  unit_.learn(target_scale_ * reward);
+  unit_.learn(target_scale_ * reward, 0.0);  // the terminal state's value is 0
   unit_.apply_tail();  // absorbing zero-reward tail, bounded by tail_gain_max
   truncate();
   v_ = 0.0;

@@ -8,6 +8,8 @@ namespace cac::core {
 
 SupervisedTrace::SupervisedTrace(int inputs, const TraceRule& rule, double step)
     : rule_(rule),
+      beta_(rule.gamma * rule.bootstrap_lambda),
+      mix_(rule.gamma * (1.0 - rule.bootstrap_lambda) / (1.0 - rule.gamma)),
       eps_(step),
       theta_(Eigen::VectorXd::Zero(inputs)),
       e1_(Eigen::VectorXd::Zero(inputs)),
@@ -17,16 +19,17 @@ void SupervisedTrace::apply_tail() {
   // Absorbing zero-reward tail: after a terminal step the rewards are 0 forever and so is the
   // output, so the later updates -eps*gamma^n*e1 (n >= 1, traces decaying, no new terms) sum to
   // -eps*gamma/(1-gamma)*e1. Ridge is not applied over the tail: infinitely many decays would
-  // zero the weights.
+  // zero the weights. Bootstrapping: the later updates are -eps (1+a) beta^n e1 and sum to
+  // -eps*beta/(1-gamma)*e1 (beta = gamma when lambda = 1).
   if (!rule_.terminal_tail) return;
   const double g = rule_.gamma;
   double coef = 0.0;
   switch (rule_.tail_rounding) {
     case TailRounding::StepTimesRatio:
-      coef = eps_ * (g / (1.0 - g));
+      coef = eps_ * (beta_ / (1.0 - g));
       break;
     case TailRounding::StepGammaFirst:
-      coef = eps_ * g / (1.0 - g);
+      coef = eps_ * beta_ / (1.0 - g);
       break;
   }
   theta_ -= (coef * tail_scale()) * e1_;
@@ -34,7 +37,7 @@ void SupervisedTrace::apply_tail() {
 
 double SupervisedTrace::tail_scale() const {
   if (rule_.tail_gain_max <= 0.0) return 1.0;
-  const double gain = eps_ * rule_.gamma / (1.0 - rule_.gamma) * weighted_power_;
+  const double gain = eps_ * beta_ / (1.0 - rule_.gamma) * weighted_power_;
   return gain > rule_.tail_gain_max ? rule_.tail_gain_max / gain : 1.0;
 }
 

@@ -24,6 +24,10 @@ struct TraceRule {
   double tail_gain_max = 0.0;  // bound on the tail's gain eps*gamma/(1-gamma)*P; 0 = unbounded
   double nlms_gain_max = 0.0;  // bound on the in-flight gain eps*P/(1-gamma); 0 = no NLMS
   TailRounding tail_rounding = TailRounding::StepTimesRatio;
+  // Bootstrapping (docs/learner.md §1.1), per step in [0, 1]; 1 = the Monte-Carlo-like rule.
+  // < 1: the traces decay by beta = gamma*lambda and each target mixes the reward with a
+  // bootstrap prediction y(t) at weight a = gamma(1-lambda)/(1-gamma): the TD(lambda) fixed point.
+  double bootstrap_lambda = 1.0;
 };
 
 class SupervisedTrace {
@@ -34,8 +38,17 @@ class SupervisedTrace {
   // theta . x: the unit's net input (its output for a linear unit). x has inputs() entries.
   double net(const Eigen::VectorXd& x) const { return theta_.dot(x); }
   // r~(t) arrived (before the forward pass of step t):
-  //   theta <- (1 - eps*lambda) theta - eps (e1 - target e2).
-  void learn(double target);
+  //   theta <- (1 - eps*ridge) theta - eps (e1 - target e2)                    (lambda = 1)
+  //   theta <- (1 - eps*ridge) theta - eps ((1+a) e1 - (target + a bootstrap) e2)  (lambda < 1)
+  // with bootstrap the prediction y(t) of the new state by the weights before this update
+  // (ignored when lambda = 1; 0 at a terminal state).
+  void learn(double target, double bootstrap = 0.0);
+  // Whether learn() uses its bootstrap argument (lambda < 1): the critic then needs y(t) first.
+  bool bootstraps() const { return mix_ != 0.0; }
+  // a = gamma (1 - lambda) / (1 - gamma): the bootstrap's weight against the reward's.
+  double bootstrap_weight() const { return mix_; }
+  // beta = gamma * lambda: the decay of the traces and powers per step.
+  double trace_decay() const { return beta_; }
   // After the forward pass of step t, with output y and gradient dy/dtheta = slope * x
   // (x_norm2 = |x|^2): e1 <- gamma e1 + omega y dy/dtheta, e2 <- gamma e2 + omega dy/dtheta,
   // P <- gamma P + |dy/dtheta|^2, Pw <- gamma Pw + omega |dy/dtheta|^2. omega = 1 without NLMS,
@@ -67,6 +80,8 @@ class SupervisedTrace {
 
  private:
   TraceRule rule_;
+  double beta_;  // trace decay gamma*lambda (= gamma exactly when lambda = 1)
+  double mix_;   // a = gamma(1-lambda)/(1-gamma), exactly 0 when lambda = 1
   double eps_;
   Eigen::VectorXd theta_;
   Eigen::VectorXd e1_;  // sum gamma^(t-i) omega_i y(i) dy(i)/dtheta
@@ -77,20 +92,27 @@ class SupervisedTrace {
 
 // learn() and accumulate() run for every unit at every step: inline, so that a critic's loop
 // over its units compiles to straight-line code.
-inline void SupervisedTrace::learn(double target) {
+inline void SupervisedTrace::learn(double target, double bootstrap) {
   const double decay = 1.0 - eps_ * rule_.ridge;
-  theta_ = decay * theta_ - eps_ * (e1_ - target * e2_);
+  if (mix_ == 0.0) {  // lambda = 1: today's rule, operation for operation
+    theta_ = decay * theta_ - eps_ * (e1_ - target * e2_);
+    return;
+  }
+  theta_ = decay * theta_ - eps_ * ((1.0 + mix_) * e1_ - (target + mix_ * bootstrap) * e2_);
 }
 
 inline void SupervisedTrace::accumulate(double y, double slope, const Eigen::VectorXd& x,
                                         double x_norm2) {
-  const double g = rule_.gamma;
+  // The traces decay by beta; the gain's denominator stays 1 - gamma, since the step carries
+  // 1 + a = (1-beta)/(1-gamma): eps (1+a) P / (1-beta) = eps P / (1-gamma).
+  const double g = beta_;
   const double sample_power = slope * slope * x_norm2;
   power_ = g * power_ + sample_power;
   if (rule_.nlms_gain_max > 0.0) {
     // NLMS weight of this sample from the power up to and including it: it depends on the
     // past only, so the fixed point is unchanged.
-    const double omega = 1.0 / (1.0 + eps_ * power_ / ((1.0 - g) * rule_.nlms_gain_max));
+    const double omega =
+        1.0 / (1.0 + eps_ * power_ / ((1.0 - rule_.gamma) * rule_.nlms_gain_max));
     const double w = omega * slope;
     e1_ = g * e1_ + (w * y) * x;
     e2_ = g * e2_ + w * x;

@@ -55,6 +55,39 @@ TEST(AgentConfig, ReadoutStepRatioScalesOnlyTheReadout) {
   EXPECT_THROW(cfg.validate(), UsageError);
 }
 
+// critic.bootstrap_lambda is lambda per bootstrap_dt_ref seconds: per step lambda^(dt/dt_ref),
+// so the bootstrap time constant tau_lambda = -dt/ln(lambda_step) is the same at every dt;
+// lambda = 1 stays exactly 1 (no bootstrapping) and 0 stays 0. Out-of-range values name the key.
+TEST(AgentConfig, BootstrapLambdaIsReadPerReferencePeriod) {
+  AgentConfig cfg;
+  EXPECT_EQ(cfg.critic.bootstrap_lambda, 1.0);
+  EXPECT_EQ(cfg.critic.bootstrap_dt_ref, 0.02);
+  for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
+    EXPECT_EQ(effective_critic_params(cfg, dt).bootstrap_lambda, 1.0) << dt;
+  }
+  apply_setting(cfg, "critic.bootstrap_lambda=0.9");
+  const double tau_lambda = -0.02 / std::log(0.9);  // [s]
+  for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
+    const double per_step = effective_critic_params(cfg, dt).bootstrap_lambda;
+    EXPECT_NEAR(-dt / std::log(per_step), tau_lambda, 1e-12 * tau_lambda) << dt;
+  }
+  EXPECT_DOUBLE_EQ(effective_critic_params(cfg, 0.02).bootstrap_lambda, 0.9);
+  apply_setting(cfg, "critic.bootstrap_lambda=0");
+  EXPECT_EQ(effective_critic_params(cfg, 0.005).bootstrap_lambda, 0.0);
+  for (const char* bad : {"critic.bootstrap_lambda=1.5", "critic.bootstrap_lambda=-0.1",
+                          "critic.bootstrap_dt_ref=0"}) {
+    AgentConfig c;
+    apply_setting(c, bad);
+    try {
+      c.validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const UsageError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(AgentConfig, SetKeysAndValidationNameTheKey) {
   AgentConfig cfg;
   apply_setting(cfg, "actor.noise_std=0.1");

@@ -3,6 +3,8 @@
 // an episodic MRP, save/restore, validation. The unit's own rule: supervised_trace_test.
 #include "core/cascade_critic.h"
 
+#include <array>
+#include <cmath>
 #include <complex>
 #include <vector>
 
@@ -275,6 +277,78 @@ TEST(CascadeCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
     } else {
       EXPECT_GT(err, 0.05) << "without the tail the fixed point should be wrong: " << v.transpose();
     }
+  }
+}
+
+// Bootstrapped cascade (docs/learner.md §1.1). (1) Frozen hidden units (hidden_step 0): the
+// readout is a linear unit on [h(s), readout_bias] bootstrapping on its own V, so its fixed
+// point is linear TD(lambda)'s on those features (one hidden unit: two features for four
+// states, so the fixed point depends on lambda; checked). (2) Learning hidden units on one-hot
+// inputs, H + 1 features for 4 states: the readout's fixed point is the DP value for every
+// lambda (each unit's target is the readout's lambda-return, whose expectation at V = DP
+// value is the DP value).
+TEST(CascadeCritic, BootstrappedFixedPointIsTdLambdas) {
+  const test::Mrp mrp;
+  const double gamma = 0.8;
+  // One frozen hidden unit whose outputs alias the four states (the feature of the linear
+  // critic's test), no readout bias: the TD(lambda) fixed points differ by lambda (checked).
+  const std::array<double, test::Mrp::kStates> feature = {0.9, 0.45, 0.0, 0.45};
+  for (double lambda : {0.0, 0.5, 1.0}) {
+    CascadeCriticParams p;
+    p.gamma = gamma;
+    p.hidden_units = 1;
+    p.bias_input = 0.0;
+    p.readout_bias = 0.0;
+    p.readout_init_first = 0.0;
+    p.activation = Activation::Tanh;
+    p.bootstrap_lambda = lambda;
+    p.hidden_step = 0.0;
+    const double eps_o = 0.05;
+    p.output_step = eps_o;
+    Rng rng(21);
+    CascadeCritic critic(p, test::Mrp::kStates, rng);
+    RowMatrix u = RowMatrix::Zero(1, test::Mrp::kStates + 1);
+    Eigen::MatrixXd phi(test::Mrp::kStates, 1);
+    for (int s = 0; s < test::Mrp::kStates; ++s) {
+      u(0, s) = std::atanh(feature[static_cast<std::size_t>(s)]);
+      phi(s, 0) = std::tanh(u(0, s));
+    }
+    critic.set_hidden_weights(u);
+    const Eigen::Vector4d expected = mrp.td_lambda_fixed_point(phi, gamma, lambda);
+    const double spread = (mrp.td_lambda_fixed_point(phi, gamma, 0.0) -
+                           mrp.td_lambda_fixed_point(phi, gamma, 1.0))
+                              .cwiseAbs()
+                              .maxCoeff();
+    ASSERT_GT(spread, 0.05) << "features too close to tabular for the test to mean anything";
+    const auto v = test::train_on_mrp(
+        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(0.0, eps_o * f); },
+        rng);
+    EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01)
+        << "frozen, lambda " << lambda << ": got " << v.transpose() << " TD(lambda) "
+        << expected.transpose();
+  }
+  for (double lambda : {0.0, 0.5}) {
+    CascadeCriticParams p;
+    p.gamma = gamma;
+    p.hidden_units = 7;
+    p.hidden_init_range = 1.0;
+    p.bias_input = 0.0;
+    p.readout_bias = 0.0;
+    p.activation = Activation::Tanh;
+    p.bootstrap_lambda = lambda;
+    const double eps_h = 0.01;
+    const double eps_o = 0.05;
+    p.hidden_step = eps_h;
+    p.output_step = eps_o;
+    Rng rng(5);
+    CascadeCritic critic(p, test::Mrp::kStates, rng);
+    const auto v = test::train_on_mrp(
+        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(eps_h * f, eps_o * f); },
+        rng);
+    const Eigen::Vector4d expected = mrp.normalized_return(gamma);
+    EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.015)
+        << "lambda " << lambda << ": got " << v.transpose() << " expected "
+        << expected.transpose();
   }
 }
 

@@ -2,6 +2,7 @@
 // with the NLMS weighting it shares with the cascade readout), tail, save/restore.
 #include "core/linear_critic.h"
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -68,6 +69,50 @@ TEST(LinearCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
     const Eigen::Vector4d expected = scale * mrp.normalized_return(p.gamma);
     EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01 * scale)
         << "got " << v.transpose() << " expected " << expected.transpose();
+  }
+}
+
+// Bootstrapped (docs/learner.md §1.1): on one-hot inputs the fixed point is the DP value for
+// every lambda; on an aliased feature (one input x(s) for four states) it is linear
+// TD(lambda)'s, which differs by lambda (the precondition is checked: the three fixed points
+// are > 0.05 apart, five times the tolerance).
+TEST(LinearCritic, BootstrappedFixedPointIsTdLambdas) {
+  const test::Mrp mrp;
+  const double gamma = 0.8;
+  const std::vector<double> lambdas = {0.0, 0.5, 1.0};
+  const std::array<double, test::Mrp::kStates> feature = {1.0, 0.5, 0.0, 0.5};
+  auto aliased = [&](int s) { return std::array<double, 1>{feature[static_cast<std::size_t>(s)]}; };
+  Eigen::MatrixXd phi(test::Mrp::kStates, 1);
+  for (int s = 0; s < test::Mrp::kStates; ++s) phi(s, 0) = feature[static_cast<std::size_t>(s)];
+  std::vector<Eigen::Vector4d> fixed;
+  for (double lambda : lambdas) fixed.push_back(mrp.td_lambda_fixed_point(phi, gamma, lambda));
+  ASSERT_GT((fixed[0] - fixed[1]).cwiseAbs().maxCoeff(), 0.05);
+  ASSERT_GT((fixed[1] - fixed[2]).cwiseAbs().maxCoeff(), 0.05);
+  for (std::size_t i = 0; i < lambdas.size(); ++i) {
+    CascadeCriticParams p;
+    p.gamma = gamma;
+    p.bias_input = 0.0;
+    p.bootstrap_lambda = lambdas[i];
+    const double eps = 0.05;
+    p.output_step = eps;
+    {
+      LinearCritic tabular(p, test::Mrp::kStates);
+      Rng rng(11);
+      const auto v = test::train_on_mrp(
+          tabular, mrp, 40000, 2000.0, [&](double f) { tabular.set_step_sizes(0.0, eps * f); },
+          rng);
+      const Eigen::Vector4d expected = mrp.normalized_return(gamma);
+      EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01)
+          << "lambda " << lambdas[i] << ": got " << v.transpose() << " expected "
+          << expected.transpose();
+    }
+    LinearCritic c(p, 1);
+    Rng rng(12);
+    const auto v = test::train_on_mrp_features(
+        c, mrp, 40000, 2000.0, [&](double f) { c.set_step_sizes(0.0, eps * f); }, rng, aliased);
+    EXPECT_LT((v - fixed[i]).cwiseAbs().maxCoeff(), 0.01)
+        << "lambda " << lambdas[i] << ": got " << v.transpose() << " TD(lambda) "
+        << fixed[i].transpose();
   }
 }
 

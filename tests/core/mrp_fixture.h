@@ -1,6 +1,7 @@
 // A small episodic Markov reward process with an absorbing terminal state, its exact
-// normalized discounted return by dynamic programming, and a driver that trains any Critic on
-// it with one-hot (tabular) inputs, so the fixed point is exactly representable.
+// normalized discounted return by dynamic programming, the TD(lambda) fixed point of a linear
+// predictor on given features, and a driver that trains any Critic on it with one-hot
+// (tabular) inputs, so the fixed point is exactly representable, or on given features.
 #pragma once
 
 #include <array>
@@ -36,6 +37,28 @@ struct Mrp {
     Eigen::Vector4d b = (p.cwiseProduct(r)).rowwise().sum();
     return (1.0 - gamma) * a.partialPivLu().solve(b);
   }
+  // Expected visits of each state per episode from the uniform start: d = mu0 (I - P)^-1.
+  Eigen::Vector4d visits() const {
+    const Eigen::Matrix4d a = Eigen::Matrix4d::Identity() - p.leftCols<kStates>();
+    const Eigen::RowVector4d mu0 = Eigen::RowVector4d::Constant(1.0 / kStates);
+    return a.transpose().partialPivLu().solve(mu0.transpose());
+  }
+  // The predictions phi theta* at the fixed point of linear TD(lambda) in normalized units,
+  // weighted by the visits d: theta* solves Phi' D (E[G^lambda] - Phi theta) = 0 with
+  //   E[G^lambda] = (I - gamma lambda P)^-1 ((1-gamma) rbar + gamma (1-lambda) P Phi theta),
+  // rbar(s) = sum_s' P(s,s') R(s,s'), the terminal's value 0. lambda = 1: the Monte-Carlo
+  // projection; one-hot features: the DP value for every lambda.
+  Eigen::Vector4d td_lambda_fixed_point(const Eigen::MatrixXd& phi, double gamma,
+                                        double lambda) const {
+    const Eigen::Matrix4d pn = p.leftCols<kStates>();
+    const Eigen::Matrix4d m =
+        (Eigen::Matrix4d::Identity() - gamma * lambda * pn).partialPivLu().inverse();
+    const Eigen::Vector4d rbar = (p.cwiseProduct(r)).rowwise().sum();
+    const Eigen::MatrixXd d = visits().asDiagonal();
+    const Eigen::MatrixXd a = phi.transpose() * d * (phi - gamma * (1.0 - lambda) * m * pn * phi);
+    const Eigen::VectorXd b = (1.0 - gamma) * phi.transpose() * d * m * rbar;
+    return phi * a.partialPivLu().solve(b);
+  }
   int sample_next(int s, Rng& rng) const {
     double u = rng.uniform();
     for (int j = 0; j < kStates; ++j) {
@@ -54,15 +77,16 @@ inline std::array<double, Mrp::kStates> one_hot(int s) {
 
 // Trains `critic` for `episodes` episodes with steps eps_n = eps0 / (1 + n / n0) (Robbins-
 // Monro), and returns the Polyak average of the predictions over the second half of the run.
-template <class SetSteps>
-Eigen::Vector4d train_on_mrp(Critic& critic, const Mrp& mrp, int episodes, double n0,
-                             SetSteps set_steps, Rng& rng) {
+// The same on the inputs features(s) (a std::vector<double> per state).
+template <class SetSteps, class Features>
+Eigen::Vector4d train_on_mrp_features(Critic& critic, const Mrp& mrp, int episodes, double n0,
+                                      SetSteps set_steps, Rng& rng, Features features) {
   Eigen::Vector4d avg = Eigen::Vector4d::Zero();
   int n_avg = 0;
   for (int ep = 0; ep < episodes; ++ep) {
     set_steps(1.0 / (1.0 + ep / n0));
     int s = static_cast<int>(rng.uniform() * Mrp::kStates);
-    auto x = one_hot(s);
+    auto x = features(s);
     critic.step(x, 0.0);
     for (;;) {
       const int next = mrp.sample_next(s, rng);
@@ -72,15 +96,21 @@ Eigen::Vector4d train_on_mrp(Critic& critic, const Mrp& mrp, int episodes, doubl
         break;
       }
       s = next;
-      x = one_hot(s);
+      x = features(s);
       critic.step(x, reward);
     }
     if (ep >= episodes / 2) {
-      for (int k = 0; k < Mrp::kStates; ++k) avg[k] += critic.predict(one_hot(k));
+      for (int k = 0; k < Mrp::kStates; ++k) avg[k] += critic.predict(features(k));
       ++n_avg;
     }
   }
   return avg / n_avg;
+}
+
+template <class SetSteps>
+Eigen::Vector4d train_on_mrp(Critic& critic, const Mrp& mrp, int episodes, double n0,
+                             SetSteps set_steps, Rng& rng) {
+  return train_on_mrp_features(critic, mrp, episodes, n0, set_steps, rng, one_hot);
 }
 
 }  // namespace cac::core::test

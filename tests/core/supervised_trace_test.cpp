@@ -1,11 +1,14 @@
 // Tests of the supervised-trace unit (docs/learner.md §1): the trace identity (with and without
 // NLMS weights), the update with ridge, the terminal tail as the sum of the zero-reward
-// updates, its gain bound (never overshoots, for any step), and the NLMS in-flight gain bound.
+// updates, its gain bound (never overshoots, for any step), the NLMS in-flight gain bound, and
+// the bootstrapped rule (§1.1): lambda = 1 is today's rule bit for bit, lambda < 1 its update,
+// decay and tail.
 // The fixed points on an episodic MRP are tested on the critics built of these units
 // (cascade_critic_test, linear_critic_test).
 #include "core/supervised_trace.h"
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -182,6 +185,161 @@ TEST(SupervisedTrace, NlmsBoundsTheInFlightGainForAnyStep) {
       EXPECT_NEAR(kappa / kappa0, 1.0, 1e-3);
     }
   }
+}
+
+// Today's rule (before bootstrapping existed), written out: the reference the unit must match
+// bit for bit when lambda = 1. The expressions are the ones the unit evaluated.
+struct ReferenceUnit {
+  TraceRule rule;
+  double eps;
+  Eigen::VectorXd theta, e1, e2;
+  double power = 0.0, weighted = 0.0;
+  void learn(double target) {
+    const double decay = 1.0 - eps * rule.ridge;
+    theta = decay * theta - eps * (e1 - target * e2);
+  }
+  void accumulate(double y, double slope, const Eigen::VectorXd& x, double x_norm2) {
+    const double g = rule.gamma;
+    const double sample_power = slope * slope * x_norm2;
+    power = g * power + sample_power;
+    if (rule.nlms_gain_max > 0.0) {
+      const double omega = 1.0 / (1.0 + eps * power / ((1.0 - g) * rule.nlms_gain_max));
+      const double w = omega * slope;
+      e1 = g * e1 + (w * y) * x;
+      e2 = g * e2 + w * x;
+      weighted = g * weighted + omega * sample_power;
+    } else {
+      e1 = g * e1 + (y * slope) * x;
+      e2 = g * e2 + slope * x;
+      weighted = power;
+    }
+  }
+  void apply_tail() {
+    if (!rule.terminal_tail) return;
+    const double g = rule.gamma;
+    const double coef = rule.tail_rounding == TailRounding::StepTimesRatio ? eps * (g / (1.0 - g))
+                                                                           : eps * g / (1.0 - g);
+    double scale = 1.0;
+    if (rule.tail_gain_max > 0.0) {
+      const double gain = eps * rule.gamma / (1.0 - rule.gamma) * weighted;
+      if (gain > rule.tail_gain_max) scale = rule.tail_gain_max / gain;
+    }
+    theta -= (coef * scale) * e1;
+    e1.setZero();
+    e2.setZero();
+    power = 0.0;
+    weighted = 0.0;
+  }
+};
+
+// lambda = 1 (the default) reproduces the rule as it was, bit for bit, on random episodes of
+// random inputs, targets and bootstrap values, with ridge, NLMS, the bounded tail and both
+// roundings: the weights are compared with ==.
+TEST(SupervisedTrace, LambdaOneIsTheMonteCarloRuleBitForBit) {
+  for (int variant = 0; variant < 4; ++variant) {
+    TraceRule rule;
+    rule.gamma = 0.97;
+    rule.ridge = variant % 2 == 0 ? 0.0 : 0.3;
+    rule.nlms_gain_max = variant >= 2 ? 0.7 : 0.0;
+    rule.tail_gain_max = variant == 3 ? 1.0 : 0.0;
+    rule.tail_rounding =
+        variant % 2 == 0 ? TailRounding::StepTimesRatio : TailRounding::StepGammaFirst;
+    ASSERT_EQ(rule.bootstrap_lambda, 1.0);
+    const int n = 5;
+    const double eps = 0.04;
+    SupervisedTrace unit(n, rule, eps);
+    EXPECT_FALSE(unit.bootstraps());
+    EXPECT_EQ(unit.trace_decay(), rule.gamma);
+    Rng rng(100 + static_cast<std::uint64_t>(variant));
+    unit.weights() = random_vector(rng, n, 0.5);
+    ReferenceUnit ref{rule, eps, unit.weights(), Eigen::VectorXd::Zero(n),
+                      Eigen::VectorXd::Zero(n)};
+    for (int episode = 0; episode < 20; ++episode) {
+      const int length = 5 + static_cast<int>(rng.uniform() * 40.0);
+      for (int t = 0; t < length; ++t) {
+        const double target = rng.uniform(-1.0, 1.0);
+        const double bootstrap = rng.uniform(-1.0, 1.0);  // must be ignored
+        unit.learn(target, bootstrap);
+        ref.learn(target);
+        const Eigen::VectorXd x = random_vector(rng, n, 1.0);
+        const double y = std::tanh(unit.net(x));
+        const double slope = 1.0 - y * y;
+        unit.accumulate(y, slope, x, x.squaredNorm());
+        ref.accumulate(y, slope, x, x.squaredNorm());
+      }
+      const double last = rng.uniform(-1.0, 1.0);
+      unit.learn(last, 0.0);
+      ref.learn(last);
+      unit.apply_tail();
+      unit.clear();
+      ref.apply_tail();
+      ASSERT_TRUE(unit.weights() == ref.theta) << "variant " << variant << " episode " << episode;
+    }
+  }
+}
+
+// lambda < 1: the traces decay by beta = gamma lambda, and the update is
+//   theta <- (1-eps ridge) theta - eps ((1+a) e1 - (target + a y) e2),  a = gamma(1-lambda)/(1-gamma),
+// i.e. a step eps (1+a) toward the mixed target (target + a y)/(1+a): 1 + a = (1-beta)/(1-gamma).
+TEST(SupervisedTrace, BootstrappedUpdateMixesTheTargetWithThePrediction) {
+  TraceRule rule;
+  rule.gamma = 0.95;
+  rule.ridge = 0.2;
+  rule.bootstrap_lambda = 0.6;
+  SupervisedTrace unit(3, rule, 0.02);
+  const double beta = rule.gamma * rule.bootstrap_lambda;
+  const double a = rule.gamma * (1.0 - rule.bootstrap_lambda) / (1.0 - rule.gamma);
+  EXPECT_TRUE(unit.bootstraps());
+  EXPECT_NEAR(unit.trace_decay(), beta, 1e-15);
+  EXPECT_NEAR(unit.bootstrap_weight(), a, 1e-14);
+  EXPECT_NEAR(1.0 + a, (1.0 - beta) / (1.0 - rule.gamma), 1e-13);
+  Rng rng(9);
+  unit.weights() = random_vector(rng, 3, 1.0);
+  Eigen::VectorXd e1 = Eigen::VectorXd::Zero(3);
+  Eigen::VectorXd e2 = e1;
+  double power = 0.0;
+  for (int t = 0; t < 12; ++t) {
+    const Eigen::VectorXd x = random_vector(rng, 3, 1.0);
+    const double y = unit.net(x);
+    unit.accumulate(y, 1.0, x, x.squaredNorm());
+    e1 = beta * e1 + y * x;
+    e2 = beta * e2 + x;
+    power = beta * power + x.squaredNorm();
+  }
+  EXPECT_LE((unit.trace1() - e1).norm(), 1e-13 * e1.norm());
+  EXPECT_LE((unit.trace2() - e2).norm(), 1e-13 * e2.norm());
+  EXPECT_NEAR(unit.power(), power, 1e-12 * power);
+  const double target = 0.3;
+  const double y_next = -0.45;
+  const Eigen::VectorXd expected = (1.0 - 0.02 * rule.ridge) * unit.weights() -
+                                   0.02 * (1.0 + a) * (e1 - (target + a * y_next) / (1.0 + a) * e2);
+  unit.learn(target, y_next);
+  EXPECT_LE((unit.weights() - expected).norm(), 1e-13 * expected.norm());
+}
+
+// Bootstrapped tail: after a terminal step the targets and the bootstrap values are 0, so the
+// later updates -eps (1+a) beta^n e1 (n >= 1) sum to -eps beta/(1-gamma) e1.
+TEST(SupervisedTrace, BootstrappedTailIsTheSumOfTheZeroTargetUpdates) {
+  TraceRule rule;
+  rule.gamma = 0.9;
+  rule.bootstrap_lambda = 0.5;
+  SupervisedTrace unit(3, rule, 0.03);
+  Rng rng(15);
+  unit.weights() = random_vector(rng, 3, 1.0);
+  for (int t = 0; t < 8; ++t) {
+    const Eigen::VectorXd x = random_vector(rng, 3, 1.0);
+    unit.accumulate(unit.net(x), 1.0, x, x.squaredNorm());
+  }
+  Eigen::VectorXd expected = unit.weights();
+  const double beta = rule.gamma * rule.bootstrap_lambda;
+  const double a = unit.bootstrap_weight();
+  double decay = 1.0;
+  for (int k = 1; k < 2000; ++k) {
+    decay *= beta;
+    expected -= 0.03 * (1.0 + a) * decay * unit.trace1();
+  }
+  unit.apply_tail();
+  EXPECT_LE((unit.weights() - expected).norm(), 1e-13 * expected.norm());
 }
 
 TEST(SupervisedTrace, ClearKeepsTheWeights) {
