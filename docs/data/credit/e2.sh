@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# E2 again (docs/results.md §5.4): one learner at the dts given, on root seed $SEED (never tuned
+# E2 again (docs/results.md §5, "The bootstrapped critic"): one learner at the dts given, on root seed $SEED (never tuned
 # on), $TRIALS trials per point, capped at $CAP epochs, one sweep folder per (label, dt) so each
 # dt's wall time is its own. LABEL names the folder (trials.csv's algo column stays the preset's
 # name, so that the critic-on and critic-off runs of one preset share their trial seeds).

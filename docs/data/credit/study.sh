@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The horizon study (docs/results.md §5.4, docs/tuning.md "The bootstrapped critic"): tau_c x
+# The horizon study (docs/results.md §5, "The bootstrapped critic", docs/tuning.md "The bootstrapped critic"): tau_c x
 # bootstrap lambda for the cascade (cac-ct-long) and the linear critic (cac-linear-ct-long) on
 # --task long at dt 0.01, 20 trials per setting on root seed 32 (the E2 tuning seed), capped at
 # 3,000 epochs (a capped trial is a failure), each preset's frozen actor. One sweep per setting
