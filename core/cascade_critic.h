@@ -151,10 +151,10 @@ class CascadeCritic final : public Critic {
   std::vector<SupervisedTrace> hidden_;  // H units on [x, bias_input]
   SupervisedTrace readout_;              // on [h_1..h_H, readout_bias], NLMS-weighted
   // Buffers of the last forward, preallocated so step() never allocates.
-  Eigen::VectorXd xb_;  // [x, bias_input]
-  Eigen::VectorXd h_;   // h_k = phi(u_k . xb)
-  Eigen::VectorXd dh_;  // phi'(u_k . xb)
-  Eigen::VectorXd hb_;  // [h, readout_bias]
+  Eigen::VectorXd xb_;               // [x, bias_input]
+  Eigen::VectorXd h_;                // h_k = phi(u_k . xb)
+  Eigen::VectorXd dh_;               // phi'(u_k . xb)
+  Eigen::VectorXd hb_;               // [h, readout_bias]
   mutable Eigen::VectorXd hb_boot_;  // scratch of value_at_input()
 };
 

@@ -39,7 +39,7 @@ double LinearCritic::step(std::span<const double> x, double reward) {
 
 void LinearCritic::terminate(double reward) {
   unit_.learn(target_scale_ * reward, 0.0);  // the terminal state's value is 0
-  unit_.apply_tail();  // absorbing zero-reward tail, bounded by tail_gain_max
+  unit_.apply_tail();                        // absorbing zero-reward tail, bounded by tail_gain_max
   truncate();
   v_ = 0.0;
 }

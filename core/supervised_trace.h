@@ -111,8 +111,7 @@ inline void SupervisedTrace::accumulate(double y, double slope, const Eigen::Vec
   if (rule_.nlms_gain_max > 0.0) {
     // NLMS weight of this sample from the power up to and including it: it depends on the
     // past only, so the fixed point is unchanged.
-    const double omega =
-        1.0 / (1.0 + eps_ * power_ / ((1.0 - rule_.gamma) * rule_.nlms_gain_max));
+    const double omega = 1.0 / (1.0 + eps_ * power_ / ((1.0 - rule_.gamma) * rule_.nlms_gain_max));
     const double w = omega * slope;
     e1_ = g * e1_ + (w * y) * x;
     e2_ = g * e2_ + w * x;

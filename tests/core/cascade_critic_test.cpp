@@ -315,14 +315,13 @@ TEST(CascadeCritic, BootstrappedFixedPointIsTdLambdas) {
     }
     critic.set_hidden_weights(u);
     const Eigen::Vector4d expected = mrp.td_lambda_fixed_point(phi, gamma, lambda);
-    const double spread = (mrp.td_lambda_fixed_point(phi, gamma, 0.0) -
-                           mrp.td_lambda_fixed_point(phi, gamma, 1.0))
-                              .cwiseAbs()
-                              .maxCoeff();
+    const double spread =
+        (mrp.td_lambda_fixed_point(phi, gamma, 0.0) - mrp.td_lambda_fixed_point(phi, gamma, 1.0))
+            .cwiseAbs()
+            .maxCoeff();
     ASSERT_GT(spread, 0.05) << "features too close to tabular for the test to mean anything";
     const auto v = test::train_on_mrp(
-        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(0.0, eps_o * f); },
-        rng);
+        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(0.0, eps_o * f); }, rng);
     EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.01)
         << "frozen, lambda " << lambda << ": got " << v.transpose() << " TD(lambda) "
         << expected.transpose();
@@ -347,8 +346,7 @@ TEST(CascadeCritic, BootstrappedFixedPointIsTdLambdas) {
         rng);
     const Eigen::Vector4d expected = mrp.normalized_return(gamma);
     EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.015)
-        << "lambda " << lambda << ": got " << v.transpose() << " expected "
-        << expected.transpose();
+        << "lambda " << lambda << ": got " << v.transpose() << " expected " << expected.transpose();
   }
 }
 

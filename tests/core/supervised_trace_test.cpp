@@ -279,7 +279,8 @@ TEST(SupervisedTrace, LambdaOneIsTheMonteCarloRuleBitForBit) {
 }
 
 // lambda < 1: the traces decay by beta = gamma lambda, and the update is
-//   theta <- (1-eps ridge) theta - eps ((1+a) e1 - (target + a y) e2),  a = gamma(1-lambda)/(1-gamma),
+//   theta <- (1-eps ridge) theta - eps ((1+a) e1 - (target + a y) e2),  a =
+//   gamma(1-lambda)/(1-gamma),
 // i.e. a step eps (1+a) toward the mixed target (target + a y)/(1+a): 1 + a = (1-beta)/(1-gamma).
 TEST(SupervisedTrace, BootstrappedUpdateMixesTheTargetWithThePrediction) {
   TraceRule rule;
