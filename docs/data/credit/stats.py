@@ -7,11 +7,13 @@ a Wilson 95% interval; median and p90 epochs to success over ALL trials, a faile
 counting as beyond the cap (inf); bootstrap 95% intervals of both (4,000 resamples). With
 --base LABEL: the ratio median(other) / median(base) per dt with a bootstrap 95% interval,
 paired (trials resampled together) when the two cells have the same trial seeds, else both cells
-resampled independently. A ratio > 1 means the base is faster.
+resampled independently. A ratio > 1 means the base is faster. Each cell and each ratio
+draws from its own generator, seeded from its labels, so adding a file changes no other number.
 Usage: stats.py [--base cac] LABEL=trials.csv ...   (Debian's python3 + numpy)"""
 import argparse
 import csv
 import math
+import zlib
 
 import numpy as np
 
@@ -37,6 +39,10 @@ def interval(m):
     return np.percentile(m, 2.5, method="lower"), np.percentile(m, 97.5, method="higher")
 
 
+def cell_rng(label, dt):
+    return np.random.default_rng(zlib.crc32(f"{label},{dt}".encode()))
+
+
 def fmt(v):
     return "inf" if v == INF else f"{v:.4g}"
 
@@ -46,7 +52,6 @@ def main():
     ap.add_argument("--base", default="")
     ap.add_argument("cells", nargs="+")
     a = ap.parse_args()
-    rng = np.random.default_rng(12345)
     cells = {}
     for spec in a.cells:
         label, path = spec.split("=", 1)
@@ -63,6 +68,7 @@ def main():
         lo, hi = wilson(k, n)
         e = np.array([float(r["epochs_to_success"]) if r["success"] == "1" else INF for r in rs])
         eps[(label, dt)] = (e, [r["seed"] for r in rs])
+        rng = cell_rng(label, dt)
         s = rng.choice(e, size=(BOOT, n), replace=True)
         mlo, mhi = interval(np.median(s, axis=1))
         plo, phi = interval(p90(s, axis=1))
@@ -77,6 +83,7 @@ def main():
         if label == a.base or (a.base, dt) not in eps:
             continue
         eb, sb = eps[(a.base, dt)]
+        rng = cell_rng(label + "/" + a.base, dt)
         with np.errstate(invalid="ignore", divide="ignore"):
             if seeds == sb:
                 idx = rng.integers(0, len(e), size=(BOOT, len(e)))
