@@ -2,7 +2,7 @@
 // redesign), determinism of the weight trajectory and the allocation-free hot path.
 #include "core/agent.h"
 
-#include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -19,21 +19,83 @@
 #include "core/actor_critic_agent.h"
 #include "toy_task.h"
 
-// Counts heap allocations of this test binary, to prove that Agent::act allocates nothing.
+// Counts heap allocations of this thread, to prove that Agent::act allocates nothing. Counted
+// where every allocation ends, the C heap: operator new, std::vector and Eigen (which calls
+// malloc itself, never operator new) all reach malloc. AddressSanitizer owns malloc, so an ASan
+// build counts through its allocation hook; any other build replaces malloc and its kin in this
+// binary with wrappers around glibc's own entry points (glibc's documented way to replace it).
 namespace {
-std::atomic<long> g_allocations{0};
+thread_local long t_allocations = 0;
 }  // namespace
-// GCC pairs the replaced operator new with free() and warns; malloc/free do match here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CAC_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CAC_TEST_ASAN 1
+#endif
+
+#ifdef CAC_TEST_ASAN
+// The sanitizer runtime's hook interface (<sanitizer/allocator_interface.h>, which GCC 12 does
+// not ship): called on every allocation and free of the process.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(  // NOLINT(readability-identifier-naming)
+    void (*malloc_hook)(const volatile void*, std::size_t),
+    void (*free_hook)(const volatile void*));
+namespace {
+void count_allocation(const volatile void* /*p*/, std::size_t /*n*/) { ++t_allocations; }
+void ignore_free(const volatile void* /*p*/) {}
+const bool kHooksInstalled =
+    __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free) != 0;
+}  // namespace
+#else
+// NOLINTBEGIN(readability-identifier-naming): glibc's and the C library's names
+extern "C" {
+void* __libc_malloc(std::size_t n);
+void* __libc_calloc(std::size_t count, std::size_t n);
+void* __libc_realloc(void* p, std::size_t n);
+void* __libc_memalign(std::size_t alignment, std::size_t n);
+void __libc_free(void* p);
+
+void* malloc(std::size_t n) noexcept {
+  ++t_allocations;
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+void* calloc(std::size_t count, std::size_t n) noexcept {
+  ++t_allocations;
+  return __libc_calloc(count, n);
+}
+void* realloc(void* p, std::size_t n) noexcept {
+  ++t_allocations;
+  return __libc_realloc(p, n);
+}
+void free(void* p) noexcept { __libc_free(p); }
+void* memalign(std::size_t alignment, std::size_t n) noexcept {
+  ++t_allocations;
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
+  ++t_allocations;
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) noexcept {
+  // posix_memalign's contract: a power of two that is a multiple of sizeof(void*).
+  if (alignment == 0 || (alignment & (alignment - 1)) != 0 || alignment % sizeof(void*) != 0) {
+    return EINVAL;
+  }
+  ++t_allocations;
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}  // extern "C"
+// NOLINTEND(readability-identifier-naming)
+namespace {
+constexpr bool kHooksInstalled = true;
+}  // namespace
+#endif
 
 namespace cac::core {
 namespace {
@@ -221,6 +283,15 @@ TEST(Agent, SameSeedGivesBitIdenticalWeightTrajectory) {
 }
 
 TEST(Agent, HotPathDoesNotAllocate) {
+  ASSERT_TRUE(kHooksInstalled) << "the sanitizer refused the allocation hook";
+  // The counter counts: one Eigen vector is one allocation.
+  const long before_probe = t_allocations;
+  {
+    Eigen::VectorXd probe(64);
+    // Escapes the buffer, so the optimizer cannot drop the malloc/free pair as unused.
+    asm volatile("" : : "g"(probe.data()) : "memory");
+  }
+  ASSERT_GE(t_allocations - before_probe, 1);
   for (const char* setting :
        {"critic_kind=cascade", "critic_kind=linear", "algo=pg", "actor.hidden_units=3"}) {
     AgentConfig cfg = test::toy_agent_config();
@@ -230,14 +301,14 @@ TEST(Agent, HotPathDoesNotAllocate) {
     double action = 0.0;
     agent->begin_episode();
     agent->act(x, 0.0, std::span<double>(&action, 1));
-    const long before = g_allocations.load();
+    const long before = t_allocations;
     for (int t = 0; t < 1000; ++t)
       agent->act(x, t == 500 ? -1.0 : 0.0, std::span<double>(&action, 1));
     agent->end_episode(x, -1.0, EpisodeEnd::Terminated);
     agent->begin_episode();
     agent->act(x, 0.0, std::span<double>(&action, 1));
     agent->end_episode(x, 0.0, EpisodeEnd::Truncated);
-    EXPECT_EQ(g_allocations.load() - before, 0) << setting;
+    EXPECT_EQ(t_allocations - before, 0) << setting;
   }
 }
 

@@ -1,11 +1,35 @@
-// Overlay layout without GL: everything inside the image, the action bar's side follows the
-// action's sign, and an unknown V still lays out.
+// Overlay layout without GL: everything inside the image and something drawn in each corner,
+// readouts that follow the frame, the action bar's side follows the action's sign, and an
+// unknown V still lays out.
 #include "render/overlay.h"
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <utility>
+#include <vector>
+
 namespace cac::render {
 namespace {
+
+// The panel colour (render/overlay.cpp): panels are backgrounds, not content.
+const Rgba kPanelColor{0.05F, 0.07F, 0.1F, 0.55F};
+
+bool same_color(const Rgba& a, const Rgba& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+}
+
+// Every pixel covered by a non-panel rectangle: the text, the trace, the bar and the marks.
+std::set<std::pair<int, int>> glyph_pixels(const std::vector<ColoredRect>& rects) {
+  std::set<std::pair<int, int>> out;
+  for (const auto& cr : rects) {
+    if (same_color(cr.color, kPanelColor)) continue;
+    for (int y = cr.rect.y; y < cr.rect.y + cr.rect.h; ++y) {
+      for (int x = cr.rect.x; x < cr.rect.x + cr.rect.w; ++x) out.emplace(x, y);
+    }
+  }
+  return out;
+}
 
 void expect_inside(const std::vector<ColoredRect>& rects, int w, int h) {
   for (const auto& cr : rects) {
@@ -32,8 +56,45 @@ TEST(Overlay, FitsInsideTheImage) {
   s.value_trace = {-1.0, 0.0, 5.0, -7.0};  // out of range values are clamped to the panel
   s.caption = "CAC DT 0.01";
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 240}, std::pair{1280, 720}}) {
-    expect_inside(build_overlay(f, s, w, h), w, h);
+    const auto rects = build_overlay(f, s, w, h);
+    expect_inside(rects, w, h);
+    // Something is drawn in every corner that has content: the readouts top-left, the caption
+    // top-right, the V trace bottom-left, the action bar bottom-right (quadrants by the centre
+    // of each rectangle; the panels themselves are not counted, only what is drawn on them).
+    int quadrant_counts[2][2] = {{0, 0}, {0, 0}};
+    for (const auto& cr : rects) {
+      if (same_color(cr.color, kPanelColor) || cr.rect.w <= 0 || cr.rect.h <= 0) continue;
+      const bool right = 2 * cr.rect.x + cr.rect.w > w;
+      const bool bottom = 2 * cr.rect.y + cr.rect.h > h;
+      ++quadrant_counts[bottom ? 1 : 0][right ? 1 : 0];
+    }
+    EXPECT_GT(quadrant_counts[0][0], 0) << w << "x" << h << ": no readouts";
+    EXPECT_GT(quadrant_counts[0][1], 0) << w << "x" << h << ": no caption";
+    EXPECT_GT(quadrant_counts[1][0], 0) << w << "x" << h << ": no V trace";
+    EXPECT_GT(quadrant_counts[1][1], 0) << w << "x" << h << ": no action bar";
   }
+}
+
+// The readouts are text that follows the frame: a different time, position, angle, V or
+// action draws different glyph pixels, and the caption adds its own.
+TEST(Overlay, ReadoutsDrawTheFramesNumbers) {
+  SceneContext s;
+  FrameInfo f;
+  f.t = 1.0;
+  f.value = 0.5;
+  const auto base = glyph_pixels(build_overlay(f, s, 640, 480));
+  EXPECT_GT(base.size(), 0U);
+  for (int field = 0; field < 5; ++field) {
+    FrameInfo g = f;
+    if (field == 0) g.t = 7.5;
+    if (field == 1) g.state.x = -1.25;
+    if (field == 2) g.state.theta = 0.3;
+    if (field == 3) g.value = -0.75;
+    if (field == 4) g.action = 8.0;
+    EXPECT_NE(glyph_pixels(build_overlay(g, s, 640, 480)), base) << "field " << field;
+  }
+  s.caption = "CAC DT 0.01";
+  EXPECT_GT(glyph_pixels(build_overlay(f, s, 640, 480)).size(), base.size());
 }
 
 TEST(Overlay, ActionBarSideFollowsSign) {
@@ -52,6 +113,15 @@ TEST(Overlay, ActionBarSideFollowsSign) {
   EXPECT_GT(half.w, 0);
   EXPECT_NEAR(full.w, 2 * half.w, 1);
   EXPECT_EQ(bar(-5.0).w, 0);  // negative actions use the other colour
+  // ... which is drawn, as long as the positive bar, left of it.
+  const Rgba neg{0.95F, 0.4F, 0.3F, 1.0F};
+  f.action = -5.0;
+  font::PixelRect left{};
+  for (const auto& cr : build_overlay(f, s, 640, 480)) {
+    if (same_color(cr.color, neg)) left = cr.rect;
+  }
+  EXPECT_NEAR(left.w, half.w, 1);
+  EXPECT_LE(left.x + left.w, half.x + 1);
 }
 
 TEST(Overlay, UnknownValueAndEmptyTrace) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -257,10 +258,18 @@ TEST(CartPoleTrial, DivergenceNamesEpochAndStep) {
 }
 
 TEST(CartPoleTrial, PresetsAreValidAndDistinct) {
-  for (const auto& name : preset_names()) {
+  // Distinct: no two names give the same effective configuration (a second name for one
+  // learner would label the same rows twice in a sweep), and no name is listed twice.
+  std::map<std::string, std::string> name_of_config;
+  const std::vector<std::string> names = preset_names();
+  ASSERT_GE(names.size(), 2U);
+  for (const auto& name : names) {
     const TrainConfig c = preset(name);
     EXPECT_NO_THROW(c.validate()) << name;
+    const auto [it, inserted] = name_of_config.emplace(params_to_json(c).dump(), name);
+    EXPECT_TRUE(inserted) << name << " has the configuration of " << it->second;
   }
+  EXPECT_EQ(name_of_config.size(), names.size());
   EXPECT_THROW(preset("sarsa"), UsageError);
   EXPECT_EQ(preset("pg").agent.algo, core::Algo::Pg);
   EXPECT_EQ(preset("cac-nocritic").agent.critic_kind, core::CriticKind::None);
