@@ -219,10 +219,10 @@ PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
   }
   const auto dt = j.find("dt");
   if (dt != j.end()) {
-    if (!dt->is_number() || !(dt->get<double>() > 0.0) || !std::isfinite(dt->get<double>())) {
+    out.dt = json_to<double>(*dt, "--config: " + cfg_file.string() + ": key dt");
+    if (!(out.dt > 0.0)) {
       throw UsageError("--config: " + cfg_file.string() + ": dt must be a finite number > 0 [s]");
     }
-    out.dt = dt->get<double>();
     out.dt_given = true;
   }
   return out;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -138,18 +139,15 @@ std::optional<nlohmann::json> stored_plan(const std::filesystem::path& dir) {
 }
 
 // The plan's value for `flag`: from the flag if given; with --resume and a stored sweep, from
-// its sweep.json key; otherwise the flag's default.
-template <class T, class FromFlag>
+// its sweep.json key (through the checked reader, `bounds` an integer's range); otherwise the
+// flag's default.
+template <class T, class FromFlag, class... Bounds>
 T plan_value(const std::optional<nlohmann::json>& stored, const std::filesystem::path& dir,
              const std::function<bool(const char*)>& given, const char* flag, const char* key,
-             FromFlag from_flag) {
+             FromFlag from_flag, Bounds... bounds) {
   const nlohmann::json* j = file_setting(given(flag), stored, key);
   if (j == nullptr) return from_flag();
-  try {
-    return j->get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw UsageError((dir / tasks::kSweepJson).string() + ": bad value of '" + key + "'");
-  }
+  return json_to<T>(*j, (dir / tasks::kSweepJson).string() + ": key " + key, bounds...);
 }
 
 // The plan from the flags. With --resume, flags left out are those of the stored sweep:
@@ -168,12 +166,15 @@ tasks::SweepPlan make_plan(const SweepArgs& args, const std::function<bool(const
   plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts", [&] {
     return parse_double_list("--dts", args.dts.empty() ? std::string(task.default_dts) : args.dts);
   });
-  plan.trials =
-      plan_value<int>(stored, dir, given, "--trials", "trials", [&] { return args.trials; });
+  // A count read from the file must be one already: validate() names the flag.
+  constexpr int kMaxCount = std::numeric_limits<int>::max();
+  plan.trials = plan_value<int>(
+      stored, dir, given, "--trials", "trials", [&] { return args.trials; }, 1, kMaxCount);
   plan.seed = plan_value<std::uint64_t>(stored, dir, given, "--seed", "seed",
                                         [&] { return parse_seed("--seed", args.seed); });
-  plan.max_epochs = plan_value<int>(stored, dir, given, "--max-epochs", "max_epochs",
-                                    [&] { return args.max_epochs; });
+  plan.max_epochs = plan_value<int>(
+      stored, dir, given, "--max-epochs", "max_epochs", [&] { return args.max_epochs; }, 1,
+      kMaxCount);
   plan.sets = plan_value<std::vector<std::string>>(stored, dir, given, "--set", "sets",
                                                    [&] { return args.sets; });
   plan.version = CAC_VERSION;

@@ -43,8 +43,6 @@ namespace fs = std::filesystem;
 constexpr int kStreamDigits = 6;
 // epochs.csv's balance times in 10 significant digits, the file's format since its first version.
 constexpr int kEpochsDigits = 10;
-// nlohmann's id of a type error ("type must be number"), for an integer key holding a fraction.
-constexpr int kNotAnIntegerError = 302;
 // Epochs averaged for the "recent" balance time of the progress line.
 constexpr std::size_t kRecentEpochs = 100;
 // Top-level keys of config.json besides the parameter tree ("task", "agent").
@@ -95,14 +93,6 @@ std::uint64_t check_seed(long long s, const std::string& where) {
   return static_cast<std::uint64_t>(s);
 }
 
-// An integer setting of the config file; a fraction (1.5) would otherwise be cut silently.
-long long integer_of(const nlohmann::json& j) {
-  if (!j.is_number_integer()) {
-    throw nlohmann::json::type_error::create(kNotAnIntegerError, "not an integer", &j);
-  }
-  return j.get<long long>();
-}
-
 nlohmann::json read_config(const std::string& path) {
   std::string text;
   try {
@@ -130,7 +120,7 @@ RunSpec resolve(const TrainArgs& a) {
     r.algo = a.algo;
     // The algorithm is not a plain setting: the file's may replace the default, never --algo.
     if (const auto* j = file_setting(false, file, "algo")) {
-      const auto file_algo = j->get<std::string>();
+      const auto file_algo = json_to<std::string>(*j, where + " key algo");
       // The file's parameters would override the preset of --algo, silently mislabelling the
       // run; a different algorithm is therefore asked for with --algo alone.
       if (a.algo_opt->count() > 0 && file_algo != a.algo) {
@@ -142,7 +132,7 @@ RunSpec resolve(const TrainArgs& a) {
     // Like the algorithm: a file's task preset may replace the default, never --task.
     r.task = a.task;
     if (const auto* j = file_setting(false, file, "task_preset")) {
-      const auto file_task = j->get<std::string>();
+      const auto file_task = json_to<std::string>(*j, where + " key task_preset");
       if (a.task_opt->count() > 0 && file_task != a.task) {
         throw UsageError("--task " + a.task + " conflicts with " + where + " (task_preset " +
                          file_task + "); drop one of them");
@@ -155,15 +145,16 @@ RunSpec resolve(const TrainArgs& a) {
     r.dt = a.dt_opt->count() == 0 ? task.default_dt
                                   : check_dt(parse_double("--dt", a.dt_text), "--dt");
     if (const auto* j = file_setting(a.dt_opt->count() > 0, file, "dt")) {
-      r.dt = check_dt(j->get<double>(), where + " key dt");
+      r.dt = check_dt(json_to<double>(*j, where + " key dt"), where + " key dt");
     }
     r.seed = check_seed(parse_int("--seed", a.seed_text), "--seed");
     if (const auto* j = file_setting(a.seed_opt->count() > 0, file, "seed")) {
-      r.seed = check_seed(integer_of(*j), where + " key seed");
+      r.seed = check_seed(json_to<long long>(*j, where + " key seed"), where + " key seed");
     }
     r.max_epochs = check_max_epochs(parse_int("--max-epochs", a.max_epochs_text), "--max-epochs");
     if (const auto* j = file_setting(a.max_epochs_opt->count() > 0, file, "max_epochs")) {
-      r.max_epochs = check_max_epochs(integer_of(*j), where + " key max_epochs");
+      r.max_epochs = check_max_epochs(json_to<long long>(*j, where + " key max_epochs"),
+                                      where + " key max_epochs");
     }
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(where +

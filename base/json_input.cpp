@@ -1,12 +1,15 @@
 // Strict JSON parsing of input files (see json_input.h): nlohmann's parser with a callback that
-// tracks the keys of every open object and the nesting depth.
+// tracks the keys of every open object and the nesting depth; and the checked conversion of
+// the values read from them.
 #include "base/json_input.h"
 
+#include <cmath>
 #include <set>
 #include <vector>
 
 #include "base/error.h"
 #include "base/excerpt.h"
+#include "base/number.h"
 
 namespace cac {
 
@@ -62,5 +65,106 @@ nlohmann::json parse_json_input(std::string_view text) {
     throw UsageError(excerpt(e.what(), kParserMessageChars));
   }
 }
+
+namespace json_detail {
+
+namespace {
+
+// 2^63 and 2^64 as doubles (exact): a double d converts to std::int64_t only if
+// -2^63 <= d < 2^63, and to std::uint64_t only if 0 <= d < 2^64. The bounds themselves are
+// not representable as the integers, so they are compared as doubles before any cast.
+constexpr double kTwoTo63 = 9223372036854775808.0;
+constexpr double kTwoTo64 = 18446744073709551616.0;
+
+// The value as the message quotes it: its JSON text, cut short; a non-finite double (only a
+// tree built in memory holds one) as "inf" or "nan", not the "null" JSON would write.
+std::string quoted(const nlohmann::json& j) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) return format_double(j.get<double>());
+  return excerpt(j.dump());
+}
+
+template <class I>
+UsageError out_of_range(const nlohmann::json& j, std::string_view where, I lo, I hi) {
+  return UsageError(std::string(where) + ": " + quoted(j) + " is out of range for an integer (" +
+                    std::to_string(lo) + " .. " + std::to_string(hi) + ")");
+}
+
+// A JSON number that is not a JSON integer, refused unless it is finite and has no fraction.
+void check_integral(const nlohmann::json& j, std::string_view where, double d) {
+  if (!std::isfinite(d)) throw UsageError(std::string(where) + ": " + quoted(j) + " is not finite");
+  if (d != std::trunc(d))
+    throw UsageError(std::string(where) + ": " + quoted(j) + " is not an integer");
+}
+
+UsageError not_a(const nlohmann::json& j, std::string_view where, const char* what) {
+  return UsageError(std::string(where) + ": expected " + what + ", got " + quoted(j));
+}
+
+}  // namespace
+
+std::int64_t to_signed(const nlohmann::json& j, std::string_view where, std::int64_t lo,
+                       std::int64_t hi) {
+  std::int64_t v = 0;
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (hi < 0 || u > static_cast<std::uint64_t>(hi)) throw out_of_range(j, where, lo, hi);
+    v = static_cast<std::int64_t>(u);
+  } else if (j.is_number_integer()) {
+    v = j.get<std::int64_t>();
+  } else if (j.is_number_float()) {
+    const double d = j.get<double>();
+    if (std::isfinite(d) && !(d >= -kTwoTo63 && d < kTwoTo63)) throw out_of_range(j, where, lo, hi);
+    check_integral(j, where, d);
+    v = static_cast<std::int64_t>(d);
+  } else {
+    throw not_a(j, where, "an integer");
+  }
+  if (v < lo || v > hi) throw out_of_range(j, where, lo, hi);
+  return v;
+}
+
+std::uint64_t to_unsigned(const nlohmann::json& j, std::string_view where, std::uint64_t lo,
+                          std::uint64_t hi) {
+  std::uint64_t v = 0;
+  if (j.is_number_unsigned()) {
+    v = j.get<std::uint64_t>();
+  } else if (j.is_number_integer()) {
+    throw out_of_range(j, where, lo, hi);  // a JSON integer that is not unsigned is negative
+  } else if (j.is_number_float()) {
+    const double d = j.get<double>();
+    if (std::isfinite(d) && !(d >= 0.0 && d < kTwoTo64)) throw out_of_range(j, where, lo, hi);
+    check_integral(j, where, d);
+    v = static_cast<std::uint64_t>(d);
+  } else {
+    throw not_a(j, where, "an integer");
+  }
+  if (v < lo || v > hi) throw out_of_range(j, where, lo, hi);
+  return v;
+}
+
+double to_double(const nlohmann::json& j, std::string_view where) {
+  if (!j.is_number()) throw not_a(j, where, "a number");
+  // Any JSON integer converts (rounded to the nearest double); the parser refuses 1e999, but
+  // a tree built in memory (the Python module) may hold NaN or infinity.
+  const double d = j.get<double>();
+  if (!std::isfinite(d)) throw UsageError(std::string(where) + ": " + quoted(j) + " is not finite");
+  return d;
+}
+
+bool to_bool(const nlohmann::json& j, std::string_view where) {
+  if (!j.is_boolean()) throw not_a(j, where, "true or false");
+  return j.get<bool>();
+}
+
+std::string to_string(const nlohmann::json& j, std::string_view where) {
+  if (!j.is_string()) throw not_a(j, where, "a string");
+  return j.get<std::string>();
+}
+
+void require_array(const nlohmann::json& j, std::string_view where) {
+  if (!j.is_array()) throw not_a(j, where, "an array");
+}
+
+}  // namespace json_detail
 
 }  // namespace cac

@@ -13,7 +13,8 @@
 //
 // Supported field types: double, int, std::int64_t, std::uint64_t, bool, std::string, and any
 // enum with a name table (base/enum_names.h), read and written by its names.
-// Every function here throws cac::UsageError naming the key and the bad value.
+// Every function here throws cac::UsageError naming the key and the bad value; an unknown key
+// is answered with the nearest known ones ("did you mean agent.actor.noise_std?").
 #pragma once
 
 #include <charconv>
@@ -22,6 +23,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,8 @@
 #include "base/enum_names.h"
 #include "base/error.h"
 #include "base/excerpt.h"
+#include "base/json_input.h"
+#include "base/suggest.h"
 
 namespace cac {
 
@@ -65,26 +69,15 @@ T parse_value(std::string_view key, std::string_view text) {
   }
 }
 
+// A config file's value for `key`: through the checked reader of every input file
+// (base/json_input.h), so an integer key refuses 1e30 and 4294967297 instead of wrapping them.
 template <class T>
 T from_json_value(const std::string& key, const nlohmann::json& j) {
+  const std::string where = "config key " + key;
   if constexpr (NamedEnum<T>) {
-    if (!j.is_string()) throw UsageError("config key " + key + ": wrong type, got " + j.dump());
-    return parse_enum<T>(key, j.get<std::string>());
+    return parse_enum<T>(key, json_to<std::string>(j, where));
   } else {
-    try {
-      if constexpr (std::is_same_v<T, bool>) {
-        if (!j.is_boolean()) throw UsageError("");
-      } else if constexpr (std::is_same_v<T, std::string>) {
-        if (!j.is_string()) throw UsageError("");
-      } else if constexpr (std::is_floating_point_v<T>) {
-        if (!j.is_number()) throw UsageError("");
-      } else {
-        if (!j.is_number_integer()) throw UsageError("");
-      }
-      return j.get<T>();
-    } catch (const std::exception&) {
-      throw UsageError("config key " + key + ": wrong type, got " + j.dump());
-    }
+    return json_to<T>(j, where);
   }
 }
 
@@ -128,6 +121,14 @@ struct ToJson {
   }
 };
 
+// An unknown key of a config file, as the reader of a nested struct finds it; params_from_json
+// rethrows it with the nearest keys of the whole struct (a key may sit under the wrong parent).
+struct UnknownKey : UsageError {
+  explicit UnknownKey(std::string dotted)
+      : UsageError("config: unknown key '" + dotted + "'"), key(std::move(dotted)) {}
+  std::string key;
+};
+
 struct FromJson {
   const nlohmann::json* in;
   std::string prefix;
@@ -155,7 +156,7 @@ struct FromJson {
     for (auto it = in->begin(); it != in->end(); ++it) {
       KeyFinder finder{it.key(), false};
       q.visit(finder);
-      if (!finder.found) throw UsageError("config: unknown key '" + prefix + it.key() + "'");
+      if (!finder.found) throw UnknownKey(prefix + it.key());
     }
   }
   struct KeyFinder {
@@ -186,15 +187,31 @@ struct KeyLister {
   }
 };
 
+// Every dotted key of `params`.
+template <class P>
+std::vector<std::string> dotted_keys(P& params) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  KeyLister l{&keys, ""};
+  params.visit(l);
+  std::vector<std::string> out;
+  out.reserve(keys.size());
+  for (auto& [key, doc] : keys) out.push_back(std::move(key));
+  return out;
+}
+
 }  // namespace params_detail
 
-// Sets one field from "key" and its text value. Throws UsageError for an unknown key or a
-// value that does not parse. Dotted keys reach nested structs ("critic.hidden_units").
+// Sets one field from "key" and its text value. Throws UsageError for an unknown key (naming
+// up to three nearest known keys) or a value that does not parse. Dotted keys reach nested
+// structs ("critic.hidden_units").
 template <class P>
 void set_param(P& params, std::string_view key, std::string_view value) {
   params_detail::Setter s{key, value, false, ""};
   params.visit(s);
-  if (!s.found) throw UsageError("--set: unknown key '" + std::string(key) + "'");
+  if (!s.found) {
+    throw UsageError("--set: unknown key '" + excerpt(key) + "'" +
+                     did_you_mean(key, params_detail::dotted_keys(params)));
+  }
 }
 
 // Applies "key=value". Throws UsageError if there is no '='.
@@ -216,14 +233,19 @@ nlohmann::json params_to_json(const P& params) {
   return j;
 }
 
-// Reads fields from JSON; missing keys keep their current values, unknown keys and wrong
-// types throw UsageError naming the key.
+// Reads fields from JSON; missing keys keep their current values, unknown keys (with the
+// nearest known ones) and wrong types or out-of-range numbers throw UsageError naming the key.
 template <class P>
 void params_from_json(P& params, const nlohmann::json& j) {
   if (!j.is_object()) throw UsageError("config: expected a JSON object");
   params_detail::FromJson f{&j, "", 0};
-  params.visit(f);
-  if (f.used != j.size()) f.report_unknown(params);
+  try {
+    params.visit(f);
+    if (f.used != j.size()) f.report_unknown(params);
+  } catch (const params_detail::UnknownKey& e) {
+    throw UsageError("config: unknown key '" + excerpt(e.key) + "'" +
+                     did_you_mean(e.key, params_detail::dotted_keys(params)));
+  }
 }
 
 // (key, doc) for every field, dotted for nested structs: for --help and docs.

@@ -1,6 +1,7 @@
 // The agent factory and the reader of the versioned save format's envelope.
 #include "core/agent.h"
 
+#include <limits>
 #include <string>
 
 #include "base/error.h"
@@ -27,11 +28,12 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim
 
 namespace {
 
+// Read checked (base/json_input.h): a dimension of 2^32 + 1 must not wrap to 1.
 int positive_int(const nlohmann::json& j, const char* key) {
-  if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<std::int64_t>() < 1) {
+  if (!j.contains(key) || !j[key].is_number_integer()) {
     throw UsageError(std::string("missing or bad '") + key + "' (expected an integer >= 1)");
   }
-  return j[key].get<int>();
+  return json_to<int>(j[key], std::string("key ") + key, 1, std::numeric_limits<int>::max());
 }
 
 }  // namespace
@@ -45,7 +47,7 @@ std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
   if (!j.contains("format_version") || !j["format_version"].is_number_integer()) {
     throw UsageError("missing or bad 'format_version'");
   }
-  const auto version = j["format_version"].get<std::int64_t>();
+  const auto version = json_to<std::int64_t>(j["format_version"], "key format_version");
   if (version != kAgentFormatVersion) {
     throw UsageError("unsupported format_version " + std::to_string(version) +
                      " (this build reads " + std::to_string(kAgentFormatVersion) + ")");
@@ -54,10 +56,10 @@ std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
   const int obs_dim = positive_int(j, "obs_dim");
   const int action_dim = positive_int(j, "action_dim");
   if (!j.contains("dt") || !j["dt"].is_number()) throw UsageError("missing or bad 'dt'");
-  const double dt = j["dt"].get<double>();
+  const double dt = json_to<double>(j["dt"], "key dt");
   if (!j.contains("seed") || !j["seed"].is_number_unsigned())
     throw UsageError("missing or bad 'seed'");
-  const auto seed = j["seed"].get<std::uint64_t>();
+  const auto seed = json_to<std::uint64_t>(j["seed"], "key seed");
   if (!j.contains("config")) throw UsageError("missing 'config'");
   AgentConfig cfg;
   params_from_json(cfg, j["config"]);

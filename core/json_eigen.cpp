@@ -1,9 +1,8 @@
 // Eigen <-> JSON with strict shape and type checks for learner save/load.
 #include "core/json_eigen.h"
 
-#include <cmath>
-
 #include "base/error.h"
+#include "base/json_input.h"
 
 namespace cac::core {
 
@@ -22,11 +21,11 @@ void read_numbers(const nlohmann::json& arr, const std::string& what, double* ou
     throw UsageError("field '" + what + "' has " + std::to_string(arr.size()) +
                      " values, expected " + std::to_string(n) + " (wrong shape)");
   }
+  const std::string where = "field '" + what + "'";
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& e = arr[static_cast<std::size_t>(i)];
-    if (!e.is_number()) throw UsageError("field '" + what + "' holds a non-number: " + e.dump());
-    out[i] = e.get<double>();
-    if (!std::isfinite(out[i])) throw UsageError("field '" + what + "' holds a non-finite value");
+    if (!e.is_number()) throw UsageError(where + " holds a non-number: " + e.dump());
+    out[i] = json_to<double>(e, where);
   }
 }
 
@@ -54,8 +53,8 @@ void matrix_from_json(const nlohmann::json& parent, const std::string& what, Row
       !m["rows"].is_number_integer() || !m["cols"].is_number_integer()) {
     throw UsageError("field '" + what + "' is not a {rows, cols, data} matrix");
   }
-  const auto rows = m["rows"].get<std::int64_t>();
-  const auto cols = m["cols"].get<std::int64_t>();
+  const auto rows = json_to<std::int64_t>(m["rows"], "field '" + what + "' rows");
+  const auto cols = json_to<std::int64_t>(m["cols"], "field '" + what + "' cols");
   if (rows != out.rows() || cols != out.cols()) {
     throw UsageError("field '" + what + "' is " + std::to_string(rows) + "x" +
                      std::to_string(cols) + ", expected " + std::to_string(out.rows()) + "x" +
@@ -67,9 +66,7 @@ void matrix_from_json(const nlohmann::json& parent, const std::string& what, Row
 double number_from_json(const nlohmann::json& parent, const std::string& what) {
   const auto& f = field(parent, what);
   if (!f.is_number()) throw UsageError("field '" + what + "' is not a number: " + f.dump());
-  const double v = f.get<double>();
-  if (!std::isfinite(v)) throw UsageError("field '" + what + "' is not finite");
-  return v;
+  return json_to<double>(f, "field '" + what + "'");
 }
 
 nlohmann::json rng_to_json(const Rng& rng) {
@@ -97,7 +94,7 @@ RngState rng_from_json(const nlohmann::json& j, const std::string& what) {
       throw UsageError("field '" + what + "' holds a bad word: " + w.dump());
     }
   }
-  s.spare = j["spare"].get<double>();
+  s.spare = json_to<double>(j["spare"], "field '" + what + "' spare");
   s.has_spare = j["has_spare"].get<bool>();
   return s;
 }

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 
 #include "base/error.h"
+#include "base/json_input.h"
 #include "base/number.h"
 #include "tasks/sweep_seeds.h"
 #include "tasks/trial_limits.h"
@@ -64,17 +66,25 @@ nlohmann::json plan_to_json(const SweepPlan& plan) {
   return j;
 }
 
-SweepPlan plan_from_json(const nlohmann::json& j) {
+SweepPlan plan_from_json(const nlohmann::json& j, const std::string& file) {
+  if (!j.is_object()) throw UsageError(file + ": not a sweep configuration");
+  const auto key = [&](const char* name) -> const nlohmann::json& {
+    const auto it = j.find(name);
+    if (it == j.end()) throw UsageError(file + ": no key " + name);
+    return *it;
+  };
+  const auto where = [&](const char* name) { return file + ": key " + name; };
   SweepPlan plan;
-  plan.algos = j.at("algos").get<std::vector<std::string>>();
-  plan.dts = j.at("dts").get<std::vector<double>>();
-  plan.trials = j.at("trials").get<int>();
-  plan.seed = j.at("seed").get<std::uint64_t>();
-  plan.max_epochs = j.at("max_epochs").get<int>();
-  if (j.contains("task")) plan.task = j.at("task").get<std::string>();
-  plan.sets = j.at("sets").get<std::vector<std::string>>();
-  plan.configs = j.at("configs");
-  plan.version = j.at("version").get<std::string>();
+  plan.algos = json_to<std::vector<std::string>>(key("algos"), where("algos"));
+  plan.dts = json_to<std::vector<double>>(key("dts"), where("dts"));
+  plan.trials = json_to<int>(key("trials"), where("trials"), 1, std::numeric_limits<int>::max());
+  plan.seed = json_to<std::uint64_t>(key("seed"), where("seed"));
+  plan.max_epochs =
+      json_to<int>(key("max_epochs"), where("max_epochs"), 1, std::numeric_limits<int>::max());
+  if (j.contains("task")) plan.task = json_to<std::string>(j.at("task"), where("task"));
+  plan.sets = json_to<std::vector<std::string>>(key("sets"), where("sets"));
+  plan.configs = key("configs");
+  plan.version = json_to<std::string>(key("version"), where("version"));
   return plan;
 }
 

@@ -49,9 +49,11 @@ struct SweepPlan {
 
 // The plan as sweep.json stores it.
 nlohmann::json plan_to_json(const SweepPlan& plan);
-// plan_to_json's value read back (how rank 0 of an MPI sweep tells the other ranks the plan).
-// Throws nlohmann::json::exception for a missing key or a value of the wrong type.
-SweepPlan plan_from_json(const nlohmann::json& j);
+// plan_to_json's value read back (how rank 0 of an MPI sweep tells the other ranks the plan),
+// through the checked reader of input files (base/json_input.h). Throws UsageError naming
+// `file` and the key for a missing key, a value of the wrong type or a count out of range
+// (trials and max_epochs >= 1); validate() checks the rest.
+SweepPlan plan_from_json(const nlohmann::json& j, const std::string& file = "sweep.json");
 
 // One unit of work. `index` is the position in canonical order (algo, dt, trial).
 struct TrialTask {

@@ -2,6 +2,8 @@
 // one, and the finished trials read back from trials.csv.
 #include "tasks/sweep_resume.h"
 
+#include <limits>
+
 #include "base/error.h"
 #include "base/fileio.h"
 #include "base/json_input.h"
@@ -93,8 +95,10 @@ bool check_stored_plan(const std::filesystem::path& json_path, const SweepPlan& 
   // trials are the first ones of the larger sweep. Everything else must match.
   fill_added_keys(stored, requested);
   bool more_trials = false;
+  // Read checked: 2^64 - 1 read as long long would wrap to -1, "fewer" trials than asked for.
   if (stored.is_object() && stored.contains("trials") && stored["trials"].is_number_integer() &&
-      stored["trials"].get<long long>() < plan.trials) {
+      json_to<int>(stored["trials"], json_path.string() + ": key trials", 1,
+                   std::numeric_limits<int>::max()) < plan.trials) {
     stored["trials"] = plan.trials;
     more_trials = true;
   }

@@ -47,6 +47,9 @@ printf '{"task": {"a_max": "ten"}}' > config_a_max_string.json
 printf '{"task": 7}' > config_task_not_object.json
 printf '{"agent": {"critic": {"hidden_units": 100000000}}}' > config_hidden_huge.json
 printf '{"task": {"a_max": 10, "a_max": 20}}' > config_duplicate_nested.json
+printf '{"task": {"substeps": 4294967297}}' > config_substeps_wrap.json
+printf '{"agent": {"critic": {"hidden_units": 1e30}}}' > config_hidden_1e30.json
+printf '{"agent": {"actor": {"noise": 0.1}}}' > config_unknown_key.json
 # Policy files (render --policy): the good one cut in half, and with bad fields.
 head -c "$(( $(wc -c < "$policy") / 2 ))" "$policy" > policy_truncated.json
 sed 's/"format_version": 1/"format_version": 99/' "$policy" > policy_future_version.json
@@ -57,7 +60,8 @@ sed 's/"algo": "cac"/"algo": "sarsa"/g' "$policy" > policy_unknown_algo.json
 sed 's/"hidden_units": 7/"hidden_units": -7/' "$policy" > policy_negative_units.json
 # Sweep directories for --resume: each holds one broken file beside good ones.
 for name in json_binary json_truncated json_nested json_duplicate json_empty json_dir \
-            trials_binary trials_truncated trials_empty trials_dir lock_dir; do
+            json_trials_huge json_seed_negative trials_binary trials_truncated trials_empty \
+            trials_dir lock_dir; do
   mkdir -p "sweeps/$name"
 done
 cp binary.bin sweeps/json_binary/sweep.json
@@ -77,4 +81,7 @@ head -c "$(( $(wc -c < sweeps/good/trials.csv) - 5 ))" sweeps/good/trials.csv \
 : > sweeps/trials_empty/trials.csv
 mkdir -p sweeps/trials_dir/trials.csv
 cp sweeps/good/trials.csv sweeps/lock_dir/
+# The fuzz finding: a count too large for an int (converted unchecked, it read as INT_MIN).
+sed 's/"trials": 1,/"trials": 4.4e123,/' sweeps/good/sweep.json > sweeps/json_trials_huge/sweep.json
+sed 's/"seed": [0-9]*,/"seed": -1,/' sweeps/good/sweep.json > sweeps/json_seed_negative/sweep.json
 mkdir -p sweeps/lock_dir/.sweep.lock

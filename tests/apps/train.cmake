@@ -58,7 +58,10 @@ cac_train_bad(dt_text "--dt.*'fast'" --dt fast)
 cac_train_bad(max_epochs_zero "--max-epochs" --max-epochs 0)
 cac_train_bad(max_epochs_text "--max-epochs.*'many'" --max-epochs many)
 cac_train_bad(seed_negative "--seed" --seed -1)
-cac_train_bad(set_unknown_key "unknown key 'agent.nope'" --set agent.nope=1)
+cac_train_bad(set_unknown_key "unknown key 'agent.nope'$" --set agent.nope=1)
+cac_train_bad(set_unknown_key_suggests
+  "^cac: error: --set: unknown key 'agent.actor.noise' \\(did you mean agent.actor.noise_std[,? ].*\\)$"
+  --set agent.actor.noise=0.1)
 cac_train_bad(set_unparsable "agent.tau_c.*'abc'" --set agent.tau_c=abc)
 cac_train_bad(set_no_equals "KEY=VALUE" --set agent.tau_c)
 cac_train_bad(set_out_of_range "a_max" --set task.a_max=-1)

@@ -1,6 +1,9 @@
 // Tests of base/params.h on a local params struct: every field type, enums by name, nested
-// keys, and the errors that name the key.
+// keys, the errors that name the key, the nearest keys suggested for an unknown one, and
+// range-checked numbers from config files.
 #include "base/params.h"
+
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -92,16 +95,80 @@ TEST(Params, JsonRoundTripWritesEnumNames) {
   EXPECT_EQ(params_to_json(back), j);
 }
 
+// The refusal of `f`, or "accepted".
+template <class F>
+std::string refusal(F f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(Params, UnknownKeysAndBadValuesNameTheKey) {
   Outer o;
-  EXPECT_THROW(apply_setting(o, "nope=1"), UsageError);
-  EXPECT_THROW(apply_setting(o, "rate"), UsageError);
-  EXPECT_THROW(apply_setting(o, "rate=abc"), UsageError);
-  EXPECT_THROW(apply_setting(o, "rate=nan"), UsageError);
-  EXPECT_THROW(apply_setting(o, "on=maybe"), UsageError);
-  EXPECT_THROW(apply_setting(o, "inner.count=1.5"), UsageError);
-  EXPECT_THROW(params_from_json(o, nlohmann::json{{"inner", {{"zzz", 1}}}}), UsageError);
-  EXPECT_THROW(params_from_json(o, nlohmann::json{{"inner", 1}}), UsageError);
+  const auto set = [&](const char* assignment) {
+    return refusal([&] { apply_setting(o, assignment); });
+  };
+  const auto read = [&](const nlohmann::json& j) {
+    return refusal([&] { params_from_json(o, j); });
+  };
+  EXPECT_EQ(set("nope=1"), "--set: unknown key 'nope'");
+  EXPECT_EQ(set("rate"), "--set: expected KEY=VALUE, got 'rate'");
+  EXPECT_EQ(set("rate=abc"), "--set rate: 'abc' is not a finite number");
+  EXPECT_EQ(set("rate=nan"), "--set rate: 'nan' is not a finite number");
+  EXPECT_EQ(set("on=maybe"), "--set on: 'maybe' is not a boolean (true|false)");
+  EXPECT_EQ(set("inner.count=1.5"), "--set inner.count: '1.5' is not an integer");
+  EXPECT_EQ(read({{"inner", {{"zzz", 1}}}}), "config: unknown key 'inner.zzz'");
+  EXPECT_EQ(read({{"inner", 1}}), "config key inner: expected an object");
+  EXPECT_EQ(read({{"rate", "fast"}}), "config key rate: expected a number, got \"fast\"");
+  EXPECT_EQ(read({{"on", 1}}), "config key on: expected true or false, got 1");
+}
+
+// An unknown key is answered with the nearest known keys: a typo, a truncated name, a key
+// under the wrong parent or without one (base/suggest.h).
+TEST(Params, UnknownKeysSuggestTheNearestKnownOnes) {
+  Outer o;
+  EXPECT_EQ(refusal([&] { apply_setting(o, "inner.cont=2"); }),
+            "--set: unknown key 'inner.cont' (did you mean inner.count?)");
+  EXPECT_EQ(refusal([&] { apply_setting(o, "shape=round"); }),
+            "--set: unknown key 'shape' (did you mean inner.shape?)");
+  EXPECT_EQ(refusal([&] { apply_setting(o, "inner.rat=1"); }),
+            "--set: unknown key 'inner.rat' (did you mean rate?)");
+  // In a config file the suggestion covers the whole tree, not only the object the key is in.
+  EXPECT_EQ(refusal([&] {
+              params_from_json(o, {{"inner", {{"rate", 1.0}}}});
+            }),
+            "config: unknown key 'inner.rate' (did you mean rate?)");
+  EXPECT_EQ(refusal([&] {
+              params_from_json(o, {{"sead", 1}});
+            }),
+            "config: unknown key 'sead' (did you mean seed?)");
+  EXPECT_EQ(o.seed, 7U);  // nothing read from a refused file's unknown key
+}
+
+// Every number of a config file goes through the checked reader: an integer key refuses a
+// value out of its type's range instead of wrapping it (4294967297 would read as int 1).
+TEST(Params, ConfigNumbersAreRangeCheckedBeforeConversion) {
+  Outer o;
+  const auto read = [&](const nlohmann::json& j) {
+    return refusal([&] { params_from_json(o, j); });
+  };
+  EXPECT_EQ(read({{"inner", {{"count", 4294967297LL}}}}),
+            "config key inner.count: 4294967297 is out of range for an integer (-2147483648 .. "
+            "2147483647)");
+  EXPECT_EQ(read({{"inner", {{"count", 1e30}}}}),
+            "config key inner.count: 1e+30 is out of range for an integer (-2147483648 .. "
+            "2147483647)");
+  EXPECT_EQ(read({{"seed", -1}}),
+            "config key seed: -1 is out of range for an integer (0 .. 18446744073709551615)");
+  EXPECT_EQ(read({{"inner", {{"count", 2.5}}}}), "config key inner.count: 2.5 is not an integer");
+  EXPECT_EQ(o.inner.count, 3);
+  // A whole number written with an exponent is an integer.
+  params_from_json(o, {{"inner", {{"count", 1e3}}}, {"seed", 18446744073709551615ULL}});
+  EXPECT_EQ(o.inner.count, 1000);
+  EXPECT_EQ(o.seed, 18446744073709551615ULL);
 }
 
 TEST(Params, KeyListIsDotted) {

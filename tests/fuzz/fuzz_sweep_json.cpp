@@ -8,12 +8,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return cac::fuzz::run_refusing([&] {
     const nlohmann::json j = cac::parse_json_input(cac::fuzz::text_of(data, size));
-    cac::tasks::SweepPlan plan;
-    try {
-      plan = cac::tasks::plan_from_json(j);
-    } catch (const nlohmann::json::exception&) {
-      return;  // "bad value of 'KEY'" (exit 2)
-    }
+    // Every refusal is a UsageError naming the key; a nlohmann exception escaping is a bug.
+    const cac::tasks::SweepPlan plan = cac::tasks::plan_from_json(j, "sweep.json");
     plan.validate();
     (void)cac::tasks::first_difference(j, cac::tasks::plan_to_json(plan));
     (void)cac::tasks::make_tasks(plan);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 
 #include "base/error.h"
 #include "tests/tasks/sweep_fixture.h"
@@ -83,10 +84,47 @@ TEST(SweepPlan, JsonTextReadsBackAsTheSamePlan) {
   EXPECT_EQ(make_tasks(q).size(), p.tasks());
 }
 
+// The refusal of plan_from_json(j, "d/sweep.json"), or "accepted".
+std::string refusal(const nlohmann::json& j) {
+  try {
+    (void)plan_from_json(j, "d/sweep.json");
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(SweepPlan, JsonWithoutAKeyIsRefused) {
   nlohmann::json j = plan_to_json(small_plan());
   j.erase("trials");
-  EXPECT_THROW(plan_from_json(j), nlohmann::json::exception);
+  EXPECT_EQ(refusal(j), "d/sweep.json: no key trials");
+  EXPECT_EQ(refusal(nlohmann::json::array()), "d/sweep.json: not a sweep configuration");
+}
+
+// Every value is read checked, naming the file and the key: the fuzz finding (trials 4.4e123
+// cast to int, undefined behaviour, then "--trials: must be >= 1, got -2147483648") among them.
+TEST(SweepPlan, JsonValuesAreRangeCheckedBeforeConversion) {
+  const auto with = [](const char* key, const nlohmann::json& v) {
+    nlohmann::json j = plan_to_json(small_plan());
+    j[key] = v;
+    return refusal(j);
+  };
+  EXPECT_EQ(refusal(plan_to_json(small_plan())), "accepted");
+  EXPECT_EQ(with("trials", 4.4e123),
+            "d/sweep.json: key trials: 4.4e+123 is out of range for an integer (1 .. 2147483647)");
+  EXPECT_EQ(with("trials", 0),
+            "d/sweep.json: key trials: 0 is out of range for an integer (1 .. 2147483647)");
+  EXPECT_EQ(with("max_epochs", 4294967297LL),
+            "d/sweep.json: key max_epochs: 4294967297 is out of range for an integer (1 .. "
+            "2147483647)");
+  EXPECT_EQ(
+      with("seed", -1),
+      "d/sweep.json: key seed: -1 is out of range for an integer (0 .. 18446744073709551615)");
+  EXPECT_EQ(with("trials", 2.5), "d/sweep.json: key trials: 2.5 is not an integer");
+  EXPECT_EQ(with("dts", nlohmann::json::array({0.01, "x"})),
+            "d/sweep.json: key dts[1]: expected a number, got \"x\"");
+  EXPECT_EQ(with("algos", "cac"), "d/sweep.json: key algos: expected an array, got \"cac\"");
+  EXPECT_EQ(with("version", 1), "d/sweep.json: key version: expected a string, got 1");
 }
 
 }  // namespace

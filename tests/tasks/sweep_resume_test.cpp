@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "base/error.h"
@@ -85,6 +87,25 @@ TEST_F(SweepDir, OpenLoadsFinishedTrialsAndGrowsTheStoredPlan) {
   const SweepResults grown = open_sweep(p, dir("d"), true);
   EXPECT_EQ(grown.size(), p.tasks());
   EXPECT_EQ(nlohmann::json::parse(read_file(dir("d") / kSweepJson)).at("trials"), 5);
+}
+
+// The stored trial count is read checked: 2^64 - 1 read as long long wrapped to -1, "fewer
+// trials than requested", and the resume grew the plan over a sweep.json it could not read.
+TEST_F(SweepDir, OpenRefusesAStoredTrialCountOutOfRange) {
+  const SweepPlan p = small_plan();
+  nlohmann::json stored = plan_to_json(p);
+  stored["trials"] = std::numeric_limits<std::uint64_t>::max();
+  fs::create_directories(dir("huge"));
+  write_file_atomic(dir("huge") / kSweepJson, stored.dump(2));
+  try {
+    open_sweep(p, dir("huge"), true);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.json: key trials: 18446744073709551615 is out of "
+                                         "range for an integer (1 .. 2147483647)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // A folder written before the task preset and later parameters existed: its sweep.json lacks
