@@ -63,7 +63,10 @@ TEST(FrameSampling, SingleSampleGivesOneFrame) {
 TEST(FrameSampling, UnknownValueStaysUnknown) {
   auto s = ramp(0.03, 3);
   for (auto& f : s) f.value = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& f : resample_to_fps(s, 50.0)) EXPECT_FALSE(f.has_value());
+  const auto frames = resample_to_fps(s, 50.0);
+  // Frames at 0, 0.02, ..., 0.08 s, some between samples (interpolated): none may invent a V.
+  ASSERT_EQ(frames.size(), 5U);
+  for (const auto& f : frames) EXPECT_FALSE(f.has_value()) << f.t;
 }
 
 TEST(FrameSampling, RejectsBadInput) {
