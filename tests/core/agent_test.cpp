@@ -103,7 +103,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path d =
+  fs::path d =
       fs::temp_directory_path() /
       ("cac_core_agent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
