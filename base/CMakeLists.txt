@@ -1,6 +1,6 @@
 # cac_base: the bottom layer every module may use — error types, the RNG, whole-file I/O, the
-# params visitor, number text, CSV tables, child processes and the run-time data folder. It
-# depends on no other module.
+# params visitor, number text, name suggestions, CSV tables, child processes and the run-time
+# data folder. It depends on no other module.
 add_library(cac_base
   csv.cpp
   data_dir.cpp
@@ -10,6 +10,7 @@ add_library(cac_base
   json_input.cpp
   number.cpp
   subprocess.cpp
+  suggest.cpp
 )
 target_include_directories(cac_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cac>)

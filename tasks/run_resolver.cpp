@@ -51,22 +51,7 @@ const nlohmann::json* file_key(const std::optional<nlohmann::json>& file, const 
 }
 
 std::string file_string(const nlohmann::json& j, const std::string& where, const char* key) {
-  if (!j.is_string()) throw UsageError(where + ": key " + key + " must be a string");
-  return j.get<std::string>();
-}
-
-// An integer run key of the file, range-checked before it is converted.
-long long file_integer(const nlohmann::json& j, const std::string& where, const char* key,
-                       long long lo, long long hi) {
-  const bool in_range = (j.is_number_integer() && j.is_number_unsigned())
-                            ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi)
-                            : j.is_number_integer() && j.get<long long>() >= lo &&
-                                  j.get<long long>() <= hi;
-  if (!in_range) {
-    throw UsageError(where + ": key " + key + " must be an integer in [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "], got " + excerpt(j.dump()));
-  }
-  return j.get<long long>();
+  return json_to<std::string>(j, where + ": key " + key);
 }
 
 int checked_max_epochs(long long n, const std::string& where) {
@@ -269,21 +254,19 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
   const TaskDef& def = store.task(r.learner.task);
   r.dt = q.dt.value_or(def.default_dt);
   if (const auto* j = file_key(file, "dt", q.dt.has_value())) {
-    if (!j->is_number()) throw UsageError(where + ": key dt must be a number [s]");
-    r.dt = j->get<double>();
+    r.dt = json_to<double>(*j, where + ": key dt");
     check_dt(r.dt, where + ": key dt");
   } else {
     check_dt(r.dt, q.dt_name);
   }
   r.seed = q.seed.value_or(1);
   if (const auto* j = file_key(file, "seed", q.seed.has_value())) {
-    r.seed = static_cast<std::uint64_t>(
-        file_integer(*j, where, "seed", 0, std::numeric_limits<long long>::max()));
+    r.seed = json_to<std::uint64_t>(*j, where + ": key seed");
   }
   r.max_epochs = checked_max_epochs(q.max_epochs.value_or(kDefaultMaxEpochs), q.max_epochs_name);
   if (const auto* j = file_key(file, "max_epochs", q.max_epochs.has_value())) {
-    r.max_epochs = checked_max_epochs(file_integer(*j, where, "max_epochs", 1, kMaxEpochsLimit),
-                                      where + ": key max_epochs");
+    r.max_epochs =
+        json_to<int>(*j, where + ": key max_epochs", 1, static_cast<int>(kMaxEpochsLimit));
   }
   if (file) {
     nlohmann::json params = *file;

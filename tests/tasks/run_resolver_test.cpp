@@ -204,7 +204,7 @@ TEST_F(ConfigFile, AnOutOfRangeIntegerIsRefusedWithTheKey) {
   RunRequest q;
   q.config_file = file_.string();
   const std::string why = error_of([&] { resolve_run(q); });
-  EXPECT_NE(why.find("key max_epochs must be an integer"), std::string::npos) << why;
+  EXPECT_NE(why.find("key max_epochs: 1e+30 is out of range for an integer"), std::string::npos) << why;
 }
 
 }  // namespace
