@@ -15,7 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "tasks/sweep_lock.h"
+#include "tasks/sweep/sweep_lock.h"
 
 namespace cac::app {
 

@@ -13,8 +13,8 @@
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/fileio.h"
-#include "tasks/sweep_files.h"
-#include "tasks/sweep_resume.h"
+#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_resume.h"
 
 namespace cac::app {
 namespace {

@@ -20,7 +20,7 @@
 #include "base/interrupt.h"
 #include "base/number.h"
 #include "base/params.h"
-#include "tasks/two_cue_experiment.h"
+#include "tasks/cues/two_cue_experiment.h"
 
 namespace cac::app {
 

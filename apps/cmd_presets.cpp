@@ -10,8 +10,8 @@
 
 #include "apps/commands.h"
 #include "base/params.h"
-#include "tasks/preset_store.h"
-#include "tasks/run_resolver.h"
+#include "tasks/presets/preset_store.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::app {
 
@@ -59,8 +59,8 @@ void list_presets(const tasks::PresetStore& store) {
     const tasks::LearnerPreset p = store.learner(name, "presets");
     std::cout << "  " << padded(name) << p.summary << "\n";
     if (p.is_alias()) {
-      std::cout << "  " << padded("") << "= --algo " << p.alias_preset << " --task "
-                << p.alias_task << " (its trials keep this name's seeds)\n";
+      std::cout << "  " << padded("") << "= --algo " << p.alias_preset << " --task " << p.alias_task
+                << " (its trials keep this name's seeds)\n";
       continue;
     }
     std::cout << "  " << padded("") << "tasks: " << task_column(p)

@@ -27,11 +27,11 @@
 #include "render/episode.h"
 #include "render/trajectory_csv.h"
 #include "sim/cartpole_types.h"
-#include "tasks/cartpole_task.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/preset_store.h"
-#include "tasks/run_resolver.h"
-#include "tasks/trial_limits.h"
+#include "tasks/cartpole/cartpole_task.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/cartpole/trial_limits.h"
+#include "tasks/presets/preset_store.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::app {
 
@@ -220,7 +220,8 @@ PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
   PolicyTask out;
   // The algorithm's preset decides the observation (boxes for asace); saved agents name one.
   const tasks::PresetStore& store = tasks::PresetStore::shipped();
-  out.task = tasks::resolve_learner(store, algo, name, std::nullopt, "--policy's algorithm").cfg.task;
+  out.task =
+      tasks::resolve_learner(store, algo, name, std::nullopt, "--policy's algorithm").cfg.task;
   out.dt = store.task(name).default_dt;
   if (cfg_file.empty()) return out;
   if (!j.contains("task")) {

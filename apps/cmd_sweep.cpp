@@ -1,5 +1,5 @@
 // `cac sweep`: the Figure 2 reproduction. Builds the sweep plan from the flags and the
-// algorithm presets, runs it with the engine of tasks/sweep.h on cart-pole trials, shows
+// algorithm presets, runs it with the engine of tasks/sweep/sweep.h on cart-pole trials, shows
 // progress, then prints the summary and draws DIR/fig2.png.
 #include <algorithm>
 #include <chrono>
@@ -27,14 +27,14 @@
 #include "base/interrupt.h"
 #include "base/json_input.h"
 #include "base/params.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/sweep.h"
-#include "tasks/sweep_files.h"
-#include "tasks/preset_store.h"
-#include "tasks/run_resolver.h"
-#include "tasks/trial_limits.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/cartpole/trial_limits.h"
+#include "tasks/presets/preset_store.h"
+#include "tasks/presets/run_resolver.h"
+#include "tasks/sweep/sweep.h"
+#include "tasks/sweep/sweep_files.h"
 #ifdef CAC_WITH_MPI
-#include "tasks/sweep_mpi.h"
+#include "tasks/sweep/sweep_mpi.h"
 #endif
 
 namespace cac::app {
@@ -58,7 +58,7 @@ struct SweepArgs {
   bool resume = false;
   std::vector<std::string> sets;
   bool quiet = false;
-  std::string baseline;  // empty: the first algorithm
+  std::string baseline;           // empty: the first algorithm
   std::string progress_interval;  // empty: the default
   bool stats = false;
 };

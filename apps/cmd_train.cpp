@@ -28,10 +28,10 @@
 #include "base/number.h"
 #include "base/params.h"
 #include "core/agent.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/run_resolver.h"
-#include "tasks/trial_limits.h"
-#include "tasks/value_map.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/cartpole/trial_limits.h"
+#include "tasks/cartpole/value_map.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::app {
 
@@ -44,8 +44,8 @@ constexpr int kStreamDigits = 6;
 // epochs.csv's balance times in 10 significant digits, the file's format since its first version.
 constexpr int kEpochsDigits = 10;
 // What a run writes into --out: an earlier run's are refused (or removed with --overwrite).
-const std::vector<std::string> kTrainFiles{"config.json",   "epochs.csv",        "result.json",
-                                           "policy.json",   "learning_curve.png", "value_map.csv",
+const std::vector<std::string> kTrainFiles{"config.json",  "epochs.csv",         "result.json",
+                                           "policy.json",  "learning_curve.png", "value_map.csv",
                                            "value_map.png"};
 // Epochs averaged for the "recent" balance time of the progress line.
 constexpr std::size_t kRecentEpochs = 100;
@@ -234,13 +234,14 @@ void run_train(const TrainArgs& a) {
   write_file_atomic(out / "result.json", result_json(r, t).dump(2) + "\n");
   if (r.cfg().task.free_joint) write_value_map(r, *t.agent, out, a.quiet);
 
-  const std::string why = run_gnuplot(
-      learning_curve_script(out / "epochs.csv", curve_title(r, t), r.cfg().task.success_s, t.epochs),
-      out / "learning_curve.png");
+  const std::string why = run_gnuplot(learning_curve_script(out / "epochs.csv", curve_title(r, t),
+                                                            r.cfg().task.success_s, t.epochs),
+                                      out / "learning_curve.png");
   if (!why.empty() && !a.quiet) std::cerr << "cac train: warning: " << why << "\n";
   if (!a.quiet) {
-    std::cout << r.algo() << " (" << run_label(r) << ") dt=" << r.dt << " seed=" << r.seed << ": " << outcome_text(t) << ", "
-              << t.steps << " steps, " << t.wall_s << " s -> " << out.string() << "\n";
+    std::cout << r.algo() << " (" << run_label(r) << ") dt=" << r.dt << " seed=" << r.seed << ": "
+              << outcome_text(t) << ", " << t.steps << " steps, " << t.wall_s << " s -> "
+              << out.string() << "\n";
   }
 }
 

@@ -15,8 +15,8 @@
 #include "apps/gnuplot.h"
 #include "base/enum_names.h"
 #include "base/number.h"
-#include "tasks/sweep_files.h"
-#include "tasks/sweep_stats.h"
+#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_stats.h"
 
 namespace cac::app {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "tasks/sweep_plan.h"
-#include "tasks/two_cue_experiment.h"
+#include "tasks/cues/two_cue_experiment.h"
+#include "tasks/sweep/sweep_plan.h"
 
 namespace cac::app {
 

@@ -8,8 +8,8 @@
 #include "base/params.h"
 #include "core/agent.h"
 #include "core/cascade_critic.h"
-#include "tasks/run_resolver.h"
-#include "tasks/cartpole_trial.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace {
 

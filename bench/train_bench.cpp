@@ -8,9 +8,9 @@
 #include <string>
 
 #include "core/agent.h"
-#include "tasks/run_resolver.h"
-#include "tasks/cartpole_task.h"
-#include "tasks/cartpole_trial.h"
+#include "tasks/cartpole/cartpole_task.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace {
 

@@ -7,7 +7,7 @@ set(CAC_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cac)
 set(CAC_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/cac)
 
 # The libraries under their package names; the aliases let the build tree say the same names.
-set(cac_exported cac_base cac_core cac_sim cac_tasks)
+set(cac_exported cac_base cac_core cac_sim cac_cartpole cac_cues cac_presets cac_sweep cac_tasks)
 if(CAC_WITH_RENDER)
   list(APPEND cac_exported cac_render)
 endif()

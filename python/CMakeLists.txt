@@ -23,7 +23,7 @@ if(CAC_WITH_RENDER)
   target_compile_definitions(cac_python_core PRIVATE CAC_WITH_RENDER=1)
 endif()
 # The static libraries end up inside a shared object.
-set(cac_libraries cac_base cac_core cac_sim cac_tasks)
+set(cac_libraries cac_base cac_core cac_sim cac_cartpole cac_cues cac_presets cac_sweep)
 if(CAC_WITH_RENDER)
   list(APPEND cac_libraries cac_render)
 endif()

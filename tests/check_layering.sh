@@ -38,11 +38,48 @@ for m in "${!allowed[@]}"; do
   [ -f "$cml" ] || continue
   # The executable and the Python module link what they use; checked by includes.
   [ "$m" = apps ] || [ "$m" = python ] && continue
-  linked=$(tr '\n' ' ' <"$cml" | grep -oE "target_link_libraries\(cac_$m [^)]*\)" |
-    grep -oE 'cac_[a-z]+' | grep -vE "^cac_($m|warnings)$" | sed 's/^cac_//' | sort -u | tr '\n' ' ')
+  if [ "$m" = tasks ]; then
+    # tasks/ is four libraries (below): together they may link only the table's modules.
+    linked=$(cat tasks/*/CMakeLists.txt | tr '\n' ' ' |
+      grep -oE "target_link_libraries\(cac_[a-z_]+ [^)]*\)" | grep -oE 'cac_[a-z]+' |
+      grep -E '^cac_(base|core|sim|render)$' | sed 's/^cac_//' | sort -u | tr '\n' ' ')
+  else
+    linked=$(tr '\n' ' ' <"$cml" | grep -oE "target_link_libraries\(cac_$m [^)]*\)" |
+      grep -oE 'cac_[a-z]+' | grep -vE "^cac_($m|warnings)$" | sed 's/^cac_//' | sort -u | tr '\n' ' ')
+  fi
   want=$(tr ' ' '\n' <<<"${allowed[$m]}" | sed '/^$/d' | sort -u | tr '\n' ' ')
   if [ "$linked" != "$want" ]; then
     echo "layering: cac_$m links [${linked% }] but the table allows [${want% }]"
+    status=1
+  fi
+done
+
+# tasks/ by concern: each sub-library, the other parts of tasks/ and the modules it may use.
+declare -A sub_allowed=(
+  [cartpole]="base core sim"
+  [cues]="base core"
+  [presets]="base cartpole"
+  [sweep]="base cartpole"
+)
+for sub in "${!sub_allowed[@]}"; do
+  d="tasks/$sub"
+  [ -d "$d" ] || continue
+  ok=" $sub ${sub_allowed[$sub]} "
+  while IFS= read -r line; do
+    file=${line%%:*}
+    dep=$(sed -E 's@.*#include *"([a-z_]+)/([a-z_]+)/.*@\1/\2@; s@.*#include *"([a-z_]+)/[a-z_]+\.h".*@\1@' <<<"$line")
+    case "$dep" in tasks/*) dep=${dep#tasks/} ;; esac
+    [ -d "$dep" ] || [ -d "tasks/$dep" ] || continue
+    case "$ok" in *" $dep "*) ;; *)
+      echo "layering: $file includes $dep, but tasks/$sub may use only: ${sub_allowed[$sub]}"
+      status=1 ;;
+    esac
+  done < <(srcs "$d" | xargs grep -HE '^#include *"[a-z_]+/' 2>/dev/null)
+  linked=$(tr '\n' ' ' <"$d/CMakeLists.txt" | grep -oE "target_link_libraries\(cac_$sub [^)]*\)" |
+    grep -oE 'cac_[a-z]+' | grep -vE "^cac_($sub|warnings)$" | sed 's/^cac_//' | sort -u | tr '\n' ' ')
+  want=$(tr ' ' '\n' <<<"${sub_allowed[$sub]}" | sed '/^$/d' | sort -u | tr '\n' ' ')
+  if [ "$linked" != "$want" ]; then
+    echo "layering: cac_$sub links [${linked% }] but the table allows [${want% }]"
     status=1
   fi
 done

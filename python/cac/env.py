@@ -1,7 +1,7 @@
 """cac.CartPoleEnv: the validated Bullet cart-pole with the paper's protocol as a Gymnasium Env.
 
 The physics, the reward, termination and truncation, the observation and the seeds are those of
-`cac train` (tasks/cartpole_task.h, tasks/cartpole_trial.h); this file adds the spaces, the
+`cac train` (tasks/cartpole/cartpole_task.h, tasks/cartpole/cartpole_trial.h); this file adds the spaces, the
 Gymnasium base class and rgb_array frames.
 """
 

@@ -16,9 +16,9 @@
 #include "python/src/bindings.h"
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/preset_store.h"
-#include "tasks/run_resolver.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/presets/preset_store.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::python {
 
@@ -87,7 +87,7 @@ class AgentHandle {
                          std::to_string(step_) + ": " + what);
   }
 
-  // The CLI's factor (tasks/cartpole_trial.cpp): a converged critic stays within
+  // The CLI's factor (tasks/cartpole/cartpole_trial.cpp): a converged critic stays within
   // max|r| / (1 - gamma_c), orders of magnitude below this many times max|r|.
   static constexpr double kValueDivergenceFactor = 1e9;
   double max_abs_reward_ = 1.0;  // the bound's reward scale, at least 1 as the CLI's

@@ -16,8 +16,8 @@
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/preset_store.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/presets/preset_store.h"
 
 namespace cac::python {
 

@@ -10,8 +10,8 @@
 #include "base/params.h"
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/preset_store.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/presets/preset_store.h"
 
 namespace cac::python {
 

@@ -11,7 +11,7 @@
 #include <pybind11/pybind11.h>
 
 #include "sim/cartpole_types.h"
-#include "tasks/cartpole_task.h"
+#include "tasks/cartpole/cartpole_task.h"
 
 namespace cac::python {
 

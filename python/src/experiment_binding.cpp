@@ -14,9 +14,9 @@
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
-#include "tasks/cartpole_trial.h"
-#include "tasks/run_resolver.h"
-#include "tasks/two_cue_experiment.h"
+#include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/cues/two_cue_experiment.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::python {
 

@@ -6,8 +6,8 @@
 #include "base/json_input.h"
 #include "base/number.h"
 #include "base/params.h"
-#include "tasks/run_resolver.h"
-#include "tasks/trial_limits.h"
+#include "tasks/cartpole/trial_limits.h"
+#include "tasks/presets/run_resolver.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

@@ -7,9 +7,9 @@
 
 #include <unistd.h>
 
-#include "tasks/preset_store.h"
-#include "tasks/run_resolver.h"
-#include "tasks/trial_limits.h"
+#include "tasks/cartpole/trial_limits.h"
+#include "tasks/presets/preset_store.h"
+#include "tasks/presets/run_resolver.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

@@ -1,8 +1,8 @@
 // Fuzz target: the sweep.json reader of `cac sweep --resume`: the strict JSON parse, the plan
 // read from it and checked, and the comparison against the plan it stores.
 #include "base/json_input.h"
-#include "tasks/sweep_plan.h"
-#include "tasks/sweep_resume.h"
+#include "tasks/sweep/sweep_plan.h"
+#include "tasks/sweep/sweep_resume.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

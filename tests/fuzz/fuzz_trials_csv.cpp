@@ -1,7 +1,7 @@
 // Fuzz target: the trials.csv reader of `cac sweep --resume`, against a fixed small plan.
 #include <cstdlib>
 
-#include "tasks/sweep_files.h"
+#include "tasks/sweep/sweep_files.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

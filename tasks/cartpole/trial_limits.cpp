@@ -1,0 +1,61 @@
+// Up-front checks of a trial's settings against the limits of trial_limits.h.
+#include "tasks/cartpole/trial_limits.h"
+
+#include <cmath>
+#include <string>
+
+#include "base/error.h"
+#include "base/number.h"
+#include "core/agent.h"
+#include "tasks/cartpole/cartpole_task.h"
+
+namespace cac::tasks {
+
+namespace {
+
+void check_units(const char* key, int units) {
+  if (units > kMaxHiddenUnits) {
+    throw UsageError(std::string(key) + ": " + std::to_string(units) + " exceeds the limit of " +
+                     std::to_string(kMaxHiddenUnits) + " units");
+  }
+}
+
+}  // namespace
+
+void check_dt(double dt, std::string_view flag) {
+  if (!(std::isfinite(dt) && dt >= kMinDt && dt <= kMaxDt)) {
+    throw UsageError(std::string(flag) + ": must be in [" + format_double(kMinDt) + ", " +
+                     format_double(kMaxDt) + "] s, got " + format_double(dt));
+  }
+}
+
+void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag) {
+  check_dt(dt, dt_flag);
+  cfg.validate();
+  if (cfg.task.substeps > kMaxSubsteps) {
+    throw UsageError("task.substeps: " + std::to_string(cfg.task.substeps) +
+                     " exceeds the limit of " + std::to_string(kMaxSubsteps));
+  }
+  // In double: success_s / dt may not fit a step count.
+  const double steps = cfg.task.success_steps > 0 ? static_cast<double>(cfg.task.success_steps)
+                                                  : cfg.task.success_s / dt;
+  if (steps > static_cast<double>(kMaxEpochSteps)) {
+    throw UsageError(
+        std::string(cfg.task.success_steps > 0 ? "task.success_steps" : "task.success_s") +
+        ": a successful epoch of " + format_double(std::ceil(steps)) + " steps at dt " +
+        format_double(dt) + " s exceeds the limit of " + std::to_string(kMaxEpochSteps) + " steps");
+  }
+  check_units("agent.actor.hidden_units", cfg.agent.actor.hidden_units);
+  check_units("agent.critic.hidden_units", cfg.agent.critic.hidden_units);
+  // The agent's dt-derived parameters are checked where they are made; building the agent once
+  // (a few small matrices) runs exactly those checks.
+  const CartPoleTask task(cfg.task, dt);
+  try {
+    (void)core::make_agent(cfg.agent, dt, task.observation_dim(), CartPoleTask::action_dim(), 0);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("agent.") + e.what() + " (derived from dt " + format_double(dt) +
+                     " s)");
+  }
+}
+
+}  // namespace cac::tasks

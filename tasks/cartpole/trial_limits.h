@@ -1,0 +1,32 @@
+// The bounds of what a cart-pole trial accepts, checked before any work starts or any file is
+// written: a value past them would run for hours without a word or exhaust memory, so it is
+// refused with the limit in the message (docs/robustness.md lists them).
+#pragma once
+
+#include <string_view>
+
+#include "tasks/cartpole/cartpole_trial.h"
+
+namespace cac::tasks {
+
+// Control periods a trial accepts [s]. Below kMinDt one epoch takes over a million steps of a
+// balanced pole (success_s / dt); above kMaxDt the per-step discount exp(-dt / tau_c) of the
+// critic underflows for any sensible tau_c.
+inline constexpr double kMinDt = 1e-5;
+inline constexpr double kMaxDt = 1.0;
+// Physics steps per control step (task.substeps).
+inline constexpr int kMaxSubsteps = 1000;
+// Control steps one successful epoch takes (success_s / dt, or task.success_steps).
+inline constexpr long long kMaxEpochSteps = 10'000'000;
+// Hidden units of the actor and of the cascade critic: their weights are H x (inputs + H).
+inline constexpr int kMaxHiddenUnits = 10000;
+
+// Throws UsageError "FLAG: must be in [1e-05, 1] s, got V" unless dt is in [kMinDt, kMaxDt].
+void check_dt(double dt, std::string_view flag);
+
+// Everything a trial of `cfg` at `dt` would refuse, thrown now: dt's range (naming `dt_flag`),
+// the configuration, the limits above, and the parameters the agent derives from dt (its
+// critic's discount). Throws UsageError naming the flag or key.
+void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag);
+
+}  // namespace cac::tasks

@@ -1,0 +1,94 @@
+// The presets as data: learner presets (presets/NAME.json) with a section per task they run on
+// and the provenance of their numbers, aliases that keep the old names (a learner on a pinned
+// task), and the task definitions (presets/tasks/NAME.json). presets/README.md has the format.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tasks/cartpole/cartpole_trial.h"
+
+namespace cac::tasks {
+
+// The task a run uses when neither --task nor a config file nor an alias names one.
+inline constexpr std::string_view kDefaultTask = "paper2014";
+
+// A task: the protocol's rules (task.* keys) and the defaults of runs on it.
+struct TaskDef {
+  std::string name;
+  std::string summary;             // one line for --help and `cac presets`
+  double default_dt = 0.01;        // [s] of `cac train` without --dt
+  std::vector<double> default_dts;  // [s] of `cac sweep` without --dts
+  std::string default_algo;        // the learner of `cac train` without --algo
+  nlohmann::json set;              // dotted key -> value: the rules
+  std::string source;              // where the rules come from
+  std::filesystem::path file;
+};
+
+// A learner preset with `extends` applied: its keys, and per task it runs on, the keys tuned
+// for that task and where they come from.
+struct LearnerPreset {
+  std::string name;  // what --algo names (trial seeds derive from it)
+  std::string summary;
+  std::filesystem::path file;
+  // An alias is an old name for a learner on a pinned task (cac-swingup = cac on swingup).
+  std::string alias_preset;  // empty: not an alias
+  std::string alias_task;
+  nlohmann::json set = nlohmann::json::object();    // dotted key -> value
+  nlohmann::json tasks = nlohmann::json::object();  // task -> {"set": {...}, "provenance": {...}}
+  nlohmann::json provenance = nlohmann::json::object();
+  std::vector<std::string> chain;  // this preset, then what it extends, and so on
+
+  bool is_alias() const { return !alias_preset.empty(); }
+  // The tasks it runs on, in the store's task order.
+  std::vector<std::string> task_names() const;
+  // Those whose section (or, for the task of its own provenance, the preset) records a tuning.
+  std::vector<std::string> tuned_tasks() const;
+  bool supports(std::string_view task) const { return tasks.contains(std::string(task)); }
+};
+
+// The preset files of one folder, read and checked once.
+class PresetStore {
+ public:
+  // Reads dir/*.json (learners and aliases) and dir/tasks/*.json. Throws UsageError naming the
+  // file and key of the first bad entry.
+  explicit PresetStore(const std::filesystem::path& dir);
+  // The shipped presets: data_dir()/presets, read on first use (thread-safe).
+  static const PresetStore& shipped();
+
+  const std::filesystem::path& dir() const { return dir_; }
+  // Throws UsageError "--task: unknown task 'T' (paper2014 | ...)".
+  const TaskDef& task(std::string_view name) const;
+  std::vector<std::string> task_names() const;  // in the order of kTaskOrder, then by name
+  std::string task_list(std::string_view separator) const;
+  // Every shipped learner and alias name, sorted.
+  std::vector<std::string> learner_names() const;
+  // A shipped name, or a preset file (a name ending in .json): its preset with extends
+  // applied (an alias as written; resolve_learner follows it). Throws UsageError naming
+  // `flag`, pointing to `cac presets` for an unknown name.
+  LearnerPreset learner(std::string_view name_or_file, std::string_view flag) const;
+
+ private:
+  LearnerPreset build(const nlohmann::json& raw, const std::filesystem::path& file,
+                      std::string_view flag, int depth) const;
+  const nlohmann::json& raw(std::string_view name, std::string_view flag) const;
+
+  std::filesystem::path dir_;
+  std::map<std::string, TaskDef, std::less<>> tasks_;
+  std::map<std::string, nlohmann::json, std::less<>> learners_;
+  std::map<std::string, std::filesystem::path, std::less<>> files_;
+};
+
+// True for a preset given as a file (a name ending in .json) rather than a shipped name.
+bool is_preset_file(std::string_view name);
+
+// Applies dotted keys with JSON values ({"agent.actor.learning_rate": 2}) to cfg, in order.
+// Throws UsageError "WHERE: ..." naming the key for an unknown key or a wrong value.
+void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where);
+
+}  // namespace cac::tasks

@@ -1,0 +1,137 @@
+// The sweep plan's checks and JSON form, and its units of work in canonical and schedule order.
+#include "tasks/sweep/sweep_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+
+#include "base/error.h"
+#include "base/json_input.h"
+#include "base/number.h"
+#include "tasks/sweep/sweep_seeds.h"
+#include "tasks/cartpole/trial_limits.h"
+
+namespace cac::tasks {
+
+void SweepPlan::validate() const {
+  if (algos.empty()) throw UsageError("--algos: no algorithm given");
+  std::set<std::string> seen_algos;
+  for (const auto& a : algos) {
+    if (!seen_algos.insert(a).second) throw UsageError("--algos: '" + a + "' given twice");
+    if (a.find_first_of(",\"\n") != std::string::npos) {
+      throw UsageError("--algos: '" + a + "' is not a valid algorithm name");
+    }
+  }
+  if (dts.empty()) throw UsageError("--dts: no time step given");
+  std::set<double> seen_dts;
+  for (double dt : dts) {
+    if (!std::isfinite(dt) || dt <= 0.0) {
+      throw UsageError("--dts: time step must be a positive number of seconds, got '" +
+                       format_double(dt) + "'");
+    }
+    check_dt(dt, "--dts");
+    if (!seen_dts.insert(dt).second) {
+      throw UsageError("--dts: '" + format_double(dt) + "' given twice");
+    }
+  }
+  if (trials < 1) throw UsageError("--trials: must be >= 1, got " + std::to_string(trials));
+  // In double: the product of three counts may not fit.
+  const double total = static_cast<double>(algos.size()) * static_cast<double>(dts.size()) *
+                       static_cast<double>(trials);
+  if (total > static_cast<double>(kMaxSweepTrials)) {
+    throw UsageError("--trials: " + std::to_string(trials) + " trials x " +
+                     std::to_string(algos.size()) + " algorithms x " + std::to_string(dts.size()) +
+                     " time steps exceeds the limit of " + std::to_string(kMaxSweepTrials) +
+                     " trials per sweep");
+  }
+  if (max_epochs < 1) {
+    throw UsageError("--max-epochs: must be >= 1, got " + std::to_string(max_epochs));
+  }
+}
+
+nlohmann::json plan_to_json(const SweepPlan& plan) {
+  nlohmann::json j = nlohmann::json::object();
+  j["version"] = plan.version;
+  j["algos"] = plan.algos;
+  j["dts"] = plan.dts;
+  j["trials"] = plan.trials;
+  j["seed"] = plan.seed;
+  j["max_epochs"] = plan.max_epochs;
+  j["task"] = plan.task;
+  j["sets"] = plan.sets;
+  j["configs"] = plan.configs;
+  j["presets"] = plan.presets;
+  if (plan.tuned_for) j["tuned_for"] = *plan.tuned_for;
+  j["seed_derivation"] = kTrialSeedDerivation;
+  return j;
+}
+
+SweepPlan plan_from_json(const nlohmann::json& j, const std::string& file) {
+  if (!j.is_object()) throw UsageError(file + ": not a sweep configuration");
+  const auto key = [&](const char* name) -> const nlohmann::json& {
+    const auto it = j.find(name);
+    if (it == j.end()) throw UsageError(file + ": no key " + name);
+    return *it;
+  };
+  const auto where = [&](const char* name) { return file + ": key " + name; };
+  SweepPlan plan;
+  plan.algos = json_to<std::vector<std::string>>(key("algos"), where("algos"));
+  plan.dts = json_to<std::vector<double>>(key("dts"), where("dts"));
+  plan.trials = json_to<int>(key("trials"), where("trials"), 1, std::numeric_limits<int>::max());
+  plan.seed = json_to<std::uint64_t>(key("seed"), where("seed"));
+  plan.max_epochs =
+      json_to<int>(key("max_epochs"), where("max_epochs"), 1, std::numeric_limits<int>::max());
+  if (j.contains("task")) plan.task = json_to<std::string>(j.at("task"), where("task"));
+  plan.sets = json_to<std::vector<std::string>>(key("sets"), where("sets"));
+  plan.configs = key("configs");
+  if (j.contains("presets")) plan.presets = j.at("presets");
+  if (j.contains("tuned_for")) {
+    plan.tuned_for = json_to<std::string>(j.at("tuned_for"), where("tuned_for"));
+  }
+  plan.version = json_to<std::string>(key("version"), where("version"));
+  return plan;
+}
+
+std::vector<TrialTask> make_tasks(const SweepPlan& plan) {
+  std::vector<TrialTask> tasks;
+  tasks.reserve(plan.tasks());
+  for (std::size_t a = 0; a < plan.algos.size(); ++a) {
+    for (std::size_t d = 0; d < plan.dts.size(); ++d) {
+      for (int t = 0; t < plan.trials; ++t) {
+        TrialTask task;
+        task.index = tasks.size();
+        task.algo_index = a;
+        task.dt_index = d;
+        task.trial = t;
+        task.algo = plan.algos[a];
+        task.dt = plan.dts[d];
+        task.seed = trial_seed(plan.seed, task.algo, task.dt, t);
+        tasks.push_back(std::move(task));
+      }
+    }
+  }
+  return tasks;
+}
+
+std::vector<std::size_t> schedule_order(const SweepPlan& plan) {
+  const auto tasks = make_tasks(plan);
+  std::vector<std::size_t> order(tasks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    const TrialTask& a = tasks[i];
+    const TrialTask& b = tasks[j];
+    if (a.dt != b.dt) return a.dt < b.dt;
+    if (a.trial != b.trial) return a.trial < b.trial;
+    return a.algo_index < b.algo_index;
+  });
+  return order;
+}
+
+std::string trial_name(const TrialTask& task) {
+  return "trial " + task.algo + " dt=" + format_double(task.dt) + " #" +
+         std::to_string(task.trial) + " (seed " + std::to_string(task.seed) + ")";
+}
+
+}  // namespace cac::tasks

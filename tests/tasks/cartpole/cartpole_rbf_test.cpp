@@ -1,0 +1,121 @@
+// Tests of the cart-pole's Gaussian grid (axis order and centres, widths, bad grids) and of the
+// upright linear features (the gate's closed form, continuity across +-pi, the code's length).
+#include "tasks/cartpole/cartpole_rbf.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "base/error.h"
+
+namespace cac::tasks {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(CartPoleRbf, AxesSpanTheTrackTheCircleAndTheVelocityRanges) {
+  RbfGrid g;
+  g.x = 3;
+  g.x_dot = 5;
+  g.theta = 12;
+  g.theta_dot = 9;
+  const core::RbfCode c = cartpole_rbf_code(g, 2.4);
+  ASSERT_EQ(c.dims(), 4);
+  EXPECT_EQ(c.units(), 3 * 5 * 12 * 9);
+  const auto& ax = c.axes();
+  EXPECT_EQ(ax[0].name, "x");
+  EXPECT_DOUBLE_EQ(ax[0].centers.front(), -2.4);
+  EXPECT_DOUBLE_EQ(ax[0].centers.back(), 2.4);
+  EXPECT_DOUBLE_EQ(ax[0].width, 2.4);
+  EXPECT_DOUBLE_EQ(ax[1].centers.back(), g.x_dot_max);
+  EXPECT_EQ(ax[2].name, "theta");
+  EXPECT_DOUBLE_EQ(ax[2].centers.front(), 0.0);  // upright is a centre
+  EXPECT_DOUBLE_EQ(ax[2].period, 2 * kPi);
+  EXPECT_DOUBLE_EQ(ax[2].width, 2 * kPi / 12);
+  EXPECT_DOUBLE_EQ(ax[3].centers.front(), -g.theta_dot_max);
+  EXPECT_DOUBLE_EQ(ax[3].width, 2 * g.theta_dot_max / 8);
+}
+
+TEST(CartPoleRbf, RefusesTooFewCentresAndBadRanges) {
+  RbfGrid g;
+  g.x = 1;
+  EXPECT_THROW(validate_rbf_grid(g), UsageError);
+  g = RbfGrid{};
+  g.theta = 2;
+  EXPECT_THROW(validate_rbf_grid(g), UsageError);
+  g = RbfGrid{};
+  g.theta_dot_max = 0.0;
+  EXPECT_THROW(validate_rbf_grid(g), UsageError);
+  EXPECT_NO_THROW(validate_rbf_grid(RbfGrid{}));
+}
+
+// g = cos(theta/2)^(2k): 1 upright, 0 hanging, even, 2 pi-periodic, strictly decreasing from
+// upright to hanging, and exp(-k theta^2/4) near upright (ln cos u = -u^2/2 - u^4/12 ...).
+TEST(CartPoleRbf, UprightGateIsOneUprightZeroHangingAndABumpBetween) {
+  for (const double k : {1.0, 4.0, 16.0}) {
+    EXPECT_DOUBLE_EQ(upright_gate(0.0, k), 1.0);
+    EXPECT_LT(upright_gate(kPi, k), 1e-15);
+    EXPECT_LT(upright_gate(-kPi, k), 1e-15);
+    EXPECT_DOUBLE_EQ(upright_gate(0.3, k), upright_gate(-0.3, k));
+    EXPECT_NEAR(upright_gate(0.3 + 4 * kPi, k), upright_gate(0.3, k), 1e-12);
+    double previous = 1.0;
+    for (int i = 1; i <= 100; ++i) {
+      const double g = upright_gate(i * kPi / 100, k);
+      EXPECT_LT(g, previous) << i;
+      previous = g;
+    }
+    const double th = 0.01;
+    EXPECT_NEAR(upright_gate(th, k), std::exp(-k * th * th / 4), 1e-8);
+  }
+  // The swing-up's gate is nearly 1 over the 12 deg hold and gone a quarter turn away.
+  const double k = RbfGrid{}.gate_power;
+  EXPECT_GT(upright_gate(12.0 * kPi / 180, k), 0.8);
+  EXPECT_LT(upright_gate(kPi / 2, k), 1e-4);
+}
+
+TEST(CartPoleRbf, UprightFeaturesAreTheGatedScaledStateAndContinuousAcrossPi) {
+  RbfGrid g;
+  g.upright_linear = true;
+  constexpr double kTrack = 2.4;
+  std::array<double, kUprightFeatures> out{};
+  upright_features(g, kTrack, std::array{0.6, -0.9, 0.1, 1.5}, out);
+  const double gate = upright_gate(0.1, g.gate_power);
+  EXPECT_DOUBLE_EQ(out[0], gate * 0.1 / g.upright_theta_scale);
+  EXPECT_DOUBLE_EQ(out[1], gate * 1.5 / g.upright_theta_dot_scale);
+  EXPECT_DOUBLE_EQ(out[2], gate * 0.6 / kTrack);
+  EXPECT_DOUBLE_EQ(out[3], gate * -0.9 / g.x_dot_max);
+  // The wrapped angle jumps by 2 pi at hanging; the features do not, and vanish there.
+  std::array<double, kUprightFeatures> a{};
+  std::array<double, kUprightFeatures> b{};
+  upright_features(g, kTrack, std::array{0.6, -0.9, kPi - 1e-6, 7.0}, a);
+  upright_features(g, kTrack, std::array{0.6, -0.9, -kPi + 1e-6, 7.0}, b);
+  for (int k = 0; k < kUprightFeatures; ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-12);
+    EXPECT_LT(std::abs(a[k]), 1e-12);
+  }
+  std::array<double, kUprightFeatures + 1> wrong{};
+  EXPECT_THROW(upright_features(g, kTrack, std::array{0.0, 0.0, 0.0, 0.0}, wrong),
+               std::invalid_argument);
+}
+
+TEST(CartPoleRbf, TheUprightFeaturesAddFourInputsAndNeedPositiveScales) {
+  RbfGrid g;
+  const int grid_units = g.x * g.x_dot * g.theta * g.theta_dot;
+  EXPECT_EQ(rbf_code_dim(g), grid_units);
+  g.upright_linear = true;
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures);
+  for (double RbfGrid::*field :
+       {&RbfGrid::gate_power, &RbfGrid::upright_theta_scale, &RbfGrid::upright_theta_dot_scale}) {
+    RbfGrid bad;
+    bad.*field = 0.0;
+    EXPECT_THROW(validate_rbf_grid(bad), UsageError);
+    bad.*field = std::nan("");
+    EXPECT_THROW(validate_rbf_grid(bad), UsageError);
+  }
+}
+
+}  // namespace
+}  // namespace cac::tasks

@@ -1,0 +1,214 @@
+// Tests of the preset files: the shipped ones load and keep every old name, `extends` is a JSON
+// merge patch (keys replace, objects merge, null removes a task), and a bad file is refused
+// with its path and key.
+#include "tasks/presets/preset_store.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "base/params.h"
+
+namespace cac::tasks {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The 26 names of `cac train --algo` before the presets became data: each must still resolve.
+const std::vector<std::string> kOldNames{"cac",
+                                         "pg",
+                                         "cac-nocritic",
+                                         "cac-linear",
+                                         "cac-bias",
+                                         "pg-bias",
+                                         "asace",
+                                         "cac-ct",
+                                         "pg-ct",
+                                         "cac-nocritic-ct",
+                                         "cac-linear-ct",
+                                         "cac-rbf-ct",
+                                         "pg-rbf-ct",
+                                         "cac-nocritic-rbf-ct",
+                                         "cac-ct-long",
+                                         "cac-linear-ct-long",
+                                         "cac-nocritic-ct-long",
+                                         "pg-ct-long",
+                                         "cac-swingup",
+                                         "cac-linear-swingup",
+                                         "cac-nocritic-swingup",
+                                         "pg-swingup",
+                                         "cac-swingup-gated",
+                                         "cac-linear-swingup-gated",
+                                         "cac-nocritic-swingup-gated",
+                                         "pg-swingup-gated"};
+
+// A scratch preset folder with one task, removed at the end of the test.
+class PresetDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("cac_presets_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "tasks");
+    write("tasks/t.json",
+          R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+              "default_algo": "a", "set": {"task.a_max": 5.0}})");
+    write("tasks/u.json",
+          R"({"name": "u", "summary": "another", "default_dt": 0.02, "default_dts": [0.02],
+              "default_algo": "a", "set": {}})");
+    write("a.json", R"({"name": "a", "summary": "base", "provenance": {"tuned": true, "task": "t"},
+              "set": {"agent.actor.learning_rate": 2.0, "agent.actor.noise_std": 0.1},
+              "tasks": {"t": {}, "u": {"set": {"agent.actor.noise_std": 0.3}}}})");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  fs::path dir_;
+};
+
+TEST(PresetStore, ShippedPresetsKeepEveryOldName) {
+  const PresetStore& store = PresetStore::shipped();
+  const std::vector<std::string> names = store.learner_names();
+  for (const auto& n : kOldNames) {
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  }
+  EXPECT_EQ(store.task_list("|"), "paper2014|bsa1983|swingup|long");
+  EXPECT_EQ(store.task("paper2014").default_algo, "cac-rbf-ct");
+  EXPECT_DOUBLE_EQ(store.task("paper2014").default_dt, 0.01);
+  EXPECT_DOUBLE_EQ(store.task("bsa1983").default_dt, 0.02);
+  // The paper's task is the defaults of CartPoleTaskParams: its file sets nothing.
+  EXPECT_TRUE(store.task("paper2014").set.empty());
+}
+
+// Every shipped learner records where its numbers come from, and every task it is tuned for
+// names the docs that record the tuning.
+TEST(PresetStore, EveryShippedPresetHasAProvenance) {
+  const PresetStore& store = PresetStore::shipped();
+  for (const auto& n : store.learner_names()) {
+    const LearnerPreset p = store.learner(n, "test");
+    if (p.is_alias()) continue;
+    EXPECT_TRUE(p.provenance.contains("tuned")) << n;
+    EXPECT_TRUE(p.provenance.contains("docs") || p.provenance.contains("note")) << n;
+  }
+}
+
+TEST_F(PresetDir, ExtendsIsAMergePatch) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "child",
+                      "provenance": {"tuned": false, "note": "x"},
+                      "set": {"agent.actor.learning_rate": 4.0},
+                      "tasks": {"u": null}})");
+  const PresetStore store(dir_);
+  const LearnerPreset b = store.learner("b", "--algo");
+  EXPECT_EQ(b.set.at("agent.actor.learning_rate"), 4.0);  // replaced
+  EXPECT_EQ(b.set.at("agent.actor.noise_std"), 0.1);      // inherited
+  EXPECT_TRUE(b.supports("t"));
+  EXPECT_FALSE(b.supports("u"));  // removed by null
+  EXPECT_EQ(b.chain, (std::vector<std::string>{"b", "a"}));
+  const LearnerPreset a = store.learner("a", "--algo");
+  EXPECT_EQ(a.task_names(), (std::vector<std::string>{"t", "u"}));
+  EXPECT_EQ(a.tuned_tasks(), (std::vector<std::string>{"t"}));
+}
+
+TEST_F(PresetDir, APresetFileWorksLikeAName) {
+  const PresetStore store(dir_);
+  // Outside the store's folder, where a name is optional.
+  const fs::path mine = dir_.string() + "_mine.json";
+  std::ofstream(mine) << R"({"extends": "a", "summary": "mine", "provenance": {"tuned": false},
+                            "set": {"agent.actor.learning_rate": 8.0}})";
+  const LearnerPreset p = store.learner(mine.string(), "--algo");
+  fs::remove(mine);
+  EXPECT_EQ(p.name, mine.stem().string());  // the file's stem, as it has no name
+  EXPECT_EQ(p.set.at("agent.actor.learning_rate"), 8.0);
+  EXPECT_TRUE(p.supports("u"));
+}
+
+void expect_refused(const fs::path& dir, const std::string& fragment) {
+  try {
+    const PresetStore store(dir);
+    FAIL() << "accepted; expected: " << fragment;
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PresetDir, AnUnknownKeyIsRefusedWithFileAndKey) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "s", "provenance": {},
+                      "set": {"agent.actor.noise": 0.1}})");
+  expect_refused(dir_, "b.json: set: config: unknown key 'agent.actor.noise'");
+}
+
+TEST_F(PresetDir, AWrongTypeIsRefusedWithFileAndKey) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "s", "provenance": {},
+                      "set": {"agent.actor.learning_rate": "fast"}})");
+  expect_refused(dir_, "b.json: set: config key agent.actor.learning_rate: wrong type");
+}
+
+TEST_F(PresetDir, AnExtendsCycleIsRefused) {
+  write("b.json", R"({"name": "b", "extends": "c", "summary": "s", "provenance": {}})");
+  write("c.json", R"({"name": "c", "extends": "b", "summary": "s", "provenance": {}})");
+  expect_refused(dir_, "a cycle?");
+}
+
+TEST_F(PresetDir, AFileWithoutProvenanceIsRefused) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "s"})");
+  expect_refused(dir_, "b.json: missing key 'provenance'");
+}
+
+TEST_F(PresetDir, ANameThatDiffersFromTheFileIsRefused) {
+  write("b.json", R"({"name": "x", "extends": "a", "summary": "s", "provenance": {}})");
+  expect_refused(dir_, "name 'x' differs from the file's name");
+}
+
+TEST_F(PresetDir, ATaskSetsTaskKeysOnly) {
+  write("tasks/v.json",
+        R"({"name": "v", "summary": "s", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "set": {"agent.tau_c": 1.0}})");
+  expect_refused(dir_, "a task sets task.* keys only");
+}
+
+TEST_F(PresetDir, AnAliasNamesAPresetThatRunsOnItsTask) {
+  write("old.json", R"({"name": "old", "summary": "s", "alias": {"preset": "a", "task": "u"}})");
+  const PresetStore store(dir_);
+  const LearnerPreset p = store.learner("old", "--algo");
+  EXPECT_TRUE(p.is_alias());
+  EXPECT_EQ(p.alias_preset, "a");
+  EXPECT_EQ(p.alias_task, "u");
+  write("bad.json", R"({"name": "bad", "summary": "s", "alias": {"preset": "a", "task": "w"}})");
+  expect_refused(dir_, "--task: unknown task 'w'");
+}
+
+TEST(PresetStore, AnUnknownNamePointsToTheList) {
+  try {
+    (void)PresetStore::shipped().learner("nosuch", "--algo");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--algo: unknown preset 'nosuch' (`cac presets` lists them; a preset file is a "
+              "path ending in .json)");
+  }
+  try {
+    (void)PresetStore::shipped().task("moon");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--task: unknown task 'moon' (paper2014 | bsa1983 | swingup | long)");
+  }
+}
+
+TEST(PresetStore, ApplyKeysReadsDottedKeys) {
+  TrainConfig cfg;
+  apply_keys(cfg, nlohmann::json{{"agent.actor.learning_rate", 7.0}, {"task.observe_cart", true}},
+             "here");
+  EXPECT_EQ(cfg.agent.actor.learning_rate, 7.0);
+  EXPECT_TRUE(cfg.task.observe_cart);
+}
+
+}  // namespace
+}  // namespace cac::tasks
