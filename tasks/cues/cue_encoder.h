@@ -1,4 +1,5 @@
-// The critic's input vector on the two-cue stream, in the chosen input code (tasks/cues/cue_code.h).
+// The critic's input vector on the two-cue stream, in the chosen input code
+// (tasks/cues/cue_code.h).
 #pragma once
 
 #include <array>

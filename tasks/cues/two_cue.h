@@ -51,8 +51,8 @@ struct TwoCueParams {
   // The paper ties both reward pulses to a delivered reward (the literal reading, default).
   // true: the pre-reward pulse comes on every trial, a pure timing signal.
   bool pre_pulse_always = false;
-  // What the critics see of the stream (tasks/cues/cue_encoder.h): the paper's decaying channels, or
-  // a temporal code of the two cues. TD(lambda) keeps its delay line under `paper`.
+  // What the critics see of the stream (tasks/cues/cue_encoder.h): the paper's decaying channels,
+  // or a temporal code of the two cues. TD(lambda) keeps its delay line under `paper`.
   InputCode input_code = InputCode::Paper;
   MicrostimulusCode microstimulus;  // parameters of InputCode::Microstimulus
 

@@ -196,8 +196,8 @@ std::vector<std::string> LearnerPreset::tuned_tasks() const {
   for (const auto& t : task_names()) {
     const nlohmann::json& sec = tasks.at(t);
     const auto p = sec.find("provenance");
-    const bool own = p != sec.end() ? tuned(*p)
-                                    : tuned(provenance) && provenance.value("task", "") == t;
+    const bool own =
+        p != sec.end() ? tuned(*p) : tuned(provenance) && provenance.value("task", "") == t;
     if (own) names.push_back(t);
   }
   return names;

@@ -21,12 +21,12 @@ inline constexpr std::string_view kDefaultTask = "paper2014";
 // A task: the protocol's rules (task.* keys) and the defaults of runs on it.
 struct TaskDef {
   std::string name;
-  std::string summary;             // one line for --help and `cac presets`
-  double default_dt = 0.01;        // [s] of `cac train` without --dt
+  std::string summary;              // one line for --help and `cac presets`
+  double default_dt = 0.01;         // [s] of `cac train` without --dt
   std::vector<double> default_dts;  // [s] of `cac sweep` without --dts
-  std::string default_algo;        // the learner of `cac train` without --algo
-  nlohmann::json set;              // dotted key -> value: the rules
-  std::string source;              // where the rules come from
+  std::string default_algo;         // the learner of `cac train` without --algo
+  nlohmann::json set;               // dotted key -> value: the rules
+  std::string source;               // where the rules come from
   std::filesystem::path file;
 };
 

@@ -131,7 +131,8 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
                         has_prefix(key, "agent.critic") || key == "agent.tau_c")) {
     return "agent.algo=asace has its own actor and critic (agent.asace.*)";
   }
-  const bool critic_key = has_prefix(key, "agent.critic.") || has_prefix(key, "agent.critic_step") ||
+  const bool critic_key = has_prefix(key, "agent.critic.") ||
+                          has_prefix(key, "agent.critic_step") ||
                           key == "agent.critic_readout_step_ratio" || key == "agent.tau_c";
   if (critic_key && !has_critic) {
     return a.algo == core::Algo::Pg ? "agent.algo=pg has no critic"

@@ -19,9 +19,9 @@ namespace cac::tasks {
 
 // A learner preset on a task: the configuration before a config file and --set.
 struct LearnerRun {
-  std::string algo;       // the name asked for (an alias, a preset, a file's name): seeds and labels
-  std::string preset;     // the preset whose keys were used (an alias's target); a file's path
-  std::string task;       // the task it runs on
+  std::string algo;    // the name asked for (an alias, a preset, a file's name): seeds and labels
+  std::string preset;  // the preset whose keys were used (an alias's target); a file's path
+  std::string task;    // the task it runs on
   std::string tuned_for;  // the task section whose tuned keys were applied
   TrainConfig cfg;
 };
@@ -49,11 +49,11 @@ struct RunRequest {
   std::optional<std::string> algo;
   std::optional<std::string> task;
   std::optional<std::string> tuned_for;
-  std::optional<double> dt;                 // [s]
+  std::optional<double> dt;  // [s]
   std::optional<std::uint64_t> seed;
   std::optional<long long> max_epochs;
-  std::optional<std::string> config_file;   // a config.json (parameters and run keys)
-  std::vector<std::string> sets;            // KEY=VALUE, applied last, in order
+  std::optional<std::string> config_file;  // a config.json (parameters and run keys)
+  std::vector<std::string> sets;           // KEY=VALUE, applied last, in order
   // How the caller names them in messages ("--dt" on the CLI, "dt" in Python).
   std::string dt_name = "--dt";
   std::string seed_name = "--seed";
@@ -63,7 +63,7 @@ struct RunRequest {
 // A resolved training run: what `cac train` runs and writes to config.json.
 struct ResolvedRun {
   LearnerRun learner;
-  double dt = 0.0;          // [s]
+  double dt = 0.0;  // [s]
   std::uint64_t seed = 0;
   int max_epochs = kDefaultMaxEpochs;
 
@@ -81,8 +81,8 @@ ResolvedRun resolve_run(const RunRequest& request,
                         const PresetStore& store = PresetStore::shipped());
 
 // Top-level keys of config.json besides the parameter tree ("task", "agent").
-inline constexpr std::string_view kRunKeys[] = {"algo",       "preset", "task_preset", "tuned_for",
-                                                "dt",         "seed",   "max_epochs",  "version"};
+inline constexpr std::string_view kRunKeys[] = {"algo", "preset", "task_preset", "tuned_for",
+                                                "dt",   "seed",   "max_epochs",  "version"};
 
 // Why `key` has no effect on cfg (the rule that owns it), or nullopt if it has one.
 std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view key);

@@ -282,7 +282,7 @@ class SweepQueue final : public TrialQueue {
   std::size_t in_flight_ = 0;  // taken, neither finished nor dropped
   bool stop_ = false;
   std::exception_ptr error_;
-  bool unwritten_ = false;  // results newer than the readable files
+  bool unwritten_ = false;      // results newer than the readable files
   SummaryCache summary_cache_;  // of the writer: run() before and after the pool, else the clock
 };
 

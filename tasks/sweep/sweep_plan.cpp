@@ -10,8 +10,8 @@
 #include "base/error.h"
 #include "base/json_input.h"
 #include "base/number.h"
-#include "tasks/sweep/sweep_seeds.h"
 #include "tasks/cartpole/trial_limits.h"
+#include "tasks/sweep/sweep_seeds.h"
 
 namespace cac::tasks {
 

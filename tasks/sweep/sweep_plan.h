@@ -22,18 +22,18 @@ inline constexpr std::size_t kMaxSweepTrials = 100000;
 // Everything that determines a sweep's results (the thread count does not). Written to
 // DIR/sweep.json; a resume must request the same plan (or the same with more trials).
 struct SweepPlan {
-  std::vector<std::string> algos;  // in output order
-  std::vector<double> dts;         // simulation time steps [s], in output order
-  int trials = 20;                 // trials per (algo, dt) cell
-  std::uint64_t seed = 1;          // root seed; trial seeds derive from it (trial_seed)
-  int max_epochs = 40000;          // a trial without success by then is rejected as stuck
-  std::string task = "paper2014";  // the task every algorithm runs on
+  std::vector<std::string> algos;        // in output order
+  std::vector<double> dts;               // simulation time steps [s], in output order
+  int trials = 20;                       // trials per (algo, dt) cell
+  std::uint64_t seed = 1;                // root seed; trial seeds derive from it (trial_seed)
+  int max_epochs = 40000;                // a trial without success by then is rejected as stuck
+  std::string task = "paper2014";        // the task every algorithm runs on
   std::optional<std::string> tuned_for;  // the task whose preset sections apply, if not `task`
-  std::vector<std::string> sets;   // --set KEY=VALUE, applied to every algo after its preset
+  std::vector<std::string> sets;         // --set KEY=VALUE, applied to every algo after its preset
   nlohmann::json configs = nlohmann::json::object();  // algo -> full effective configuration
   // algo -> {"preset", "task", "tuned_for"}: what each name resolved to (an alias's target).
   nlohmann::json presets = nlohmann::json::object();
-  std::string version;                                // of the program that ran the sweep
+  std::string version;  // of the program that ran the sweep
 
   // Throws UsageError naming the bad value: no algos, duplicate algos or dts, a dt that is
   // outside the range of check_dt, trials < 1, more than kMaxSweepTrials trials, max_epochs < 1.
