@@ -29,7 +29,7 @@ struct CompareArgs {
 // the program version (comparing builds is the point). Everything else is the plan.
 nlohmann::json comparable_plan(const tasks::SweepPlan& plan) {
   nlohmann::json j = tasks::plan_to_json(plan);
-  for (const char* key : {"algos", "configs", "version"}) j.erase(key);
+  for (const char* key : {"algos", "configs", "presets", "version"}) j.erase(key);
   return j;
 }
 

@@ -171,8 +171,9 @@ StoredSweep read_sweep_dir(const std::filesystem::path& dir) {
   }
   if (!s.json.is_object()) throw UsageError(json_path.string() + ": not a sweep configuration");
   try {
-    s.plan = plan_from_json(s.json);
-  } catch (const nlohmann::json::exception& e) {
+    s.plan = plan_from_json(s.json, json_path.string());
+  } catch (const UsageError& e) {
+    // plan_from_json names the file and the key; say first what the file is not.
     throw UsageError(json_path.string() + ": not a sweep configuration (" + e.what() + ")");
   }
   try {

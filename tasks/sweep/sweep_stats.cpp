@@ -220,14 +220,9 @@ CellComparison compare_cells(const CellStats& reference, const CellStats& algo, 
   return out;
 }
 
+// On finite values the same arithmetic, lo + frac (hi - lo), as before failures counted.
 double quantile(std::vector<double> values, double p) {
-  if (values.empty()) throw std::invalid_argument("quantile of an empty sample");
-  if (!(p >= 0.0 && p <= 1.0)) throw std::invalid_argument("quantile: p outside [0, 1]");
-  std::sort(values.begin(), values.end());
-  const double h = static_cast<double>(values.size() - 1) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  return quantile_with_failures(std::move(values), p);
 }
 
 CellSummary summarize(const std::vector<TrialRecord>& records) {

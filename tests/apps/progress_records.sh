@@ -13,7 +13,7 @@ case $case in
   # Learners that never learn run to their epoch cap: long enough for a few records.
   train) cmd=(train --algo pg --max-epochs 3000 --set agent.actor.learning_rate=0 --out "$work/o")
          unit=epochs ;;
-  sweep) cmd=(sweep --algos pg --dts 0.01 --trials 8 --max-epochs 200 --threads 2
+  sweep) cmd=(sweep --algos pg --dts 0.01 --trials 8 --max-epochs 1500 --threads 2
               --set agent.actor.learning_rate=0 --out "$work/o")
          unit=trials ;;
   cues)  cmd=(cues --critic both --nets 30 --out "$work/o"); unit=nets ;;

@@ -147,7 +147,7 @@ TEST_F(PresetDir, AnUnknownKeyIsRefusedWithFileAndKey) {
 TEST_F(PresetDir, AWrongTypeIsRefusedWithFileAndKey) {
   write("b.json", R"({"name": "b", "extends": "a", "summary": "s", "provenance": {},
                       "set": {"agent.actor.learning_rate": "fast"}})");
-  expect_refused(dir_, "b.json: set: config key agent.actor.learning_rate: wrong type");
+  expect_refused(dir_, "b.json: set: config key agent.actor.learning_rate: expected a number");
 }
 
 TEST_F(PresetDir, AnExtendsCycleIsRefused) {
