@@ -129,8 +129,12 @@ std::string default_task(const std::vector<std::string>& algos) {
       task = t;
       first = algo;
     } else if (t != task) {
-      throw UsageError("--algos: " + first + " runs on task " + task + ", " + algo + " on " + t +
-                       ": one sweep is one task (give --task, or sweep them apart)");
+      std::string msg = "--algos: " + first;
+      msg += " runs on task " + task;
+      msg += ", " + algo;
+      msg += " on " + t;
+      msg += ": one sweep is one task (give --task, or sweep them apart)";
+      throw UsageError(msg);
     }
   }
   return task;

@@ -37,8 +37,14 @@ void check_keys(const nlohmann::json& j, const std::array<std::string_view, N>& 
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
       std::string list;
-      for (const auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      throw UsageError(where + ": unknown key '" + excerpt(it.key()) + "' (known: " + list + ")");
+      for (const auto k : known) {
+        if (!list.empty()) list += ", ";
+        list += k;
+      }
+      std::string msg = where + ": unknown key '";
+      msg += excerpt(it.key());
+      msg += "' (known: " + list + ")";
+      throw UsageError(msg);
     }
   }
 }

@@ -296,8 +296,8 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
             params_to_json(preset("cac-linear-ct")));
   for (const auto& name : preset_names()) {
     // The swing-up presets (docs/swingup.md) are continuous-time too.
-    const bool continuous = name.find("-ct") != std::string::npos ||
-                            name.ends_with("-swingup") || name.ends_with("-swingup-gated");
+    const bool continuous = name.find("-ct") != std::string::npos || name.ends_with("-swingup") ||
+                            name.ends_with("-swingup-gated");
     EXPECT_EQ(preset(name).agent.actor_time_rule,
               continuous ? core::ActorTimeRule::Continuous : core::ActorTimeRule::PerStep)
         << name;
