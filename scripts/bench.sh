@@ -61,7 +61,7 @@ fi
 
 log "one cac train trial"
 t0=$(now)
-"$B/apps/cac" train --algo cac --dt 0.01 --seed 1 --out "$OUT/train" >"$OUT/train.stdout"
+"$B/apps/cac" train --overwrite --algo cac --dt 0.01 --seed 1 --out "$OUT/train" >"$OUT/train.stdout"
 echo "train_s=$(echo "$(now) - $t0" | bc)" >"$OUT/train_time.txt"
 
 mpirun_() { OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe "$@"; }
@@ -103,7 +103,7 @@ if [ "${BENCH_SKIP_VIDEO:-0}" != 1 ] && command -v ffmpeg >/dev/null; then
       name=${v%%:*}; extra=""; [ "$name" = "$v" ] || extra=${v#*:}
       rm -rf "$OUT/video"; t0=$(now)
       # shellcheck disable=SC2086
-      "$B/apps/cac" render --policy tests/data/cartpole_policy.json --seconds 10 --fps 50 \
+      "$B/apps/cac" render --overwrite --policy tests/data/cartpole_policy.json --seconds 10 --fps 50 \
         --out "$OUT/video" --video "$OUT/video/episode.mp4" $extra --quiet
       echo "$name $(echo "$(now) - $t0" | bc) load=$(load)" >>"$OUT/video.txt"
     done

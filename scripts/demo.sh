@@ -17,11 +17,11 @@ echo "demo: physics validation (Bullet against closed forms)"
 "$CAC" validate --out "$OUT/validate" | tail -n 3
 
 echo "demo: training CAC (cac-rbf-ct, the default) on the cart-pole (dt 0.01 s, seed 1)"
-"$CAC" train --dt 0.01 --seed 1 --out "$OUT/train"
+"$CAC" train --dt 0.01 --seed 1 --out "$OUT/train" --overwrite  # the demo replaces its own last run
 grep -E '"(success|epochs_to_success|wall_s)"' "$OUT/train/result.json" | tr -d ' ,' | sed 's/^/demo:   /'
 
 echo "demo: rendering 10 s of the learned policy (exploration off)"
-"$CAC" render --policy "$OUT/train/policy.json" --out "$OUT/frames" --seconds 10 --fps 50 \
+"$CAC" render --overwrite --policy "$OUT/train/policy.json" --out "$OUT/frames" --seconds 10 --fps 50 \
   --video "$OUT/episode.mp4" --caption "CAC-RBF-CT DT 0.01 SEED 1"
 cp "$OUT/train/learning_curve.png" "$OUT/learning_curve.png" 2>/dev/null || true
 

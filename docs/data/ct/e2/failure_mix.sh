@@ -16,6 +16,6 @@ awk -F, -v a="$algo" -v d="$dt" 'NR > 1 && $1 == a && $2 == d { print $3, $4 }' 
     dir="$OUT/$algo-$dt/$trial"
     [ -f "$dir/epochs.csv" ] && continue
     nice -n 10 "$CAC" train --task "$TASK" --algo "$algo" --dt "$dt" --seed "$seed" \
-      --max-epochs "$CAP" --quiet --out "$dir" "$@" >/dev/null
+      --max-epochs "$CAP" --quiet --overwrite --out "$dir" "$@" >/dev/null
     rm -f "$dir/policy.json" "$dir/learning_curve.png"
   done
