@@ -63,7 +63,8 @@ TEST(SweepFormat, SummaryCsvOnAKnownCell) {
   EXPECT_EQ(row.rfind("cac,0.01,5,4,0.8,18,15,12.6,25.8,1,", 0), 0U) << row;
   // Over all five trials (sorted 12 14 16 30 fail): median 16; p90 (h = 3.6) touches the
   // failure, so it is beyond the cap of 60; steps are 0, so seconds are 0 or inf.
-  const auto cells = split(row.substr(0, row.size() - 1), ',');
+  const std::string line = row.substr(0, row.size() - 1);  // split's views point into it
+  const auto cells = split(line, ',');
   ASSERT_EQ(cells.size(), 24U);
   EXPECT_EQ(cells[12], "16");
   EXPECT_EQ(cells[15], ">60");
