@@ -12,6 +12,7 @@ add_library(cac_sweep
   sweep_resume.cpp
   sweep_seeds.cpp
   sweep_stats.cpp
+  sweep_summarize.cpp
 )
 target_include_directories(cac_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cac_sweep PUBLIC cac_base cac_cartpole PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)

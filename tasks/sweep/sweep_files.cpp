@@ -497,4 +497,36 @@ SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
   return results;
 }
 
+std::vector<StoredTrial> parse_stored_trials(std::string_view text, const std::string& file) {
+  auto lines = split(text, '\n');
+  if (!lines.empty() && lines.back().empty()) lines.pop_back();
+  const bool legacy = !lines.empty() && strip_cr(lines[0]) == kLegacyTrialsHeader;
+  if (lines.empty() || (strip_cr(lines[0]) != kTrialsHeader && !legacy)) {
+    throw UsageError(file + ": not a trials.csv (expected header " + kTrialsHeader + ")");
+  }
+  const std::size_t n_columns = legacy ? kLegacyColumns : kColumns;
+  std::vector<StoredTrial> rows;
+  for (std::size_t li = 1; li < lines.size(); ++li) {
+    const std::string where = file + " line " + std::to_string(li + 1) + ": ";
+    const auto f = split(strip_cr(lines[li]), ',');
+    if (f.size() != n_columns) {
+      throw UsageError(where + "expected " + std::to_string(n_columns) + " columns, got " +
+                       std::to_string(f.size()));
+    }
+    StoredTrial t;
+    if (f[0].empty()) throw UsageError(where + "empty algo");
+    t.algo = std::string(f[0]);
+    if (!parse_number(f[1], t.dt) || !std::isfinite(t.dt) || !(t.dt > 0.0)) {
+      throw UsageError(where + "bad dt '" + excerpt(f[1]) + "'");
+    }
+    if (!parse_number(f[2], t.trial) || t.trial < 0) {
+      throw UsageError(where + "bad trial '" + excerpt(f[2]) + "'");
+    }
+    if (!parse_number(f[3], t.seed)) throw UsageError(where + "bad seed '" + excerpt(f[3]) + "'");
+    t.record = parse_record(f, legacy, where);
+    rows.push_back(std::move(t));
+  }
+  return rows;
+}
+
 }  // namespace cac::tasks

@@ -2,6 +2,7 @@
 // resume), summary.csv and summary.md (one row per cell), and the file names inside DIR.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -96,5 +97,19 @@ SweepResults parse_trials_csv(const SweepPlan& plan, std::string_view text,
 // Throws UsageError prefixed with `where` ("FILE line N: ").
 std::pair<std::size_t, TrialRecord> parse_trials_row(const SweepPlan& plan, std::string_view line,
                                                      bool legacy, const std::string& where);
+
+// A trials.csv row read without its plan (`cac summarize` of a stored file with no sweep.json
+// beside it): the row's own algorithm, dt, trial index and seed, and its record.
+struct StoredTrial {
+  std::string algo;
+  double dt = 0.0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  TrialRecord record;
+};
+// Every row of trials.csv text (either header form), checked as parse_trials_row checks a row
+// except against a plan: dt finite and > 0, trial >= 0, the record consistent. Throws
+// UsageError naming `file` and the line.
+std::vector<StoredTrial> parse_stored_trials(std::string_view text, const std::string& file);
 
 }  // namespace cac::tasks

@@ -166,5 +166,50 @@ TEST(SweepFormat, DtIsShortestRoundTrip) {
   EXPECT_NE(csv.find("\npg,0.3333333333333333,0,"), std::string::npos) << csv;
 }
 
+TEST(SweepFormat, StoredTrialsReadEveryRowWithoutAPlan) {
+  const SweepPlan p = small_plan();
+  SweepResults r(p.tasks());
+  for (const auto& t : make_tasks(p)) r[t.index] = fake_trial(t);
+  const auto rows = parse_stored_trials(format_trials_csv(p, r), "t.csv");
+  const auto tasks = make_tasks(p);
+  ASSERT_EQ(rows.size(), tasks.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {  // canonical order, each row as written
+    EXPECT_EQ(rows[i].algo, tasks[i].algo);
+    EXPECT_EQ(rows[i].dt, tasks[i].dt);
+    EXPECT_EQ(rows[i].trial, tasks[i].trial);
+    EXPECT_EQ(rows[i].seed, tasks[i].seed);
+    EXPECT_EQ(rows[i].record.outcome, r[tasks[i].index]->outcome);
+    EXPECT_EQ(rows[i].record.epochs_to_success, r[tasks[i].index]->epochs_to_success);
+    EXPECT_EQ(rows[i].record.steps, r[tasks[i].index]->steps);
+  }
+  const std::string header =
+      "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\n";
+  const auto err = [&](const std::string& body) {
+    try {
+      parse_stored_trials(header + body, "d/t.csv");
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Any algorithm, dt and seed: there is no plan to hold them against.
+  EXPECT_EQ(err("sarsa,0.03,99,12345,1,5,5,500,0.1,success\n"), "no error");
+  EXPECT_NE(err("cac,0,1,5,1,5,5,500,0.1,success\n").find("line 2: bad dt '0'"), std::string::npos);
+  EXPECT_NE(err("cac,nan,1,5,1,5,5,500,0.1,success\n").find("bad dt"), std::string::npos);
+  EXPECT_NE(err("cac,0.01,-1,5,1,5,5,500,0.1,success\n").find("bad trial"), std::string::npos);
+  EXPECT_NE(err("cac,0.01,1,-5,1,5,5,500,0.1,success\n").find("bad seed"), std::string::npos);
+  EXPECT_NE(err(",0.01,1,5,1,5,5,500,0.1,success\n").find("empty algo"), std::string::npos);
+  EXPECT_NE(err("cac,0.01,1,5,0,5,5,500,0.1,stuck\n").find("must be empty"), std::string::npos);
+  EXPECT_NE(err("cac,0.01,1,5,1,5,5,500\n").find("columns"), std::string::npos);
+  EXPECT_THROW(parse_stored_trials("a,b\n", "t.csv"), UsageError);
+  EXPECT_THROW(parse_stored_trials("", "t.csv"), UsageError);
+  const auto legacy = parse_stored_trials(
+      "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s\n"
+      "cac,0.01,1,5,0,,60,500,0.1\n",
+      "old.csv");
+  ASSERT_EQ(legacy.size(), 1U);
+  EXPECT_EQ(legacy[0].record.outcome, TrialOutcome::Stuck);
+}
+
 }  // namespace
 }  // namespace cac::tasks
