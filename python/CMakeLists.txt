@@ -10,6 +10,7 @@ pybind11_add_module(cac_python_core MODULE
   src/env_core.cpp
   src/experiment_binding.cpp
   src/numpy_io.cpp
+  src/rbf_binding.cpp
   src/render_binding.cpp
   src/settings.cpp
   src/vector_binding.cpp

@@ -3,12 +3,13 @@
 ``CartPoleEnv`` and ``CartPoleVectorEnv`` follow Gymnasium's ``Env`` and vector APIs (they
 subclass ``gymnasium.Env`` when gymnasium is importable); ``Agent`` is the CAC learner for any
 environment with that API (``run_episode`` is `cac train`'s episode loop for it);
-``train`` runs one trial as ``cac train`` does; ``TwoCue`` runs the
-two-cue experiment of ``cac cues``. With gymnasium importable, ``import cac`` registers
+``RbfCode`` is the swing-up learners' normalized Gaussian grid code, for any environment's
+input; ``train`` runs one trial as ``cac train`` does; ``TwoCue`` runs the two-cue experiment of
+``cac cues``. With gymnasium importable, ``import cac`` registers
 ``cac/CartPole-v0`` and the other ids of ``cac.registration.ENVS``. See docs/python.md.
 """
 
-from cac._cac import Agent, __version__, algo_names, has_render, load_agent, task_names
+from cac._cac import Agent, RbfCode, __version__, algo_names, has_render, load_agent, task_names
 from cac.env import CartPoleEnv
 from cac.experiments import TwoCue, train
 from cac.loop import run_episode
@@ -26,6 +27,7 @@ __all__ = [
     "Box",
     "CartPoleEnv",
     "CartPoleVectorEnv",
+    "RbfCode",
     "TwoCue",
     "algo_names",
     "has_render",

@@ -14,6 +14,7 @@ void bind_vector(pybind11::module_& m);       // vector_binding.cpp: CartPoleVec
 void bind_agent(pybind11::module_& m);        // agent_binding.cpp: Agent, load_agent
 void bind_experiments(pybind11::module_& m);  // experiment_binding.cpp: train, two_cue
 void bind_render(pybind11::module_& m);       // render_binding.cpp: frames of a state
+void bind_rbf(pybind11::module_& m);          // rbf_binding.cpp: RbfCode
 
 // A trained agent as a cac.Agent (agent_binding.cpp; bind_agent must have run).
 pybind11::object wrap_agent(std::unique_ptr<core::Agent> agent);

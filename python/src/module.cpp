@@ -28,4 +28,5 @@ PYBIND11_MODULE(_cac, m) {
   cac::python::bind_agent(m);
   cac::python::bind_experiments(m);
   cac::python::bind_render(m);
+  cac::python::bind_rbf(m);
 }
