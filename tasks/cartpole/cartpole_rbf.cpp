@@ -53,7 +53,8 @@ void validate_rbf_grid(const RbfGrid& g) {
 }
 
 int rbf_code_dim(const RbfGrid& g) {
-  return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0);
+  return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0) +
+         (g.upright_quadratic ? kUprightQuadraticFeatures : 0);
 }
 
 double upright_gate(double theta, double power) {
@@ -70,6 +71,22 @@ void upright_features(const RbfGrid& g, double fail_x, std::span<const double, 4
   out[1] = gate * state[3] / g.upright_theta_dot_scale;
   out[2] = gate * state[0] / fail_x;
   out[3] = gate * state[1] / g.x_dot_max;
+}
+
+void upright_quadratic_features(const RbfGrid& g, double fail_x, std::span<const double, 4> state,
+                                std::span<double> out) {
+  if (out.size() != kUprightQuadraticFeatures) {
+    throw std::invalid_argument("upright_quadratic_features: wrong output size");
+  }
+  const double gate = upright_gate(state[2], g.gate_power);
+  const std::array<double, kUprightFeatures> q{state[2] / g.upright_theta_scale,
+                                               state[3] / g.upright_theta_dot_scale,
+                                               state[0] / fail_x, state[1] / g.x_dot_max};
+  std::size_t n = 0;
+  out[n++] = gate;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (std::size_t j = i; j < q.size(); ++j) out[n++] = gate * q[i] * q[j];
+  }
 }
 
 core::RbfCode cartpole_rbf_code(const RbfGrid& g, double fail_x) {

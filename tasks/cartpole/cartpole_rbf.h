@@ -20,8 +20,10 @@ core::RbfCode cartpole_rbf_code(const RbfGrid& grid, double fail_x);
 // Throws UsageError "task.rbf.<key> must be ..." for counts below the minimum or bad ranges.
 void validate_rbf_grid(const RbfGrid& grid);
 
-// The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear.
+// The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear, plus
+// kUprightQuadraticFeatures with grid.upright_quadratic (in that order).
 inline constexpr int kUprightFeatures = 4;
+inline constexpr int kUprightQuadraticFeatures = 1 + kUprightFeatures * (kUprightFeatures + 1) / 2;
 int rbf_code_dim(const RbfGrid& grid);
 
 // g(theta) = ((1 + cos theta)/2)^power: 1 upright, 0 hanging, even, 2 pi-periodic, and
@@ -34,5 +36,13 @@ double upright_gate(double theta, double power);
 // vanishes there. Throws std::invalid_argument on a wrong output size.
 void upright_features(const RbfGrid& grid, double fail_x, std::span<const double, 4> state,
                       std::span<double> out);
+
+// The upright quadratic features of `state` (as above): g(theta) (1, q_0 q_0, q_0 q_1, q_0 q_2,
+// q_0 q_3, q_1 q_1, q_1 q_2, ..., q_3 q_3) with q the scaled state of upright_features (q_i =
+// upright_features / g), into `out` (size kUprightQuadraticFeatures). Even under (theta,
+// theta_dot, x, x_dot) -> -(...), and continuous across +-pi. Throws std::invalid_argument on
+// a wrong output size.
+void upright_quadratic_features(const RbfGrid& grid, double fail_x,
+                                std::span<const double, 4> state, std::span<double> out);
 
 }  // namespace cac::tasks

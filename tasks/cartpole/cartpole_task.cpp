@@ -197,8 +197,14 @@ void CartPoleTask::observe_rbf(const sim::CartPoleState& s) {
   const std::span<double> out(obs_);
   const auto grid_units = static_cast<std::size_t>(rbf_->units());
   rbf_->encode(v, out.first(grid_units));
+  std::size_t next = grid_units;
   if (params_.rbf.upright_linear) {
-    upright_features(params_.rbf, params_.fail_x, v, out.subspan(grid_units));
+    upright_features(params_.rbf, params_.fail_x, v, out.subspan(next, kUprightFeatures));
+    next += kUprightFeatures;
+  }
+  if (params_.rbf.upright_quadratic) {
+    upright_quadratic_features(params_.rbf, params_.fail_x, v,
+                               out.subspan(next, kUprightQuadraticFeatures));
   }
 }
 

@@ -72,6 +72,11 @@ struct RbfGrid {
   double gate_power = 16.0;              // [1] g = exp(-gate_power theta^2 / 4) near upright
   double upright_theta_scale = 0.2;      // [rad] theta_s
   double upright_theta_dot_scale = 2.0;  // [rad/s] theta_dot_s
+  // The upright quadratic features (docs/swingup.md, issue 24): with upright_quadratic the code
+  // gains g(theta) (1, q_i q_j for i <= j) over the same scaled state q = (theta/theta_s,
+  // theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), after the linear ones: with them a linear
+  // read-out can form a peak at upright (g - q^T Q q), which the odd linear features cannot.
+  bool upright_quadratic = false;
 
   template <class V>
   void visit(V& v) {
@@ -87,6 +92,8 @@ struct RbfGrid {
     v("upright_theta_scale", upright_theta_scale, "theta_s of the upright features [rad]");
     v("upright_theta_dot_scale", upright_theta_dot_scale,
       "theta_dot_s of the upright features [rad/s]");
+    v("upright_quadratic", upright_quadratic,
+      "append g(theta) (1, q_i q_j for i <= j), q the scaled state of upright_linear");
   }
 };
 

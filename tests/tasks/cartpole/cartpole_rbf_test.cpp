@@ -1,5 +1,6 @@
 // Tests of the cart-pole's Gaussian grid (axis order and centres, widths, bad grids) and of the
-// upright linear features (the gate's closed form, continuity across +-pi, the code's length).
+// upright linear and quadratic features (the gate's closed form, the products, evenness,
+// continuity across +-pi, a peak a linear read-out can form, the code's length).
 #include "tasks/cartpole/cartpole_rbf.h"
 
 #include <gtest/gtest.h>
@@ -115,6 +116,103 @@ TEST(CartPoleRbf, TheUprightFeaturesAddFourInputsAndNeedPositiveScales) {
     bad.*field = std::nan("");
     EXPECT_THROW(validate_rbf_grid(bad), UsageError);
   }
+}
+
+// The quadratic features are g times (1 and the upper triangle of q q^T), q = the linear
+// features / g: so each product is (linear_i linear_j) / g, in the row-major order of i <= j.
+TEST(CartPoleRbf, UprightQuadraticFeaturesAreTheGatedProductsOfTheScaledState) {
+  RbfGrid g;
+  constexpr double kTrack = 2.4;
+  const std::array state{0.6, -0.9, 0.1, 1.5};
+  std::array<double, kUprightFeatures> lin{};
+  std::array<double, kUprightQuadraticFeatures> quad{};
+  upright_features(g, kTrack, state, lin);
+  upright_quadratic_features(g, kTrack, state, quad);
+  const double gate = upright_gate(0.1, g.gate_power);
+  EXPECT_DOUBLE_EQ(quad[0], gate);
+  EXPECT_NEAR(quad[1], gate * (0.1 / g.upright_theta_scale) * (0.1 / g.upright_theta_scale), 1e-14);
+  EXPECT_NEAR(quad[2], gate * (0.1 / g.upright_theta_scale) * (1.5 / g.upright_theta_dot_scale),
+              1e-14);
+  EXPECT_NEAR(quad[10], gate * (-0.9 / g.x_dot_max) * (-0.9 / g.x_dot_max), 1e-14);
+  int n = 1;
+  for (int i = 0; i < kUprightFeatures; ++i) {
+    for (int j = i; j < kUprightFeatures; ++j, ++n) {
+      EXPECT_NEAR(quad[n], lin[i] * lin[j] / gate, 1e-12) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(n, kUprightQuadraticFeatures);
+  std::array<double, kUprightQuadraticFeatures + 1> wrong{};
+  EXPECT_THROW(upright_quadratic_features(g, kTrack, state, wrong), std::invalid_argument);
+}
+
+// Even under s -> -s (the symmetry of a held pole's value with the cart at rest), continuous
+// across the wrapped angle's jump at hanging, and vanishing there.
+TEST(CartPoleRbf, UprightQuadraticFeaturesAreEvenAndContinuousAcrossPi) {
+  RbfGrid g;
+  constexpr double kTrack = 2.4;
+  std::array<double, kUprightQuadraticFeatures> a{};
+  std::array<double, kUprightQuadraticFeatures> b{};
+  upright_quadratic_features(g, kTrack, std::array{0.6, -0.9, 0.25, 1.5}, a);
+  upright_quadratic_features(g, kTrack, std::array{-0.6, 0.9, -0.25, -1.5}, b);
+  for (int k = 0; k < kUprightQuadraticFeatures; ++k) EXPECT_DOUBLE_EQ(a[k], b[k]) << k;
+  upright_quadratic_features(g, kTrack, std::array{0.6, -0.9, kPi - 1e-6, 7.0}, a);
+  upright_quadratic_features(g, kTrack, std::array{0.6, -0.9, -kPi + 1e-6, 7.0}, b);
+  for (int k = 0; k < kUprightQuadraticFeatures; ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-12);
+    EXPECT_LT(std::abs(a[k]), 1e-12);
+  }
+}
+
+// What the linear features cannot do: with weights (1, -Q's upper triangle, off-diagonals
+// doubled) a linear read-out is exactly g(theta) (1 - q^T Q q), which for Q positive definite
+// peaks at upright at rest: 1 there and below 1 at every other state.
+TEST(CartPoleRbf, ALinearReadOutOfTheQuadraticFeaturesCanPeakAtUpright) {
+  RbfGrid g;
+  constexpr double kTrack = 2.4;
+  // Q = diag(1, 0.5, 0.25, 0.25) + 0.2 (e0 e1^T + e1 e0^T): positive definite (0.2^2 < 0.5).
+  std::array<std::array<double, kUprightFeatures>, kUprightFeatures> q_mat{};
+  const std::array diag{1.0, 0.5, 0.25, 0.25};
+  for (int i = 0; i < kUprightFeatures; ++i) q_mat[i][i] = diag[i];
+  q_mat[0][1] = q_mat[1][0] = 0.2;
+  std::array<double, kUprightQuadraticFeatures> w{};
+  w[0] = 1.0;
+  int n = 1;
+  for (int i = 0; i < kUprightFeatures; ++i) {
+    for (int j = i; j < kUprightFeatures; ++j) w[n++] = -(i == j ? 1.0 : 2.0) * q_mat[i][j];
+  }
+  auto value = [&](const std::array<double, 4>& s) {
+    std::array<double, kUprightQuadraticFeatures> f{};
+    upright_quadratic_features(g, kTrack, s, f);
+    double v = 0.0;
+    for (int k = 0; k < kUprightQuadraticFeatures; ++k) v += w[k] * f[k];
+    return v;
+  };
+  EXPECT_DOUBLE_EQ(value({0.0, 0.0, 0.0, 0.0}), 1.0);
+  for (const std::array<double, 4> s : {std::array{0.0, 0.0, 0.05, 0.0},
+                                        {0.0, 0.0, -0.05, 0.0},
+                                        {0.0, 0.0, 0.0, 0.3},
+                                        {0.5, -0.4, 0.1, -0.2},
+                                        {-1.0, 0.0, -0.2, 0.6},
+                                        {0.0, 0.0, 1.0, 0.0}}) {
+    const std::array q{s[2] / g.upright_theta_scale, s[3] / g.upright_theta_dot_scale,
+                       s[0] / kTrack, s[1] / g.x_dot_max};
+    double form = 0.0;
+    for (int i = 0; i < kUprightFeatures; ++i) {
+      for (int j = 0; j < kUprightFeatures; ++j) form += q[i] * q_mat[i][j] * q[j];
+    }
+    EXPECT_NEAR(value(s), upright_gate(s[2], g.gate_power) * (1.0 - form), 1e-12);
+    EXPECT_LT(value(s), 1.0);
+  }
+}
+
+TEST(CartPoleRbf, TheUprightQuadraticFeaturesAddElevenInputsAfterTheLinearOnes) {
+  RbfGrid g;
+  const int grid_units = g.x * g.x_dot * g.theta * g.theta_dot;
+  EXPECT_EQ(kUprightQuadraticFeatures, 11);
+  g.upright_quadratic = true;
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightQuadraticFeatures);
+  g.upright_linear = true;
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + kUprightQuadraticFeatures);
 }
 
 }  // namespace

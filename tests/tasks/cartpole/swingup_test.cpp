@@ -229,6 +229,27 @@ TEST(Swingup, GatedObservationIsTheGridCodeThenTheUprightFeatures) {
   for (int k = 0; k < kUprightFeatures; ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
 }
 
+// With the quadratic features as well, the observation is the gated one followed by the
+// quadratic features of the same (wrapped) state.
+TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
+  const TrainConfig gated = preset("cac-swingup-gated");
+  CartPoleTaskParams quad = gated.task;
+  quad.rbf.upright_quadratic = true;
+  CartPoleTask a(quad, kDt);
+  CartPoleTask b(gated.task, kDt);
+  const sim::CartPoleState s{0.3, -0.2, -0.15 - 2 * kPi, 1.5};
+  const auto oa = a.reset_to(s);
+  const auto ob = b.reset_to(s);
+  ASSERT_EQ(oa.size(), ob.size() + kUprightQuadraticFeatures);
+  for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
+  std::array<double, kUprightQuadraticFeatures> f{};
+  upright_quadratic_features(quad.rbf, quad.fail_x, std::array{s.x, s.x_dot, -0.15, s.theta_dot},
+                             f);
+  for (int k = 0; k < kUprightQuadraticFeatures; ++k) {
+    EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
+  }
+}
+
 // The gated code can express the hand catch: with zero weights on the grid units and the catch
 // gains, scaled to the features, on the four upright features, the actor's greedy action is
 // tanh(g(theta) a_catch / a_max) in every state, and it catches the pole from tilted and moving
