@@ -19,7 +19,12 @@ CAP = 2000  # episodes per trial (the sweep's --max-epochs)
 
 
 def first_hold(algo, trial):
-    rows = csv.DictReader(open(RERUNS / algo / trial / "epochs.csv"))
+    """The first held episode of a rerun, after checking that it is the sweep's trial: the
+    same epochs and the same summed steps."""
+    rows = list(csv.DictReader(open(RERUNS / algo / trial["trial"] / "epochs.csv")))
+    steps = sum(int(r["steps"]) for r in rows)
+    if (len(rows), steps) != (int(trial["epochs"]), int(trial["steps"])):
+        sys.exit(f"first_hold.py: the rerun of {algo} trial {trial['trial']} is not the sweep's")
     return next((int(r["epoch"]) for r in rows if r["outcome"] == "success"), None)
 
 
@@ -27,12 +32,15 @@ def main():
     out, sweeps = sys.argv[1], sys.argv[2:]
     table = []
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for sweep, color in zip(sweeps, ["tab:red", "tab:blue", "tab:green", "tab:gray"]):
-        trials = list(csv.DictReader(open(pathlib.Path(sweep) / "trials.csv")))
-        algo = trials[0]["algo"]
+    by_algo = {}
+    for sweep in sweeps:
+        for t in csv.DictReader(open(pathlib.Path(sweep) / "trials.csv")):
+            by_algo.setdefault(t["algo"], []).append(t)
+    colors = ["tab:red", "tab:blue", "tab:green", "tab:orange", "tab:gray"]
+    for (algo, trials), color in zip(by_algo.items(), colors):
         firsts, wins = [], []
         for t in trials:
-            f = first_hold(algo, t["trial"])
+            f = first_hold(algo, t)
             w = int(t["epochs_to_success"]) if t["success"] == "1" else None
             table.append((algo, t["trial"], f, w))
             firsts.append(f)
