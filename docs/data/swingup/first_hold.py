@@ -3,16 +3,14 @@
 the fraction of its trials with a first held episode (the pole within 12 deg over the last 10 s
 of a 20 s episode: the task's success) by episode n, from the reruns of first_hold.sh; dashed,
 the fraction won (three held episodes in a row) by episode n, from the sweep's trials.csv.
-Writes docs/data/swingup/first_hold.csv (one row per trial) and the plot.
+Writes docs/data/swingup/first_hold.csv (one row per trial) and the plot (with gnuplot, as the
+suite's own plots).
 Usage: docs/data/swingup/first_hold.py OUT.png SWEEP_DIR...   (from the worktree root)"""
 import csv
 import pathlib
+import subprocess
 import sys
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import tempfile
 
 RERUNS = pathlib.Path("out/first_hold")
 CAP = 2000  # episodes per trial (the sweep's --max-epochs)
@@ -31,13 +29,14 @@ def first_hold(algo, trial):
 def main():
     out, sweeps = sys.argv[1], sys.argv[2:]
     table = []
-    fig, ax = plt.subplots(figsize=(7, 4.5))
     by_algo = {}
     for sweep in sweeps:
         for t in csv.DictReader(open(pathlib.Path(sweep) / "trials.csv")):
             by_algo.setdefault(t["algo"], []).append(t)
-    colors = ["tab:red", "tab:blue", "tab:green", "tab:orange", "tab:gray"]
-    for (algo, trials), color in zip(by_algo.items(), colors):
+    colors = ["#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#7f7f7f"]
+    tmp = pathlib.Path(tempfile.mkdtemp(prefix="first_hold_"))
+    plots = []
+    for k, ((algo, trials), color) in enumerate(zip(by_algo.items(), colors)):
         firsts, wins = [], []
         for t in trials:
             f = first_hold(algo, t)
@@ -46,20 +45,29 @@ def main():
             firsts.append(f)
             wins.append(w)
         n = len(trials)
-        for values, style, what in ((firsts, "-", "first hold"), (wins, "--", "won")):
+        for values, dash, what in ((firsts, 1, "first hold"), (wins, 2, "won")):
             done = sorted(v for v in values if v is not None)
-            xs = [0] + [v for v in done for _ in (0, 1)] + [CAP]
-            ys = [0] + [y for i in range(len(done)) for y in (i / n, (i + 1) / n)] + [len(done) / n]
-            ax.plot(xs, ys, style, color=color, label=f"{algo}: {what} ({len(done)}/{n})")
-    ax.set_xlim(0, CAP)
-    ax.set_ylim(0, 1)
-    ax.set_xlabel("episode n")
-    ax.set_ylabel("fraction of trials")
-    ax.set_title("swing-up, seeds never tuned on: first held episode and win by episode n")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
-    fig.tight_layout()
-    fig.savefig(out, dpi=100)
+            data = tmp / f"{k}_{dash}.dat"
+            with open(data, "w") as f:  # the fraction done by episode n, as steps
+                f.write("0 0\n")
+                for i, v in enumerate(done):
+                    f.write(f"{v} {i / n}\n{v} {(i + 1) / n}\n")
+                f.write(f"{CAP} {len(done) / n}\n")
+            plots.append(f"'{data}' with lines lw 2 dt {dash} lc rgb '{color}' "
+                         f"title '{algo}: {what} ({len(done)}/{n})'")
+    script = "\n".join([
+        f"set terminal pngcairo size 900,600 font ',10'",
+        f"set output '{out}'",
+        "set title 'swing-up, root seed 2401 (never tuned on): first held episode and win by episode n'",
+        "set xlabel 'episode n'",
+        "set ylabel 'fraction of the 20 trials'",
+        f"set xrange [0:{CAP}]",
+        "set yrange [0:0.5]",
+        "set grid",
+        "set key below maxrows 4",
+        "plot " + ", ".join(plots),
+    ])
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
     with open("docs/data/swingup/first_hold.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["algo", "trial", "first_hold_episode", "won_episode"])
