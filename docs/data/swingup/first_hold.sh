@@ -20,8 +20,9 @@ one() {
   out=$root/$algo/$trial
   nice -n 10 "$bin" train --algo "$algo" --task swingup --dt "$dt" --seed "$seed" \
     --max-epochs 2000 --out "$out" --overwrite --quiet || true
-  got=$(tail -n 1 "$out/epochs.csv" | cut -d, -f1,2)
-  [ "$got" = "$epochs,$steps" ] || echo "first_hold.sh: $algo trial $trial ends at $got, the sweep at $epochs,$steps" >&2
+  got=$(awk -F, 'NR > 1 { n++; s += $2 } END { print n "," s }' "$out/epochs.csv")
+  [ "$got" = "$epochs,$steps" ] ||
+    echo "first_hold.sh: $algo trial $trial ends at $got (episodes,steps), the sweep at $epochs,$steps" >&2
 }
 export -f one
 export bin root
