@@ -7,17 +7,17 @@ set -u
 bin=$1; work=$2; case=$3
 here=$(dirname "$0")
 rm -rf "$work"; mkdir -p "$work"
-interval=0.2  # records 5 times a second: several within each case's second or two
+interval=0.2  # records 5 times a second: 8 or more within each case's 2-4 s of work on an idle machine
 
 case $case in
   # Learners that never learn run to their epoch cap: long enough for a few records.
-  train) cmd=(train --algo pg --max-epochs 3000 --set agent.actor.learning_rate=0 --out "$work/o")
+  train) cmd=(train --algo pg --max-epochs 15000 --set agent.actor.learning_rate=0 --out "$work/o")
          unit=epochs ;;
   sweep) cmd=(sweep --algos pg --dts 0.01 --trials 8 --max-epochs 1500 --threads 2
               --set agent.actor.learning_rate=0 --out "$work/o")
          unit=trials ;;
-  cues)  cmd=(cues --critic both --nets 30 --out "$work/o"); unit=nets ;;
-  render) cmd=(render --policy "$here/../data/cartpole_policy.json" --seconds 60 --fps 20
+  cues)  cmd=(cues --critic both --nets 150 --out "$work/o"); unit=nets ;;
+  render) cmd=(render --policy "$here/../data/cartpole_policy.json" --seconds 200 --fps 20
                --width 64 --height 48 --msaa 0 --out "$work/o")
           unit=frames ;;
   *) echo "unknown case $case"; exit 2 ;;
