@@ -126,6 +126,22 @@ const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann
   return it == file->end() ? nullptr : &*it;
 }
 
+std::string chosen_baseline(const std::vector<tasks::LabelledCell>& cells,
+                            const std::string& requested) {
+  if (requested.empty()) return cells.front().label;
+  if (std::any_of(cells.begin(), cells.end(),
+                  [&](const tasks::LabelledCell& c) { return c.label == requested; })) {
+    return requested;
+  }
+  std::string labels;
+  for (const auto& c : cells) {
+    if (labels.find("'" + c.label + "'") == std::string::npos) {
+      labels += (labels.empty() ? "" : ", ") + std::string("'") + c.label + "'";
+    }
+  }
+  throw UsageError("--baseline: '" + excerpt(requested) + "' is not one of " + labels);
+}
+
 double parse_progress_interval(std::string_view flag, std::string_view text) {
   // A day at most: a longer interval is no log at all, and the clock arithmetic stays in range.
   constexpr double kMaxIntervalS = 86400.0;

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_lock.h"
 
 namespace cac::app {
@@ -62,6 +63,12 @@ const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann
 // The default of --progress-interval [s]: a batch job's log shows a record every half minute,
 // often enough to follow a sweep of hours (and the "at least once a minute").
 inline constexpr double kDefaultProgressIntervalS = 30.0;
+
+// The reference label of a comparison (cac compare, cac summarize): `requested`, which must be
+// one of the cells' labels (else UsageError naming --baseline and the labels), or the first
+// cell's label when empty.
+std::string chosen_baseline(const std::vector<tasks::LabelledCell>& cells,
+                            const std::string& requested);
 
 // Parses --progress-interval: a finite number of seconds > 0; throws UsageError naming the flag.
 double parse_progress_interval(std::string_view flag, std::string_view text);

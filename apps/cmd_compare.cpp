@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_util.h"
 #include "apps/commands.h"
 #include "base/error.h"
 #include "base/excerpt.h"
@@ -63,17 +64,7 @@ void run_compare(const CompareArgs& args) {
       cells.push_back(std::move(c));
     }
   }
-  std::string baseline = args.baseline.empty() ? cells.front().label : args.baseline;
-  if (std::none_of(cells.begin(), cells.end(),
-                   [&](const tasks::LabelledCell& c) { return c.label == baseline; })) {
-    std::string labels;
-    for (const auto& c : cells) {
-      if (labels.find("'" + c.label + "'") == std::string::npos) {
-        labels += (labels.empty() ? "" : ", ") + std::string("'") + c.label + "'";
-      }
-    }
-    throw UsageError("--baseline: '" + excerpt(baseline) + "' is not one of " + labels);
-  }
+  const std::string baseline = chosen_baseline(cells, args.baseline);
   const int cap = sweeps.front().plan.max_epochs;
   std::cout << "Sweeps:";
   for (const auto& d : args.dirs) std::cout << " " << dir_label(d);

@@ -51,17 +51,7 @@ void run_summarize(const SummarizeArgs& args) {
   std::vector<tasks::TrialsInput> inputs;
   for (const auto& f : args.files) inputs.push_back(read_input(f));
   const auto cells = tasks::summarize_trials(inputs, args.max_epochs, seed);
-  const std::string baseline = args.baseline.empty() ? cells.front().label : args.baseline;
-  if (std::none_of(cells.begin(), cells.end(),
-                   [&](const tasks::LabelledCell& c) { return c.label == baseline; })) {
-    std::string labels;
-    for (const auto& c : cells) {
-      if (labels.find("'" + c.label + "'") == std::string::npos) {
-        labels += (labels.empty() ? "" : ", ") + std::string("'") + c.label + "'";
-      }
-    }
-    throw UsageError("--baseline: '" + excerpt(baseline) + "' is not one of " + labels);
-  }
+  const std::string baseline = chosen_baseline(cells, args.baseline);
   std::cout << "Trials:";
   for (const auto& in : inputs) std::cout << " " << in.file;
   std::cout << "\n\n" << tasks::format_intervals_markdown(cells, args.max_epochs);
