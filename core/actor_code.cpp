@@ -1,4 +1,5 @@
-// The actor's local input code: a symmetric Gaussian grid and its odd part.
+// The actor's local input code: a symmetric Gaussian grid and its odd part, or the
+// observation's leading inputs.
 #include "core/actor_code.h"
 
 #include <cmath>
@@ -58,11 +59,24 @@ void ActorCodeParams::validate(std::string_view prefix) const {
     throw UsageError(std::string(prefix) + "range: must be finite and > 0, got " +
                      format_double(range));
   }
+  if (kind == ActorCodeKind::Prefix && inputs < 1) {
+    throw UsageError(std::string(prefix) + "inputs: kind=prefix needs an integer >= 1, got " +
+                     std::to_string(inputs));
+  }
 }
 
-ActorCode::ActorCode(const ActorCodeParams& p, int obs_dim)
-    : kind_(p.kind), rbf_(checked_grid(p, obs_dim)) {
-  const int n = rbf_.units();
+ActorCode::ActorCode(const ActorCodeParams& p, int obs_dim) : kind_(p.kind), obs_dim_(obs_dim) {
+  if (kind_ == ActorCodeKind::Prefix) {
+    p.validate("actor_code.");
+    if (p.inputs > obs_dim) {
+      throw UsageError("actor_code.inputs: " + std::to_string(p.inputs) +
+                       " exceeds the observation's " + std::to_string(obs_dim) + " values");
+    }
+    dim_ = p.inputs;
+    return;
+  }
+  rbf_.emplace(checked_grid(p, obs_dim));
+  const int n = rbf_->units();
   dim_ = kind_ == ActorCodeKind::RbfOdd ? n / 2 : n;
   if (kind_ == ActorCodeKind::RbfOdd) {
     plus_.assign(static_cast<std::size_t>(n), 0.0);
@@ -75,16 +89,27 @@ void ActorCode::encode(std::span<const double> obs, std::span<double> out) const
   if (out.size() != static_cast<std::size_t>(dim_)) {
     throw std::invalid_argument("ActorCode::encode: wrong output size");
   }
+  if (kind_ == ActorCodeKind::Prefix) {
+    if (obs.size() != static_cast<std::size_t>(obs_dim_)) {
+      throw std::invalid_argument("ActorCode::encode: wrong input size");
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!std::isfinite(obs[i]))
+        throw std::invalid_argument("ActorCode::encode: non-finite input");
+      out[i] = obs[i];
+    }
+    return;
+  }
   if (kind_ != ActorCodeKind::RbfOdd) {
-    rbf_.encode(obs, out);
+    rbf_->encode(obs, out);
     return;
   }
   if (obs.size() != negated_.size()) {
     throw std::invalid_argument("ActorCode::encode: wrong input size");
   }
   for (std::size_t d = 0; d < obs.size(); ++d) negated_[d] = -obs[d];
-  rbf_.encode(obs, plus_);
-  rbf_.encode(negated_, minus_);
+  rbf_->encode(obs, plus_);
+  rbf_->encode(negated_, minus_);
   // f_i = b_i(x) - b_i(-x) is odd bit for bit (a - b = -(b - a) in floating point). The grid
   // is symmetric about 0, so b_i(-x) = b_{N-1-i}(x) and f_{N-1-i} = -f_i: the first half of the
   // units carries all of it.

@@ -173,6 +173,14 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
       a.actor_code.kind == core::ActorCodeKind::None) {
     return "agent.actor_code.kind=none: the actor reads the observation";
   }
+  if ((key == "agent.actor_code.centres" || key == "agent.actor_code.range") &&
+      a.actor_code.kind == core::ActorCodeKind::Prefix) {
+    return "agent.actor_code.kind=prefix reads the observation's first agent.actor_code.inputs "
+           "values (no grid)";
+  }
+  if (key == "agent.actor_code.inputs" && a.actor_code.kind != core::ActorCodeKind::Prefix) {
+    return "used by agent.actor_code.kind=prefix only";
+  }
   if (has_prefix(key, "task.rbf.") && cfg.task.observation != Observation::Rbf) {
     return "used by task.observation=rbf only";
   }

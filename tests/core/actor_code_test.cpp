@@ -1,6 +1,6 @@
 // Tests of the actor's input code: the grid's size and layout, the partition of unity of rbf,
-// the exact oddness of rbf-odd and its closed form b(x) - b(-x), an odd policy through it, and
-// refused parameters.
+// the exact oddness of rbf-odd and its closed form b(x) - b(-x), an odd policy through it, the
+// prefix code's exact copy, and refused parameters.
 #include "core/actor_code.h"
 
 #include <array>
@@ -96,6 +96,34 @@ TEST(ActorCode, EveryPolicyThroughTheOddCodeIsOdd) {
   }
 }
 
+ActorCodeParams prefix(int inputs) {
+  ActorCodeParams p;
+  p.kind = ActorCodeKind::Prefix;
+  p.inputs = inputs;
+  return p;
+}
+
+// prefix copies the first `inputs` observation values bit for bit and ignores the rest; the grid
+// parameters play no part (a grid over 771 inputs would be refused).
+TEST(ActorCode, PrefixIsTheObservationsFirstInputsExactly) {
+  Rng rng(3);
+  for (int k : {1, 3, 5}) {
+    const ActorCode c(prefix(k), 5);
+    EXPECT_EQ(c.dim(), k);
+    std::vector<double> x(5), out(static_cast<std::size_t>(k));
+    for (double& v : x) v = rng.uniform(-4.0, 4.0);
+    c.encode(x, out);
+    for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], x[i]) << k << " " << i;
+    x[4] = 1e300;  // a value beyond the prefix changes nothing
+    std::vector<double> again(out.size());
+    if (k < 5) {
+      c.encode(x, again);
+      EXPECT_EQ(again, out);
+    }
+  }
+  EXPECT_EQ(ActorCode(prefix(700), 771).dim(), 700);
+}
+
 void expect_refused(const ActorCodeParams& p, int obs_dim, const std::string& key) {
   try {
     ActorCode c(p, obs_dim);
@@ -110,9 +138,17 @@ TEST(ActorCode, BadParametersAreRefusedNamingTheKey) {
   expect_refused(params(ActorCodeKind::Rbf, 7, 0.0), 2, "actor_code.range");
   expect_refused(params(ActorCodeKind::Rbf, 7, NAN), 2, "actor_code.range");
   expect_refused(params(ActorCodeKind::Rbf, 3, 2.0), 162, "actor_code.centres");  // 3^162 units
+  expect_refused(prefix(0), 4, "actor_code.inputs");
+  expect_refused(prefix(-1), 4, "actor_code.inputs");
+  expect_refused(prefix(5), 4, "actor_code.inputs");
   const ActorCode c(params(ActorCodeKind::Rbf, 3, 2.0), 2);
   std::vector<double> out(3);
   EXPECT_THROW(c.encode(std::array{0.0, 0.0}, out), std::invalid_argument);
+  const ActorCode p(prefix(1), 2);
+  std::vector<double> one(1);
+  EXPECT_THROW(p.encode(std::array{0.0}, one), std::invalid_argument);       // wrong input size
+  EXPECT_THROW(p.encode(std::array{0.0, 0.0}, out), std::invalid_argument);  // wrong output size
+  EXPECT_THROW(p.encode(std::array{std::nan(""), 0.0}, one), std::invalid_argument);
 }
 
 }  // namespace

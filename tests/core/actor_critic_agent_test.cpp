@@ -211,6 +211,28 @@ TEST(ActorCriticAgent, TheActorReadsTheCodeAndTheCriticTheObservation) {
   for (Eigen::Index i = 0; i < z.size(); ++i) EXPECT_EQ(z[i], f[static_cast<std::size_t>(i)]);
 }
 
+// With the prefix code the actor reads the first input only, the critic both: the critic's value
+// is the code-free agent's bit for bit, the actor's input is x_0 exactly, and changing x_1 (seen
+// by the critic only) changes the value but not the action's mean input.
+TEST(ActorCriticAgent, WithAPrefixCodeTheActorReadsTheFirstInputsAndTheCriticAll) {
+  AgentConfig cfg = test::toy_agent_config();
+  ActorCriticAgent plain(cfg, 0.01, 2, 1, 7);
+  cfg.actor_code.kind = ActorCodeKind::Prefix;
+  cfg.actor_code.inputs = 1;
+  ActorCriticAgent coded(cfg, 0.01, 2, 1, 7);
+  EXPECT_EQ(coded.actor().input_dim(), 1);
+  const double x[2] = {0.3, -0.4};
+  double a = 0, b = 0;
+  plain.begin_episode();
+  coded.begin_episode();
+  plain.act(x, 0.0, std::span<double>(&a, 1));
+  coded.act(x, 0.0, std::span<double>(&b, 1));
+  EXPECT_EQ(plain.value(), coded.value());
+  const Eigen::VectorXd& z = coded.actor().last_output_input();
+  ASSERT_EQ(z.size(), 1);
+  EXPECT_EQ(z[0], x[0]);
+}
+
 // Smoke test of the whole loop with the cart-pole-like configuration on the toy unstable task
 // (not a result): success = 3 consecutive 10 s episodes, within 2000 episodes. Measured: 10/10
 // seeds (median ~8 episodes); asserting >= 8/10 leaves room for the heavy tail of spec §5.

@@ -133,6 +133,18 @@ TEST(RunResolver, KeysTheRulesIgnoreAreRefusedNamingTheRule) {
   q.sets = {"agent.tau_c=2"};
   EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.algo=pg has no critic"),
             std::string::npos);
+  q.algo = "cac";
+  q.sets = {"agent.actor_code.inputs=2"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.actor_code.kind=prefix only"),
+            std::string::npos);
+  q.sets = {"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2",
+            "agent.actor_code.centres=5"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.actor_code.kind=prefix reads"),
+            std::string::npos);
+  q.sets = {"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2"};
+  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
+  q.sets = {"agent.actor_code.kind=prefix"};  // no inputs: refused naming the key
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("actor_code.inputs"), std::string::npos);
 }
 
 class ConfigFile : public ::testing::Test {
