@@ -47,6 +47,10 @@ NOISE_MAX_SIGMAS = 12.2
 # Gymnasium's CartPole bounds x and theta: the failing step ends beyond the limit by at most one
 # step's motion, which stays far below the limit itself at any dt the tasks allow.
 FAILURE_LIMIT_MARGIN = 2.0
+# The scaled state q of the upright features (theta, theta_dot, x, x_dot), and the quadratic
+# features over it: the gate g and g q_i q_j for i <= j (tasks/cartpole/cartpole_rbf.h).
+UPRIGHT_STATE = 4
+UPRIGHT_QUADRATIC = 1 + UPRIGHT_STATE * (UPRIGHT_STATE + 1) // 2
 
 
 def observation_bounds(core):
@@ -72,17 +76,28 @@ def observation_bounds(core):
         high = [x_max, inf, 1.0, 1.0, inf]
     elif kind == "rbf":  # normalized grid activations, then the gated upright features
         grid = p["rbf"]
-        n_upright = 4 if grid["upright_linear"] else 0
-        # gate * theta / theta_s with theta wrapped into [-pi, pi] plus noise; gate * x / fail_x
+        n_linear = UPRIGHT_STATE if grid["upright_linear"] else 0
+        n_quadratic = UPRIGHT_QUADRATIC if grid["upright_quadratic"] else 0
+        n_grid = d - n_linear - n_quadratic
+        # q = (theta / theta_s, theta_dot / theta_dot_s, x / fail_x, x_dot / x_dot_max), theta
+        # wrapped into [-pi, pi] plus noise, and the gate g in [0, 1]: |g q_i| <= q_max_i
         up_theta = (np.pi + noise * p["theta_scale"]) / grid["upright_theta_scale"]
         up_x = (FAILURE_LIMIT_MARGIN * p["fail_x"] + noise * p["x_scale"]) / p["fail_x"]
-        high = [1.0] * (d - n_upright) + ([up_theta, inf, up_x, inf] if n_upright else [])
+        q_max = [up_theta, inf, up_x, inf]
+        high = [1.0] * n_grid + (q_max if n_linear else [])
+        low = [0.0] * n_grid + ([-q for q in q_max] if n_linear else [])
+        if n_quadratic:
+            # g in [0, 1]; |g q_i q_j| <= q_max_i q_max_j, and a square is >= 0
+            high.append(1.0)
+            low.append(0.0)
+            for i in range(UPRIGHT_STATE):
+                for j in range(i, UPRIGHT_STATE):
+                    high.append(q_max[i] * q_max[j])
+                    low.append(0.0 if i == j else -q_max[i] * q_max[j])
     else:
         high = [inf] * d
     high = np.array(high, dtype=np.float64)
-    low = -high
-    if kind == "rbf":
-        low[: d - (4 if p["rbf"]["upright_linear"] else 0)] = 0.0
+    low = np.array(low, dtype=np.float64) if kind == "rbf" else -high
     if high.shape != (d,):
         raise AssertionError(f"observation bounds of {high.shape[0]} values for {d} inputs")
     return low, high

@@ -107,3 +107,32 @@ def test_gymnasium_env_checker():
     env = cac.CartPoleEnv()
     assert isinstance(env, gymnasium.Env)
     check_env(env, skip_render_check=True)
+
+
+def test_swingup_upright_quadratic_features_have_their_bounds():
+    """With the gated linear and quadratic upright features on (771 inputs: 756 grid units, 4
+    linear, 11 quadratic) the space builds; the gate is in [0, 1], a square g q_i^2 is >= 0 and
+    bounded by q_max_i^2 (|g q_i| <= q_max_i, the linear feature's bound), a product g q_i q_j by
+    q_max_i q_max_j; every observation along a random run is inside the space."""
+    env = cac.CartPoleEnv(task="swingup", engine="analytic", **{"rbf.upright_linear": True,
+                                                                "rbf.upright_quadratic": True})
+    space = env.observation_space
+    assert space.shape == (771,)
+    low, high = space.low, space.high
+    linear_high = high[756:760]
+    quad_low, quad_high = low[760:], high[760:]
+    assert (quad_low[0], quad_high[0]) == (0.0, 1.0)
+    k = 1
+    for i in range(4):
+        for j in range(i, 4):
+            assert quad_high[k] == linear_high[i] * linear_high[j]
+            assert quad_low[k] == (0.0 if i == j else -quad_high[k])
+            k += 1
+    assert k == 11
+    rng = np.random.default_rng(5)
+    obs, _ = env.reset(seed=2, options={"state": (0.3, -0.5, 0.2, 1.5)})  # near upright
+    for _ in range(300):
+        assert space.contains(obs)
+        obs, _, terminated, truncated, _ = env.step([rng.uniform(-1.0, 1.0)])
+        if terminated or truncated:
+            obs, _ = env.reset()
