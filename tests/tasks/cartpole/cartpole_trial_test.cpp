@@ -297,7 +297,7 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
   for (const auto& name : preset_names()) {
     // The swing-up presets (docs/swingup.md) are continuous-time too.
     const bool continuous = name.find("-ct") != std::string::npos || name.ends_with("-swingup") ||
-                            name.ends_with("-swingup-gated");
+                            name.ends_with("-swingup-gated") || name.ends_with("-swingup-peak");
     EXPECT_EQ(preset(name).agent.actor_time_rule,
               continuous ? core::ActorTimeRule::Continuous : core::ActorTimeRule::PerStep)
         << name;
@@ -305,12 +305,16 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
 }
 
 // The local-code presets (the slow mode) are -ct presets whose actor reads the odd Gaussian
-// code; the critic is untouched (cac-rbf-ct's is cac-ct's), and no other preset uses a code.
+// code; the critic is untouched (cac-rbf-ct's is cac-ct's). The -peak presets (issue 24) give
+// the critic alone the quadratic upright features: the actor reads the prefix before them. No
+// other preset uses a code.
 TEST(CartPoleTrial, LocalCodePresetsGiveOnlyTheActorTheOddCode) {
   for (const auto& name : preset_names()) {
     const bool coded = name.find("-rbf-") != std::string::npos;
-    EXPECT_EQ(preset(name).agent.actor_code.kind,
-              coded ? core::ActorCodeKind::RbfOdd : core::ActorCodeKind::None)
+    const bool peak = name.ends_with("-peak");
+    EXPECT_EQ(preset(name).agent.actor_code.kind, coded  ? core::ActorCodeKind::RbfOdd
+                                                  : peak ? core::ActorCodeKind::Prefix
+                                                         : core::ActorCodeKind::None)
         << name;
   }
   EXPECT_EQ(params_to_json(preset("cac-rbf-ct").agent.critic),

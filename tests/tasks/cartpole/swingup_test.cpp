@@ -250,6 +250,18 @@ TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
   }
 }
 
+// The critic-only value code of cac-boot-swingup-peak: its actor reads exactly the gated
+// observation (the grid and the linear upright features), its critic the quadratic features too.
+TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadraticOnes) {
+  const TrainConfig peak = preset("cac-boot-swingup-peak");
+  const TrainConfig gated = preset("cac-swingup-gated");
+  ASSERT_TRUE(peak.task.rbf.upright_quadratic);
+  const CartPoleTask with(peak.task, kDt);
+  const CartPoleTask without(gated.task, kDt);
+  EXPECT_EQ(peak.agent.actor_code.inputs, without.observation_dim());
+  EXPECT_EQ(with.observation_dim(), without.observation_dim() + kUprightQuadraticFeatures);
+}
+
 // The gated code can express the hand catch: with zero weights on the grid units and the catch
 // gains, scaled to the features, on the four upright features, the actor's greedy action is
 // tanh(g(theta) a_catch / a_max) in every state, and it catches the pole from tilted and moving
