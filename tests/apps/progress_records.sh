@@ -2,22 +2,29 @@
 # With stderr to a file (a batch job's log), a long command prints one progress record per
 # --progress-interval: "cac CMD: DONE/TOTAL UNIT, RATE UNIT/s, ETA ..." (done never going back,
 # total fixed); with --quiet it prints none; a bad interval exits 2 naming the flag.
-# Usage: progress_records.sh CAC_BIN WORK_DIR CASE   (CASE: train | sweep | cues | render)
+# Usage: progress_records.sh CAC_BIN WORK_DIR CASE [SIZE]
+#   CASE: train | sweep | cues | render; SIZE: large (default; an optimized binary) | small (an
+#   -O0 or sanitizer build, about 100x slower)
 set -u
-bin=$1; work=$2; case=$3
+bin=$1; work=$2; case=$3; size=${4:-large}
 here=$(dirname "$0")
 rm -rf "$work"; mkdir -p "$work"
 interval=0.2  # records 5 times a second: 8 or more within each case's 2-4 s of work on an idle machine
+case $size in
+  large) epochs=15000; nets=150; seconds=200 ;;
+  small) epochs=3000; nets=8; seconds=60 ;;
+  *) echo "unknown size $size"; exit 2 ;;
+esac
 
 case $case in
   # Learners that never learn run to their epoch cap: long enough for a few records.
-  train) cmd=(train --algo pg --max-epochs 15000 --set agent.actor.learning_rate=0 --out "$work/o")
+  train) cmd=(train --algo pg --max-epochs $epochs --set agent.actor.learning_rate=0 --out "$work/o")
          unit=epochs ;;
   sweep) cmd=(sweep --algos pg --dts 0.01 --trials 8 --max-epochs 1500 --threads 2
               --set agent.actor.learning_rate=0 --out "$work/o")
          unit=trials ;;
-  cues)  cmd=(cues --critic both --nets 150 --out "$work/o"); unit=nets ;;
-  render) cmd=(render --policy "$here/../data/cartpole_policy.json" --seconds 200 --fps 20
+  cues)  cmd=(cues --critic both --nets $nets --out "$work/o"); unit=nets ;;
+  render) cmd=(render --policy "$here/../data/cartpole_policy.json" --seconds $seconds --fps 20
                --width 64 --height 48 --msaa 0 --out "$work/o")
           unit=frames ;;
   *) echo "unknown case $case"; exit 2 ;;

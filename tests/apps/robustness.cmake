@@ -183,9 +183,17 @@ foreach(c ${interrupt_cases})
                    ${CMAKE_BINARY_DIR}/test_out/interrupts/${c} ${c})
 endforeach()
 
-# Progress records in a batch job's log (stderr not a terminal), --quiet, bad intervals.
+# Progress records in a batch job's log (stderr not a terminal), --quiet, bad intervals. Each
+# case must run long enough for two records: an optimized binary gets the large cases (2-4 s
+# each); an -O0 or sanitizer build, some 100x slower, the small ones (the large cues case took
+# 13 min under ASan).
+if(CAC_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(progress_work small)
+else()
+  set(progress_work large)
+endif()
 foreach(c ${interrupt_cases})
   add_test(NAME cli.progress_records.${c}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/progress_records.sh ${CAC_BIN}
-                   ${CMAKE_BINARY_DIR}/test_out/progress_records/${c} ${c})
+                   ${CMAKE_BINARY_DIR}/test_out/progress_records/${c} ${c} ${progress_work})
 endforeach()
