@@ -1,8 +1,11 @@
-// Steps per second of each cart-pole engine and mode, side by side (items_per_second).
-// Steps go through the CartPoleEngine interface, as the tasks' hot loop calls them.
+// Steps per second of each cart-pole engine and mode, side by side (items_per_second), and what
+// a Bullet world costs to build and hold. Steps go through the CartPoleEngine interface, as the
+// tasks' hot loop calls them.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <memory>
+#include <vector>
 
 #include "sim/analytic_cartpole.h"
 #include "sim/bullet_cartpole.h"
@@ -77,6 +80,27 @@ void BM_BulletReset(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Building and destroying one world: the direct path (the default) and through the dynamics
+// world (world_step; RK4 and the joint motor build the same). Counter bytes_per_world: the heap
+// a held world occupies (mallinfo2's in-use bytes over 256 worlds held at once, per world).
+void BM_BulletBuild(benchmark::State& state) {
+  BulletOptions o;
+  o.world_step = state.range(0) != 0;
+  for (auto _ : state) {
+    BulletCartPole e(CartPoleParams{}, o);
+    benchmark::DoNotOptimize(e.state());
+  }
+  constexpr int kHeld = 256;
+  std::vector<std::unique_ptr<BulletCartPole>> held;
+  held.reserve(kHeld);
+  const std::size_t before = mallinfo2().uordblks;
+  for (int i = 0; i < kHeld; ++i)
+    held.push_back(std::make_unique<BulletCartPole>(CartPoleParams{}, o));
+  const std::size_t after = mallinfo2().uordblks;
+  state.counters["bytes_per_world"] = static_cast<double>(after - before) / kHeld;
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_BulletForce);
 BENCHMARK(BM_BulletForceWorldStep);
 BENCHMARK(BM_BulletForceRK4);
@@ -87,6 +111,7 @@ BENCHMARK_CAPTURE(BM_AnalyticForce, ExplicitEuler, Integrator::ExplicitEuler);
 BENCHMARK_CAPTURE(BM_AnalyticForce, RK4, Integrator::RK4);
 BENCHMARK(BM_AnalyticAccelSemiImplicit);
 BENCHMARK(BM_BulletReset);
+BENCHMARK(BM_BulletBuild)->ArgName("world")->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -11,7 +11,10 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <LinearMath/btAlignedAllocator.h>
 
+#include <cstdlib>
+#include <new>
 #include <string>
 
 #include "base/error.h"
@@ -27,6 +30,7 @@ namespace {
 
 constexpr int kCartLink = 0;
 constexpr int kPoleLink = 1;
+constexpr int kLinks = 2;
 // Bullet clamps joint velocities to 100 (m/s, rad/s) and impulses to 1000 N s by default;
 // a fast-spinning pole would be silently clamped. These values are never reached.
 constexpr double kUncappedVelocity = 1e12;
@@ -43,6 +47,34 @@ constexpr double kColliderHalfExtent = 0.05;  // [m]
 // Motor gain on the velocity error: 1 makes the solver hit the velocity target exactly.
 constexpr double kMotorVelocityGain = 1.0;
 
+// Bullet allocates through btAlignedAlloc, whose default returns null when memory runs out and
+// then writes through it (SIGSEGV). This allocator throws std::bad_alloc instead, so a world
+// that does not fit fails like any C++ allocation (MemoryError in Python). Installed once,
+// before the first world; it frees with free(), as the default does, so blocks from before
+// the switch are freed alike.
+void* throwing_alloc(std::size_t size) {
+  void* p = std::malloc(size);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+void install_throwing_allocator() {
+  static const bool installed = [] {
+    btAlignedAllocSetCustom(throwing_alloc, std::free);
+    return true;
+  }();
+  (void)installed;
+}
+
+// The collision pools a world needs when nothing collides (every collider has group and mask
+// 0): one manifold and one algorithm. Bullet's defaults (4,096 of each) take 7 MB per world and
+// 0.1 ms to clear; a pool that runs dry falls back to the heap, so no result depends on this.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 1;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 1;
+  return info;
+}
+
 }  // namespace
 
 void BulletOptions::validate() const {
@@ -51,21 +83,27 @@ void BulletOptions::validate() const {
   }
 }
 
-// Member order matters: destruction runs in reverse, so the world dies before the pieces it
-// points to, and the colliders before the shape.
-struct BulletCartPole::World {
-  btDefaultCollisionConfiguration collision_config;
+// The dynamics world and its collision machinery: built only for the steps that go through it
+// (world_step, RK4, the joint motor). The direct step needs none of it: the multibody alone.
+struct BulletCartPole::Dynamics {
+  btDefaultCollisionConfiguration collision_config{small_pools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+};
+
+// Member order matters: destruction runs in reverse, so the body and its colliders leave the
+// world (in ~World) before the world dies, and the colliders die before the shape.
+struct BulletCartPole::World {
+  std::unique_ptr<Dynamics> dynamics;  // null on the direct path
   btBoxShape collider_shape{
       btVector3(kColliderHalfExtent, kColliderHalfExtent, kColliderHalfExtent)};
   std::unique_ptr<btMultiBody> body;
-  std::unique_ptr<btMultiBodyLinkCollider> colliders[2];
+  std::unique_ptr<btMultiBodyLinkCollider> colliders[kLinks];
   std::unique_ptr<btMultiBodyJointMotor> motor;
   bool direct = false;  // step the multibody directly, bypassing the world (see BulletOptions)
-  btVector3 link_gravity_force[2];  // [N], what btMultiBodyDynamicsWorld::applyGravity adds
+  btVector3 link_gravity_force[kLinks];  // [N], what btMultiBodyDynamicsWorld::applyGravity adds
   // Scratch space of the articulated-body algorithm, sized on the first step and reused: no
   // allocation per step.
   btAlignedObjectArray<btScalar> scratch_r;
@@ -73,8 +111,12 @@ struct BulletCartPole::World {
   btAlignedObjectArray<btMatrix3x3> scratch_m;
 
   World(const CartPoleParams& p, const BulletOptions& o) {
-    world.setGravity(btVector3(0.0, 0.0, -p.gravity));
-    constexpr int kLinks = 2;
+    direct = !o.world_step && !o.rk4 && o.acceleration != AccelerationMethod::JointMotor;
+    const btVector3 gravity(0.0, 0.0, -p.gravity);
+    if (!direct) {
+      dynamics = std::make_unique<Dynamics>();
+      dynamics->world.setGravity(gravity);
+    }
     body = std::make_unique<btMultiBody>(kLinks, /*mass=*/0.0, btVector3(0.0, 0.0, 0.0),
                                          /*fixedBase=*/true, /*canSleep=*/false);
     const btQuaternion identity(0.0, 0.0, 0.0, 1.0);
@@ -101,37 +143,51 @@ struct BulletCartPole::World {
     body->setMaxAppliedImpulse(kUncappedImpulse);
     body->setCanSleep(false);
     body->useRK4Integration(o.rk4);
-    world.addMultiBody(body.get(), /*group=*/0, /*mask=*/0);
-
-    direct = !o.world_step && !o.rk4 && o.acceleration != AccelerationMethod::JointMotor;
     for (int link = 0; link < kLinks; ++link) {
-      link_gravity_force[link] = world.getGravity() * body->getLinkMass(link);
+      link_gravity_force[link] = gravity * body->getLinkMass(link);
     }
+    if (direct) return;
 
-    if (o.acceleration == AccelerationMethod::JointMotor) {
-      for (int link = 0; link < kLinks; ++link) {
-        auto& c = colliders[link];
-        c = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
-        c->setCollisionShape(&collider_shape);
-        world.addCollisionObject(c.get(), /*group=*/0, /*mask=*/0);
-        body->getLink(link).m_collider = c.get();
-      }
-      motor = std::make_unique<btMultiBodyJointMotor>(body.get(), kCartLink, 0.0, 0.0);
-      world.addMultiBodyConstraint(motor.get());
+    // A failed allocation past this point must not leave the world pointing at freed objects.
+    try {
+      join_world(o);
+    } catch (...) {
+      leave_world();
+      throw;
     }
   }
 
-  ~World() {
+  ~World() { leave_world(); }
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) = delete;
+  World& operator=(World&&) = delete;
+
+  void join_world(const BulletOptions& o) {
+    btMultiBodyDynamicsWorld& world = dynamics->world;
+    world.addMultiBody(body.get(), /*group=*/0, /*mask=*/0);
+    if (o.acceleration != AccelerationMethod::JointMotor) return;
+    for (int link = 0; link < kLinks; ++link) {
+      auto& c = colliders[link];
+      c = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
+      c->setCollisionShape(&collider_shape);
+      world.addCollisionObject(c.get(), /*group=*/0, /*mask=*/0);
+      body->getLink(link).m_collider = c.get();
+    }
+    motor = std::make_unique<btMultiBodyJointMotor>(body.get(), kCartLink, 0.0, 0.0);
+    world.addMultiBodyConstraint(motor.get());
+  }
+
+  // Removes from the world whatever join_world added (removing what was not added is a no-op).
+  void leave_world() {
+    if (!dynamics) return;
+    btMultiBodyDynamicsWorld& world = dynamics->world;
     if (motor) world.removeMultiBodyConstraint(motor.get());
     for (auto& c : colliders) {
       if (c) world.removeCollisionObject(c.get());
     }
     world.removeMultiBody(body.get());
   }
-  World(const World&) = delete;
-  World& operator=(const World&) = delete;
-  World(World&&) = delete;
-  World& operator=(World&&) = delete;
 
   // One physics step of h seconds with the joint torques applied; Bullet clears them after
   // every step, so they are applied every time. stepSimulation(h, 0) takes one step of exactly
@@ -140,7 +196,7 @@ struct BulletCartPole::World {
     body->addJointTorque(kCartLink, cart_force_N);
     body->addJointTorque(kPoleLink, pole_torque_Nm);
     if (!direct) {
-      world.stepSimulation(h, 0, h);
+      dynamics->world.stepSimulation(h, 0, h);
       return;
     }
     // What the world's step does for a lone multibody without contacts or constraints: add
@@ -160,6 +216,7 @@ BulletCartPole::BulletCartPole(const CartPoleParams& params, const BulletOptions
     : params_(params), options_(options) {
   params_.validate();
   options_.validate();
+  install_throwing_allocator();
   world_ = std::make_unique<World>(params_, options_);
   reset(CartPoleState{});
 }
@@ -176,8 +233,8 @@ void BulletCartPole::reset(const CartPoleState& s) {
   b.setJointVel(kPoleLink, s.theta_dot);
   b.clearForcesAndTorques();
   // The sequential-impulse solver draws from an internal random seed: restart it so a run
-  // depends only on its inputs.
-  world_->solver.reset();
+  // depends only on its inputs (the direct path has no solver).
+  if (world_->dynamics) world_->dynamics->solver.reset();
 }
 
 void BulletCartPole::step_force(double force_N, double h_s) {

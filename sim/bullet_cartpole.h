@@ -30,7 +30,8 @@ struct BulletOptions {
   // Step through btMultiBodyDynamicsWorld::stepSimulation rather than calling the multibody's
   // articulated-body algorithm and position update directly. Bit-identical results (tested);
   // the direct path skips the world's collision, island and solver bookkeeping and is ~2x
-  // faster. RK4 and the joint motor always use the world (they need its integrator / solver).
+  // faster, and builds no world at all (the multibody alone, a few KB; BENCHMARKS.md). RK4 and
+  // the joint motor always use the world (they need its integrator / solver).
   bool world_step = false;
 
   // Throws UsageError naming the invalid field.
@@ -57,7 +58,8 @@ class BulletCartPole final : public CartPoleEngine {
   const BulletOptions& options() const { return options_; }
 
  private:
-  struct World;  // the Bullet objects, defined in bullet_cartpole.cpp
+  struct Dynamics;  // the dynamics world, only for steps through it (bullet_cartpole.cpp)
+  struct World;     // the Bullet objects, defined in bullet_cartpole.cpp
   CartPoleParams params_;
   BulletOptions options_;
   std::unique_ptr<World> world_;

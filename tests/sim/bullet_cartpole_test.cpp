@@ -9,6 +9,13 @@
 #include <numbers>
 #include <utility>
 
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <memory>
+#include <new>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "base/error.h"
@@ -189,6 +196,62 @@ TEST(BulletCartPole, RejectsBadOptionsAndRk4Acceleration) {
   rk4.rk4 = true;
   BulletCartPole b(CartPoleParams{}, rk4);
   EXPECT_THROW(b.step_acceleration(1.0, 0.01), UsageError);
+}
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CAC_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CAC_TEST_ASAN 1
+#endif
+
+// The address space this process holds now [bytes] (/proc/self/statm's first field, in pages).
+long long address_space_bytes() {
+  long long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%lld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return pages * 4096;
+}
+
+// Under an address-space limit, building worlds until memory runs out ends in std::bad_alloc
+// (Bullet's allocator returns null by default and Bullet then writes through it: SIGSEGV). In a
+// forked child, since the limit is the process's; exit 0 = bad_alloc caught.
+void build_until_bad_alloc(const BulletOptions& o) {
+  constexpr long long kHeadroom = 64LL << 20U;  // [bytes] beyond what the process holds
+  const rlimit limit{static_cast<rlim_t>(address_space_bytes() + kHeadroom),
+                     static_cast<rlim_t>(address_space_bytes() + kHeadroom)};
+  if (setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(2);
+  std::vector<std::unique_ptr<BulletCartPole>> held;
+  held.reserve(1U << 20U);  // the vector itself does not run out first
+  try {
+    for (int i = 0; i < (1 << 20); ++i) {
+      held.push_back(std::make_unique<BulletCartPole>(CartPoleParams{}, o));
+      held.back()->step_force(1.0, 0.01);  // the first step sizes the scratch space
+    }
+  } catch (const std::bad_alloc&) {
+    std::_Exit(0);
+  }
+  std::_Exit(3);  // 2^20 worlds fit in 64 MB: not a world's size
+}
+
+TEST(BulletCartPole, RunningOutOfMemoryThrowsBadAlloc) {
+#ifdef CAC_TEST_ASAN
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no limit applies";
+#else
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  BulletOptions direct;
+  EXPECT_EXIT(build_until_bad_alloc(direct), testing::ExitedWithCode(0), "");
+  BulletOptions world;
+  world.world_step = true;
+  EXPECT_EXIT(build_until_bad_alloc(world), testing::ExitedWithCode(0), "");
+  BulletOptions motor;
+  motor.acceleration = AccelerationMethod::JointMotor;
+  EXPECT_EXIT(build_until_bad_alloc(motor), testing::ExitedWithCode(0), "");
+#endif
 }
 
 }  // namespace
