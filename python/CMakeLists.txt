@@ -13,7 +13,9 @@ pybind11_add_module(cac_python_core MODULE
   src/rbf_binding.cpp
   src/render_binding.cpp
   src/settings.cpp
+  src/vector_batch.cpp
   src/vector_binding.cpp
+  src/vector_pool.cpp
 )
 set_target_properties(cac_python_core PROPERTIES OUTPUT_NAME _cac LIBRARY_OUTPUT_DIRECTORY
                                                                   ${CAC_PYTHON_DIR})

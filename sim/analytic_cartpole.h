@@ -2,6 +2,8 @@
 // analytic engine that integrates them: the reference the Bullet model is validated against.
 #pragma once
 
+#include <span>
+
 #include "sim/cartpole_engine.h"
 #include "sim/cartpole_types.h"
 
@@ -53,5 +55,20 @@ class AnalyticCartPole final : public CartPoleEngine {
   Integrator integrator_;
   CartPoleState state_{};
 };
+
+// n cart-poles as arrays (a structure of arrays): entry i of each span is cart-pole i's.
+struct CartPoleArrays {
+  std::span<double> x;          // [m]
+  std::span<double> x_dot;      // [m/s]
+  std::span<double> theta;      // [rad]
+  std::span<double> theta_dot;  // [rad/s]
+};
+
+// Advances every cart-pole of `s` by h_s seconds, cart-pole i under input[i] (a force [N] or a
+// cart acceleration [m/s^2], as `actuation` says): one pass with no call per cart-pole, each
+// result bit for bit what AnalyticCartPole(p, integrator).step(actuation, input[i], h_s) gives
+// from the same state. The spans all have input.size() entries.
+void step_analytic(const CartPoleParams& p, Integrator integrator, Actuation actuation, double h_s,
+                   const CartPoleArrays& s, std::span<const double> input);
 
 }  // namespace cac::sim

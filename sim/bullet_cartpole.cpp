@@ -58,11 +58,10 @@ void* throwing_alloc(std::size_t size) {
   return p;
 }
 void install_throwing_allocator() {
-  static const bool installed = [] {
+  [[maybe_unused]] static const bool kInstalled = [] {
     btAlignedAllocSetCustom(throwing_alloc, std::free);
     return true;
   }();
-  (void)installed;
 }
 
 // The collision pools a world needs when nothing collides (every collider has group and mask

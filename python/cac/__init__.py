@@ -9,7 +9,16 @@ input; ``train`` runs one trial as ``cac train`` does; ``TwoCue`` runs the two-c
 ``cac/CartPole-v0`` and the other ids of ``cac.registration.ENVS``. See docs/python.md.
 """
 
-from cac._cac import Agent, RbfCode, __version__, algo_names, has_render, load_agent, task_names
+from cac._cac import (
+    MAX_VECTOR_ENVS,
+    Agent,
+    RbfCode,
+    __version__,
+    algo_names,
+    has_render,
+    load_agent,
+    task_names,
+)
 from cac.env import CartPoleEnv
 from cac.experiments import TwoCue, train
 from cac.loop import run_episode
@@ -22,6 +31,7 @@ if HAVE_GYMNASIUM:
     register_envs()
 
 __all__ = [
+    "MAX_VECTOR_ENVS",
     "Agent",
     "__version__",
     "Box",

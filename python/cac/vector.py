@@ -18,12 +18,18 @@ if HAVE_GYMNASIUM:
 
 class CartPoleVectorEnv(VectorBase):
     """n independent CartPoleEnv's. reset(seed=S) seeds environment i with S + i (Gymnasium's
-    rule), so environment i follows CartPoleEnv(...).reset(seed=S + i) exactly. The step after
-    an environment's episode ended resets it: its action is ignored, it returns the first
-    observation of the next episode with reward 0, terminated and truncated False."""
+    rule), so environment i follows CartPoleEnv(...).reset(seed=S + i) exactly; a seed with
+    S + n - 1 beyond 2**64 - 1 is refused. The step after an environment's episode ended
+    resets it: its action is ignored, it returns the first observation of the next episode
+    with reward 0, terminated and truncated False.
 
-    def __init__(self, n, task="paper2014", dt=None, engine="bullet", **params):
-        self._core = _cac.CartPoleVectorCore(n, task, dt, engine, **params)
+    n: 1 to cac.MAX_VECTOR_ENVS (2**20). threads: threads that step the environments (1 to
+    256; the results are the same for any count). copy: False returns the env's own arrays
+    from reset() and step(), overwritten by the next call (no allocation per call)."""
+
+    def __init__(self, n, task="paper2014", dt=None, engine="bullet", threads=1, copy=True,
+                 **params):
+        self._core = _cac.CartPoleVectorCore(n, task, dt, engine, threads, copy, **params)
         single = _cac.CartPoleCore(task, dt, engine, **params)
         self.num_envs = int(n)
         self.task = task
@@ -72,7 +78,7 @@ class CartPoleVectorEnv(VectorBase):
 
 
 def make_vector_env(num_envs, task="paper2014", dt=None, engine="bullet", max_episode_steps=None,
-                    render_mode=None, **params):
+                    render_mode=None, threads=1, copy=True, **params):
     """The vector_entry_point of the registry (gymnasium.make_vec(id, num_envs=n,
     vectorization_mode="vector_entry_point")): the native CartPoleVectorEnv. make_vec passes the
     id's max_episode_steps, the task's episode length at its default dt: that one leaves the
@@ -84,4 +90,5 @@ def make_vector_env(num_envs, task="paper2014", dt=None, engine="bullet", max_ep
         registered = _cac.CartPoleCore(task, None, engine, **params).success_steps
         if int(max_episode_steps) != registered:
             params["success_steps"] = int(max_episode_steps)
-    return CartPoleVectorEnv(num_envs, task=task, dt=dt, engine=engine, **params)
+    return CartPoleVectorEnv(num_envs, task=task, dt=dt, engine=engine, threads=threads, copy=copy,
+                             **params)

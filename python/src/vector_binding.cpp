@@ -1,9 +1,13 @@
 // cac._cac.CartPoleVectorCore: n cart-poles stepped in one call on numpy arrays with the GIL
 // released, auto-resetting as Gymnasium's vector API does by default (next-step mode: the step
 // after an episode's end resets that environment, ignores its action and returns its first
-// observation with reward 0 and neither flag).
+// observation with reward 0 and neither flag). The analytic engine with the scaled observation
+// steps as arrays (vector_batch.h); every other configuration one EnvCore per environment, on
+// up to `threads` threads (vector_pool.h).
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,6 +21,8 @@
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
+#include "python/src/vector_batch.h"
+#include "python/src/vector_pool.h"
 
 namespace cac::python {
 
@@ -24,38 +30,109 @@ namespace py = pybind11;
 
 namespace {
 
+// The largest vector env (docs/python.md): 2^20 environments. Beyond it the count is refused
+// before anything is allocated; within it a lack of memory raises MemoryError.
+constexpr long long kMaxEnvs = 1LL << 20U;
+constexpr int kMaxThreads = 256;
+// The fewest environments worth a thread's wake-up (some 10-50 us on a loaded machine): a Bullet
+// env-step costs about 0.7 us, one of the analytic arrays about 25 ns.
+constexpr std::size_t kMinChunkEnvCore = 64;
+constexpr std::size_t kMinChunkBatch = 4096;
+
+// An integer in [lo, hi] from Python (bools and non-integers refused): UsageError "WHAT must be
+// ...".
+long long read_count(const py::handle& v, long long lo, long long hi, const std::string& what) {
+  const std::string range =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (PyBool_Check(v.ptr()) || PyIndex_Check(v.ptr()) == 0) {
+    throw UsageError(what + " must be " + range + ", got a " +
+                     py::str(py::type::of(v).attr("__name__")).cast<std::string>());
+  }
+  int overflow = 0;
+  const py::int_ value(py::reinterpret_borrow<py::object>(v));
+  const long long x = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+  if (overflow != 0 || x < lo || x > hi) {
+    const std::string got = overflow > 0   ? "a number beyond 2^63"
+                            : overflow < 0 ? "a number below -2^63"
+                                           : std::to_string(x);
+    throw UsageError(what + " must be " + range + ", got " + got);
+  }
+  return x;
+}
+
+// The arrays a step returns: fresh ones, or the env's own (copy=False).
+struct StepArrays {
+  py::array_t<double> obs;
+  py::array_t<double> rewards;
+  py::array_t<bool> terminated;
+  py::array_t<bool> truncated;
+
+  StepArrays(py::ssize_t n, py::ssize_t dim)
+      : obs({n, dim}), rewards(n), terminated(n), truncated(n) {}
+  StepOutputs outputs() {
+    return {obs.mutable_data(), rewards.mutable_data(), terminated.mutable_data(),
+            truncated.mutable_data()};
+  }
+};
+
 class VectorCore {
  public:
-  VectorCore(int n, const tasks::CartPoleTaskParams& params, double dt) {
-    if (n < 1)
-      throw UsageError("n: the number of environments must be >= 1, got " + std::to_string(n));
-    envs_.reserve(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) envs_.emplace_back(params, dt);
-    dim_ = envs_.front().task().observation_dim();
+  VectorCore(std::size_t n, const tasks::CartPoleTaskParams& params, double dt, int threads,
+             bool copy)
+      : copy_(copy) {
+    if (AnalyticBatch::supports(params)) {
+      batch_.emplace(n, params, dt);
+      dim_ = batch_->observation_dim();
+    } else {
+      envs_.reserve(n);
+      for (std::size_t i = 0; i < n; ++i) envs_.emplace_back(params, dt);
+      dim_ = envs_.front().task().observation_dim();
+    }
+    n_ = n;
+    actions_.resize(n);
+    if (!copy_) buffers_.emplace(ssize(), dim_);
+    pool_ = std::make_unique<ChunkPool>(threads);
   }
 
-  int size() const { return static_cast<int>(envs_.size()); }
+  py::ssize_t ssize() const { return static_cast<py::ssize_t>(n_); }
   int observation_dim() const { return dim_; }
+  int threads() const { return pool_->threads(); }
+  bool batched() const { return batch_.has_value(); }
 
   // seed None: every environment's next episode; an int S: environment i restarts from root
-  // seed S + i (Gymnasium's rule); a sequence: one seed (or None) per environment.
+  // seed S + i (Gymnasium's rule; S + n - 1 must not pass 2^64 - 1, so no two collide); a
+  // sequence: one seed (or None) per environment.
   py::array_t<double> reset(const py::object& seed) {
-    std::vector<std::optional<std::uint64_t>> seeds(envs_.size());
+    std::vector<std::optional<std::uint64_t>> seeds(n_);
     if (!seed.is_none() && py::isinstance<py::sequence>(seed) && !py::isinstance<py::str>(seed)) {
       const auto list = seed.cast<py::sequence>();
-      if (list.size() != envs_.size()) {
-        throw UsageError("seed: expected " + std::to_string(envs_.size()) + " seeds, got " +
+      if (list.size() != n_) {
+        throw UsageError("seed: expected " + std::to_string(n_) + " seeds, got " +
                          std::to_string(list.size()));
       }
-      for (std::size_t i = 0; i < envs_.size(); ++i) seeds[i] = read_seed(list[i]);
+      for (std::size_t i = 0; i < n_; ++i) seeds[i] = read_seed(list[i]);
     } else if (const auto s = read_seed(seed)) {
-      for (std::size_t i = 0; i < envs_.size(); ++i) seeds[i] = *s + i;
+      const std::uint64_t last = n_ - 1;
+      if (*s > std::numeric_limits<std::uint64_t>::max() - last) {
+        throw UsageError(
+            "seed: environment i is reset with seed S + i, and S + " + std::to_string(last) +
+            " passes 2^64 - 1 for S = " + std::to_string(*s) +
+            ": give S <= " + std::to_string(std::numeric_limits<std::uint64_t>::max() - last));
+      }
+      for (std::size_t i = 0; i < n_; ++i) seeds[i] = *s + i;
     }
-    py::array_t<double> obs({size(), dim_});
+    py::array_t<double> fresh;
+    if (copy_) fresh = py::array_t<double>({ssize(), static_cast<py::ssize_t>(dim_)});
+    py::array_t<double>& obs = copy_ ? fresh : buffers_->obs;
     double* o = obs.mutable_data();
-    for (std::size_t i = 0; i < envs_.size(); ++i) {
-      const auto first = envs_[i].reset(seeds[i], std::nullopt);
-      std::memcpy(o + i * dim_, first.data(), first.size() * sizeof(double));
+    const auto dim = static_cast<std::size_t>(dim_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (batch_) {
+        batch_->reset(i, seeds[i], o + i * dim);
+      } else {
+        const auto first = envs_[i].reset(seeds[i], std::nullopt);
+        std::memcpy(o + i * dim, first.data(), first.size() * sizeof(double));
+      }
     }
     was_reset_ = true;
     return obs;
@@ -63,50 +140,61 @@ class VectorCore {
 
   py::tuple step(const py::handle& actions) {
     if (!was_reset_) throw std::logic_error("step() before reset(): call reset() first");
-    std::vector<double>& a = actions_;
-    a.resize(envs_.size());
-    read_numbers(actions, a, "actions");
-    py::array_t<double> obs({size(), dim_});
-    py::array_t<double> rewards(size());
-    py::array_t<bool> terminated(size());
-    py::array_t<bool> truncated(size());
-    double* o = obs.mutable_data();
-    double* r = rewards.mutable_data();
-    bool* term = terminated.mutable_data();
-    bool* trunc = truncated.mutable_data();
+    read_numbers(actions, actions_, "actions");  // all finite, or nothing moves
+    std::optional<StepArrays> fresh;
+    if (copy_) fresh.emplace(ssize(), dim_);
+    StepArrays& arrays = copy_ ? *fresh : *buffers_;
+    const StepOutputs out = arrays.outputs();
+    const double* a = actions_.data();
     {
       const py::gil_scoped_release release;
-      for (std::size_t i = 0; i < envs_.size(); ++i) {
-        EnvCore& env = envs_[i];
-        std::span<const double> x;
-        if (env.done()) {  // ended at the previous step: this step is its reset
-          x = env.reset(std::nullopt, std::nullopt);
-          r[i] = 0.0;
-          term[i] = false;
-          trunc[i] = false;
-        } else {
-          const tasks::StepResult s = env.step(a[i]);
-          x = s.observation;
-          r[i] = s.reward;
-          term[i] = s.terminated;
-          trunc[i] = s.truncated;
-        }
-        std::memcpy(o + i * dim_, x.data(), x.size() * sizeof(double));
+      if (batch_) {
+        pool_->run(n_, kMinChunkBatch,
+                   [this, a, &out](std::size_t b, std::size_t e) { batch_->step(b, e, a, out); });
+      } else {
+        pool_->run(n_, kMinChunkEnvCore,
+                   [this, a, &out](std::size_t b, std::size_t e) { step_envs(b, e, a, out); });
       }
     }
-    return py::make_tuple(obs, rewards, terminated, truncated, py::dict());
+    return py::make_tuple(arrays.obs, arrays.rewards, arrays.terminated, arrays.truncated,
+                          py::dict());
   }
 
   std::vector<int> episodes() const {
-    std::vector<int> out;
-    out.reserve(envs_.size());
-    for (const auto& e : envs_) out.push_back(e.episode());
+    std::vector<int> out(n_);
+    for (std::size_t i = 0; i < n_; ++i) out[i] = batch_ ? batch_->episode(i) : envs_[i].episode();
     return out;
   }
 
  private:
-  std::vector<EnvCore> envs_;
+  void step_envs(std::size_t begin, std::size_t end, const double* a, const StepOutputs& out) {
+    const auto dim = static_cast<std::size_t>(dim_);
+    for (std::size_t i = begin; i < end; ++i) {
+      EnvCore& env = envs_[i];
+      std::span<const double> x;
+      if (env.done()) {  // ended at the previous step: this step is its reset
+        x = env.reset(std::nullopt, std::nullopt);
+        out.rewards[i] = 0.0;
+        out.terminated[i] = false;
+        out.truncated[i] = false;
+      } else {
+        const tasks::StepResult s = env.step(a[i]);
+        x = s.observation;
+        out.rewards[i] = s.reward;
+        out.terminated[i] = s.terminated;
+        out.truncated[i] = s.truncated;
+      }
+      std::memcpy(out.obs + i * dim, x.data(), x.size() * sizeof(double));
+    }
+  }
+
+  std::size_t n_ = 0;
+  bool copy_ = true;
+  std::optional<AnalyticBatch> batch_;  // the analytic engine's arrays, or
+  std::vector<EnvCore> envs_;           // one environment each
+  std::optional<StepArrays> buffers_;   // what step() and reset() return with copy=False
   std::vector<double> actions_;
+  std::unique_ptr<ChunkPool> pool_;
   int dim_ = 0;
   bool was_reset_ = false;
 };
@@ -115,17 +203,26 @@ class VectorCore {
 
 void bind_vector(py::module_& m) {
   py::class_<VectorCore>(m, "CartPoleVectorCore", "n cart-pole tasks stepped in one call")
-      .def(py::init([](int n, const std::string& task, const py::object& dt,
-                       const std::string& engine, const py::kwargs& params) {
-             return VectorCore(n, task_params(task, engine, params), task_dt(task, dt));
+      .def(py::init([](const py::handle& n, const std::string& task, const py::object& dt,
+                       const std::string& engine, const py::handle& threads, bool copy,
+                       const py::kwargs& params) {
+             const auto count = static_cast<std::size_t>(
+                 read_count(n, 1, kMaxEnvs, "n: the number of environments"));
+             const auto t =
+                 static_cast<int>(read_count(threads, 1, kMaxThreads, "threads: the thread count"));
+             return std::make_unique<VectorCore>(count, task_params(task, engine, params),
+                                                 task_dt(task, dt), t, copy);
            }),
            py::arg("n"), py::arg("task") = "paper2014", py::arg("dt") = py::none(),
-           py::arg("engine") = "bullet")
+           py::arg("engine") = "bullet", py::arg("threads") = 1, py::arg("copy") = true)
       .def("reset", &VectorCore::reset, py::arg("seed") = py::none())
       .def("step", &VectorCore::step, py::arg("actions"))
-      .def_property_readonly("num_envs", &VectorCore::size)
+      .def_property_readonly("num_envs", &VectorCore::ssize)
       .def_property_readonly("observation_dim", &VectorCore::observation_dim)
+      .def_property_readonly("threads", &VectorCore::threads)
+      .def_property_readonly("batched", &VectorCore::batched)
       .def_property_readonly("episodes", &VectorCore::episodes);
+  m.attr("MAX_VECTOR_ENVS") = kMaxEnvs;
 }
 
 }  // namespace cac::python

@@ -1,4 +1,11 @@
-"""cac.CartPoleVectorEnv against n single environments, with Gymnasium's next-step auto-reset."""
+"""cac.CartPoleVectorEnv against n single environments, with Gymnasium's next-step auto-reset:
+bit for bit on both engines and both of its paths (the analytic engine's arrays, one task per
+environment otherwise), at any thread count; its limits (counts, seeds, memory)."""
+
+import os
+import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -8,20 +15,22 @@ import cac
 N = 5
 
 
-def test_vector_env_equals_n_single_envs_through_resets():
-    vec = cac.CartPoleVectorEnv(N)
-    singles = [cac.CartPoleEnv() for _ in range(N)]
-    obs, info = vec.reset(seed=20)
-    assert obs.shape == (N, 2) and obs.dtype == np.float64 and isinstance(info, dict)
-    expect = np.array([e.reset(seed=20 + i)[0] for i, e in enumerate(singles)])
-    np.testing.assert_array_equal(obs, expect)
-    rng = np.random.default_rng(0)
-    ended = np.zeros(N, dtype=bool)
+def compare_with_singles(n, steps, seed=20, **kwargs):
+    """Steps a vector env and n single envs under the same random actions; every observation,
+    reward and flag must be equal. Returns the number of auto-resets seen."""
+    threads = kwargs.pop("threads", 1)
+    vec = cac.CartPoleVectorEnv(n, threads=threads, **kwargs)
+    singles = [cac.CartPoleEnv(**kwargs) for _ in range(n)]
+    obs, info = vec.reset(seed=seed)
+    assert obs.shape == (n, singles[0].observation_space.shape[0]) and isinstance(info, dict)
+    np.testing.assert_array_equal(obs, [e.reset(seed=seed + i)[0] for i, e in enumerate(singles)])
+    rng = np.random.default_rng(seed)
+    ended = np.zeros(n, dtype=bool)
     resets = 0
-    for _ in range(400):
-        actions = rng.uniform(-1, 1, size=(N, 1))
+    for _ in range(steps):
+        actions = rng.uniform(-1.5, 1.5, size=(n, 1))  # beyond +-1 too: clamped alike
         obs, rewards, terminated, truncated, _ = vec.step(actions)
-        assert rewards.shape == (N,) and terminated.dtype == np.bool_ and truncated.shape == (N,)
+        assert rewards.shape == (n,) and terminated.dtype == np.bool_ and truncated.shape == (n,)
         for i, env in enumerate(singles):
             if ended[i]:  # next-step auto-reset: the action is ignored, the episode restarts
                 o, r, te, tr = env.reset()[0], 0.0, False, False
@@ -31,8 +40,69 @@ def test_vector_env_equals_n_single_envs_through_resets():
             np.testing.assert_array_equal(obs[i], o)
             assert (rewards[i], terminated[i], truncated[i]) == (r, te, tr)
         ended = terminated | truncated
-    assert resets > 0  # random pushes fail within 400 steps: the auto-reset was exercised
     np.testing.assert_array_equal(vec.episodes, [e.episode for e in singles])
+    return resets
+
+
+def test_vector_env_equals_n_single_envs_through_resets():
+    assert compare_with_singles(N, 400) > 0  # random pushes fail: the auto-reset was exercised
+
+
+# The analytic engine with the scaled observation steps as arrays; every rule of the task must
+# come out as the single env's, bit for bit: integrators, actuations, substeps, friction, noise,
+# both tracks, the cos-theta reward, the free joint, time-outs.
+BATCHED = [
+    {},
+    {"integrator": "euler", "actuation": "force", "fail_theta_deg": 12.0, "track": "absolute",
+     "obs_noise_std": 0.0, "observe_cart": True},
+    {"integrator": "rk4", "observe_cart": True, "obs_noise_std": 0.05, "substeps": 3},
+    {"actuation": "force", "physics.cart_friction": 0.3, "physics.pole_friction": 0.01,
+     "success_s": 0.3, "reward_step": 0.5, "reward_fail": -3.0},
+    {"task": "swingup", "observation": "scaled", "observe_cart": True},
+    {"task": "long", "success_s": 0.5, "dt": 0.02},
+]
+
+
+@pytest.mark.parametrize("kwargs", BATCHED)
+def test_analytic_arrays_equal_single_envs(kwargs):
+    kwargs = dict(kwargs, engine="analytic")
+    assert cac.CartPoleVectorEnv(2, **kwargs)._core.batched
+    compare_with_singles(7, 250, **kwargs)
+
+
+# Every other configuration steps one task per environment.
+PER_ENV = [
+    {"engine": "bullet", "integrator": "rk4", "actuation": "force", "observe_cart": True},
+    {"engine": "bullet", "observation": "trig", "substeps": 2},
+    {"engine": "analytic", "observation": "boxes", "actuation": "force"},
+    {"engine": "analytic", "task": "swingup", "observation": "rbf"},
+]
+
+
+@pytest.mark.parametrize("kwargs", PER_ENV)
+def test_per_environment_path_equals_single_envs(kwargs):
+    assert not cac.CartPoleVectorEnv(2, **kwargs)._core.batched
+    compare_with_singles(4, 150, **kwargs)
+
+
+def run_vector(n, steps, threads, seed=3, **kwargs):
+    """All outputs of `steps` steps of a vector env, concatenated."""
+    vec = cac.CartPoleVectorEnv(n, threads=threads, **kwargs)
+    out = [vec.reset(seed=seed)[0].copy()]
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        obs, rewards, terminated, truncated, _ = vec.step(rng.uniform(-1, 1, size=n))
+        out += [obs.copy(), rewards.copy(), terminated.copy(), truncated.copy()]
+    return out, vec
+
+
+@pytest.mark.parametrize("engine,n", [("bullet", 300), ("analytic", 9000)])
+def test_results_do_not_depend_on_the_thread_count(engine, n):
+    one, _ = run_vector(n, 60, threads=1, engine=engine)
+    many, vec = run_vector(n, 60, threads=3, engine=engine)
+    assert vec._core.threads == 3
+    for a, b in zip(one, many):
+        np.testing.assert_array_equal(a, b)
 
 
 def test_vector_env_takes_n_seeds_and_rejects_bad_shapes():
@@ -48,3 +118,110 @@ def test_vector_env_takes_n_seeds_and_rejects_bad_shapes():
         vec.reset(seed=[1, 2])
     assert vec.observation_space.shape == (3, 2) and vec.action_space.shape == (3, 1)
     assert vec.single_observation_space.shape == (2,)
+
+
+@pytest.mark.parametrize("engine", ["bullet", "analytic"])
+def test_seeds_never_wrap(engine):
+    """Env i is reset with S + i; an S whose last env would pass 2^64 - 1 is refused, naming S,
+    instead of wrapping onto env 0's seed."""
+    n = 4
+    vec = cac.CartPoleVectorEnv(n, engine=engine)
+    top = 2**64 - 1
+    obs, _ = vec.reset(seed=top - (n - 1))  # the last env gets 2^64 - 1 itself
+    single = cac.CartPoleEnv(engine=engine)
+    np.testing.assert_array_equal(obs[n - 1], single.reset(seed=top)[0])
+    for bad in (top - (n - 2), top):
+        with pytest.raises(ValueError, match=f"seed: .*S = {bad}: give S <= {top - (n - 1)}"):
+            vec.reset(seed=bad)
+    for bad in (-1, 2**64, 1.5, True):
+        with pytest.raises(ValueError, match="seed"):
+            vec.reset(seed=bad)
+    np.testing.assert_array_equal(vec.reset(seed=[top] * n)[0][0], obs[n - 1])  # a list: as given
+
+
+@pytest.mark.parametrize("n", [0, -1, cac.MAX_VECTOR_ENVS + 1, 10**30, -(10**30), True, 2.0, "3"])
+def test_counts_beyond_the_range_are_refused_up_front(n):
+    expected = r"^n: the number of environments must be an integer in \[1, 1048576\], got"
+    with pytest.raises(ValueError, match=expected):
+        cac.CartPoleVectorEnv(n)
+
+
+@pytest.mark.parametrize("threads", [0, 257, True, 1.0])
+def test_thread_counts_beyond_the_range_are_refused(threads):
+    expected = r"^threads: the thread count must be an integer in \[1, 256\]"
+    with pytest.raises(ValueError, match=expected):
+        cac.CartPoleVectorEnv(2, threads=threads)
+
+
+@pytest.mark.parametrize("engine", ["bullet", "analytic"])
+def test_copy_false_returns_the_envs_own_buffers(engine):
+    own = cac.CartPoleVectorEnv(3, engine=engine, copy=False)
+    fresh = cac.CartPoleVectorEnv(3, engine=engine)
+    first, _ = own.reset(seed=5)
+    kept = first.copy()
+    np.testing.assert_array_equal(kept, fresh.reset(seed=5)[0])
+    a = own.step(np.full(3, 0.5))
+    b = fresh.step(np.full(3, 0.5))
+    assert a[0] is first  # the same array, overwritten
+    for x, y in zip(a[:4], b[:4]):
+        np.testing.assert_array_equal(x, y)
+    c = own.step(np.full(3, -0.5))
+    assert all(x is y for x, y in zip(a[:4], c[:4]))
+    d = fresh.step(np.full(3, -0.5))
+    assert all(x is not y for x, y in zip(b[:4], d[:4]))
+
+
+@pytest.mark.parametrize("engine", ["bullet", "analytic"])
+def test_a_bad_action_moves_nothing(engine):
+    vec = cac.CartPoleVectorEnv(3, engine=engine)
+    twin = cac.CartPoleVectorEnv(3, engine=engine)
+    vec.reset(seed=2)
+    twin.reset(seed=2)
+    with pytest.raises(ValueError, match="actions: nan is not a finite number"):
+        vec.step(np.array([0.1, np.nan, 0.2]))
+    for x, y in zip(vec.step(np.full(3, 0.3))[:4], twin.step(np.full(3, 0.3))[:4]):
+        np.testing.assert_array_equal(x, y)
+
+
+@pytest.mark.parametrize("engine", ["bullet", "analytic"])
+def test_a_state_that_stops_being_finite_raises(engine):
+    # 1e308 m/s^2 prescribed on a 2 cm pole: its angular acceleration, 75 times that, overflows
+    short = {"physics.pole_half_length": 0.01}
+    vec = cac.CartPoleVectorEnv(2, engine=engine, a_max=1e308, **short)
+    vec.reset(seed=1)
+    with pytest.raises(RuntimeError, match="non-finite cart-pole state at step"):
+        for _ in range(3):
+            vec.step(np.ones(2))
+
+
+def run_limited(code, limit=2**31):
+    """Runs `code` in a fresh interpreter under an address-space limit (prlimit --as)."""
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    prefix = ["prlimit", f"--as={limit}"] if os.path.exists("/usr/bin/prlimit") else []
+    script = textwrap.dedent(code)
+    if not prefix:
+        limits = f"import resource\nresource.setrlimit(resource.RLIMIT_AS, ({limit}, {limit}))\n"
+        script = limits + script
+    return subprocess.run(prefix + [sys.executable, "-c", script], env=env, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_4096_bullet_envs_step_within_2_gib_and_too_many_raise_memory_error():
+    """4,096 Bullet cart-poles fit in 2 GiB of address space with room to spare; 2^20 of them
+    (the largest count accepted) do not, and say so with MemoryError, never a signal."""
+    r = run_limited("""
+        import numpy as np, cac
+        vec = cac.CartPoleVectorEnv(4096)
+        vec.reset(seed=1)
+        for _ in range(20):
+            vec.step(np.zeros(4096))
+        print("stepped")
+        rbf = {"task": "swingup", "observation": "rbf"}
+        for engine, extra in (("bullet", {}), ("analytic", rbf)):
+            try:
+                cac.CartPoleVectorEnv(cac.MAX_VECTOR_ENVS, engine=engine, **extra)
+            except MemoryError:
+                print("MemoryError", engine)
+    """)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["stepped", "MemoryError", "bullet", "MemoryError", "analytic"]

@@ -3,11 +3,14 @@
 #include "sim/analytic_cartpole.h"
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "base/error.h"
+#include "base/rng.h"
 
 namespace cac::sim {
 namespace {
@@ -172,6 +175,48 @@ TEST(AnalyticCartPole, RejectsInvalidParams) {
   CartPoleParams p;
   p.pole_mass = -1.0;
   EXPECT_THROW(AnalyticCartPole(p, Integrator::RK4), UsageError);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// step_analytic over arrays against one AnalyticCartPole per entry: every integrator and
+// actuation, with friction, substeps of different inputs, states far from upright and full
+// turns; every value bit for bit.
+TEST(StepAnalytic, EqualsTheScalarEngineBitForBit) {
+  CartPoleParams p;
+  p.cart_friction = 0.1;
+  p.pole_friction = 0.02;
+  constexpr std::size_t kN = 37;
+  for (const auto integrator :
+       {Integrator::SemiImplicitEuler, Integrator::ExplicitEuler, Integrator::RK4}) {
+    for (const auto actuation : {Actuation::Force, Actuation::Acceleration}) {
+      Rng rng(11);
+      std::vector<double> x(kN), x_dot(kN), theta(kN), theta_dot(kN), input(kN);
+      std::vector<AnalyticCartPole> scalar;
+      for (std::size_t i = 0; i < kN; ++i) {
+        const CartPoleState s{rng.uniform(-2, 2), rng.uniform(-3, 3), rng.uniform(-20, 20),
+                              rng.uniform(-10, 10)};
+        x[i] = s.x;
+        x_dot[i] = s.x_dot;
+        theta[i] = s.theta;
+        theta_dot[i] = s.theta_dot;
+        scalar.emplace_back(p, integrator);
+        scalar.back().reset(s);
+      }
+      const CartPoleArrays arrays{x, x_dot, theta, theta_dot};
+      for (int step = 0; step < 200; ++step) {
+        for (double& u : input) u = rng.uniform(-15, 15);
+        step_analytic(p, integrator, actuation, 0.01, arrays, input);
+        for (std::size_t i = 0; i < kN; ++i) {
+          scalar[i].step(actuation, input[i], 0.01);
+          const CartPoleState s = scalar[i].state();
+          ASSERT_TRUE(same_bits(x[i], s.x) && same_bits(x_dot[i], s.x_dot) &&
+                      same_bits(theta[i], s.theta) && same_bits(theta_dot[i], s.theta_dot))
+              << "entry " << i << " step " << step;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
