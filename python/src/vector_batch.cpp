@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -38,12 +39,13 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
   success_steps_ = probe.success_steps();
   dim_ = probe.observation_dim();
   for (auto* v : {&x_, &x_dot_, &theta_, &theta_dot_, &start_x_, &input_}) v->assign(n, 0.0);
-  steps_.assign(n, 0);
+  restart_.assign(n, 0.0);
+  steps_.assign(n, 0.0);
+  ended_.assign(n, 2.0);  // as if every episode had ended: the first step restarts
   rng_.assign(n, Rng());
   root_.assign(n, 0);
   episode_.assign(n, 0);
   seeded_.assign(n, 0);
-  done_.assign(n, 1);
 }
 
 double AnalyticBatch::origin(std::size_t i) const {
@@ -60,9 +62,11 @@ void AnalyticBatch::observe(std::size_t i, double* obs) {
   }
   obs[k++] = theta_[i] / p.theta_scale;
   obs[k++] = theta_dot_[i] / p.theta_dot_scale;
-  if (p.obs_noise_std > 0.0) {
-    for (int j = 0; j < dim_; ++j) obs[j] += p.obs_noise_std * rng_[i].normal();
-  }
+  if (p.obs_noise_std > 0.0) add_noise(i, obs);
+}
+
+void AnalyticBatch::add_noise(std::size_t i, double* obs) {
+  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * rng_[i].normal();
 }
 
 // EnvCore::reset, then CartPoleTask::reset and reset_to.
@@ -76,7 +80,7 @@ void AnalyticBatch::reset(std::size_t i, std::optional<std::uint64_t> seed, doub
     seeded_[i] = 1;
   }
   ++episode_[i];
-  done_[i] = 0;
+  ended_[i] = 0.0;
   Rng& rng = rng_[i];
   rng.reseed(tasks::epoch_seed(root_[i], episode_[i]));
   const auto& p = params_;
@@ -87,17 +91,79 @@ void AnalyticBatch::reset(std::size_t i, std::optional<std::uint64_t> seed, doub
   x_dot_[i] = rng.uniform(-p.init_x_dot, p.init_x_dot);
   theta_dot_[i] = rng.uniform(-p.init_theta_dot, p.init_theta_dot);
   start_x_[i] = x_[i];
-  steps_[i] = 0;
+  steps_[i] = 0.0;
   observe(i, obs);
 }
+
+namespace {
+
+// What the rules pass needs of the task, by value (nothing for the compiler to reload).
+struct Rules {
+  double fail_theta_rad;  // +inf with a free joint: no angle failure
+  double fail_x;
+  double success_steps;
+  double reward_fail;
+  double reward_step;
+  double x_scale;
+  double x_dot_scale;
+  double theta_scale;
+  double theta_dot_scale;
+};
+
+// CartPoleTask::step's rules after the physics, for every environment of [0, m) as if none
+// restarted (the caller then replaces those that do): the step count, failure, time-out (ended
+// 1 and 2), the constant reward and the observation without noise. Only doubles, no call and no
+// branch, restrict pointers: the compiler vectorizes it (counts are whole numbers far below
+// 2^53, exact in a double). Returns false if a state that moved (restart 0) is not finite.
+template <bool kObserveCart, bool kRelative>
+bool rules_pass(const Rules r, std::size_t m, const double* __restrict x,
+                const double* __restrict x_dot, const double* __restrict theta,
+                const double* __restrict theta_dot, const double* __restrict start_x,
+                const double* __restrict restart, double* __restrict steps,
+                double* __restrict ended, double* __restrict obs, double* __restrict rewards) {
+  constexpr std::size_t kDim = kObserveCart ? 4 : 2;
+  double not_finite = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double count = steps[i] + 1.0;
+    steps[i] = count;
+    // NaN exactly when one of the four is infinite or NaN.
+    const double probe = x[i] * 0.0 + x_dot[i] * 0.0 + theta[i] * 0.0 + theta_dot[i] * 0.0;
+    not_finite += restart[i] == 0.0 && probe != probe ? 1.0 : 0.0;
+    const double origin = kRelative ? start_x[i] : 0.0;
+    const bool failed = std::abs(theta[i]) > r.fail_theta_rad || std::abs(x[i] - origin) > r.fail_x;
+    const bool timed_out = !failed && count >= r.success_steps;
+    rewards[i] = failed ? r.reward_fail : r.reward_step;
+    ended[i] = failed ? 1.0 : (timed_out ? 2.0 : 0.0);
+    double* o = obs + i * kDim;
+    if constexpr (kObserveCart) {
+      o[0] = (x[i] - origin) / r.x_scale;
+      o[1] = x_dot[i] / r.x_dot_scale;
+    }
+    o[kDim - 2] = theta[i] / r.theta_scale;
+    o[kDim - 1] = theta_dot[i] / r.theta_dot_scale;
+  }
+  return not_finite == 0.0;
+}
+
+using RulesPass = bool (*)(Rules, std::size_t, const double*, const double*, const double*,
+                           const double*, const double*, const double*, double*, double*, double*,
+                           double*);
+
+RulesPass rules_pass_for(bool observe_cart, bool relative) {
+  if (observe_cart) return relative ? rules_pass<true, true> : rules_pass<true, false>;
+  return relative ? rules_pass<false, true> : rules_pass<false, false>;
+}
+
+}  // namespace
 
 void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actions,
                          const StepOutputs& out) {
   const auto& p = params_;
   const std::size_t n = end - begin;
   for (std::size_t i = begin; i < end; ++i) {
+    restart_[i] = ended_[i] != 0.0 ? 1.0 : 0.0;
     // An environment about to restart moves with no input; its state is replaced below.
-    input_[i] = done_[i] != 0 ? 0.0 : input_max_ * std::clamp(actions[i], -1.0, 1.0);
+    input_[i] = ended_[i] != 0.0 ? 0.0 : input_max_ * std::clamp(actions[i], -1.0, 1.0);
   }
   const sim::CartPoleArrays arrays{
       std::span(x_).subspan(begin, n), std::span(x_dot_).subspan(begin, n),
@@ -106,35 +172,51 @@ void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actio
   for (int k = 0; k < p.substeps; ++k) {
     sim::step_analytic(p.physics, p.integrator, p.actuation, physics_h_, arrays, input);
   }
-  const int dim = dim_;
+  const Rules rules{p.free_joint ? std::numeric_limits<double>::infinity() : fail_theta_rad_,
+                    p.fail_x,
+                    static_cast<double>(success_steps_),
+                    p.reward_fail,
+                    p.reward_step,
+                    p.x_scale,
+                    p.x_dot_scale,
+                    p.theta_scale,
+                    p.theta_dot_scale};
+  const auto dim = static_cast<std::size_t>(dim_);
+  const bool finite = rules_pass_for(p.observe_cart, p.track == tasks::Track::Relative)(
+      rules, n, &x_[begin], &x_dot_[begin], &theta_[begin], &theta_dot_[begin], &start_x_[begin],
+      &restart_[begin], &steps_[begin], &ended_[begin], out.obs + begin * dim, out.rewards + begin);
+  if (!finite) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (restart_[i] == 0.0 && !sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
+        throw RuntimeFailure("non-finite cart-pole state at step " +
+                             std::to_string(static_cast<long long>(steps_[i])));
+      }
+    }
+  }
+  // What the vector pass leaves out: the flags as bools, the cos-theta reward, the observation
+  // noise (each environment's own generator: the order across environments does not matter)
+  // and the environments that restart.
+  const bool cos_reward = p.reward == tasks::RewardKind::CosTheta;
+  const bool noisy = p.obs_noise_std > 0.0;
   for (std::size_t i = begin; i < end; ++i) {
-    double* obs = out.obs + i * static_cast<std::size_t>(dim);
-    if (done_[i] != 0) {
-      reset(i, std::nullopt, obs);
+    out.terminated[i] = ended_[i] == 1.0;
+    out.truncated[i] = ended_[i] == 2.0;
+  }
+  if (!cos_reward && !noisy &&
+      std::find(&restart_[begin], &restart_[begin] + n, 1.0) == &restart_[begin] + n) {
+    return;
+  }
+  for (std::size_t i = begin; i < end; ++i) {
+    double* o = out.obs + i * dim;
+    if (restart_[i] != 0.0) {
+      reset(i, std::nullopt, o);
       out.rewards[i] = 0.0;
       out.terminated[i] = false;
       out.truncated[i] = false;
       continue;
     }
-    const long long steps = ++steps_[i];
-    if (!sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
-      throw RuntimeFailure("non-finite cart-pole state at step " + std::to_string(steps));
-    }
-    // CartPoleTask::step's rules, in its order.
-    const bool fell = !p.free_joint && std::abs(theta_[i]) > fail_theta_rad_;
-    const bool off_track = std::abs(x_[i] - origin(i)) > p.fail_x;
-    const bool terminated = fell || off_track;
-    const bool truncated = !terminated && steps >= success_steps_;
-    if (terminated) {
-      out.rewards[i] = p.reward_fail;
-    } else {
-      out.rewards[i] =
-          p.reward == tasks::RewardKind::CosTheta ? std::cos(theta_[i]) * dt_ : p.reward_step;
-    }
-    out.terminated[i] = terminated;
-    out.truncated[i] = truncated;
-    done_[i] = terminated || truncated ? 1 : 0;
-    observe(i, obs);
+    if (cos_reward && !out.terminated[i]) out.rewards[i] = std::cos(theta_[i]) * dt_;
+    if (noisy) add_noise(i, o);
   }
 }
 

@@ -34,7 +34,7 @@ class AnalyticBatch {
   // n environments of the task (validated as CartPoleTask validates it; throws UsageError).
   AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt);
 
-  std::size_t size() const { return done_.size(); }
+  std::size_t size() const { return ended_.size(); }
   int observation_dim() const { return dim_; }
   int episode(std::size_t i) const { return episode_[i]; }
 
@@ -51,6 +51,7 @@ class AnalyticBatch {
 
  private:
   void observe(std::size_t i, double* obs);
+  void add_noise(std::size_t i, double* obs);  // CartPoleTask's input noise, in index order
   double origin(std::size_t i) const;
 
   tasks::CartPoleTaskParams params_;
@@ -60,14 +61,16 @@ class AnalyticBatch {
   double fail_theta_rad_;
   double input_max_;  // [N] or [m/s^2] at action +-1
   int dim_;
-  // Per environment: the cart-pole's state, its epoch's start x, the step count and the
-  // episode protocol of EnvCore (root seed, episodes since it, the episode's end).
+  // Per environment: the cart-pole's state, its epoch's start x, its input, and as doubles for
+  // the vector pass the step count, how the last step ended (0 running, 1 failed, 2 timed out)
+  // and whether this step restarts it; then EnvCore's episode protocol (root seed, episodes
+  // since it).
   std::vector<double> x_, x_dot_, theta_, theta_dot_, start_x_, input_;
-  std::vector<long long> steps_;
+  std::vector<double> steps_, ended_, restart_;
   std::vector<Rng> rng_;
   std::vector<std::uint64_t> root_;
   std::vector<int> episode_;
-  std::vector<unsigned char> seeded_, done_;
+  std::vector<unsigned char> seeded_;
 };
 
 }  // namespace cac::python
