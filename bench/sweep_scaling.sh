@@ -24,7 +24,10 @@ for n in "${sizes[@]}"; do
       printf '%s n=%s round %s: threads %.2f s, mpirun -np 2 %.2f s, ratio %.2f, trials.csv %s, load %s\n' \
         "$tag" "$n" "$r" "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" \
         "$(echo "($t2 - $t1) / ($t1 - $t0)" | bc -l)" "$same" "$(cut -d' ' -f1 /proc/loadavg)"
-      [ "$tag" = new ] && sed 's/^/    threads: /' "$work/t.err" && sed 's/^/    mpi: /' "$work/m.err"
+      if [ "$tag" = new ]; then
+        sed 's/^/    threads: /' "$work/t.err"
+        sed 's/^/    mpi: /' "$work/m.err"
+      fi
     done
   done
 done

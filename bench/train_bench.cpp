@@ -1,11 +1,16 @@
 // Throughput of cart-pole training in control steps per second: the task alone (Bullet and
-// analytic physics), the learner alone, and both together as `cac train` runs them.
+// analytic physics), the learner alone, and both together as `cac train` runs them; and what a
+// one-epoch trial costs (the tiny trials of bench/sweep_scaling.sh).
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/agent.h"
 #include "tasks/cartpole/cartpole_task.h"
@@ -72,6 +77,36 @@ void BM_Train(benchmark::State& state, const std::string& algo, cac::sim::Engine
   state.SetItemsProcessed(steps);
 }
 
+// One whole trial capped at one epoch (dt 0.04, as bench/sweep_scaling.sh's): building the task
+// (its Bullet world) and the agent, the epoch, the teardown. Counter bytes_per_trial: the heap a
+// trial's task and agent occupy while it runs (mallinfo2's in-use bytes).
+void BM_OneEpochTrial(benchmark::State& state, const std::string& algo) {
+  constexpr double kTinyDt = 0.04;
+  const auto cfg = cac::tasks::preset(algo);
+  std::uint64_t seed = 0;
+  long long steps = 0;
+  for (auto _ : state) {
+    const auto r = cac::tasks::run_trial(cfg, kTinyDt, ++seed, 1);
+    steps += r.steps;
+    benchmark::DoNotOptimize(r.epochs);
+  }
+  // Held many at once: glibc's per-thread cache of freed blocks (counted as in use) would
+  // hide the first few.
+  constexpr int kHeld = 64;
+  std::vector<std::pair<std::unique_ptr<CartPoleTask>, std::unique_ptr<cac::core::Agent>>> held;
+  held.reserve(kHeld);
+  const std::size_t before = mallinfo2().uordblks;
+  for (int i = 0; i < kHeld; ++i) {
+    auto task = std::make_unique<CartPoleTask>(cfg.task, kTinyDt);
+    auto agent = cac::core::make_agent(cfg.agent, kTinyDt, task->observation_dim(), 1, 1);
+    held.emplace_back(std::move(task), std::move(agent));
+  }
+  state.counters["bytes_per_trial"] = static_cast<double>(mallinfo2().uordblks - before) / kHeld;
+  state.counters["steps_per_trial"] =
+      static_cast<double>(steps) / static_cast<double>(state.iterations());
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_TaskBullet);
 BENCHMARK(BM_TaskAnalytic);
 BENCHMARK_CAPTURE(BM_Agent, cac, std::string("cac"));
@@ -79,6 +114,8 @@ BENCHMARK_CAPTURE(BM_Agent, pg, std::string("pg"));
 BENCHMARK_CAPTURE(BM_Train, cac_bullet, std::string("cac"), cac::sim::Engine::Bullet);
 BENCHMARK_CAPTURE(BM_Train, pg_bullet, std::string("pg"), cac::sim::Engine::Bullet);
 BENCHMARK_CAPTURE(BM_Train, cac_analytic, std::string("cac"), cac::sim::Engine::Analytic);
+BENCHMARK_CAPTURE(BM_OneEpochTrial, pg, std::string("pg"));
+BENCHMARK_CAPTURE(BM_OneEpochTrial, cac_rbf_ct, std::string("cac-rbf-ct"));
 
 }  // namespace
 

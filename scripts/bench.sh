@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
 # Reproduces the figures of BENCHMARKS.md: the bench/ programs (with repetitions), the ratios
-# measured side by side, the Python module (bench/python_bench.py), a `cac train` trial, the
-# paper sweep on 1 and 2 threads and 1 and 2 MPI ranks, the MPI hand-out cost, and a perf
-# profile of one trial. Writes OUT/summary.md
-# (the tables) and the raw data beside it. Needs a Release build in build/ (scripts/build.sh).
+# measured side by side, the Python module and the vector env against Gymnasium
+# (bench/python_bench.py, bench/vector_bench.py), the start-up and x264 costs
+# (bench/startup.sh), the cost of a one-epoch trial (bench/trial_cost.sh), tiny-trial sweeps
+# on 2 threads against 2 MPI ranks (bench/sweep_scaling.sh), the paper sweep on 1 and 2 threads
+# and 1 and 2 MPI ranks, the video path, instruction counts per control step
+# (bench/callgrind_step.sh) and a perf profile of the learning loop. Writes
+# OUT/summary.md (the tables, the load at every stage) and the raw data beside it. Needs a
+# Release build in build/ (scripts/build.sh).
 # Knobs (environment): BENCH_OUT (out/bench), BENCH_REPS (5), BENCH_MIN_TIME (0.5 s per
 # repetition), BENCH_SWEEP_TRIALS (20: the paper sweep, 200 trials, ~11 min on 2 threads;
-# smaller is quicker but noisier), BENCH_SKIP_SWEEP=1, BENCH_SKIP_VIDEO=1, BENCH_SKIP_PROFILE=1.
+# smaller is quicker but noisier), BENCH_REF_BIN (a second `cac` binary, e.g. the previous
+# release's, timed alternately for the trial-cost, MPI and vector-env ratios; the vector env's
+# from the Python module in that binary's build folder), BENCH_GYMNASIUM (a folder
+# holding Gymnasium's source; default build/third_party/gymnasium-*, which the python.gymnasium
+# test extracts), BENCH_SKIP_SWEEP=1, BENCH_SKIP_VIDEO=1, BENCH_SKIP_PROFILE=1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${CAC_BUILD_DIR:-build}
@@ -33,8 +41,9 @@ gbench() {  # gbench NAME PROGRAM FILTER [extra args]: one JSON file per call
 }
 
 log "microbenchmarks ($REPS repetitions, random interleaving)"
-gbench sim sim_bench 'BM_Bullet(Force|AccelInverseDynamics|AccelJointMotor)$|BM_AnalyticForce/SemiImplicit|BM_AnalyticAccelSemiImplicit'
+gbench sim sim_bench 'BM_Bullet(Force|AccelInverseDynamics|AccelJointMotor)$|BM_AnalyticForce/SemiImplicit|BM_AnalyticAccelSemiImplicit|BM_BulletBuild'
 gbench core core_bench 'BM_(CacAgentStep|CacAgentStepLinearCritic|PgAgentStep|TwoCueCriticStep)$'
+gbench trial train_bench 'BM_OneEpochTrial'
 gbench cues cues_bench '.'
 if [ -x "$B/bench/render_bench" ]; then
   gbench render render_bench 'BM_Render(Only|Png)'
@@ -52,17 +61,39 @@ for r in $(seq 1 "$REPS"); do
 done
 echo "pairs $(load)" >>"$OUT/load.txt"
 
-# The Python module (bench/python_bench.py): its steps and a pure-Python anchor, alternating.
+# The Python module (bench/python_bench.py): its steps against Gymnasium's (or, without
+# Gymnasium's source, a pure-Python anchor), alternating; the vector env against Gymnasium's
+# numpy vector env, and its memory per environment (bench/vector_bench.py).
+GYM=${BENCH_GYMNASIUM:-$(ls -d "$B"/third_party/gymnasium-* 2>/dev/null | head -1 || true)}
 if [ -d "$B/python/cac" ]; then
-  log "Python module, $REPS alternating rounds"
-  PYTHONPATH="$B/python" "$PY" bench/python_bench.py --rounds "$REPS" >"$OUT/python.md"
+  pypath="$B/python${GYM:+:$GYM}"
+  log "Python module, $REPS alternating rounds${GYM:+ (with Gymnasium from $GYM)}"
+  PYTHONPATH="$pypath" "$PY" bench/python_bench.py --rounds "$REPS" >"$OUT/python.md"
   echo "python $(load)" >>"$OUT/load.txt"
+  log "vector env, $REPS alternating rounds"
+  PYTHONPATH="$pypath" "$PY" bench/vector_bench.py --rounds "$REPS" \
+    --sim-bench "$B/bench/sim_bench" >"$OUT/vector.md"
+  PYTHONPATH="$pypath" "$PY" bench/vector_bench.py --memory >>"$OUT/vector.md"
+  # Against the reference build's own module (BENCH_REF_BIN's build folder), if it has one.
+  ref_py=${BENCH_REF_BIN:+$(dirname "$(dirname "$BENCH_REF_BIN")")/python}
+  if [ -n "$ref_py" ] && [ -d "$ref_py/cac" ]; then
+    PYTHONPATH="$pypath" "$PY" bench/vector_bench.py --rounds "$REPS" --ref "$ref_py" \
+      >>"$OUT/vector.md"
+  fi
+  echo "vector $(load)" >>"$OUT/load.txt"
 fi
 
-log "one cac train trial"
-t0=$(now)
-"$B/apps/cac" train --overwrite --algo cac --dt 0.01 --seed 1 --out "$OUT/train" >"$OUT/train.stdout"
-echo "train_s=$(echo "$(now) - $t0" | bc)" >"$OUT/train_time.txt"
+log "start-up, a short train, x264"
+bench/startup.sh "$B/apps/cac" 3 >"$OUT/startup.txt"
+log "the cost of a one-epoch trial (one thread)"
+REF_BIN=${BENCH_REF_BIN:-} bench/trial_cost.sh "$B/apps/cac" 3 >"$OUT/trial_cost.txt"
+echo "trials $(load)" >>"$OUT/load.txt"
+if command -v mpirun >/dev/null; then
+  log "tiny-trial sweeps: 2 threads against mpirun -np 2 (2,000 and 16,000 trials)"
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 REF_BIN=${BENCH_REF_BIN:-} \
+    bench/sweep_scaling.sh "$B/apps/cac" 3 2000 16000 >"$OUT/sweep_scaling.txt"
+  echo "scaling $(load)" >>"$OUT/load.txt"
+fi
 
 mpirun_() { OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe "$@"; }
 if [ "${BENCH_SKIP_SWEEP:-0}" != 1 ]; then
@@ -80,16 +111,6 @@ if [ "${BENCH_SKIP_SWEEP:-0}" != 1 ]; then
   if command -v mpirun >/dev/null; then
     sweep ranks1 1 mpirun_ -np 1
     sweep ranks2 1 mpirun_ -np 2
-    # The hand-out cost: 400 one-epoch trials on 2 ranks, wall time against the trials' own.
-    log "MPI hand-out cost"
-    t0=$(now)
-    mpirun_ -np 2 "$B/apps/cac" sweep --algos cac --dts 0.04 --trials 400 --max-epochs 1 \
-      --quiet --out "$OUT/handout" >/dev/null
-    echo "handout $(echo "$(now) - $t0" | bc) load=$(load)" >>"$OUT/sweeps.txt"
-    t0=$(now)
-    "$B/apps/cac" sweep --algos cac --dts 0.04 --trials 400 --max-epochs 1 --threads 2 \
-      --quiet --out "$OUT/handout_threads" >/dev/null
-    echo "handout_threads $(echo "$(now) - $t0" | bc) load=$(load)" >>"$OUT/sweeps.txt"
   fi
 fi
 
@@ -112,6 +133,13 @@ if [ "${BENCH_SKIP_VIDEO:-0}" != 1 ] && command -v ffmpeg >/dev/null; then
   echo "video $(load)" >>"$OUT/load.txt"
 fi
 
+if [ "${BENCH_SKIP_PROFILE:-0}" != 1 ] && command -v valgrind >/dev/null; then
+  # Instruction counts per control step (exact, whatever the load): the default learner and the
+  # paper's cac.
+  log "callgrind: instructions per control step"
+  bench/callgrind_step.sh "$B/apps/cac" cac-rbf-ct 150 >"$OUT/callgrind.txt"
+  { echo; bench/callgrind_step.sh "$B/apps/cac" cac 400; } >>"$OUT/callgrind.txt"
+fi
 if [ "${BENCH_SKIP_PROFILE:-0}" != 1 ] && command -v perf >/dev/null; then
   # The learning loop, not one short trial: a single fast trial is mostly process start-up
   # (relocating OSMesa, LLVM and Bullet).
@@ -123,7 +151,14 @@ if [ "${BENCH_SKIP_PROFILE:-0}" != 1 ] && command -v perf >/dev/null; then
 fi
 echo "end $(load)" >>"$OUT/load.txt"
 "$PY" scripts/bench_summary.py "$OUT" >"$OUT/summary.md"
-if [ -f "$OUT/python.md" ]; then
-  { echo; echo "## Python module"; echo; cat "$OUT/python.md"; } >>"$OUT/summary.md"
-fi
+section() {  # section TITLE FILE: appends FILE's text under a heading, if it exists
+  [ -s "$OUT/$2" ] || return 0
+  { echo; echo "## $1"; echo; cat "$OUT/$2"; } >>"$OUT/summary.md"
+}
+section "Python module" python.md
+section "Vector env" vector.md
+section "Start-up, a short train, x264 (bench/startup.sh)" startup.txt
+section "A one-epoch trial (bench/trial_cost.sh)" trial_cost.txt
+section "Tiny-trial sweeps, 2 threads against 2 ranks (bench/sweep_scaling.sh)" sweep_scaling.txt
+section "Instructions per control step (bench/callgrind_step.sh)" callgrind.txt
 log "wrote $OUT/summary.md"

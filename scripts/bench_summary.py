@@ -10,6 +10,9 @@ import sys
 out = sys.argv[1]
 
 
+COUNTERS = {}  # name -> {counter: [value per repetition]}: bytes per world, per trial, ...
+
+
 def per_item_ns(path):
     """name -> list of ns per item (one per repetition) from a Google Benchmark JSON file."""
     res = {}
@@ -23,7 +26,11 @@ def per_item_ns(path):
             ns = 1e9 / b["items_per_second"]
         else:  # one item per iteration (a rendered frame, a whole episode)
             ns = b["real_time"] * unit_ns[b.get("time_unit", "ns")]
-        res.setdefault(b["run_name"].removesuffix("/real_time"), []).append(ns)
+        name = b["run_name"].removesuffix("/real_time")
+        res.setdefault(name, []).append(ns)
+        for c in ("bytes_per_world", "bytes_per_trial", "steps_per_trial"):
+            if c in b:
+                COUNTERS.setdefault(name, {}).setdefault(c, []).append(b[c])
     return res
 
 
@@ -51,7 +58,7 @@ for line in read("load.txt").splitlines():
 print()
 
 micro = {}
-for name in ("sim", "core", "cues", "render"):
+for name in ("sim", "core", "trial", "cues", "render"):
     path = os.path.join(out, name + ".json")
     if os.path.exists(path):
         micro.update(per_item_ns(path))
@@ -59,6 +66,12 @@ print("| benchmark | median per item (min – max over repetitions) |\n|---|---|
 for k, v in micro.items():
     print(f"| `{k}` | {spread(v)} |")
 print()
+if COUNTERS:
+    print("| benchmark | counter | median (min – max) |\n|---|---|---|")
+    for k, cs in COUNTERS.items():
+        for c, xs in cs.items():
+            print(f"| `{k}` | {c} | {statistics.median(xs):.1f} ({min(xs):.1f} – {max(xs):.1f}) |")
+    print()
 
 ratios = []
 if "BM_BulletForce" in micro and "BM_AnalyticForce/SemiImplicit" in micro:
@@ -112,20 +125,6 @@ if sweeps:
             print(f"Per-trial wall_s ({name}): n = {len(walls)}, mean {statistics.mean(walls):.3f} s, "
                   f"median {statistics.median(walls):.3f} s, min {min(walls):.3f} s, "
                   f"max {max(walls):.3f} s, sum {sum(walls):.1f} s\n")
-    if "handout" in sweeps:
-        # Slot time per trial beyond the trial itself: 2 slots x wall time, less the trials'
-        # own wall_s (process start-up included).
-        def overhead_ms(name):
-            csv = os.path.join(out, name, "trials.csv")
-            walls = [float(l.split(",")[8]) for l in open(csv).read().splitlines()[1:]]
-            return len(walls), sweeps[name][0], (2 * sweeps[name][0] - sum(walls)) / len(walls) * 1e3
-        n, t, ms = overhead_ms("handout")
-        print(f"Hand-out: {n} one-epoch trials on 2 ranks in {t:.2f} s: {ms:.2f} ms of slot time "
-              "per trial beyond the trial itself (process start-up included)", end="")
-        if "handout_threads" in sweeps:
-            _, t2, ms2 = overhead_ms("handout_threads")
-            print(f"; the same on 2 threads: {t2:.2f} s, {ms2:.2f} ms", end="")
-        print("\n")
 
 video = read("video.txt")
 if video:
@@ -138,9 +137,6 @@ if video:
     for name, xs in runs.items():
         print(f"| {name} | {', '.join(f'{x:.1f}' for x in xs)} | {statistics.median(xs):.1f} s |")
     print()
-
-if read("train_time.txt"):
-    print(f"One `cac train --algo cac --dt 0.01 --seed 1`: {read('train_time.txt')}\n")
 
 print("| ratio (side by side) | value |\n|---|---|")
 for k, v in ratios:

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -103,6 +104,7 @@ class VectorCore {
   // seed S + i (Gymnasium's rule; S + n - 1 must not pass 2^64 - 1, so no two collide); a
   // sequence: one seed (or None) per environment.
   py::array_t<double> reset(const py::object& seed) {
+    const std::unique_lock<std::mutex> lock = take_busy();
     std::vector<std::optional<std::uint64_t>> seeds(n_);
     if (!seed.is_none() && py::isinstance<py::sequence>(seed) && !py::isinstance<py::str>(seed)) {
       const auto list = seed.cast<py::sequence>();
@@ -139,6 +141,7 @@ class VectorCore {
   }
 
   py::tuple step(const py::handle& actions) {
+    const std::unique_lock<std::mutex> lock = take_busy();
     if (!was_reset_) throw std::logic_error("step() before reset(): call reset() first");
     read_numbers(actions, actions_, "actions");  // all finite, or nothing moves
     std::optional<StepArrays> fresh;
@@ -167,6 +170,18 @@ class VectorCore {
   }
 
  private:
+  // step() runs without the GIL, so another Python thread may call reset() or step() meanwhile:
+  // it waits here, with the GIL released (holding it would deadlock with the step that needs it
+  // back to return).
+  std::unique_lock<std::mutex> take_busy() {
+    std::unique_lock<std::mutex> lock(busy_, std::try_to_lock);
+    if (!lock.owns_lock()) {
+      const py::gil_scoped_release release;
+      lock.lock();
+    }
+    return lock;
+  }
+
   void step_envs(std::size_t begin, std::size_t end, const double* a, const StepOutputs& out) {
     const auto dim = static_cast<std::size_t>(dim_);
     for (std::size_t i = begin; i < end; ++i) {
@@ -195,6 +210,7 @@ class VectorCore {
   std::optional<StepArrays> buffers_;   // what step() and reset() return with copy=False
   std::vector<double> actions_;
   std::unique_ptr<ChunkPool> pool_;
+  std::mutex busy_;  // one reset() or step() at a time
   int dim_ = 0;
   bool was_reset_ = false;
 };

@@ -3,6 +3,7 @@ bit for bit on both engines and both of its paths (the analytic engine's arrays,
 environment otherwise), at any thread count; its limits (counts, seeds, memory)."""
 
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -225,3 +226,55 @@ def test_4096_bullet_envs_step_within_2_gib_and_too_many_raise_memory_error():
     """)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split() == ["stepped", "MemoryError", "bullet", "MemoryError", "analytic"]
+
+
+def test_a_forked_child_steps_on_its_own_thread():
+    """A child forked after the worker threads started has none of them: it steps alone, with
+    the parent's results, and does not hang."""
+    n = 300
+    vec = cac.CartPoleVectorEnv(n, threads=2)
+    vec.reset(seed=4)
+    actions = np.linspace(-1, 1, n)
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: its results through the pipe, then out without cleanup
+        signal.alarm(60)  # a hang kills it (SIGALRM): the test then fails instead of hanging
+        try:
+            out = b"".join(vec.step(actions)[0].tobytes() for _ in range(5))
+            os.write(write, out)
+        finally:
+            os._exit(0)
+    os.close(write)
+    expected = b"".join(vec.step(actions)[0].tobytes() for _ in range(5))
+    got = b""
+    while chunk := os.read(read, 1 << 16):
+        got += chunk
+    os.close(read)
+    assert os.waitpid(pid, 0)[1] == 0
+    assert got == expected
+
+
+def test_python_threads_sharing_one_env_take_turns():
+    """step() releases the GIL; a reset() or step() from another Python thread waits for it
+    rather than racing (and without deadlocking on the GIL)."""
+    import threading
+
+    vec = cac.CartPoleVectorEnv(64, threads=2)
+    vec.reset(seed=1)
+    errors = []
+
+    def work(k):
+        try:
+            for i in range(200):
+                if i % 50 == k:
+                    vec.reset(seed=k)
+                vec.step(np.zeros(64))
+        except Exception as e:  # noqa: BLE001 (reported below)
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=60)
+    assert not any(t.is_alive() for t in threads) and errors == []

@@ -134,6 +134,11 @@ def test_make_vec_gives_the_native_vector_env():
     obs, *_ = vec.step(np.zeros((64, 1)))
     assert obs.shape == (64, 2)
     vec.close()
+    # make_vec's keyword arguments reach the native env: its threads and buffer switch
+    vec = gymnasium.make_vec("cac/CartPole-v0", num_envs=128, vectorization_mode="vector_entry_point",
+                             threads=2, copy=False)
+    first, _ = vec.reset(seed=3)
+    assert vec.unwrapped._core.threads == 2 and vec.step(np.zeros(128))[0] is first
 
 
 def test_pickled_made_env_continues_bit_for_bit():
