@@ -35,11 +35,11 @@ tasks::TrialsInput read_input(const std::string& arg) {
   if (eq != std::string::npos) {
     in.label = arg.substr(0, eq);
     if (in.label.empty() || in.file.empty()) {
-      throw UsageError("summarize: '" + excerpt(arg) + "' is not [LABEL=]TRIALS.csv");
+      throw UsageError("summarize: '" + excerpt_path(arg) + "' is not [LABEL=]TRIALS.csv");
     }
   }
   if (!std::filesystem::is_regular_file(in.file)) {
-    throw UsageError(excerpt(in.file) + ": no such file");
+    throw UsageError(excerpt_path(in.file) + ": no such file");
   }
   in.rows = tasks::parse_stored_trials(read_file(in.file), in.file);
   if (in.rows.empty()) throw UsageError(in.file + ": no trials");

@@ -33,11 +33,12 @@ namespace {
 constexpr std::size_t kMaxMessageChars = 1000;
 
 // CLI11 messages can span lines; the contract is one readable stderr line, so bytes of a bad
-// input that reached the message unescaped (e.g. through a JSON parser's) are escaped here.
+// input that reached the message unescaped (e.g. through a JSON parser's) are escaped here. A
+// message too long loses its middle: its start names the flag or file, its end what is wrong.
 std::string one_line(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
   while (!s.empty() && s.back() == ' ') s.pop_back();
-  return cac::excerpt(s, kMaxMessageChars);
+  return cac::excerpt_middle(s, kMaxMessageChars);
 }
 
 // SIGINT or SIGTERM stopped the command: one line, exit 128 + the signal.

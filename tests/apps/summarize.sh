@@ -41,8 +41,8 @@ bash "$expect" 2 "stuck.csv line 2: a trial stuck after 60 epochs, fewer than --
   "$bin" summarize "$work/stuck.csv" --max-epochs 100
 bash "$expect" 2 "trial seed [0-9]+ is already in cac at dt 0.02" -- \
   "$bin" summarize "$t" "$t" --max-epochs 60
-# The file part may be cut short (excerpt) when the path is long, as in the ASan build folder.
-bash "$expect" 2 "summarize: '=.*' is not \[LABEL=\]TRIALS.csv" -- "$bin" summarize "=$t" --max-epochs 60
+# The whole argument, however deep the checkout: a path in a message keeps its end.
+bash "$expect" 2 "summarize: '=.*/trials.csv' is not \[LABEL=\]TRIALS.csv" -- "$bin" summarize "=$t" --max-epochs 60
 bash "$expect" 2 "--baseline: 'sarsa' is not one of 'cac', 'pg'" -- \
   "$bin" summarize "$t" --max-epochs 60 --baseline sarsa
 bash "$expect" 2 "--seed" -- "$bin" summarize "$t" --max-epochs 60 --seed -3
