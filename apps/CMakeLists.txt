@@ -3,9 +3,13 @@ file(GLOB CAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_
 if(NOT CAC_WITH_RENDER)
   list(FILTER CAC_COMMAND_SOURCES EXCLUDE REGEX "cmd_render\\.cpp$")
 endif()
-add_executable(cac main.cpp cli_util.cpp gnuplot.cpp plot_scripts.cpp ${CAC_COMMAND_SOURCES})
+# The gnuplot scripts and their runner, a library of their own so that their tests and the
+# plot-text fuzz target (tests/fuzz/fuzz_plot_text.cpp) link them without the commands.
+add_library(cac_plots STATIC gnuplot.cpp plot_scripts.cpp)
+target_link_libraries(cac_plots PUBLIC cac_tasks cac_base PRIVATE cac_warnings)
+add_executable(cac main.cpp cli_util.cpp ${CAC_COMMAND_SOURCES})
 target_compile_definitions(cac PRIVATE CAC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cac PRIVATE cac_tasks cac_sim cac_core cac_base CLI11::CLI11 Threads::Threads cac_warnings)
+target_link_libraries(cac PRIVATE cac_plots cac_tasks cac_sim cac_core cac_base CLI11::CLI11 Threads::Threads cac_warnings)
 if(CAC_WITH_RENDER)
   target_link_libraries(cac PRIVATE cac_render)
 endif()

@@ -16,6 +16,7 @@
 #include "base/csv.h"
 #include "base/enum_names.h"
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/number.h"
@@ -239,7 +240,7 @@ void run_cues(const CuesOptions& opt) {
   write_file_atomic(out / "result.json", result.dump(2) + "\n");
   print_summary(results, run, ev);
   const std::string why = plot_figures(results, t, run, out);
-  if (!why.empty() && !opt.quiet) std::cerr << "cac cues: warning: " << why << "\n";
+  if (!why.empty() && !opt.quiet) std::cerr << "cac cues: warning: " << excerpt_path(why) << "\n";
 }
 
 void setup_cues(CLI::App& app) {

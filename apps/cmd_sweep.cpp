@@ -253,12 +253,14 @@ void report_sweep(const tasks::SweepPlan& plan, const tasks::SweepRun& run,
   }
   // The engine's last write holds these results: printed from the file, not recomputed
   // (its bootstraps are the summary's main cost).
-  std::cout << read_file(dir / tasks::kSummaryMd);
+  // Algorithm names come from presets, maybe another person's files: no control byte of
+  // theirs reaches the terminal.
+  std::cout << terminal_text(read_file(dir / tasks::kSummaryMd));
   const std::string plot_error = plot_fig2(plan, run.results, dir / tasks::kFigurePng);
-  if (!plot_error.empty()) std::cerr << "cac: warning: " << plot_error << "\n";
+  if (!plot_error.empty()) std::cerr << "cac: warning: " << excerpt_path(plot_error) << "\n";
   std::cout << "\nsweep: " << run.results.size() << " trials (" << run.resumed
             << " from a previous run, " << run.ran << " run now on " << workers << ") in "
-            << duration_text(run.wall_s) << "; wrote " << dir.string()
+            << duration_text(run.wall_s) << "; wrote " << terminal_text(dir.string())
             << "/{sweep.json,trials.csv,summary.csv,summary.md,comparison.csv"
             << (plot_error.empty() ? ",fig2.png" : "") << "}\n";
 }

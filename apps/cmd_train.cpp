@@ -22,6 +22,7 @@
 #include "base/csv.h"
 #include "base/enum_names.h"
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/json_input.h"
@@ -116,10 +117,10 @@ void write_value_map(const RunSpec& r, core::Agent& agent, const fs::path& out, 
     csv.end_row();
   }
   write_file_atomic(out / "value_map.csv", csv.text());
-  const std::string why = run_gnuplot(
-      value_map_script(out / "value_map.csv", r.algo() + ", seed " + std::to_string(r.seed)),
-      out / "value_map.png");
-  if (!why.empty() && !quiet) std::cerr << "cac train: warning: " << why << "\n";
+  const std::string why =
+      run_gnuplot(value_map_script(csv.text(), r.algo() + ", seed " + std::to_string(r.seed)),
+                  out / "value_map.png");
+  if (!why.empty() && !quiet) std::cerr << "cac train: warning: " << excerpt_path(why) << "\n";
 }
 
 // "cac on paper2014" or "cac-swingup = cac on swingup", "tuned for T" when it differs.
@@ -229,19 +230,23 @@ void run_train(const TrainArgs& a) {
   }
   progress.finish();
 
-  write_file_atomic(out / "epochs.csv", epochs_csv(t.log));
+  const std::string epochs_text = epochs_csv(t.log);
+  write_file_atomic(out / "epochs.csv", epochs_text);
   core::save_agent(*t.agent, out / "policy.json");
   write_file_atomic(out / "result.json", result_json(r, t).dump(2) + "\n");
   if (r.cfg().task.free_joint) write_value_map(r, *t.agent, out, a.quiet);
 
-  const std::string why = run_gnuplot(learning_curve_script(out / "epochs.csv", curve_title(r, t),
-                                                            r.cfg().task.success_s, t.epochs),
-                                      out / "learning_curve.png");
-  if (!why.empty() && !a.quiet) std::cerr << "cac train: warning: " << why << "\n";
+  const std::string why = run_gnuplot(
+      learning_curve_script(epochs_text, curve_title(r, t), r.cfg().task.success_s, t.epochs),
+      out / "learning_curve.png");
+  if (!why.empty() && !a.quiet) std::cerr << "cac train: warning: " << excerpt_path(why) << "\n";
   if (!a.quiet) {
-    std::cout << r.algo() << " (" << run_label(r) << ") dt=" << r.dt << " seed=" << r.seed << ": "
-              << outcome_text(t) << ", " << t.steps << " steps, " << t.wall_s << " s -> "
-              << out.string() << "\n";
+    // The preset's name and the folder come from the input: no control byte reaches the terminal.
+    std::ostringstream line;
+    line << r.algo() << " (" << run_label(r) << ") dt=" << r.dt << " seed=" << r.seed << ": "
+         << outcome_text(t) << ", " << t.steps << " steps, " << t.wall_s << " s -> " << out.string()
+         << "\n";
+    std::cout << terminal_text(line.str());
   }
 }
 

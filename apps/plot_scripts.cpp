@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -65,11 +64,14 @@ std::string tics_of(const tasks::SweepPlan& plan, bool labelled) {
   return tics;
 }
 
-// Left margin (screen fraction) wide enough for the longest algorithm name as a y tic label.
+// Left margin (screen fraction) wide enough for the longest algorithm name as a y tic label (as
+// gnuplot_text shows it: at most kPlotTextChars), and never more than half the figure.
 double left_margin(const tasks::SweepPlan& plan) {
+  constexpr double kMaxLeftMargin = 0.5;
   std::size_t longest = 0;
-  for (const auto& a : plan.algos) longest = std::max(longest, a.size());
-  return std::max(kLeftMargin, kCharPx * static_cast<double>(longest + 2) / kWidthPx);
+  for (const auto& a : plan.algos) longest = std::max(longest, std::min(a.size(), kPlotTextChars));
+  return std::clamp(kCharPx * static_cast<double>(longest + 2) / kWidthPx, kLeftMargin,
+                    kMaxLeftMargin);
 }
 
 // Horizontal offset factor of algorithm `a` of `n` at the plan's dts (1 for a lone algorithm).
@@ -102,7 +104,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
   std::string s;
   s += "set terminal pngcairo size " + std::to_string(kWidthPx) + "," + std::to_string(height) +
        " noenhanced font 'Sans,11'\n";
-  s += "set output @OUTPUT@\n";
+  s += "set output\n";
   std::string plots;
   for (std::size_t a = 0; a < n_algos; ++a) {
     std::string rows;
@@ -121,7 +123,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
     s += "EOD\n";
     if (!plots.empty()) plots += ", \\\n     ";
     plots += block + " using 1:2:3:4 with yerrorlines lw 2 pt " + point_type(a) +
-             " ps 1.1 lc rgb '" + color(a) + "' title '" + plan.algos[a] + "'";
+             " ps 1.1 lc rgb '" + color(a) + "' title " + gnuplot_text(plan.algos[a]);
   }
   // Double quotes: gnuplot expands \n only there.
   s += "set multiplot title \"Epochs to success against time step: median over successful "
@@ -152,7 +154,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
        num(static_cast<double>(n_algos) - 0.5) + ":-0.5]\n";
   std::string ytics;
   for (std::size_t a = 0; a < n_algos; ++a) {
-    ytics += (a == 0 ? "" : ", ") + std::string("'") + plan.algos[a] + "' " + std::to_string(a);
+    ytics += (a == 0 ? "" : ", ") + gnuplot_text(plan.algos[a]) + " " + std::to_string(a);
   }
   s += "set ytics (" + ytics + ") scale 0\n";
   for (std::size_t a = 0; a < n_algos; ++a) {
@@ -176,7 +178,7 @@ std::string fig2_dots(const tasks::SweepPlan& plan, const tasks::SweepResults& r
   std::string s;
   s += "set terminal pngcairo size " + std::to_string(kWidthPx) + "," +
        std::to_string(kMainHeightPx) + " noenhanced font 'Sans,11'\n";
-  s += "set output @OUTPUT@\n";
+  s += "set output\n";
   s += "set title \"Epochs to success at dt " + num(plan.dts.front()) +
        " s: median over all trials (a failure counts as beyond the cap), bar its bootstrap "
        "95% interval\\n" +
@@ -188,7 +190,7 @@ std::string fig2_dots(const tasks::SweepPlan& plan, const tasks::SweepResults& r
   s += "set yrange [*:" + num(cap * kCapHeadroom) + "]\n";
   std::string tics;
   for (std::size_t a = 0; a < n_algos; ++a) {
-    tics += (a == 0 ? "" : ", ") + std::string("'") + plan.algos[a] + "' " + std::to_string(a);
+    tics += (a == 0 ? "" : ", ") + gnuplot_text(plan.algos[a]) + " " + std::to_string(a);
   }
   s += "set xtics (" + tics + ")" + (n_algos > 4 ? " rotate by -25" : "") + "\n";
   s += "set arrow from graph 0, first " + num(cap) + " to graph 1, first " + num(cap) +
@@ -313,8 +315,8 @@ constexpr std::size_t kReturnColumn = 4;
 
 // Whether epochs.csv's return tells more than the outcome: on the balancing task it is only
 // 0 or -1 (the failure signal), a second axis of dots that repeats the balance time.
-bool return_is_informative(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
+bool return_is_informative(const std::string& csv) {
+  std::istringstream in(csv);
   std::string line;
   std::set<std::string> values;
   std::getline(in, line);  // header
@@ -328,42 +330,41 @@ bool return_is_informative(const std::filesystem::path& csv) {
 
 }  // namespace
 
-std::string learning_curve_script(const std::filesystem::path& csv, const std::string& title,
+std::string learning_curve_script(const std::string& csv, const std::string& title,
                                   double success_s, int epochs) {
   const bool with_return = return_is_informative(csv);
   std::ostringstream os;
-  os << "set terminal pngcairo size 900,500 font 'sans,10'\n"
-     << "set output @OUTPUT@\n"
-     << "set datafile separator ','\n"
+  os << "set terminal pngcairo size 900,500 noenhanced font 'sans,10'\n"
+     << "set output\n"
+     << gnuplot_datablock("epochs", csv) << "set datafile separator ','\n"
      << "set key top left autotitle columnhead\n"
      << "set xlabel 'epoch'\nset ylabel 'balanced [s]'\n";
   if (with_return) os << "set y2label 'return (summed reward)'\nset y2tics\nset ytics nomirror\n";
   os << "set yrange [0:" << success_s * 1.1 << "]\n"
-     << "set title '" << title << "'\n";
+     << "set title " << gnuplot_text(title) << "\n";
   if (epochs > 1) os << "set xrange [1:" << epochs << "]\n";
   if (epochs > 200) os << "set logscale x\n";
-  os << "plot " << gnuplot_quote(csv)
-     << " using 1:3 with linespoints pt 7 ps 0.4 title 'balance time', " << success_s
+  os << "plot $epochs using 1:3 with linespoints pt 7 ps 0.4 title 'balance time', " << success_s
      << " with lines dt 2 title 'success'";
-  if (with_return) os << ", '' using 1:5 axes x1y2 with points pt 6 ps 0.4 title 'return'";
+  if (with_return) os << ", $epochs using 1:5 axes x1y2 with points pt 6 ps 0.4 title 'return'";
   os << "\n";
   return os.str();
 }
 
-std::string value_map_script(const std::filesystem::path& csv, const std::string& title) {
+std::string value_map_script(const std::string& csv, const std::string& title) {
   std::ostringstream os;
-  os << "set terminal pngcairo size 1200,500 font 'sans,10'\n"
-     << "set output @OUTPUT@\n"
-     << "set datafile separator ','\n"
-     << "set multiplot layout 1,2 title '" << title << "'\n"
+  os << "set terminal pngcairo size 1200,500 noenhanced font 'sans,10'\n"
+     << "set output\n"
+     << gnuplot_datablock("map", csv) << "set datafile separator ','\n"
+     << "set multiplot layout 1,2 title " << gnuplot_text(title) << "\n"
      << "set xlabel 'theta [deg] (0 = upright)'\nset ylabel 'theta dot [rad/s]'\n"
      << "set xrange [-180:180]\nset autoscale yfix\nset xtics 90\nset view map\n"
      << "set palette rgb 33,13,10\n";
   // The grid is a regular lattice (theta fastest): drawn as an image, every cell filled, where
   // squares at the points left white rows between them.
   const auto plot = [&](int column, const char* what) {
-    os << "set title '" << what << "'\nplot " << gnuplot_quote(csv)
-       << " using ($1*180/pi):2:" << column << " every ::1 with image notitle\n";
+    os << "set title '" << what << "'\nplot $map using ($1*180/pi):2:" << column
+       << " every ::1 with image notitle\n";
   };
   plot(3, "critic value V");
   plot(4, "actor: greedy action");
@@ -401,7 +402,7 @@ std::string cues_script(const std::vector<tasks::CueResult>& results,
   const double pad = 0.08 * (hi - lo + 1e-12);
   o << "set terminal pngcairo size " << plot.width << "," << plot.height
     << " font 'Sans,12' enhanced\n"
-    << "set output @OUTPUT@\n"
+    << "set output\n"
     << "set multiplot layout 2," << plot.probes.size() << " title \"" << plot.title
     << "\\n{/*0.8 mean of " << (results.empty() ? 0 : results.front().nets)
     << " critics per curve; band = ±1 SEM, mostly thinner than the line}\" font 'Sans,15'\n"

@@ -1,6 +1,7 @@
 // Every gnuplot script of the suite, in one place: the learning curve of `cac train`, Figure 2
-// of `cac sweep` and Figure 3 (and the omission panel) of `cac cues`. Each writes its output
-// to the placeholder @OUTPUT@ of run_gnuplot (apps/gnuplot.h).
+// of `cac sweep` and Figure 3 (and the omission panel) of `cac cues`, each drawn by run_gnuplot
+// (apps/gnuplot.h). Input text (preset names, titles) enters a script only through
+// gnuplot_text, data only as inline datablocks: no script names a path.
 #pragma once
 
 #include <filesystem>
@@ -12,14 +13,16 @@
 
 namespace cac::app {
 
-// Balance time and return per epoch from `csv` (epochs.csv: epoch, steps, balanced_s, outcome,
-// return), with the success line at success_s. `epochs` is the number of epochs the file holds.
-std::string learning_curve_script(const std::filesystem::path& csv, const std::string& title,
+// Balance time and return per epoch from `csv` (the text of epochs.csv: epoch, steps,
+// balanced_s, outcome, return), with the success line at success_s. `epochs` is the number of
+// epochs it holds.
+std::string learning_curve_script(const std::string& csv, const std::string& title,
                                   double success_s, int epochs);
 
-// The swing-up value map from `csv` (value_map.csv: theta, theta_dot, value, action; theta
-// fastest): V and the greedy action as two colour maps over (theta [deg], theta_dot [rad/s]).
-std::string value_map_script(const std::filesystem::path& csv, const std::string& title);
+// The swing-up value map from `csv` (the text of value_map.csv: theta, theta_dot, value,
+// action; theta fastest): V and the greedy action as two colour maps over (theta [deg],
+// theta_dot [rad/s]).
+std::string value_map_script(const std::string& csv, const std::string& title);
 
 // Figure 2 for `plan` and its (possibly partial) results: median epochs to success against dt
 // per algorithm, a p10-p90 band and the success count at each point.

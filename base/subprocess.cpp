@@ -59,7 +59,7 @@ std::string last_line(std::string_view text) {
   return std::string(text.substr(start, end - start));
 }
 
-Subprocess::Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode) {
+Subprocess::Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode, Stdout stdout_mode) {
   if (argv.empty()) {
     spawn_error_ = "no program given";
     return;
@@ -68,11 +68,15 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode) {
   if (stdin_mode == Stdin::Pipe) std::signal(SIGPIPE, SIG_IGN);
   int err_pipe[2] = {-1, -1};
   int in_pipe[2] = {-1, -1};
+  int out_pipe[2] = {-1, -1};
   if (::pipe2(err_pipe, O_CLOEXEC) != 0 ||
-      (stdin_mode == Stdin::Pipe && ::pipe2(in_pipe, O_CLOEXEC) != 0)) {
+      (stdin_mode == Stdin::Pipe && ::pipe2(in_pipe, O_CLOEXEC) != 0) ||
+      (stdout_mode == Stdout::Capture && ::pipe2(out_pipe, O_CLOEXEC) != 0)) {
     spawn_error_ = std::string("pipe failed: ") + std::strerror(errno);
-    close_fd(err_pipe[0]);
-    close_fd(err_pipe[1]);
+    for (int* fd :
+         {&err_pipe[0], &err_pipe[1], &in_pipe[0], &in_pipe[1], &out_pipe[0], &out_pipe[1]}) {
+      close_fd(*fd);
+    }
     return;
   }
   SpawnActions sa;
@@ -81,7 +85,11 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode) {
   } else {
     posix_spawn_file_actions_addopen(&sa.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
-  posix_spawn_file_actions_addopen(&sa.actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (stdout_mode == Stdout::Capture) {
+    posix_spawn_file_actions_adddup2(&sa.actions, out_pipe[1], STDOUT_FILENO);
+  } else {
+    posix_spawn_file_actions_addopen(&sa.actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  }
   posix_spawn_file_actions_adddup2(&sa.actions, err_pipe[1], STDERR_FILENO);
   std::vector<std::string> args = argv;
   std::vector<char*> cargv;
@@ -92,15 +100,38 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode) {
   const int rc = ::posix_spawnp(&pid, cargv[0], &sa.actions, nullptr, cargv.data(), environ);
   close_fd(err_pipe[1]);
   close_fd(in_pipe[0]);
+  close_fd(out_pipe[1]);
   if (rc != 0) {
     spawn_error_ = std::strerror(rc);
     close_fd(err_pipe[0]);
     close_fd(in_pipe[1]);
+    close_fd(out_pipe[0]);
     return;
   }
   pid_ = pid;
   stdin_fd_ = in_pipe[1];
   stderr_fd_ = err_pipe[0];
+  stdout_fd_ = out_pipe[0];
+  if (stdout_fd_ >= 0) {
+    // Its own thread: a child blocked on a full stdout pipe would never read its stdin.
+    stdout_reader_ = std::thread([this] {
+      std::array<char, 4096> buf{};
+      while (true) {
+        const ssize_t n = ::read(stdout_fd_, buf.data(), buf.size());
+        if (n > 0) {
+          const auto got = static_cast<std::size_t>(n);
+          if (stdout_.size() + got > kMaxCapturedStdout) {
+            stdout_overflow_ = true;  // keep draining, so the child is never blocked
+          } else {
+            stdout_.append(buf.data(), got);
+          }
+          continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        break;
+      }
+    });
+  }
   // Drain stderr on a thread, so a chatty child never blocks while we feed its stdin.
   reader_ = std::thread([this] {
     std::array<char, 4096> buf{};
@@ -153,7 +184,11 @@ ProcessExit Subprocess::wait() {
   }
   pid_ = -1;
   if (reader_.joinable()) reader_.join();
+  if (stdout_reader_.joinable()) stdout_reader_.join();
   close_fd(stderr_fd_);
+  close_fd(stdout_fd_);
+  out.stdout_data = std::move(stdout_);
+  out.stdout_overflow = stdout_overflow_;
   out.stderr_tail = captured_.size() > kMaxCapturedStderr
                         ? captured_.substr(captured_.size() - kMaxCapturedStderr)
                         : captured_;

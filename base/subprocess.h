@@ -1,7 +1,9 @@
-// Child processes (gnuplot, ffmpeg) without a shell: posix_spawnp with stdout to /dev/null,
-// stderr captured (its last part, for a one-line reason on failure), and stdin either
-// /dev/null or a pipe the parent writes (raw video frames to ffmpeg). Nothing here throws for
-// a child that fails: the caller decides what a failure means.
+// Child processes (gnuplot, ffmpeg) without a shell: posix_spawnp of an argument vector (no
+// string is ever parsed as a command line), stdout to /dev/null or captured whole (a plot
+// gnuplot draws to its stdout), stderr captured (its last part, for a one-line reason on
+// failure), and stdin either /dev/null or a pipe the parent writes (a gnuplot script, raw video
+// frames to ffmpeg). Nothing here throws for a child that fails: the caller decides what a
+// failure means.
 #pragma once
 
 #include <cstddef>
@@ -22,17 +24,24 @@ struct ProcessExit {
   bool exited = false;      // true: ended by exit(); false: by a signal (or never started)
   int signal = 0;           // the terminating signal when !exited
   std::string stderr_tail;  // the last part of what the child wrote to stderr
-  std::string reason;       // one line: "" on exit 0, else "exit 3: <last stderr line>" etc.
+  std::string stdout_data;  // all it wrote to stdout (Stdout::Capture), at most kMaxCapturedStdout
+  bool stdout_overflow = false;  // it wrote more: stdout_data is incomplete
+  std::string reason;            // one line: "" on exit 0, else "exit 3: <last stderr line>" etc.
   bool ok() const { return started && exited && exit_code == 0; }
 };
+
+// Bytes of a child's stdout Stdout::Capture keeps (a plot is well under a megabyte).
+inline constexpr std::size_t kMaxCapturedStdout = std::size_t{64} << 20;
 
 class Subprocess {
  public:
   enum class Stdin { Null, Pipe };
+  enum class Stdout { Null, Capture };
 
   // Starts argv[0] looked up on PATH. On a spawn failure the object is not running() and
   // wait() returns started = false with the reason.
-  Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode);
+  Subprocess(const std::vector<std::string>& argv, Stdin stdin_mode,
+             Stdout stdout_mode = Stdout::Null);
   ~Subprocess();  // closes stdin and waits, if the caller did not
   Subprocess(const Subprocess&) = delete;
   Subprocess& operator=(const Subprocess&) = delete;
@@ -48,9 +57,13 @@ class Subprocess {
   int pid_ = -1;
   int stdin_fd_ = -1;
   int stderr_fd_ = -1;
+  int stdout_fd_ = -1;
   std::string spawn_error_;
   std::string captured_;
+  std::string stdout_;
+  bool stdout_overflow_ = false;
   std::thread reader_;
+  std::thread stdout_reader_;
   bool waited_ = false;
 };
 

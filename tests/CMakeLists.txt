@@ -23,6 +23,15 @@ if(CAC_WITH_RENDER)
   cac_module_tests(render)
 endif()
 
+# The apps' plot scripts (cac_plots), the one part of apps/ with unit tests: tests/apps/*_test.cpp.
+file(GLOB apps_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
+foreach(src ${apps_unit_tests})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(apps_${name} ${src})
+  target_link_libraries(apps_${name} PRIVATE cac_plots GTest::gtest_main cac_warnings)
+  gtest_discover_tests(apps_${name} TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60)
+endforeach()
+
 # CLI smoke and bad-input tests, run against the built binary.
 set(CAC_BIN $<TARGET_FILE:cac>)
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cmake)

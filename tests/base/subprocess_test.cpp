@@ -54,6 +54,28 @@ TEST(Subprocess, WriteAfterChildExitFailsWithoutSignal) {
   EXPECT_EQ(p.wait().exit_code, 5);
 }
 
+TEST(Subprocess, CapturesStdoutWholeWhileFeedingStdin) {
+  // 4 MB in through stdin and out through stdout (a plot is drawn so): neither pipe may block.
+  Subprocess p({"cat"}, Subprocess::Stdin::Pipe, Subprocess::Stdout::Capture);
+  ASSERT_TRUE(p.running());
+  std::string sent;
+  for (int i = 0; i < 1024; ++i) sent += std::string(4096, static_cast<char>('a' + i % 26));
+  ASSERT_TRUE(p.write_stdin(sent.data(), sent.size()));
+  const ProcessExit e = p.wait();
+  EXPECT_TRUE(e.ok());
+  EXPECT_FALSE(e.stdout_overflow);
+  EXPECT_EQ(e.stdout_data, sent);
+}
+
+TEST(Subprocess, ArgumentsAreNeverParsedByAShell) {
+  // A hostile argument reaches the program as one argument, byte for byte.
+  const std::string hostile = "x'; touch /tmp/cac_never_$$; `id` $(id) \n\"";
+  Subprocess p({"printf", "%s", hostile}, Subprocess::Stdin::Null, Subprocess::Stdout::Capture);
+  const ProcessExit e = p.wait();
+  EXPECT_TRUE(e.ok());
+  EXPECT_EQ(e.stdout_data, hostile);
+}
+
 TEST(LastLine, SkipsTrailingNewlines) {
   EXPECT_EQ(last_line("a\nb\n\n"), "b");
   EXPECT_EQ(last_line("only"), "only");
