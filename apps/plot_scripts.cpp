@@ -65,11 +65,11 @@ std::string tics_of(const tasks::SweepPlan& plan, bool labelled) {
 }
 
 // Left margin (screen fraction) wide enough for the longest algorithm name as a y tic label (as
-// gnuplot_text shows it: at most kPlotTextChars), and never more than half the figure.
+// gnuplot_text shows it, without its quotes), and never more than half the figure.
 double left_margin(const tasks::SweepPlan& plan) {
   constexpr double kMaxLeftMargin = 0.5;
   std::size_t longest = 0;
-  for (const auto& a : plan.algos) longest = std::max(longest, std::min(a.size(), kPlotTextChars));
+  for (const auto& a : plan.algos) longest = std::max(longest, gnuplot_text(a).size() - 2);
   return std::clamp(kCharPx * static_cast<double>(longest + 2) / kWidthPx, kLeftMargin,
                     kMaxLeftMargin);
 }

@@ -74,8 +74,11 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-// The same length of harmless text: what the script's code must not differ from.
-std::string harmless(const std::string& text) { return std::string(text.size(), 'x'); }
+// Harmless text shown as long as `text` (a plot's layout follows its labels' length): what the
+// script's code must not differ from.
+std::string harmless(const std::string& text) {
+  return std::string(gnuplot_text(text).size() - 2, 'x');
+}
 
 tasks::SweepPlan plan_of(const std::vector<std::string>& algos, std::vector<double> dts) {
   tasks::SweepPlan plan;
