@@ -12,25 +12,27 @@
 #include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/number.h"
+#include "base/output.h"
 
 namespace cac::app {
 
 namespace {
+
 std::filesystem::path created(const std::filesystem::path& dir) {
   ensure_directory(dir);
   return dir;
 }
-}  // namespace
 
-namespace {
 // The entries of DIR that `name` matches: the file itself, or with a trailing '*' every file
-// whose name starts with what precedes it.
+// whose name starts with what precedes it. A link counts as itself, even one to nothing.
 std::vector<std::filesystem::path> matching(const std::filesystem::path& dir,
                                             const std::string& name) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
   if (name.empty() || name.back() != '*') {
-    if (std::filesystem::exists(dir / name, ec)) found.push_back(dir / name);
+    if (std::filesystem::exists(std::filesystem::symlink_status(dir / name, ec))) {
+      found.push_back(dir / name);
+    }
     return found;
   }
   const std::string prefix = name.substr(0, name.size() - 1);
@@ -39,11 +41,14 @@ std::vector<std::filesystem::path> matching(const std::filesystem::path& dir,
   }
   return found;
 }
+
 }  // namespace
 
 OutDir::OutDir(const std::filesystem::path& dir, std::string_view command,
                const std::vector<std::string>& results, bool overwrite)
     : dir_(dir), lock_(created(dir), command) {
+  // Under the lock no other run writes here: a killed run's temporary files are stale.
+  remove_stale_temps(dir, results);
   std::string found;
   std::vector<std::filesystem::path> old;
   for (const auto& f : results) {
@@ -52,9 +57,20 @@ OutDir::OutDir(const std::filesystem::path& dir, std::string_view command,
     old.insert(old.end(), m.begin(), m.end());
   }
   if (found.empty()) return;
+  // Only a regular file is an earlier run's result: a link, folder or device under a result's
+  // name (a shared folder may hold anything) is never removed or written through.
+  for (const auto& f : old) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(f, ec))) {
+      throw UsageError("--out " + excerpt_path(dir.string()) + ": " +
+                       excerpt_path(f.filename().string()) +
+                       " is not a regular file (a link, folder or device); cac replaces only "
+                       "its own results (remove it, or choose another --out)");
+    }
+  }
   if (!overwrite) {
-    throw UsageError("--out " + dir.string() + ": holds an earlier run's results (" + found +
-                     "); --overwrite replaces them, or choose another --out");
+    throw UsageError("--out " + excerpt_path(dir.string()) + ": holds an earlier run's results (" +
+                     found + "); --overwrite replaces them, or choose another --out");
   }
   for (const auto& f : old) {
     std::error_code ec;
@@ -239,7 +255,8 @@ void Progress::update(long long done, long long total, const std::function<std::
       return;
     }
     last_live_ = now;
-    std::cerr << "\r\033[K" << line() << std::flush;
+    // The line may quote input (an algorithm's name): no byte of it may steer the terminal.
+    std::cerr << "\r\033[K" << terminal_text(line()) << std::flush;
     printed_ = true;
     return;
   }
@@ -251,7 +268,8 @@ void Progress::update(long long done, long long total, const std::function<std::
   next_record_ += interval;
   if (next_record_ <= now) next_record_ = now + interval;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::cerr << record(options_, done, total, done_before, elapsed) << "\n" << std::flush;
+  std::cerr << terminal_text(record(options_, done, total, done_before, elapsed)) << "\n"
+            << std::flush;
 }
 
 void Progress::finish() {

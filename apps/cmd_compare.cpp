@@ -13,7 +13,7 @@
 #include "apps/commands.h"
 #include "base/error.h"
 #include "base/excerpt.h"
-#include "base/fileio.h"
+#include "base/output.h"
 #include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_resume.h"
 
@@ -22,8 +22,9 @@ namespace {
 
 struct CompareArgs {
   std::vector<std::string> dirs;
-  std::string baseline;  // a label; empty: the first folder's first algorithm
-  std::string csv;       // comparison.csv written here if given
+  std::string baseline;    // a label; empty: the first folder's first algorithm
+  std::string csv;         // comparison.csv written here if given
+  bool overwrite = false;  // --csv may replace an existing file
 };
 
 // What may differ between compared folders: the algorithms (and so their configurations) and
@@ -65,14 +66,19 @@ void run_compare(const CompareArgs& args) {
     }
   }
   const std::string baseline = chosen_baseline(cells, args.baseline);
+  // Every input is read: --csv must name none of them (nor, without --overwrite, any file).
+  if (!args.csv.empty()) output_target("--csv", args.csv, args.overwrite);
   const int cap = sweeps.front().plan.max_epochs;
-  std::cout << "Sweeps:";
-  for (const auto& d : args.dirs) std::cout << " " << dir_label(d);
-  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, cap) << "\n";
+  // Labels and folder names come from the inputs: printed with their control bytes escaped.
+  std::string text = "Sweeps:";
+  for (const auto& d : args.dirs) text += " " + dir_label(d);
+  text += "\n\n" + tasks::format_intervals_markdown(cells, cap) + "\n";
   const std::string table = tasks::format_comparison_markdown(cells, baseline, cap);
-  std::cout << (table.empty() ? "No cell to compare with " + baseline + ".\n" : table);
+  text += table.empty() ? "No cell to compare with " + baseline + ".\n" : table;
+  std::cout << terminal_text(text);
   if (!args.csv.empty()) {
-    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, cap));
+    write_output("--csv", args.csv, tasks::format_comparison_csv(cells, baseline, cap),
+                 args.overwrite);
   }
 }
 
@@ -92,7 +98,10 @@ void setup_compare(CLI::App& app) {
   cmd->add_option("--baseline", args->baseline,
                   "Reference label (an algorithm, or DIR:algo; default: the first folder's "
                   "first algorithm)");
-  cmd->add_option("--csv", args->csv, "Also write the comparison as CSV to this file");
+  cmd->add_option("--csv", args->csv,
+                  "Also write the comparison as CSV to this file (or a stream: /dev/stdout)");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an existing --csv file (refused otherwise)");
   cmd->callback([args]() { run_compare(*args); });
 }
 

@@ -4,11 +4,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "base/excerpt.h"
 #include "base/params.h"
 #include "tasks/presets/preset_store.h"
 #include "tasks/presets/run_resolver.h"
@@ -52,29 +54,33 @@ std::string docs_of(const nlohmann::json& provenance) {
   return provenance.value("note", "");
 }
 
+// Both print through a buffer and terminal_text: summaries, notes and names come from preset
+// files, which may hold control bytes (a NUL, an ESC sequence) a terminal must never get.
 void list_presets(const tasks::PresetStore& store) {
-  std::cout << "Learner presets (--algo NAME; a preset file NAME.json works too). Tasks marked *"
-               " have a recorded tuning.\n\n";
+  std::ostringstream out;
+  out << "Learner presets (--algo NAME; a preset file NAME.json works too). Tasks marked *"
+         " have a recorded tuning.\n\n";
   for (const auto& name : store.learner_names()) {
     const tasks::LearnerPreset p = store.learner(name, "presets");
-    std::cout << "  " << padded(name) << p.summary << "\n";
+    out << "  " << padded(name) << p.summary << "\n";
     if (p.is_alias()) {
-      std::cout << "  " << padded("") << "= --algo " << p.alias_preset << " --task " << p.alias_task
-                << " (its trials keep this name's seeds)\n";
+      out << "  " << padded("") << "= --algo " << p.alias_preset << " --task " << p.alias_task
+          << " (its trials keep this name's seeds)\n";
       continue;
     }
-    std::cout << "  " << padded("") << "tasks: " << task_column(p)
-              << "; tuning: " << docs_of(p.provenance) << "\n";
+    out << "  " << padded("") << "tasks: " << task_column(p)
+        << "; tuning: " << docs_of(p.provenance) << "\n";
   }
-  std::cout << "\nTasks (--task NAME):\n\n";
+  out << "\nTasks (--task NAME):\n\n";
   for (const auto& name : store.task_names()) {
     const tasks::TaskDef& t = store.task(name);
-    std::cout << "  " << padded(name) << t.summary << "\n"
-              << "  " << padded("") << "default dt " << t.default_dt << " s, learner "
-              << t.default_algo << "\n";
+    out << "  " << padded(name) << t.summary << "\n"
+        << "  " << padded("") << "default dt " << t.default_dt << " s, learner " << t.default_algo
+        << "\n";
   }
-  std::cout << "\nFiles: " << store.dir().string()
-            << ". `cac presets NAME` prints a preset's effective configuration.\n";
+  out << "\nFiles: " << store.dir().string()
+      << ". `cac presets NAME` prints a preset's effective configuration.\n";
+  std::cout << terminal_text(out.str());
 }
 
 void show_preset(const PresetsArgs& a, const tasks::PresetStore& store) {
@@ -86,40 +92,41 @@ void show_preset(const PresetsArgs& a, const tasks::PresetStore& store) {
   tasks::ResolvedRun r;
   r.learner = run;
   r.dt = store.task(run.task).default_dt;
+  std::ostringstream out;
   if (a.json) {
     nlohmann::json j = r.config_json(CAC_VERSION);
     j.erase("seed");
     j.erase("max_epochs");
-    std::cout << j.dump(2) << "\n";
+    out << j.dump(2) << "\n";
+    std::cout << terminal_text(out.str());
     return;
   }
   const tasks::LearnerPreset asked = store.learner(a.name, "presets");
   const tasks::LearnerPreset p = store.learner(run.preset, "presets");
-  std::cout << a.name << ": " << asked.summary << "\n";
+  out << a.name << ": " << asked.summary << "\n";
   if (asked.is_alias()) {
-    std::cout << "  alias of --algo " << asked.alias_preset << " --task " << asked.alias_task
-              << "\n";
+    out << "  alias of --algo " << asked.alias_preset << " --task " << asked.alias_task << "\n";
   }
-  std::cout << "  file: " << p.file.string() << "\n  extends: " << join(p.chain, " <- ")
-            << "\n  provenance: " << p.provenance.dump() << "\n  tasks:\n";
+  out << "  file: " << p.file.string() << "\n  extends: " << join(p.chain, " <- ")
+      << "\n  provenance: " << p.provenance.dump() << "\n  tasks:\n";
   for (const auto& t : p.task_names()) {
     const nlohmann::json& sec = p.tasks.at(t);
-    std::cout << "    " << t << ": " << sec.value("set", nlohmann::json::object()).size()
-              << " keys tuned";
-    if (sec.contains("provenance")) std::cout << "; " << sec["provenance"].dump();
-    std::cout << "\n";
+    out << "    " << t << ": " << sec.value("set", nlohmann::json::object()).size()
+        << " keys tuned";
+    if (sec.contains("provenance")) out << "; " << sec["provenance"].dump();
+    out << "\n";
   }
-  std::cout << "\nEffective configuration on task " << run.task
-            << (run.tuned_for != run.task ? " (tuned for " + run.tuned_for + ")" : "")
-            << " (--json prints it as a config.json for --config):\n";
+  out << "\nEffective configuration on task " << run.task
+      << (run.tuned_for != run.task ? " (tuned for " + run.tuned_for + ")" : "")
+      << " (--json prints it as a config.json for --config):\n";
   tasks::TrainConfig cfg = run.cfg;
   const nlohmann::json values = params_to_json(cfg);
   for (const auto& [key, doc] : param_keys(cfg)) {
     std::string path = "/" + key;
     std::replace(path.begin(), path.end(), '.', '/');
-    std::cout << "  " << key << " = " << values.at(nlohmann::json::json_pointer(path)).dump()
-              << "\n";
+    out << "  " << key << " = " << values.at(nlohmann::json::json_pointer(path)).dump() << "\n";
   }
+  std::cout << terminal_text(out.str());
 }
 
 void setup_presets(CLI::App& app) {

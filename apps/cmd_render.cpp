@@ -1,8 +1,7 @@
 // `cac render`: frames (PNG), episode.csv and optionally an MP4 of a cart-pole episode (with
-// --no-frames only the MP4 and episode.csv).
-// The episode comes from --policy (a trained agent rolled out on the cart-pole task, exploration
-// off) or from --trajectory (a CSV). Both paths end in render_samples(), which takes the
-// trajectory.
+// --no-frames only the MP4 and episode.csv). The command line only: the episode comes from
+// --policy (tasks/presets/policy_task.h finds its task, tasks/cartpole/policy_rollout.h rolls it
+// out) or from --trajectory (a CSV); both end in render_samples(), which takes the trajectory.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -13,32 +12,24 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "apps/cli_util.h"
 #include "apps/commands.h"
 #include "base/error.h"
-#include "base/fileio.h"
+#include "base/excerpt.h"
 #include "base/interrupt.h"
-#include "base/json_input.h"
 #include "base/number.h"
-#include "base/params.h"
+#include "base/output.h"
 #include "core/agent.h"
 #include "render/episode.h"
 #include "render/trajectory_csv.h"
 #include "sim/cartpole_types.h"
 #include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "tasks/cartpole/policy_rollout.h"
+#include "tasks/presets/policy_task.h"
 
 namespace cac::app {
 
 namespace {
-
-// The control step of a policy without a training configuration: `cac train`'s default [s].
-constexpr double kDefaultDt = 0.01;
 
 struct RenderArgs {
   std::string policy;
@@ -75,8 +66,8 @@ struct RenderPlan {
   double progress_interval_s = kDefaultProgressIntervalS;
 };
 
-// Frames one render writes at most (a bit over 5 hours at 50 fps), and steps of a policy's
-// roll-out (kept in memory, one sample each): beyond it they would run for days.
+// Frames one render writes at most (a bit over 5 hours at 50 fps): beyond it a render would run
+// for days.
 constexpr long long kMaxFrames = 1'000'000;
 
 int parse_positive_int(const char* flag, const std::string& text) {
@@ -155,139 +146,15 @@ void render_samples(const std::vector<render::FrameInfo>& samples,
   if (!plan.quiet) {
     std::cout << (plan.episode.write_frames ? "wrote " : "rendered ") << r.frames
               << (plan.episode.write_frames ? " frames and" : " frames, wrote")
-              << " episode.csv to " << plan.episode.out_dir.string() << " ("
+              << " episode.csv to " << terminal_text(plan.episode.out_dir.string()) << " ("
               << (r.render_s > 0.0 ? r.frames / r.render_s : 0.0) << " frames/s)";
     if (plan.episode.video) {
       // Encoded alongside the rendering: only the tail after the last frame is extra time.
-      std::cout << ", video " << plan.episode.video->string() << " done " << r.encode_s
-                << " s after the last frame";
+      std::cout << ", video " << terminal_text(plan.episode.video->string()) << " done "
+                << r.encode_s << " s after the last frame";
     }
     std::cout << "\n";
   }
-}
-
-// The input at action +-1: acceleration [m/s^2] or force [N].
-double action_max(const tasks::CartPoleTaskParams& t) {
-  return t.actuation == sim::Actuation::Force ? t.f_max : t.a_max;
-}
-
-// The task and control step the policy was trained on.
-struct PolicyTask {
-  tasks::CartPoleTaskParams task;
-  double dt = kDefaultDt;
-  bool dt_given = false;  // from a config; else the policy's own training dt is used
-};
-
-// The task preset: --task, else the config's "task_preset", else paper2014; a config that
-// names another preset than --task is refused.
-std::string policy_task_name(const RenderArgs& a, const nlohmann::json& j,
-                             const std::string& file) {
-  std::string name(tasks::kDefaultTask);
-  const auto it = j.find("task_preset");
-  if (it != j.end()) {
-    if (!it->is_string()) throw UsageError("--config: " + file + ": task_preset is not a string");
-    name = it->get<std::string>();
-    if (!a.task.empty() && a.task != name) {
-      throw UsageError("--task " + a.task + " conflicts with --config " + file + " (task_preset " +
-                       name + "); drop one of them");
-    }
-  }
-  if (!a.task.empty()) name = a.task;
-  tasks::PresetStore::shipped().task(name);  // UsageError "--task: unknown task ..."
-  return name;
-}
-
-// The task preset (for the policy's algorithm) under the "task" tree and "dt" of --config,
-// else of the config.json that `cac train` wrote next to the policy, else the preset's.
-PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
-  namespace fs = std::filesystem;
-  fs::path cfg_file = a.config;
-  if (cfg_file.empty()) {
-    const fs::path beside = fs::path(a.policy).parent_path() / "config.json";
-    if (fs::exists(beside)) cfg_file = beside;
-  }
-  nlohmann::json j = nlohmann::json::object();
-  if (!cfg_file.empty()) {
-    try {
-      j = parse_json_input(read_file(cfg_file));
-    } catch (const UsageError& e) {
-      throw UsageError("--config: " + cfg_file.string() + " is not valid JSON: " + e.what());
-    }
-    if (!j.is_object())
-      throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
-  }
-  const std::string name = policy_task_name(a, j, cfg_file.string());
-  PolicyTask out;
-  // The algorithm's preset decides the observation (boxes for asace); saved agents name one.
-  const tasks::PresetStore& store = tasks::PresetStore::shipped();
-  out.task =
-      tasks::resolve_learner(store, algo, name, std::nullopt, "--policy's algorithm").cfg.task;
-  out.dt = store.task(name).default_dt;
-  if (cfg_file.empty()) return out;
-  if (!j.contains("task")) {
-    throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
-  }
-  try {
-    params_from_json(out.task, j["task"]);
-    out.task.validate();
-  } catch (const UsageError& e) {
-    throw UsageError("--config: " + cfg_file.string() + ": " + e.what());
-  }
-  const auto dt = j.find("dt");
-  if (dt != j.end()) {
-    out.dt = json_to<double>(*dt, "--config: " + cfg_file.string() + ": key dt");
-    if (!(out.dt > 0.0)) {
-      throw UsageError("--config: " + cfg_file.string() + ": dt must be a finite number > 0 [s]");
-    }
-    out.dt_given = true;
-  }
-  return out;
-}
-
-// Rolls the saved agent out for plan.episode.seconds without exploration noise (the actor does
-// not learn then), from the start state the task draws with plan.seed: one epoch of the trial
-// protocol (tasks::run_epoch), recorded by its step observer. Stops early at a failure.
-std::vector<render::FrameInfo> roll_out_policy(std::unique_ptr<core::Agent> agent,
-                                               const std::string& policy_file, PolicyTask pt,
-                                               const RenderPlan& plan) {
-  if (!pt.dt_given) {
-    // No config gives dt: roll out at the control period the policy was trained at (the save
-    // format records it; load_agent has checked it is a number).
-    pt.dt = nlohmann::json::parse(read_file(policy_file)).at("dt").get<double>();
-  }
-  // A tiny dt would roll out seconds / dt steps without a word.
-  tasks::check_dt(pt.dt, pt.dt_given ? "--config dt" : "--policy " + policy_file + " dt");
-  tasks::CartPoleTaskParams& task = pt.task;
-  if (agent->observation_dim() != task.observation_dim()) {
-    throw UsageError("--policy: " + policy_file + " observes " +
-                     std::to_string(agent->observation_dim()) + " values, the task gives " +
-                     std::to_string(task.observation_dim()) + " (give the training --config)");
-  }
-  // The roll-out keeps every step's sample: bounded like the frames.
-  if (plan.episode.seconds / pt.dt > static_cast<double>(kMaxFrames)) {
-    throw UsageError("--seconds: " + format_double(plan.episode.seconds) +
-                     " s at the policy's dt " + format_double(pt.dt) + " s exceeds the limit of " +
-                     std::to_string(kMaxFrames) + " roll-out steps");
-  }
-  task.success_s = plan.episode.seconds;  // render the whole requested duration
-  task.success_steps = 0;
-  task.hold_s = 0.0;  // the roll-out has no success rule (swing-up: its hold may exceed it)
-  tasks::CartPoleTask env(task, pt.dt);
-  agent->set_exploration(false);
-
-  std::vector<render::FrameInfo> samples;
-  const auto record = [&](const tasks::EpochStep& s) {
-    render::FrameInfo f;
-    // Time as step index times dt, not a running sum, so it carries no accumulated rounding.
-    f.t = static_cast<double>(s.step) * pt.dt;
-    f.state = s.state;
-    f.value = s.value;
-    // The end carries no action: the cart coasts in the last frame.
-    f.action = s.end ? 0.0 : action_max(task) * std::clamp(s.action[0], -1.0, 1.0);
-    samples.push_back(f);
-  };
-  tasks::run_epoch(*agent, env, plan.seed, 1, record);
-  return samples;
 }
 
 // On an absolute track (bsa1983, swing-up) the marks are at +-fail_x around x = 0. With a free
@@ -304,8 +171,44 @@ void show_whole_track(const RenderArgs& a, const tasks::CartPoleTaskParams& t,
   e.render.view_width_m = std::max(e.render.view_width_m, 2.0 * reach);
 }
 
+// The samples a renderer takes from a roll-out.
+std::vector<render::FrameInfo> frames_of(const std::vector<tasks::RolloutSample>& samples) {
+  std::vector<render::FrameInfo> frames;
+  frames.reserve(samples.size());
+  for (const tasks::RolloutSample& s : samples) {
+    render::FrameInfo f;
+    f.t = s.t;
+    f.state = s.state;
+    f.value = s.value;
+    f.action = s.action;
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+// --video by the output rule (base/output.h), once every input has been read: never one of them,
+// nor a file this render writes into --out; an existing file only with --overwrite. A killed
+// render's temporary video beside it is removed.
+void check_video(const RenderArgs& a, const RenderPlan& plan) {
+  if (!plan.episode.video) return;
+  const std::filesystem::path& video = *plan.episode.video;
+  const OutputTarget target = output_target("--video", video, a.overwrite);
+  std::error_code ec;
+  const std::filesystem::path parent =
+      target.path.has_parent_path() ? target.path.parent_path() : std::filesystem::path(".");
+  const std::string name = target.path.filename().string();
+  const bool in_out = std::filesystem::weakly_canonical(parent, ec) ==
+                      std::filesystem::weakly_canonical(plan.episode.out_dir, ec);
+  if (in_out && (name == "episode.csv" || name.rfind("frame_", 0) == 0)) {
+    throw UsageError("--video " + excerpt_path(video.string()) +
+                     ": names a file this render writes into --out; name another file");
+  }
+  remove_dead_output_temps(target, video);
+}
+
 void run(const RenderArgs& a) {
-  const RenderPlan plan = make_plan(a);
+  RenderPlan plan = make_plan(a);
+  plan.episode.video_options.overwrite = a.overwrite;
   if (a.policy.empty() == a.trajectory.empty()) {
     throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
   }
@@ -316,21 +219,31 @@ void run(const RenderArgs& a) {
     } catch (const UsageError& e) {
       throw UsageError(std::string("--policy: ") + e.what());
     }
-    const PolicyTask pt = policy_task(a, agent->algo());
+    const tasks::PolicyTask pt = tasks::resolve_policy_task(
+        {a.policy, a.config, a.task}, {std::string(agent->algo()), agent->observation_dim()});
+    // The roll-out keeps every step's sample: bounded like the frames.
+    if (plan.episode.seconds / pt.dt > static_cast<double>(tasks::kMaxRolloutSteps)) {
+      throw UsageError("--seconds: " + format_double(plan.episode.seconds) +
+                       " s at the policy's dt " + format_double(pt.dt) +
+                       " s exceeds the limit of " + std::to_string(tasks::kMaxRolloutSteps) +
+                       " roll-out steps");
+    }
     const std::vector<render::FrameInfo> samples =
-        roll_out_policy(std::move(agent), a.policy, pt, plan);
+        frames_of(tasks::roll_out_policy(*agent, pt.task, pt.dt, plan.episode.seconds, plan.seed));
     RenderPlan policy_plan = plan;
     // The task actuates the cart's acceleration, or a force on it.
     const bool force = pt.task.actuation == sim::Actuation::Force;
     policy_plan.episode.action_label = force ? "F" : "A";
     policy_plan.episode.action_unit = force ? "N" : "M/S^2";
-    policy_plan.episode.action_max = action_max(pt.task);
+    policy_plan.episode.action_max = tasks::action_max(pt.task);
     if (pt.task.track == tasks::Track::Absolute) show_whole_track(a, pt.task, policy_plan.episode);
+    check_video(a, plan);
     const OutDir claim(plan.episode.out_dir, "render", kRenderFiles, a.overwrite);
     render_samples(samples, pt.task.physics, policy_plan);
     return;
   }
   const std::vector<render::FrameInfo> samples = render::read_trajectory_csv(a.trajectory);
+  check_video(a, plan);
   const OutDir claim(plan.episode.out_dir, "render", kRenderFiles, a.overwrite);
   render_samples(samples, sim::CartPoleParams{}, plan);
 }
@@ -390,7 +303,8 @@ void setup_render(CLI::App& app) {
                 "With --video: write only the MP4 (and episode.csv), no PNG frames");
   cmd->add_flag("--quiet", args->quiet, "No progress line or summary");
   cmd->add_flag("--overwrite", args->overwrite,
-                "Replace an earlier render's episode.csv and frames in --out (refused otherwise)");
+                "Replace an earlier render's episode.csv and frames in --out, and an existing "
+                "--video file (refused otherwise)");
   add_progress_interval_option(cmd, args->progress_interval);
   cmd->callback([args] { run(*args); });
 }

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/fileio.h"
+#include "base/output.h"
 #include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_summarize.h"
 
@@ -26,6 +27,7 @@ struct SummarizeArgs {
   std::string seed = "1";  // text, as cac sweep --seed: the default sweep's root seed
   std::string baseline;    // a label; empty: the first cell's
   std::string csv;         // the comparison as CSV, if given
+  bool overwrite = false;  // --csv may replace an existing file
 };
 
 tasks::TrialsInput read_input(const std::string& arg) {
@@ -52,13 +54,18 @@ void run_summarize(const SummarizeArgs& args) {
   for (const auto& f : args.files) inputs.push_back(read_input(f));
   const auto cells = tasks::summarize_trials(inputs, args.max_epochs, seed);
   const std::string baseline = chosen_baseline(cells, args.baseline);
-  std::cout << "Trials:";
-  for (const auto& in : inputs) std::cout << " " << in.file;
-  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, args.max_epochs);
+  // Every input is read: --csv must name none of them (nor, without --overwrite, any file).
+  if (!args.csv.empty()) output_target("--csv", args.csv, args.overwrite);
+  // File names and labels come from the inputs: printed with their control bytes escaped.
+  std::string text = "Trials:";
+  for (const auto& in : inputs) text += " " + in.file;
+  text += "\n\n" + tasks::format_intervals_markdown(cells, args.max_epochs);
   const std::string table = tasks::format_comparison_markdown(cells, baseline, args.max_epochs);
-  if (!table.empty()) std::cout << "\n" << table;
+  if (!table.empty()) text += "\n" + table;
+  std::cout << terminal_text(text);
   if (!args.csv.empty()) {
-    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, args.max_epochs));
+    write_output("--csv", args.csv, tasks::format_comparison_csv(cells, baseline, args.max_epochs),
+                 args.overwrite);
   }
 }
 
@@ -88,7 +95,10 @@ void setup_summarize(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--baseline", args->baseline,
                   "Reference label of the comparison (default: the first label)");
-  cmd->add_option("--csv", args->csv, "Also write the comparison as CSV to this file");
+  cmd->add_option("--csv", args->csv,
+                  "Also write the comparison as CSV to this file (or a stream: /dev/stdout)");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an existing --csv file (refused otherwise)");
   cmd->callback([args]() { run_summarize(*args); });
 }
 

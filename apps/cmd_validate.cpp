@@ -8,6 +8,7 @@
 
 #include "apps/cli_util.h"
 #include "apps/commands.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "sim/validation.h"
 
@@ -16,15 +17,23 @@ namespace {
 
 constexpr const char* kDefaultOutDir = "out/validate";
 
-void run_validate(const std::string& out) {
-  const std::filesystem::path csv_path = out_dir("--out", out) / "validation.csv";
+struct ValidateArgs {
+  std::string out = kDefaultOutDir;
+  bool overwrite = false;
+};
+
+void run_validate(const ValidateArgs& a) {
+  // The folder rules of every command: locked while it runs, an earlier report kept unless
+  // --overwrite replaces it.
+  const OutDir claim(out_dir("--out", a.out), "validate", {"validation.csv"}, a.overwrite);
+  const std::filesystem::path csv_path = claim.path() / "validation.csv";
   const std::vector<sim::ValidationRow> rows = sim::run_validation();
   write_file_atomic(csv_path, sim::validation_csv(rows));
   std::cout << sim::validation_table(rows);
   std::size_t failed = 0;
   for (const auto& r : rows) failed += r.pass ? 0 : 1;
   std::cout << "validate: " << rows.size() - failed << " of " << rows.size()
-            << " within tolerance; wrote " << csv_path.string() << "\n";
+            << " within tolerance; wrote " << terminal_text(csv_path.string()) << "\n";
   std::cout.flush();
   if (failed > 0) {
     std::cerr << "cac: failure: validate: " << failed << " of " << rows.size()
@@ -41,10 +50,12 @@ void setup_validate(CLI::App& app) {
   cmd->footer(
       "Prints case, quantity, value, error, tolerance, ok; writes DIR/validation.csv; exits 1 "
       "if any quantity is out of tolerance.");
-  auto out = std::make_shared<std::string>(kDefaultOutDir);
-  cmd->add_option("--out", *out, "Output directory DIR (created if missing)")
+  auto args = std::make_shared<ValidateArgs>();
+  cmd->add_option("--out", args->out, "Output directory DIR (created if missing)")
       ->capture_default_str();
-  cmd->callback([out]() { run_validate(*out); });
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an earlier report (validation.csv) in --out (refused otherwise)");
+  cmd->callback([args]() { run_validate(*args); });
 }
 
 }  // namespace

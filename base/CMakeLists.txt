@@ -9,6 +9,7 @@ add_library(cac_base
   interrupt.cpp
   json_input.cpp
   number.cpp
+  output.cpp
   subprocess.cpp
   suggest.cpp
 )

@@ -1,16 +1,25 @@
 // Atomic whole-file writes and whole-file reads with errors that name the file.
 #include "base/fileio.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
-#include <atomic>
-#include <cstdio>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include "base/error.h"
+#include "base/excerpt.h"
+#include "base/output.h"
 
 namespace cac {
+
+namespace {
+constexpr mode_t kNewFileMode = 0666;  // rw for all, less the umask: what std::ofstream gives
+}  // namespace
 
 void ensure_directory(const std::filesystem::path& dir) {
   if (dir.empty()) return;
@@ -20,28 +29,48 @@ void ensure_directory(const std::filesystem::path& dir) {
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  // Only a regular file (or nothing) is replaced: a link or a device in an output folder (a
+  // shared folder may hold anything) is refused, never renamed over or written through.
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw UsageError(excerpt_path(path.string()) +
+                     (S_ISLNK(st.st_mode) ? ": is a symbolic link" : ": is not a regular file") +
+                     "; cac replaces only regular files in its output folder (remove it, or "
+                     "choose another folder)");
+  }
   ensure_directory(path.parent_path());
-  // Unique per process and call, so concurrent writers of different files never collide.
-  static std::atomic_uint64_t counter{0};
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeFailure("cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw RuntimeFailure("write failed for " + path.string());
+  const std::filesystem::path tmp = temp_path_for(path);
+  // O_EXCL | O_NOFOLLOW: a link planted under the temporary name is never followed.
+  const int fd = ::open(tmp.c_str(),  // NOLINT(cppcoreguidelines-pro-type-vararg)
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, kNewFileMode);
+  if (fd < 0) {
+    throw RuntimeFailure("cannot write " + excerpt_path(tmp.string()) + ": " +
+                         std::strerror(errno));
+  }
+  const char* data = content.data();
+  std::size_t left = content.size();
+  int err = 0;
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      err = errno;
+      break;
     }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0 && err == 0) err = errno;
+  std::error_code ignored;
+  if (err != 0) {
+    std::filesystem::remove(tmp, ignored);
+    throw RuntimeFailure("write failed for " + excerpt_path(path.string()));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw RuntimeFailure("cannot rename into " + path.string() + ": " + ec.message());
+    throw RuntimeFailure("cannot rename into " + excerpt_path(path.string()) + ": " + ec.message());
   }
 }
 
@@ -60,6 +89,7 @@ std::string read_file(const std::filesystem::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw UsageError("cannot read file: " + path.string());
+  note_input(path);
   return ss.str();
 }
 

@@ -3,8 +3,6 @@
 // one-line error with the temp file removed.
 #include "render/video.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -12,8 +10,8 @@
 #include <vector>
 
 #include "base/error.h"
-#include "base/fileio.h"
 #include "base/number.h"
+#include "base/output.h"
 
 namespace cac::render {
 
@@ -56,11 +54,15 @@ void check_even_size(int w, int h) {
   }
 }
 
-// Next to the target, so the final rename stays on one file system.
-std::filesystem::path temp_path(const std::filesystem::path& out_mp4) {
-  std::filesystem::path tmp = out_mp4;
-  tmp += ".tmp." + std::to_string(::getpid());
-  return tmp;
+// A path as ffmpeg's file: URL: never an option (a leading '-'), a protocol ("http:", "pipe:")
+// or, with `pattern`, a second frame number ('%' doubled, as ffmpeg's image reader wants it).
+std::string file_url(const std::string& path, bool pattern = false) {
+  std::string out = "file:";
+  for (const char c : path) {
+    out += c;
+    if (pattern && c == '%') out += '%';
+  }
+  return out;
 }
 
 // `input` are ffmpeg's input options ending in "-i SOURCE"; the output half is common.
@@ -70,10 +72,17 @@ std::vector<std::string> ffmpeg_argv(const VideoOptions& o, std::vector<std::str
                                    "error",  "-nostdin",     "-y"};
   argv.insert(argv.end(), input.begin(), input.end());
   const std::vector<std::string> output = {
-      "-c:v",      "libx264",    "-pix_fmt", "yuv420p", "-crf", std::to_string(o.crf),
-      "-movflags", "+faststart", "-f",
+      "-c:v",
+      "libx264",
+      "-pix_fmt",
+      "yuv420p",
+      "-crf",
+      std::to_string(o.crf),
+      "-movflags",
+      "+faststart",
+      "-f",
       "mp4",  // the temp name has no .mp4 extension to infer the format from
-      tmp.string()};
+      file_url(tmp.string())};
   argv.insert(argv.end(), output.begin(), output.end());
   return argv;
 }
@@ -86,34 +95,28 @@ std::string failure_message(const std::string& program, const ProcessExit& exit)
   return program + " failed (" + exit.reason + ")";
 }
 
-// After the child ended: the temp file becomes the video, or goes away with the reason thrown.
-// `failure` is "" for a good run, else the one-line reason.
+// After the child ended: the temp file becomes the video (by the output rule), or goes away
+// with the reason thrown. `failure` is "" for a good run, else the one-line reason.
 void finish_encode(const std::string& failure, const std::filesystem::path& tmp,
-                   const std::filesystem::path& out) {
-  std::error_code ignored;
+                   const std::filesystem::path& out, const VideoOptions& o) {
   if (!failure.empty()) {
+    std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     throw RuntimeFailure(failure);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ignored);
-    throw RuntimeFailure("cannot rename video into " + out.string() + ": " + ec.message());
-  }
+  commit_output(o.flag, out, tmp, o.overwrite);
 }
 
-// Checks the arguments and prepares the output directory before anything is spawned.
-std::vector<std::string> raw_input_argv(const std::filesystem::path& out_mp4, int w, int h,
-                                        double fps, const VideoOptions& o) {
+// Checks the arguments before anything is spawned.
+std::vector<std::string> raw_input_argv(const std::filesystem::path& tmp, int w, int h, double fps,
+                                        const VideoOptions& o) {
   check_fps(fps);
   check_even_size(w, h);
-  ensure_directory(out_mp4.parent_path());
   return ffmpeg_argv(
       o,
       {"-f", "rawvideo", "-pix_fmt", "rgb24", "-s", std::to_string(w) + "x" + std::to_string(h),
        "-framerate", format_double(fps), "-i", "-"},
-      temp_path(out_mp4));
+      tmp);
 }
 
 }  // namespace
@@ -141,24 +144,26 @@ void encode_video(const std::filesystem::path& frames_dir, const std::string& pa
   std::snprintf(first, sizeof first, pattern.c_str(), 0);  // NOLINT: pattern validated above
   const auto [w, h] = png_size(frames_dir / first);
   check_even_size(w, h);
-  ensure_directory(out_mp4.parent_path());
-  const std::filesystem::path tmp = temp_path(out_mp4);
-  const ProcessExit exit = run_process(ffmpeg_argv(
-      options, {"-framerate", format_double(fps), "-i", (frames_dir / pattern).string()}, tmp));
+  const std::filesystem::path tmp = output_temp_path(options.flag, out_mp4, options.overwrite);
+  // The folder's '%' doubled, the pattern's own conversion kept.
+  const std::string input =
+      file_url(frames_dir.string(), true) + (frames_dir.empty() ? "" : "/") + pattern;
+  const ProcessExit exit =
+      run_process(ffmpeg_argv(options, {"-framerate", format_double(fps), "-i", input}, tmp));
   finish_encode(exit.ok() ? ""
                           : failure_message(options.ffmpeg, exit) + "; the frames are in " +
                                 frames_dir.string(),
-                tmp, out_mp4);
+                tmp, out_mp4, options);
 }
 
 VideoStream::VideoStream(const std::filesystem::path& out_mp4, int width, int height, double fps,
                          const VideoOptions& options)
     : out_(out_mp4),
-      tmp_(temp_path(out_mp4)),
-      program_(options.ffmpeg),
+      tmp_(output_temp_path(options.flag, out_mp4, options.overwrite)),
+      options_(options),
       width_(width),
       height_(height),
-      process_(raw_input_argv(out_mp4, width, height, fps, options), Subprocess::Stdin::Pipe),
+      process_(raw_input_argv(tmp_, width, height, fps, options), Subprocess::Stdin::Pipe),
       started_(process_.running()) {}
 
 VideoStream::~VideoStream() {
@@ -185,11 +190,11 @@ void VideoStream::finish() {
   const ProcessExit exit = process_.wait();
   std::string failure;
   if (!exit.ok()) {
-    failure = failure_message(program_, exit);
+    failure = failure_message(options_.ffmpeg, exit);
   } else if (broken_) {
-    failure = program_ + " stopped reading frames before the end";
+    failure = options_.ffmpeg + " stopped reading frames before the end";
   }
-  finish_encode(failure, tmp_, out_);
+  finish_encode(failure, tmp_, out_, options_);
 }
 
 }  // namespace cac::render

@@ -1,6 +1,8 @@
-// H.264 MP4 by running ffmpeg (base/subprocess.h: an argv array, no shell), from numbered PNG
-// frames on disk or from raw RGB frames piped to its stdin; the video is written whole (temp
-// file + rename), so a failed or interrupted encode never leaves a half video behind.
+// H.264 MP4 by running ffmpeg (base/subprocess.h: an argv array, no shell; every path given as
+// a file: URL, so none is read as an option, a protocol or a pattern), from numbered PNG frames
+// on disk or from raw RGB frames piped to its stdin; the video is written whole (temp file, then
+// base/output.h's commit: a rename, or a copy into a stream such as /dev/stdout), so a failed or
+// interrupted encode never leaves a half video behind.
 #pragma once
 
 #include <filesystem>
@@ -15,13 +17,17 @@ namespace cac::render {
 struct VideoOptions {
   std::string ffmpeg = "ffmpeg";  // program, looked up on PATH
   int crf = 20;                   // x264 quality: visually lossless for this flat-shaded scene
+  // The video's path follows the output rule of a path a flag names (base/output.h): `flag`
+  // names it in messages; an existing file is replaced only with `overwrite`.
+  std::string flag = "--video";
+  bool overwrite = false;
 };
 
-// Runs `ffmpeg -y -framerate FPS -i DIR/PATTERN -c:v libx264 -pix_fmt yuv420p -crf CRF
-// -movflags +faststart OUT`. `pattern` is printf-style, e.g. "frame_%05d.png".
-// Throws UsageError for fps <= 0, a missing first frame, or an odd frame width or height
-// (yuv420p needs both even); RuntimeFailure if ffmpeg is missing or fails, with its last
-// error line and where the frames are. The frames are never touched.
+// Runs `ffmpeg -y -framerate FPS -i file:DIR/PATTERN -c:v libx264 -pix_fmt yuv420p -crf CRF
+// -movflags +faststart -f mp4 file:TEMP`. `pattern` is printf-style, e.g. "frame_%05d.png".
+// Throws UsageError for fps <= 0, a missing first frame, an odd frame width or height
+// (yuv420p needs both even) or an output the rule refuses; RuntimeFailure if ffmpeg is missing
+// or fails, with its last error line and where the frames are. The frames are never touched.
 void encode_video(const std::filesystem::path& frames_dir, const std::string& pattern, double fps,
                   const std::filesystem::path& out_mp4, const VideoOptions& options = {});
 
@@ -49,7 +55,7 @@ class VideoStream {
  private:
   std::filesystem::path out_;
   std::filesystem::path tmp_;
-  std::string program_;
+  VideoOptions options_;
   int width_;
   int height_;
   Subprocess process_;

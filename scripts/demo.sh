@@ -14,7 +14,7 @@ OUT=${CAC_DEMO_OUT:-out/demo}
 mkdir -p "$OUT"
 
 echo "demo: physics validation (Bullet against closed forms)"
-"$CAC" validate --out "$OUT/validate" | tail -n 3
+"$CAC" validate --out "$OUT/validate" --overwrite | tail -n 3
 
 echo "demo: training CAC (cac-rbf-ct, the default) on the cart-pole (dt 0.01 s, seed 1)"
 "$CAC" train --dt 0.01 --seed 1 --out "$OUT/train" --overwrite  # the demo replaces its own last run

@@ -1,12 +1,13 @@
 # cac_cartpole: the cart-pole balancing protocol (the paper's §IV-A and the other tasks' rules
 # it can express): CartPoleTask, the trial loop, the boxes and Gaussian-grid input codes, the
-# value map, and the limits a trial accepts.
+# value map, the limits a trial accepts, and the roll-out of a trained policy.
 add_library(cac_cartpole
   cartpole_task.cpp
   cartpole_trial.cpp
   cartpole_boxes.cpp
   cartpole_rbf.cpp
   value_map.cpp
+  policy_rollout.cpp
   trial_limits.cpp
 )
 target_include_directories(cac_cartpole PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

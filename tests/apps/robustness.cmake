@@ -104,7 +104,7 @@ set(rows
   "sweep_trials_truncated ~ 2 ~ trials.csv ~ sweep --quiet --threads 1 --resume --out @D@/sweeps/trials_truncated"
   "sweep_trials_empty ~ 2 ~ trials.csv ~ sweep --quiet --threads 1 --resume --out @D@/sweeps/trials_empty"
   "sweep_trials_directory ~ 2 ~ trials.csv ~ sweep --quiet --threads 1 --resume --out @D@/sweeps/trials_dir"
-  "sweep_lock_directory ~ 1 ~ cannot open lock file .*\\.sweep\\.lock ~ sweep --quiet --threads 1 --resume --out @D@/sweeps/lock_dir"
+  "sweep_lock_directory ~ 2 ~ lock_dir: \\.sweep\\.lock is a folder, not the lock file cac makes ~ sweep --quiet --threads 1 --resume --out @D@/sweeps/lock_dir"
   # cues and validate flags.
   "cues_out_empty ~ 2 ~ --out: empty path ~ cues --nets 1 --early 1 --late 2 --quiet --out @EMPTY@"
   "cues_seed_negative ~ 2 ~ --seed ~ cues --nets 1 --early 1 --late 2 --quiet --out @O@ --seed -1"
