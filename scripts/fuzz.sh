@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Builds every fuzz target (tests/fuzz/) with clang-14 and libFuzzer + ASan + UBSan into
-# build-fuzz/ (only base, core, sim and tasks: no renderer, tests or benchmarks), then runs each
-# for its share of SECONDS (default 60 in total) on a copy of its seed corpus tests/fuzz/<t>/.
+# build-fuzz/ (base, core, sim, tasks and the plot scripts: no renderer, tests or benchmarks),
+# then runs each for its share of SECONDS (default 60 in total) on a copy of its seed corpus
+# tests/fuzz/<t>/.
+# CAC_FUZZ_TARGETS="preset plot_text" runs only those (a long one-off run: SECONDS is then
+# shared among them).
 # Prints executions, exec/s, coverage (cov) and features (ft) per target; a crash stops the
 # script with exit 1 and leaves the input in build-fuzz/crashes/<t>/ (add it to tests/fuzz/<t>/:
 # the corpus replay test then keeps it fixed). CAC_FUZZ_JOBS sets the build's -j (default 2).
@@ -16,7 +19,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-1
   -DCAC_BUILD_FUZZ=ON -DCAC_BUILD_TESTS=OFF -DCAC_BUILD_BENCH=OFF -DCAC_WITH_RENDER=OFF \
   -DCAC_WITH_MPI=OFF >/dev/null
 cmake --build "$build" -j "${CAC_FUZZ_JOBS:-2}" --target fuzz_all >/dev/null
-targets=(policy config forces trajectory trials_csv sweep_json preset)
+read -r -a targets <<<"${CAC_FUZZ_TARGETS:-policy config forces trajectory trials_csv sweep_json preset plot_text}"
 per=$(( total / ${#targets[@]} )); [ "$per" -ge 1 ] || per=1
 status=0
 for t in "${targets[@]}"; do
@@ -39,6 +42,10 @@ for t in "${targets[@]}"; do
   ft=$(echo "$last" | grep -o 'ft: [0-9]*' | grep -o '[0-9]*' || echo ?)
   printf 'fuzz %-11s %-5s %8s runs in %ss (%s exec/s), cov %s, ft %s\n' "$t" "$result" "$runs" \
     "$per" "$rate" "$cov" "$ft"
-  if [ "$result" = CRASH ]; then grep -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | head -5; fi
+  if [ "$result" = CRASH ]; then
+    grep -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | head -5
+    echo "fuzz: $t crashed: stopped (the input is in $crashes/, the log in $log)"
+    exit 1
+  fi
 done
 exit $status

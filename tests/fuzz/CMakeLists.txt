@@ -2,7 +2,7 @@
 # clang-14, -fsanitize=fuzzer) each is a libFuzzer program; in the ordinary test build each is
 # linked to replay_main.cpp instead and replays its corpus tests/fuzz/<target>/ (the seeds and
 # every past crash) as the CTest test fuzz.<target>.corpus.
-set(CAC_FUZZ_TARGETS policy config forces trials_csv sweep_json preset)
+set(CAC_FUZZ_TARGETS policy config forces trials_csv sweep_json preset plot_text)
 if(CAC_WITH_RENDER OR CAC_BUILD_FUZZ)
   list(APPEND CAC_FUZZ_TARGETS trajectory)
 endif()
@@ -21,6 +21,8 @@ foreach(t ${CAC_FUZZ_TARGETS})
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE cac_tasks cac_warnings)
 endforeach()
+# The plot scripts are the apps' cac_plots library.
+target_link_libraries(fuzz_plot_text PRIVATE cac_plots)
 # The trajectory reader needs no GL: the fuzz build compiles it alone instead of all of render.
 if(TARGET fuzz_trajectory)
   if(CAC_WITH_RENDER)
