@@ -9,17 +9,21 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 awk -F, 'FNR>1 {n=$3; s=$4; p=s/n; z=1.96; d=1+z*z/n; c=(p+z*z/(2*n))/d;
   h=z*sqrt(p*(1-p)/n+z*z/(4*n*n))/d; printf "%s %s %.4f %.4f %.4f %d/%d\n", $1, $2, p, c-h, c+h, s, n}' "$@" \
   | sort -k1,1 -k2,2g >"$tmp/all.dat"
-algos=$(cut -d' ' -f1 "$tmp/all.dat" | awk '!seen[$0]++')
+# Algorithm names come from the CSV files (input): the script names its data files by number,
+# shows a name only with characters outside [A-Za-z0-9._:+-] as '?', and never puts $out into
+# gnuplot (the plot goes to gnuplot's stdout), so no input reaches gnuplot as code.
 plot=""
 i=0
-for a in $algos; do
-  grep "^$a " "$tmp/all.dat" | cut -d' ' -f2- >"$tmp/$a.dat"
+while IFS= read -r a; do
   i=$((i+1))
-  plot+="'$tmp/$a.dat' using 1:2:3:4 with yerrorlines lw 2 pt 7 lc $i title '$a', "
-done
-gnuplot <<EOT
+  awk -v a="$a" '$1 == a { $1 = ""; sub(/^ /, ""); print }' "$tmp/all.dat" >"$tmp/$i.dat"
+  label=$(printf '%s' "$a" | LC_ALL=C tr -c 'A-Za-z0-9._:+-' '?')
+  plot+="'$tmp/$i.dat' using 1:2:3:4 with yerrorlines lw 2 pt 7 lc $i title '$label', "
+done < <(cut -d' ' -f1 "$tmp/all.dat" | awk '!seen[$0]++')
+[ -n "$plot" ] || { echo "plot-success.sh: no rows in $*" >&2; exit 2; }
+gnuplot >"$tmp/plot.png" <<EOT
 set terminal pngcairo size 900,560 font 'DejaVu Sans,11'
-set output '$out'
+set output
 set title "Success rate against time step (95% Wilson intervals)"
 set logscale x
 set xlabel 'time step dt [s]'
@@ -31,4 +35,5 @@ set xtics (0.0025, 0.005, 0.01, 0.02, 0.04)
 set xrange [0.002:0.05]
 plot ${plot%, }
 EOT
+mv "$tmp/plot.png" "$out"
 echo "wrote $out"
