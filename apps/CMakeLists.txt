@@ -5,7 +5,7 @@ if(NOT CAC_WITH_RENDER)
 endif()
 # The gnuplot scripts and their runner, a library of their own so that their tests and the
 # plot-text fuzz target (tests/fuzz/fuzz_plot_text.cpp) link them without the commands.
-add_library(cac_plots STATIC gnuplot.cpp plot_scripts.cpp)
+add_library(cac_plots STATIC gnuplot.cpp plot_scripts.cpp plot_cues.cpp)
 target_link_libraries(cac_plots PUBLIC cac_tasks cac_base PRIVATE cac_warnings)
 add_executable(cac main.cpp cli_util.cpp ${CAC_COMMAND_SOURCES})
 target_compile_definitions(cac PRIVATE CAC_VERSION="${PROJECT_VERSION}")
