@@ -71,6 +71,13 @@ DirLock::DirLock(const std::filesystem::path& dir, std::string_view command) {
     ::close(fd_);
     refuse_lock_file(dir, "not a regular file");
   }
+  // The holder rewrites the file: it must be one of ours (at most "COMMAND PID"), not another
+  // file under a hard link (root would truncate it).
+  if (st.st_nlink != 1 || st.st_size > static_cast<off_t>(kHolderBytes)) {
+    ::close(fd_);
+    refuse_lock_file(dir,
+                     st.st_nlink != 1 ? "a hard link to another file" : "a file of other content");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const std::string holder = holder_of(fd_);
     ::close(fd_);

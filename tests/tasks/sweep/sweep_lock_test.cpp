@@ -90,6 +90,24 @@ TEST_F(SweepDir, ALockThatIsALinkIsRefusedAndItsTargetNeverCreated) {
   EXPECT_FALSE(fs::exists(dir("d") / "x"));
 }
 
+TEST_F(SweepDir, ALockThatIsAnotherFileIsNeverRewritten) {
+  // A hard link to another file, or a file of other content: the holder's rewrite would
+  // truncate it.
+  fs::create_directories(dir("d"));
+  write_file_atomic(dir("precious"), "root:x:0:0\n");
+  fs::create_hard_link(dir("precious"), dir("d") / ".sweep.lock");
+  EXPECT_THROW(DirLock lock(dir("d")), UsageError);
+  fs::remove(dir("d") / ".sweep.lock");
+  write_file_atomic(dir("d") / ".sweep.lock", std::string(1000, 'x'));
+  EXPECT_THROW(DirLock lock(dir("d")), UsageError);
+  EXPECT_EQ(read_file(dir("precious")), "root:x:0:0\n");
+  EXPECT_EQ(fs::file_size(dir("d") / ".sweep.lock"), 1000U);
+  // 0.2.0's lock files are empty: taken as before.
+  fs::remove(dir("d") / ".sweep.lock");
+  write_file_atomic(dir("d") / ".sweep.lock", "");
+  EXPECT_NO_THROW(DirLock lock(dir("d")));
+}
+
 TEST_F(SweepDir, ALockThatIsAFifoOrFolderIsRefusedWithoutBlocking) {
   fs::create_directories(dir("d"));
   ASSERT_EQ(::mkfifo((dir("d") / ".sweep.lock").c_str(), 0600), 0);
