@@ -37,7 +37,7 @@ void run_validate(const ValidateArgs& a) {
   std::cout.flush();
   if (failed > 0) {
     std::cerr << "cac: failure: validate: " << failed << " of " << rows.size()
-              << " quantities out of tolerance (see " << csv_path.string() << ")\n";
+              << " quantities out of tolerance (see " << excerpt_path(csv_path.string()) << ")\n";
     exit_code() = 1;
   }
 }
