@@ -33,12 +33,16 @@ std::vector<std::string> scripts_with(const std::string& text) {
     plan.trials = 1;
     plan.max_epochs = 5;
     cac::tasks::SweepResults results(plan.tasks());
-    cac::tasks::TrialRecord ok;
-    ok.outcome = cac::tasks::TrialOutcome::Success;
-    ok.epochs = 3;
-    ok.epochs_to_success = 3;
-    ok.steps = 10;
-    results[0] = ok;
+    // One finished trial over several dts (a point and its label); none for one dt, whose
+    // chart would bootstrap its intervals (seeded by the label: slow, and not what is tested).
+    if (dts.size() > 1) {
+      cac::tasks::TrialRecord ok;
+      ok.outcome = cac::tasks::TrialOutcome::Success;
+      ok.epochs = 3;
+      ok.epochs_to_success = 3;
+      ok.steps = 10;
+      results[0] = ok;
+    }
     s.push_back(cac::app::fig2_script(plan, results));
   }
   return s;
