@@ -103,10 +103,10 @@ tasks::SweepResults results_of(const tasks::SweepPlan& plan) {
   return r;
 }
 
-const char* kEpochsCsv =
+const char* const kEpochsCsv =
     "epoch,steps,balanced_s,outcome,return,failure\n1,20,0.2,fail,-1,angle\n2,40,0.4,fail,-1,"
     "angle\n3,1000,10,success,0,none\n";
-const char* kValueMapCsv =
+const char* const kValueMapCsv =
     "theta,theta_dot,value,action\n-3,-1,0.1,1\n0,-1,0.2,-1\n3,-1,0.3,1\n-3,1,0.1,1\n0,1,0.2,"
     "-1\n3,1,0.3,1\n";
 
