@@ -50,7 +50,7 @@ fs::path make_scratch() {
       fs::remove_all(e.path(), ec);
     }
   }
-  const fs::path d = tmp / (std::string(kFolderPrefix) + std::to_string(::getpid()));
+  fs::path d = tmp / (std::string(kFolderPrefix) + std::to_string(::getpid()));
   fs::remove_all(d, ec);
   fs::copy(cac::tasks::PresetStore::shipped().dir(), d, fs::copy_options::recursive);
   return d;
@@ -59,11 +59,11 @@ fs::path make_scratch() {
 void remove_scratch();
 
 const fs::path& scratch() {
-  static const fs::path dir = make_scratch();
-  // Registered once `dir` is made, so it runs before `dir` is destroyed.
-  static const bool registered = std::atexit(remove_scratch) == 0;
-  (void)registered;
-  return dir;
+  static const fs::path kDir = make_scratch();
+  // Registered once kDir is made, so it runs before kDir is destroyed.
+  static const bool kRegistered = std::atexit(remove_scratch) == 0;
+  (void)kRegistered;
+  return kDir;
 }
 
 void remove_scratch() {
