@@ -2,6 +2,7 @@
 #include "base/csv.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "base/number.h"
 
@@ -27,6 +28,17 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) 
 
 CsvTable::CsvTable(std::initializer_list<std::string_view> columns)
     : CsvTable(std::vector<std::string>(columns.begin(), columns.end())) {}
+
+CsvTable CsvTable::with_header(std::string_view header) {
+  std::vector<std::string> columns;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = header.find(',', start);
+    columns.emplace_back(header.substr(start, comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return CsvTable(std::move(columns));
+}
 
 CsvTable& CsvTable::add(std::string_view cell) {
   check_cell(cell);

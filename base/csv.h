@@ -16,6 +16,8 @@ class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> columns);
   CsvTable(std::initializer_list<std::string_view> columns);
+  // The columns of a header line "a,b,c" (a file format's header kept as one constant).
+  static CsvTable with_header(std::string_view header);
 
   // Row building: add one cell per column, then end_row(). Throws std::logic_error if a row
   // has the wrong number of cells or a cell holds a separator.

@@ -61,9 +61,17 @@ fs::path find_data_dir(const fs::path& image, const fs::path& source_dir) {
 
 fs::path data_dir() {
   // An explicit folder (a copy of the presets under test, an unusual install) wins.
+  // It is the user's setting, so a bad one is bad input (exit 2) named as the variable.
   if (const char* env = std::getenv("CAC_DATA_DIR"); env != nullptr && *env != '\0') {
-    if (is_dir(fs::path(env) / "presets")) return env;
-    throw RuntimeFailure(std::string("CAC_DATA_DIR=") + env + ": no presets/ folder there");
+    fs::path dir(env);
+    std::error_code ec;
+    const std::string var = std::string("CAC_DATA_DIR=") + env;
+    if (!fs::exists(dir, ec)) throw UsageError(var + ": no such folder");
+    if (!is_dir(dir)) throw UsageError(var + ": not a folder");
+    for (const char* sub : {"presets", "presets/tasks"}) {
+      if (!is_dir(dir / sub)) throw UsageError(var + ": no " + sub + "/ folder there");
+    }
+    return dir;
   }
   return find_data_dir(loaded_image(), CAC_SOURCE_DIR);
 }

@@ -16,8 +16,9 @@ inline constexpr int kDataDirSearchDepth = 4;
 std::filesystem::path find_data_dir(const std::filesystem::path& image,
                                     const std::filesystem::path& source_dir);
 
-// $CAC_DATA_DIR if set (it must hold presets/), else find_data_dir for the image (executable or
-// Python extension) this library is linked into and the source tree of this build. Throws
+// $CAC_DATA_DIR if set, else find_data_dir for the image (executable or Python extension) this
+// library is linked into and the source tree of this build. Throws UsageError "CAC_DATA_DIR=DIR:
+// ..." for a variable that names no folder, or one without presets/ and presets/tasks/;
 // RuntimeFailure as find_data_dir.
 std::filesystem::path data_dir();
 

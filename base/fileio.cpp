@@ -5,8 +5,9 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "base/error.h"
 
@@ -57,10 +58,20 @@ std::string read_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("cannot read file: " + path.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read into a string of the file's size: a stream copied out would hold the input twice.
+  std::string text;
+  if (!ec) text.reserve(static_cast<std::size_t>(size));
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  std::vector<char> buf(kChunk);
+  while (in.read(buf.data(), static_cast<std::streamsize>(kChunk)) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes) {  // it grew while read (or a size the stat did not know)
+      throw UsageError(path.string() + ": exceeds the limit of " + std::to_string(kMaxInputBytes) +
+                       " bytes (64 MiB) of an input file");
+    }
+  }
   if (in.bad()) throw UsageError("cannot read file: " + path.string());
-  return ss.str();
+  return text;
 }
 
 }  // namespace cac

@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "base/excerpt.h"
+#include "base/fileio.h"
 #include "base/number.h"
 
 namespace cac {
@@ -64,6 +65,24 @@ nlohmann::json parse_json_input(std::string_view text) {
     // parse_error, and out_of_range for a number too large for a double ("1e999").
     throw UsageError(excerpt(e.what(), kParserMessageChars));
   }
+}
+
+nlohmann::json read_json_object(const std::filesystem::path& file, std::string_view what) {
+  const std::string text = read_file(file);  // UsageError naming the file
+  nlohmann::json j;
+  try {
+    j = parse_json_input(text);
+  } catch (const UsageError& e) {
+    throw UsageError(file.string() + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) {
+    const std::string got = j.is_array()  ? "an array"
+                            : j.is_null() ? "null"
+                                          : "a " + std::string(j.type_name());
+    throw UsageError(file.string() + ": expected a JSON object (" + std::string(what) + "), got " +
+                     got);
+  }
+  return j;
 }
 
 namespace json_detail {
@@ -129,7 +148,10 @@ std::uint64_t to_unsigned(const nlohmann::json& j, std::string_view where, std::
   if (j.is_number_unsigned()) {
     v = j.get<std::uint64_t>();
   } else if (j.is_number_integer()) {
-    throw out_of_range(j, where, lo, hi);  // a JSON integer that is not unsigned is negative
+    // The parser stores a non-negative integer as unsigned; a tree built in memory may not.
+    const auto i = j.get<std::int64_t>();
+    if (i < 0) throw out_of_range(j, where, lo, hi);
+    v = static_cast<std::uint64_t>(i);
   } else if (j.is_number_float()) {
     const double d = j.get<double>();
     if (std::isfinite(d) && !(d >= 0.0 && d < kTwoTo64)) throw out_of_range(j, where, lo, hi);

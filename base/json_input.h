@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -22,6 +23,13 @@ inline constexpr std::size_t kMaxJsonDepth = 64;
 // Parses `text`. Throws UsageError with a one-line reason (no file name: callers add theirs):
 // the parser's position and error, "duplicate key 'K'", or "nested deeper than 64 levels".
 nlohmann::json parse_json_input(std::string_view text);
+
+// The JSON object in `file`, the one reader of every JSON input file (a configuration, a
+// preset, a sweep.json): read whole (read_file's limits and refusals, naming the file), parsed
+// by parse_json_input, required to be an object. Throws UsageError "FILE: not valid JSON:
+// REASON" or "FILE: expected a JSON object (WHAT), got an array"; `what` says what the file
+// should be ("a sweep configuration").
+nlohmann::json read_json_object(const std::filesystem::path& file, std::string_view what);
 
 // One checked reader for the values of every input file: a number is range-checked before it
 // is converted (a cast of 4.4e123 to int is undefined behaviour, and a wrapped 1e15 is a wrong

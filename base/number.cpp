@@ -29,8 +29,8 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   }
 }
 
-std::vector<double> parse_number_lines(const std::string& label, std::string_view text) {
-  std::vector<double> out;
+std::size_t for_each_number_line(const std::string& label, std::string_view text,
+                                 const std::function<void(double)>& each) {
   std::size_t start = 0;
   std::size_t line_no = 0;
   while (start < text.size()) {
@@ -38,15 +38,24 @@ std::vector<double> parse_number_lines(const std::string& label, std::string_vie
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(start, end - start);
     ++line_no;
-    const std::string where = label + " line " + std::to_string(line_no);
-    if (trim(line).empty()) throw UsageError(where + ": empty line (expected one number per line)");
+    if (trim(line).empty()) {
+      throw UsageError(label + " line " + std::to_string(line_no) +
+                       ": empty line (expected one number per line)");
+    }
     double v = 0.0;
     if (!parse_number(trim(line), v)) {
-      throw UsageError(where + ": '" + excerpt(line) + "' is not a finite number");
+      throw UsageError(label + " line " + std::to_string(line_no) + ": '" + excerpt(line) +
+                       "' is not a finite number");
     }
-    out.push_back(v);
+    each(v);
     start = end + 1;
   }
+  return line_no;
+}
+
+std::vector<double> parse_number_lines(const std::string& label, std::string_view text) {
+  std::vector<double> out;
+  for_each_number_line(label, text, [&out](double v) { out.push_back(v); });
   return out;
 }
 

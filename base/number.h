@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -35,6 +36,12 @@ bool parse_number(std::string_view text, T& out) {
 // the format of replay's force files. Throws UsageError "LABEL line N: ..." naming the line,
 // quoting at most an excerpt of it.
 std::vector<double> parse_number_lines(const std::string& label, std::string_view text);
+// The same numbers passed to `each` in order, none kept: a reader whose memory must not grow
+// with the input. Returns their count. Throws as parse_number_lines does, after the calls for
+// the lines before the bad one (a caller that must not act on a bad file checks it first, with
+// an `each` that does nothing).
+std::size_t for_each_number_line(const std::string& label, std::string_view text,
+                                 const std::function<void(double)>& each);
 
 // Shortest decimal text that reads back as exactly `v` ("0.01", "1e-05", "inf", "nan").
 std::string format_double(double v);

@@ -17,6 +17,14 @@ TEST(CsvTable, WritesHeaderAndRows) {
   EXPECT_EQ(t.columns(), 4U);
 }
 
+TEST(CsvTable, WithHeaderTakesAHeaderLine) {
+  CsvTable t = CsvTable::with_header("a,b,c");
+  EXPECT_EQ(t.columns(), 3U);
+  t.add(1).add("x").add(0.5);
+  t.end_row();
+  EXPECT_EQ(t.text(), "a,b,c\n1,x,0.5\n");
+}
+
 TEST(CsvTable, RefusesBadRowsAndCells) {
   CsvTable t{"a", "b"};
   t.add("x");

@@ -2,6 +2,7 @@
 // the source-tree fallback, the error naming both places, and the build tree's answer.
 #include "base/data_dir.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -89,5 +90,29 @@ TEST(DataDirOfThisBuild, IsTheSourceTree) {
   EXPECT_EQ(fs::canonical(data_dir()), fs::canonical(source));
 }
 
+// CAC_DATA_DIR is the user's setting: a bad one is bad input (exit 2) naming the variable, not a
+// raw filesystem error.
+TEST_F(DataDir, ABadDataDirVariableIsNamed) {
+  const auto refusal = [](const fs::path& value) {
+    ::setenv("CAC_DATA_DIR", value.c_str(), 1);
+    std::string what = "accepted";
+    try {
+      (void)data_dir();
+    } catch (const UsageError& e) {
+      what = e.what();
+    }
+    ::unsetenv("CAC_DATA_DIR");
+    return what;
+  };
+  const std::string var = "CAC_DATA_DIR=" + root_.string();
+  EXPECT_EQ(refusal(root_ / "missing"), var + "/missing: no such folder");
+  touch("file");
+  EXPECT_EQ(refusal(root_ / "file"), var + "/file: not a folder");
+  EXPECT_EQ(refusal(root_), var + ": no presets/ folder there");
+  fs::create_directories(root_ / "presets");
+  EXPECT_EQ(refusal(root_), var + ": no presets/tasks/ folder there");
+  fs::create_directories(root_ / "presets/tasks");
+  EXPECT_EQ(refusal(root_), "accepted");
+}
 }  // namespace
 }  // namespace cac

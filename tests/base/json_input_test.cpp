@@ -4,6 +4,8 @@
 #include "base/json_input.h"
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -102,6 +104,12 @@ TEST(JsonTo, RefusesAnIntegerThatDoesNotFitTheType) {
 
 // A number with no fraction is an integer however it is written; 2^63 and 2^64 are the first
 // doubles past the 64-bit ranges (the ranges' ends are not doubles).
+// A tree built in memory holds a non-negative int as a signed JSON integer: still an unsigned.
+TEST(JsonTo, ASignedNonNegativeIntegerIsAnUnsigned) {
+  EXPECT_EQ(json_to<std::uint64_t>(nlohmann::json(11), "w"), 11U);
+  EXPECT_THROW(json_to<std::uint64_t>(nlohmann::json(-1), "w"), UsageError);
+}
+
 TEST(JsonTo, TakesIntegralNumbersAndRefusesFractions) {
   EXPECT_EQ(json_to<int>(parse_json_input("1e5"), "w"), 100000);
   EXPECT_EQ(json_to<int>(parse_json_input("-3.0"), "w"), -3);
@@ -147,5 +155,34 @@ TEST(JsonTo, ListsNameTheBadElement) {
             "f.json: key k: expected an array, got \"cac\"");
 }
 
+// The one reader of JSON input files: every refusal names the file.
+TEST(ReadJsonObject, RefusalsNameTheFile) {
+  const std::filesystem::path f =
+      std::filesystem::temp_directory_path() / "cac_read_json_object_test.json";
+  const auto refused = [&](const std::string& text) {
+    std::ofstream(f) << text;
+    try {
+      (void)read_json_object(f, "a thing");
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused(R"({"a": 1})"), "accepted");
+  EXPECT_EQ(refused("[1]"), f.string() + ": expected a JSON object (a thing), got an array");
+  EXPECT_EQ(refused("3"), f.string() + ": expected a JSON object (a thing), got a number");
+  EXPECT_EQ(refused("null"), f.string() + ": expected a JSON object (a thing), got null");
+  EXPECT_EQ(refused(R"({"a": 1, "a": 2})"), f.string() + ": not valid JSON: duplicate key 'a'");
+  EXPECT_EQ(refused("{").find(f.string() + ": not valid JSON: "), 0U);
+  std::filesystem::remove(f);
+  EXPECT_NE(refused("").find("not valid JSON"), std::string::npos);
+  std::filesystem::remove(f);
+  try {
+    (void)read_json_object(f, "a thing");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+  }
+}
 }  // namespace
 }  // namespace cac

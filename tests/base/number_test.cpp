@@ -39,6 +39,9 @@ TEST(Number, FormatsShortestRoundTrip) {
   EXPECT_EQ(format_double(1e-5), "1e-05");
   EXPECT_EQ(format_double(2.0), "2");
   EXPECT_EQ(format_double(-0.0025), "-0.0025");
+  // std::to_string's "-0.000000" and 309 digits of 1e308 are what messages printed before.
+  EXPECT_EQ(format_double(-1e-7), "-1e-07");
+  EXPECT_EQ(format_double(1e308), "1e+308");
   for (double v : {0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, std::numeric_limits<double>::min(),
                    std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max()}) {
     double back = 0;
@@ -82,6 +85,12 @@ TEST(NumberLines, ReadsOneNumberPerLine) {
   EXPECT_EQ(parse_number_lines("f", "1\n-2.5\n 3 \r\n"), (std::vector<double>{1, -2.5, 3}));
   EXPECT_EQ(parse_number_lines("f", "7"), (std::vector<double>{7}));
   EXPECT_TRUE(parse_number_lines("f", "").empty());
+  // The streaming form reads the same numbers, keeping none.
+  std::vector<double> seen;
+  EXPECT_EQ(for_each_number_line("f", "1\n-2.5\n 3 \r\n", [&](double v) { seen.push_back(v); }),
+            3U);
+  EXPECT_EQ(seen, (std::vector<double>{1, -2.5, 3}));
+  EXPECT_THROW(for_each_number_line("f", "1\nx\n", [](double) {}), UsageError);
 }
 
 TEST(NumberLines, NamesTheLineAndQuotesAnExcerpt) {
