@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::core {
 
@@ -24,17 +25,17 @@ void ActorParams::validate(std::string_view prefix) const {
   require(hidden_units >= 0, prefix, "hidden_units",
           "must be >= 0, got " + std::to_string(hidden_units));
   require(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
-          "must be finite and >= 0, got " + std::to_string(noise_std));
+          "must be finite and >= 0, got " + format_double(noise_std));
   require(std::isfinite(noise_correlation) && noise_correlation >= 0.0 && noise_correlation < 1.0,
           prefix, "noise_correlation",
-          "must be in [0, 1), got " + std::to_string(noise_correlation));
+          "must be in [0, 1), got " + format_double(noise_correlation));
   require(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
-          "trace_decay", "must be in [0, 1), got " + std::to_string(trace_decay));
+          "trace_decay", "must be in [0, 1), got " + format_double(trace_decay));
   require(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
-          "must be finite and >= 0, got " + std::to_string(learning_rate));
+          "must be finite and >= 0, got " + format_double(learning_rate));
   require(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
   require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix, "init_weight_range",
-          "must be finite and >= 0, got " + std::to_string(init_weight_range));
+          "must be finite and >= 0, got " + format_double(init_weight_range));
 }
 
 Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)

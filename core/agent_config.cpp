@@ -30,14 +30,14 @@ void AgentConfig::validate() const {
     throw UsageError("pg_baseline_rate: must be in [0, 1], got " + format_double(pg_baseline_rate));
   }
   if (!std::isfinite(tau_a) || tau_a <= 0.0) {
-    throw UsageError("tau_a: must be finite and > 0 [s], got " + std::to_string(tau_a));
+    throw UsageError("tau_a: must be finite and > 0 [s], got " + format_double(tau_a));
   }
   if (!std::isfinite(tau_n) || tau_n < 0.0) {
-    throw UsageError("tau_n: must be finite and >= 0 [s], got " + std::to_string(tau_n));
+    throw UsageError("tau_n: must be finite and >= 0 [s], got " + format_double(tau_n));
   }
   if (!std::isfinite(pg_baseline_rate_per_s) || pg_baseline_rate_per_s < 0.0) {
     throw UsageError("pg_baseline_rate_per_s: must be finite and >= 0 [1/s], got " +
-                     std::to_string(pg_baseline_rate_per_s));
+                     format_double(pg_baseline_rate_per_s));
   }
   actor.validate("actor.");
   actor_code.validate("actor_code.");

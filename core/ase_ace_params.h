@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::core {
 
@@ -21,8 +22,8 @@ struct AseAceParams {
   void validate(const std::string& prefix) const {
     auto check = [&](const char* key, double v, double lo, double hi) {
       if (!std::isfinite(v) || v < lo || v > hi) {
-        throw UsageError(prefix + key + ": must be in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got " + std::to_string(v));
+        throw UsageError(prefix + key + ": must be in [" + format_double(lo) + ", " +
+                         format_double(hi) + "], got " + format_double(v));
       }
     };
     constexpr double kMaxStep = 1e9;  // any finite step is allowed; this only rejects overflow

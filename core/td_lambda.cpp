@@ -5,18 +5,18 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 #include "core/critic.h"
 
 namespace cac::core {
 
 void TdLambdaParams::validate() const {
   auto fail = [](const std::string& what) { throw UsageError("tdlambda." + what); };
-  if (!(gamma >= 0.0 && gamma < 1.0))
-    fail("gamma: must be in [0, 1), got " + std::to_string(gamma));
+  if (!(gamma >= 0.0 && gamma < 1.0)) fail("gamma: must be in [0, 1), got " + format_double(gamma));
   if (!(lambda >= 0.0 && lambda <= 1.0))
-    fail("lambda: must be in [0, 1], got " + std::to_string(lambda));
+    fail("lambda: must be in [0, 1], got " + format_double(lambda));
   if (!(alpha >= 0.0 && std::isfinite(alpha)))
-    fail("alpha: must be >= 0, got " + std::to_string(alpha));
+    fail("alpha: must be >= 0, got " + format_double(alpha));
   if (taps < 1) fail("taps: must be >= 1, got " + std::to_string(taps));
 }
 

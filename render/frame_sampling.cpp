@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::render {
 
@@ -25,13 +26,13 @@ double lerp(double a, double b, double u) { return a + (b - a) * u; }
 std::vector<FrameInfo> resample_to_fps(const std::vector<FrameInfo>& samples, double fps,
                                        double seconds) {
   if (!(fps > 0.0) || !std::isfinite(fps)) {
-    throw UsageError("fps " + std::to_string(fps) + " must be positive");
+    throw UsageError("fps " + format_double(fps) + " must be positive");
   }
   if (samples.empty()) throw UsageError("trajectory has no samples");
   for (std::size_t i = 1; i < samples.size(); ++i) {
     if (!(samples[i].t > samples[i - 1].t)) {
       throw UsageError("trajectory time is not strictly increasing at sample " + std::to_string(i) +
-                       " (t = " + std::to_string(samples[i].t) + ")");
+                       " (t = " + format_double(samples[i].t) + ")");
     }
   }
   const double t0 = samples.front().t;

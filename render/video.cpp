@@ -45,7 +45,7 @@ bool valid_frame_pattern(const std::string& pattern) {
 
 void check_fps(double fps) {
   if (!(fps > 0.0) || !std::isfinite(fps)) {
-    throw UsageError("video fps " + std::to_string(fps) + " must be positive");
+    throw UsageError("video fps " + format_double(fps) + " must be positive");
   }
 }
 

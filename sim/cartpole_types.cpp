@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::sim {
 
@@ -12,13 +13,13 @@ namespace {
 void require_positive(const char* name, double v) {
   if (!(std::isfinite(v) && v > 0.0)) {
     throw UsageError(std::string("cart-pole parameter ") + name + " must be finite and > 0, got " +
-                     std::to_string(v));
+                     format_double(v));
   }
 }
 void require_non_negative(const char* name, double v) {
   if (!(std::isfinite(v) && v >= 0.0)) {
     throw UsageError(std::string("cart-pole parameter ") + name + " must be finite and >= 0, got " +
-                     std::to_string(v));
+                     format_double(v));
   }
 }
 }  // namespace

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 #include "base/rng.h"
 
 namespace cac::tasks {
@@ -80,7 +81,7 @@ EpochRecord run_epoch(core::Agent& agent, CartPoleTask& task, std::uint64_t seed
     if (!std::isfinite(action[0])) diverged(epoch, task.steps() + 1, "non-finite action");
     if (!(std::abs(agent.value()) <= value_bound)) {
       diverged(epoch, task.steps() + 1,
-               "value estimate " + std::to_string(agent.value()) + " beyond any possible return");
+               "value estimate " + format_double(agent.value()) + " beyond any possible return");
     }
     if (observe) observe(step_view(agent, task, obs, action, reward));
     StepResult r;
@@ -137,7 +138,7 @@ TrialResult run_trial_with(std::unique_ptr<core::Agent> agent, CartPoleTask& tas
 TrialResult run_trial(const TrainConfig& cfg, double dt, std::uint64_t seed, int max_epochs,
                       const std::function<void(const EpochRecord&)>& on_epoch) {
   if (!(std::isfinite(dt) && dt > 0.0)) {
-    throw UsageError("dt must be finite and > 0, got " + std::to_string(dt));
+    throw UsageError("dt must be finite and > 0, got " + format_double(dt));
   }
   cfg.validate();
   CartPoleTask task(cfg.task, dt);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::tasks {
 
@@ -12,8 +13,8 @@ void MicrostimulusCode::validate(std::string_view prefix) const {
   auto fail = [&](const std::string& what) { throw UsageError(std::string(prefix) + what); };
   if (count < 1) fail("count: must be >= 1, got " + std::to_string(count));
   if (!(width > 0.0 && std::isfinite(width)))
-    fail("width: must be > 0, got " + std::to_string(width));
-  if (!(decay > 0.0 && decay < 1.0)) fail("decay: must be in (0, 1), got " + std::to_string(decay));
+    fail("width: must be > 0, got " + format_double(width));
+  if (!(decay > 0.0 && decay < 1.0)) fail("decay: must be in (0, 1), got " + format_double(decay));
 }
 
 void MicrostimulusCode::features(int age, std::span<double> out) const {

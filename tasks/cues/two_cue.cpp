@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/number.h"
 
 namespace cac::tasks {
 
@@ -53,17 +54,17 @@ void TwoCueParams::validate() const {
           "cue1_step: must be in [0, trial_steps), got " + std::to_string(cue1_step));
   require(cue2_step >= 0 && cue2_step < trial_steps,
           "cue2_step: must be in [0, trial_steps), got " + std::to_string(cue2_step));
-  require(decay >= 0.0 && decay <= 1.0, "decay: must be in [0, 1], got " + std::to_string(decay));
+  require(decay >= 0.0 && decay <= 1.0, "decay: must be in [0, 1], got " + format_double(decay));
   require(std::isfinite(reward), "reward: must be finite");
   for (const auto& [name, p] :
        {std::pair{"p_both", p_both}, std::pair{"p_cue2_omitted", p_cue2_omitted},
         std::pair{"p_reward_omitted", p_reward_omitted}}) {
     require(p >= 0.0 && p <= 1.0,
-            std::string(name) + ": must be in [0, 1], got " + std::to_string(p));
+            std::string(name) + ": must be in [0, 1], got " + format_double(p));
   }
   const double sum = p_both + p_cue2_omitted + p_reward_omitted;
   require(std::abs(sum - 1.0) <= kProbabilitySumTolerance,
-          "p_*: trial-type probabilities must sum to 1, got " + std::to_string(sum));
+          "p_*: trial-type probabilities must sum to 1, got " + format_double(sum));
   microstimulus.validate("task.microstimulus.");
 }
 
