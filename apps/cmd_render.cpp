@@ -18,6 +18,7 @@
 #include "apps/cli_util.h"
 #include "apps/commands.h"
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/json_input.h"
@@ -95,12 +96,12 @@ RenderPlan make_plan(const RenderArgs& a) {
   e.render.width = parse_positive_int("--width", a.width);
   e.render.height = parse_positive_int("--height", a.height);
   e.fps = parse_double("--fps", a.fps);
-  if (e.fps <= 0.0) throw UsageError("--fps: " + a.fps + " must be > 0");
+  if (e.fps <= 0.0) throw UsageError("--fps: " + excerpt(a.fps) + " must be > 0");
   e.seconds = parse_double("--seconds", a.seconds);
-  if (e.seconds <= 0.0) throw UsageError("--seconds: " + a.seconds + " must be > 0");
+  if (e.seconds <= 0.0) throw UsageError("--seconds: " + excerpt(a.seconds) + " must be > 0");
   if (e.seconds * e.fps > static_cast<double>(kMaxFrames)) {
-    throw UsageError("--seconds: " + a.seconds + " s at --fps " + a.fps + " exceeds the limit of " +
-                     std::to_string(kMaxFrames) + " frames");
+    throw UsageError("--seconds: " + excerpt(a.seconds) + " s at --fps " + excerpt(a.fps) +
+                     " exceeds the limit of " + std::to_string(kMaxFrames) + " frames");
   }
   const long long msaa = parse_int("--msaa", a.msaa);
   if (msaa < 0 || msaa > 16) throw UsageError("--msaa: " + a.msaa + " must be in 0..16");
@@ -112,7 +113,7 @@ RenderPlan make_plan(const RenderArgs& a) {
   } else if (a.camera == "fixed") {
     e.camera = render::CameraMode::Fixed;
   } else {
-    throw UsageError("--camera: '" + a.camera + "' is not follow or fixed");
+    throw UsageError("--camera: '" + excerpt(a.camera) + "' is not follow or fixed");
   }
   if (!a.video.empty()) {
     if (e.render.width % 2 != 0) {
@@ -188,12 +189,14 @@ std::string policy_task_name(const RenderArgs& a, const nlohmann::json& j,
     if (!it->is_string()) throw UsageError("--config: " + file + ": task_preset is not a string");
     name = it->get<std::string>();
     if (!a.task.empty() && a.task != name) {
-      throw UsageError("--task " + a.task + " conflicts with --config " + file + " (task_preset " +
-                       name + "); drop one of them");
+      throw UsageError("--task " + excerpt(a.task) + " conflicts with --config " + file +
+                       " (task_preset " + name + "); drop one of them");
     }
   }
   if (!a.task.empty()) name = a.task;
-  tasks::PresetStore::shipped().task(name);  // UsageError "--task: unknown task ..."
+  const bool from_file = a.task.empty() && it != j.end();  // an unknown one named at its source
+  tasks::PresetStore::shipped().task(
+      name, from_file ? "--config " + file + ": key task_preset" : "--task");
   return name;
 }
 
@@ -209,12 +212,12 @@ PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
   nlohmann::json j = nlohmann::json::object();
   if (!cfg_file.empty()) {
     try {
-      j = parse_json_input(read_file(cfg_file));
+      j = read_json_object(cfg_file, "a configuration");
     } catch (const UsageError& e) {
-      throw UsageError("--config: " + cfg_file.string() + " is not valid JSON: " + e.what());
+      throw UsageError(std::string("--config: ") + e.what());
     }
-    if (!j.is_object())
-      throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
+    // What is rendered is the policy's learner: a configuration of another is refused.
+    tasks::check_config_learner(j, "--config " + cfg_file.string(), algo, "--policy " + a.policy);
   }
   const std::string name = policy_task_name(a, j, cfg_file.string());
   PolicyTask out;

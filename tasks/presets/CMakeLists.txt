@@ -2,6 +2,7 @@
 # resolver of `cac train`, `cac sweep`, `cac render` and the Python module. It configures the
 # cart-pole protocol, so it uses cac_cartpole.
 add_library(cac_presets
+  preset_files.cpp
   preset_store.cpp
   run_resolver.cpp
 )

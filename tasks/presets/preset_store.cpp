@@ -1,18 +1,18 @@
-// Reading and checking the preset files, `extends` as a JSON merge patch, and the dotted keys.
+// The store of preset files: names and tasks, the resolution of `extends` (a JSON merge patch)
+// and `alias` with its bound and cycle check, and the dotted keys.
 #include "tasks/presets/preset_store.h"
 
 #include <algorithm>
 #include <array>
 #include <memory>
 #include <mutex>
-#include <set>
 
 #include "base/data_dir.h"
 #include "base/error.h"
 #include "base/excerpt.h"
-#include "base/fileio.h"
 #include "base/json_input.h"
 #include "base/params.h"
+#include "tasks/presets/preset_files.h"
 
 namespace cac::tasks {
 
@@ -20,138 +20,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `extends` chains longer than this are a cycle or a mistake.
-constexpr int kMaxExtendsDepth = 16;
+// Presets one resolution follows at most, through `extends` and `alias` alike: a longer chain is
+// a mistake (a cycle is refused as such before).
+constexpr std::size_t kMaxPresetDepth = 16;
 // The shipped tasks in the order of --help and messages: the paper's first.
 constexpr std::array<std::string_view, 4> kTaskOrder{"paper2014", "bsa1983", "swingup", "long"};
 
-constexpr std::array<std::string_view, 7> kLearnerKeys{"name",  "summary", "extends",   "set",
-                                                       "tasks", "alias",   "provenance"};
-constexpr std::array<std::string_view, 8> kTaskKeys{
-    "name", "summary", "default_dt", "default_dts", "default_algo", "set", "source", "provenance"};
-constexpr std::array<std::string_view, 2> kSectionKeys{"set", "provenance"};
-
-template <std::size_t N>
-void check_keys(const nlohmann::json& j, const std::array<std::string_view, N>& known,
-                const std::string& where) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
-      std::string list;
-      for (const auto k : known) {
-        if (!list.empty()) list += ", ";
-        list += k;
-      }
-      std::string msg = where + ": unknown key '";
-      msg += excerpt(it.key());
-      msg += "' (known: " + list + ")";
-      throw UsageError(msg);
-    }
-  }
+// The name a message gives a preset file: its file name inside the store, else its path.
+std::string shown(const fs::path& file, const fs::path& store_dir) {
+  return file.parent_path() == store_dir ? file.filename().string() : file.string();
 }
 
-nlohmann::json read_json_file(const fs::path& file) {
-  const std::string text = read_file(file);
-  nlohmann::json j;
-  try {
-    j = parse_json_input(text);
-  } catch (const UsageError& e) {
-    throw UsageError(file.string() + ": malformed JSON: " + e.what());
-  }
-  if (!j.is_object()) throw UsageError(file.string() + ": expected a JSON object");
-  return j;
-}
-
-std::string string_key(const nlohmann::json& j, const char* key, const std::string& where,
-                       bool required) {
-  const auto it = j.find(key);
-  if (it == j.end()) {
-    if (required) throw UsageError(where + ": missing key '" + key + "'");
-    return {};
-  }
-  if (!it->is_string()) throw UsageError(where + ": key " + key + " must be a string");
-  return it->get<std::string>();
-}
-
-const nlohmann::json& object_key(const nlohmann::json& j, const char* key,
-                                 const std::string& where) {
-  static const nlohmann::json kEmpty = nlohmann::json::object();
-  const auto it = j.find(key);
-  if (it == j.end()) return kEmpty;
-  if (!it->is_object()) throw UsageError(where + ": key " + key + " must be an object");
-  return *it;
-}
-
-// A finite number of the file: a JSON number, range-checked as a control period [s].
-double positive_seconds(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_number()) throw UsageError(where + ": must be a number [s], got " + excerpt(j.dump()));
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw UsageError(where + ": must be finite and > 0 [s], got " + excerpt(j.dump()));
-  }
-  return v;
-}
-
-TaskDef read_task(const fs::path& file) {
-  const nlohmann::json j = read_json_file(file);
-  const std::string where = file.string();
-  check_keys(j, kTaskKeys, where);
-  TaskDef t;
-  t.file = file;
-  t.name = string_key(j, "name", where, true);
-  if (t.name != file.stem().string()) {
-    throw UsageError(where + ": name '" + excerpt(t.name) + "' differs from the file's name");
-  }
-  t.summary = string_key(j, "summary", where, true);
-  t.default_algo = string_key(j, "default_algo", where, true);
-  t.source = string_key(j, "source", where, false);
-  const auto dt = j.find("default_dt");
-  if (dt == j.end()) throw UsageError(where + ": missing key 'default_dt'");
-  t.default_dt = positive_seconds(*dt, where + ": key default_dt");
-  const auto dts = j.find("default_dts");
-  if (dts == j.end() || !dts->is_array() || dts->empty()) {
-    throw UsageError(where + ": key default_dts must be a non-empty array of time steps [s]");
-  }
-  for (const auto& d : *dts) t.default_dts.push_back(positive_seconds(d, where + ": default_dts"));
-  t.set = object_key(j, "set", where);
-  for (auto it = t.set.begin(); it != t.set.end(); ++it) {
-    if (it.key().rfind("task.", 0) != 0) {
-      throw UsageError(where + ": key set." + excerpt(it.key()) +
-                       ": a task sets task.* keys only (the learner's belong to its preset)");
-    }
-  }
-  TrainConfig probe;
-  apply_keys(probe, t.set, where);  // every key and value checked now, not at a run
-  return t;
-}
-
-// A learner file's own checks (the keys of the file and of each task section).
-void check_learner(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, kLearnerKeys, where);
-  string_key(j, "summary", where, true);
-  const bool alias = j.contains("alias");
-  if (alias) {
-    const nlohmann::json& a = object_key(j, "alias", where);
-    string_key(a, "preset", where + ": alias", true);
-    string_key(a, "task", where + ": alias", true);
-    for (const char* k : {"extends", "set", "tasks"}) {
-      if (j.contains(k)) throw UsageError(where + ": an alias has no key '" + k + "'");
-    }
-    return;
-  }
-  if (!j.contains("provenance")) {
-    throw UsageError(where + ": missing key 'provenance' (where its numbers come from)");
-  }
-  object_key(j, "provenance", where);
-  object_key(j, "set", where);
-  const nlohmann::json& tasks = object_key(j, "tasks", where);
-  for (auto it = tasks.begin(); it != tasks.end(); ++it) {
-    if (it->is_null()) continue;  // the merge patch's removal of an inherited task
-    const std::string sec = where + ": tasks." + excerpt(it.key());
-    if (!it->is_object()) throw UsageError(sec + ": must be an object or null");
-    check_keys(*it, kSectionKeys, sec);
-    object_key(*it, "set", sec);
-    object_key(*it, "provenance", sec);
-  }
+// A preset file's identity, for finding a cycle: the same file reached by two spellings (or a
+// link) is one file.
+fs::path identity(const fs::path& file) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(file, ec);
+  return ec ? fs::absolute(file).lexically_normal() : p;
 }
 
 bool tuned(const nlohmann::json& provenance) {
@@ -212,21 +97,21 @@ std::vector<std::string> LearnerPreset::tuned_tasks() const {
 PresetStore::PresetStore(const fs::path& dir) : dir_(dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError(dir.string() + ": no preset folder there");
-  for (const auto& e : fs::directory_iterator(dir / "tasks")) {
-    if (e.path().extension() != ".json") continue;
-    TaskDef t = read_task(e.path());
+  if (!fs::is_directory(dir / "tasks", ec)) {
+    throw UsageError(dir.string() + ": no tasks/ folder there (the task definitions)");
+  }
+  for (const auto& file : json_files(dir / "tasks")) {
+    TaskDef t = read_task_file(file);
     tasks_.emplace(t.name, std::move(t));
   }
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().extension() != ".json") continue;
-    nlohmann::json j = read_json_file(e.path());
-    const std::string where = e.path().string();
-    check_learner(j, where);
+  for (const auto& file : json_files(dir)) {
+    nlohmann::json j = read_learner_file(file);
+    const std::string where = file.string();
     const std::string name = string_key(j, "name", where, true);
-    if (name != e.path().stem().string()) {
+    if (name != file.stem().string()) {
       throw UsageError(where + ": name '" + excerpt(name) + "' differs from the file's name");
     }
-    files_.emplace(name, e.path());
+    files_.emplace(name, file);
     learners_.emplace(name, std::move(j));
   }
   // Every preset resolves, and every task names a default learner that runs on it.
@@ -247,10 +132,11 @@ const PresetStore& PresetStore::shipped() {
   return *store;
 }
 
-const TaskDef& PresetStore::task(std::string_view name) const {
+const TaskDef& PresetStore::task(std::string_view name, std::string_view where) const {
   const auto it = tasks_.find(name);
   if (it == tasks_.end()) {
-    throw UsageError("--task: unknown task '" + excerpt(name) + "' (" + task_list(" | ") + ")");
+    throw UsageError(std::string(where) + ": unknown task '" + excerpt(name) + "' (" +
+                     task_list(" | ") + ")");
   }
   return it->second;
 }
@@ -294,28 +180,54 @@ const nlohmann::json& PresetStore::raw(std::string_view name, std::string_view f
 }
 
 LearnerPreset PresetStore::learner(std::string_view name_or_file, std::string_view flag) const {
+  Resolution chain;
+  return resolve(name_or_file, flag, chain);
+}
+
+LearnerPreset PresetStore::resolve(std::string_view name_or_file, std::string_view flag,
+                                   Resolution& chain) const {
+  nlohmann::json file_json;
+  const nlohmann::json* raw_json = nullptr;
+  fs::path file;
   if (is_preset_file(name_or_file)) {
-    const fs::path file(name_or_file);
-    nlohmann::json j;
+    file = fs::path(name_or_file);
     try {
-      j = read_json_file(file);
+      file_json = read_json_object(file, "a preset");
     } catch (const UsageError& e) {
       throw UsageError(std::string(flag) + ": " + e.what());
     }
-    check_learner(j, file.string());
-    return build(j, file, flag, 0);
+    check_learner(file_json, file.string());
+    raw_json = &file_json;
+  } else {
+    raw_json = &raw(name_or_file, flag);  // first: it names an unknown preset
+    file = files_.find(name_or_file)->second;
   }
-  const nlohmann::json& j = raw(name_or_file, flag);  // first: it names an unknown preset
-  return build(j, files_.find(name_or_file)->second, flag, 0);
+  // One count for `extends` and `alias` together, and a file met again is a cycle: each step
+  // of either kind would otherwise recurse without end.
+  const fs::path id = identity(file);
+  const auto again =
+      std::find_if(chain.begin(), chain.end(), [&](const ResolutionStep& s) { return s.id == id; });
+  if (again != chain.end() || chain.size() >= kMaxPresetDepth) {
+    std::string path;
+    for (auto it = again == chain.end() ? chain.begin() : again; it != chain.end(); ++it) {
+      path += shown(it->file, dir_) + " -> ";
+    }
+    path += shown(file, dir_);
+    throw UsageError(std::string(flag) + ": " +
+                     (again != chain.end()
+                          ? "a cycle of presets (" + path + ")"
+                          : "presets nest more than " + std::to_string(kMaxPresetDepth) +
+                                " deep through extends and alias (" + path + ")"));
+  }
+  chain.push_back({id, file});
+  LearnerPreset p = build(*raw_json, file, chain);
+  chain.pop_back();
+  return p;
 }
 
 LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path& file,
-                                 std::string_view flag, int depth) const {
+                                 Resolution& chain) const {
   const std::string where = file.string();
-  if (depth > kMaxExtendsDepth) {
-    throw UsageError(where + ": extends more than " + std::to_string(kMaxExtendsDepth) +
-                     " presets deep (a cycle?)");
-  }
   LearnerPreset p;
   p.file = file;
   p.name = string_key(raw_json, "name", where, false);
@@ -323,9 +235,13 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   p.summary = string_key(raw_json, "summary", where, true);
   if (const auto a = raw_json.find("alias"); a != raw_json.end()) {
     p.alias_preset = a->at("preset").get<std::string>();
+    // A preset file named by a relative path is found beside this file, wherever it is run.
+    if (is_preset_file(p.alias_preset) && fs::path(p.alias_preset).is_relative()) {
+      p.alias_preset = (file.parent_path() / p.alias_preset).string();
+    }
     p.alias_task = a->at("task").get<std::string>();
-    task(p.alias_task);  // the pinned task exists
-    const LearnerPreset target = learner(p.alias_preset, where + ": alias.preset");
+    task(p.alias_task, where + ": alias.task");  // the pinned task exists
+    const LearnerPreset target = resolve(p.alias_preset, where + ": alias.preset", chain);
     if (target.is_alias()) throw UsageError(where + ": an alias must name a preset, not an alias");
     if (!target.supports(p.alias_task)) {
       throw UsageError(where + ": alias: " + p.alias_preset + " does not run on task " +
@@ -338,8 +254,7 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   // replace, objects merge, null removes (a task the parent runs on and this one does not).
   nlohmann::json body = {{"set", nlohmann::json::object()}, {"tasks", nlohmann::json::object()}};
   if (const std::string parent = string_key(raw_json, "extends", where, false); !parent.empty()) {
-    const nlohmann::json& parent_json = raw(parent, where + ": extends");
-    const LearnerPreset base = build(parent_json, files_.find(parent)->second, flag, depth + 1);
+    const LearnerPreset base = resolve(parent, where + ": extends", chain);
     if (base.is_alias()) throw UsageError(where + ": extends an alias (" + parent + ")");
     body["set"] = base.set;
     body["tasks"] = base.tasks;
@@ -353,7 +268,9 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   p.tasks = body["tasks"];
   p.provenance = object_key(raw_json, "provenance", where);
   p.chain.insert(p.chain.begin(), p.name);
-  for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) task(it.key());
+  for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) {
+    task(it.key(), where + ": tasks." + excerpt(it.key()));
+  }
   if (p.tasks.empty()) throw UsageError(where + ": runs on no task (key tasks)");
   // The keys are checked now, on a throwaway configuration, so that a bad file is refused
   // whatever task a run picks.

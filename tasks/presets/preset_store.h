@@ -56,26 +56,38 @@ struct LearnerPreset {
 class PresetStore {
  public:
   // Reads dir/*.json (learners and aliases) and dir/tasks/*.json. Throws UsageError naming the
-  // file and key of the first bad entry.
+  // file and key of the first bad entry (files in name order), or the folder if either is
+  // missing: a store with a bad file is refused whole, for every command.
   explicit PresetStore(const std::filesystem::path& dir);
   // The shipped presets: data_dir()/presets, read on first use (thread-safe).
   static const PresetStore& shipped();
 
   const std::filesystem::path& dir() const { return dir_; }
-  // Throws UsageError "--task: unknown task 'T' (paper2014 | ...)".
-  const TaskDef& task(std::string_view name) const;
+  // Throws UsageError "WHERE: unknown task 'T' (paper2014 | ...)"; `where` names the flag or
+  // the file and key the name came from.
+  const TaskDef& task(std::string_view name, std::string_view where = "--task") const;
   std::vector<std::string> task_names() const;  // in the order of kTaskOrder, then by name
   std::string task_list(std::string_view separator) const;
   // Every shipped learner and alias name, sorted.
   std::vector<std::string> learner_names() const;
   // A shipped name, or a preset file (a name ending in .json): its preset with extends
-  // applied (an alias as written; resolve_learner follows it). Throws UsageError naming
-  // `flag`, pointing to `cac presets` for an unknown name.
+  // applied (an alias as written, its target checked; resolve_learner follows it). A relative
+  // alias.preset file is found in the folder of the preset that names it. Throws UsageError
+  // naming `flag`, pointing to `cac presets` for an unknown name; a cycle through extends and
+  // alias, or a chain of them more than 16 presets long, is one line naming the files.
   LearnerPreset learner(std::string_view name_or_file, std::string_view flag) const;
 
  private:
+  // The presets being resolved, outermost first: a file met again closes a cycle.
+  struct ResolutionStep {
+    std::filesystem::path id;    // the canonical path
+    std::filesystem::path file;  // as named, for messages
+  };
+  using Resolution = std::vector<ResolutionStep>;
+  LearnerPreset resolve(std::string_view name_or_file, std::string_view flag,
+                        Resolution& chain) const;
   LearnerPreset build(const nlohmann::json& raw, const std::filesystem::path& file,
-                      std::string_view flag, int depth) const;
+                      Resolution& chain) const;
   const nlohmann::json& raw(std::string_view name, std::string_view flag) const;
 
   std::filesystem::path dir_;

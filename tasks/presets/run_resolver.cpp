@@ -5,9 +5,9 @@
 #include <array>
 #include <limits>
 
+#include "base/enum_names.h"
 #include "base/error.h"
 #include "base/excerpt.h"
-#include "base/fileio.h"
 #include "base/json_input.h"
 #include "base/params.h"
 #include "tasks/cartpole/trial_limits.h"
@@ -16,9 +16,6 @@ namespace cac::tasks {
 
 namespace {
 
-// Largest epoch budget a run accepts: at a millisecond an epoch, 11 days.
-constexpr long long kMaxEpochsLimit = 1000000000LL;
-
 std::string join(const std::vector<std::string>& names, std::string_view separator) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : std::string(separator)) + n;
@@ -26,20 +23,11 @@ std::string join(const std::vector<std::string>& names, std::string_view separat
 }
 
 nlohmann::json read_config(const std::string& path) {
-  std::string text;
   try {
-    text = read_file(path);
+    return read_json_object(path, "a configuration");
   } catch (const UsageError& e) {
     throw UsageError(std::string("--config: ") + e.what());
   }
-  nlohmann::json j;
-  try {
-    j = parse_json_input(text);
-  } catch (const UsageError& e) {
-    throw UsageError("--config " + path + ": malformed JSON: " + e.what());
-  }
-  if (!j.is_object()) throw UsageError("--config " + path + ": expected a JSON object");
-  return j;
 }
 
 // The file's run key `key` if the flag was not given (flag > file > default).
@@ -54,15 +42,31 @@ std::string file_string(const nlohmann::json& j, const std::string& where, const
   return json_to<std::string>(j, where + ": key " + key);
 }
 
-int checked_max_epochs(long long n, const std::string& where) {
-  if (n < 1 || n > kMaxEpochsLimit) {
-    throw UsageError(where + ": max epochs must be in [1, 1e9], got " + std::to_string(n));
+int checked_max_epochs(long long n, std::string_view where) {
+  if (n < 1 || n > kMaxRunEpochs) {
+    throw UsageError(std::string(where) + ": max epochs must be in [1, 1e9], got " +
+                     std::to_string(n));
   }
   return static_cast<int>(n);
 }
 
 bool has_prefix(std::string_view key, std::string_view prefix) {
   return key.substr(0, prefix.size()) == prefix;
+}
+
+// The learner a preset chose, and who chose the preset ("--algo pg"): the run is labelled with
+// it, so no later setting may train another one under its name.
+struct ChosenLearner {
+  core::Algo algo;
+  std::string by;
+};
+
+void check_learner_kept(const TrainConfig& cfg, const ChosenLearner& chosen,
+                        const std::string& setting) {
+  if (cfg.agent.algo == chosen.algo) return;
+  throw UsageError(setting + " " + std::string(enum_name(cfg.agent.algo)) + " conflicts with " +
+                   chosen.by + " (a " + std::string(enum_name(chosen.algo)) +
+                   " learner): the run would be labelled with the other; drop one of them");
 }
 
 }  // namespace
@@ -202,6 +206,16 @@ void check_effective_sets(const TrainConfig& cfg, const std::vector<std::string>
   }
 }
 
+void check_config_learner(const nlohmann::json& config, const std::string& where,
+                          std::string_view agent_algo, const std::string& agent_where) {
+  const auto agent = config.find("agent");
+  if (agent == config.end() || !agent->is_object() || !agent->contains("algo")) return;
+  const std::string algo = json_to<std::string>(agent->at("algo"), where + ": key agent.algo");
+  if (algo == agent_algo) return;
+  throw UsageError(where + ": key agent.algo " + excerpt(algo) + " conflicts with " + agent_where +
+                   " (a " + std::string(agent_algo) + " learner); drop one of them");
+}
+
 nlohmann::json ResolvedRun::config_json(std::string_view version) const {
   nlohmann::json j = params_to_json(learner.cfg);
   j["algo"] = learner.algo;
@@ -226,6 +240,7 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
   // mislabelling the run). A file's `preset` (the name its keys came from) is what is resolved
   // again; its `algo` is the label. Files of earlier versions have only `algo`.
   std::optional<std::string> algo = q.algo;
+  std::string algo_by = q.algo ? "--algo " + excerpt(*q.algo) : std::string();
   if (file && file->contains("algo")) {
     const std::string v = file_string(file->at("algo"), where, "algo");
     if (q.algo && v != *q.algo) {
@@ -235,12 +250,19 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
     // A user's preset file is found again by its path (`preset`), a shipped one by its name.
     std::string preset;
     if (file->contains("preset")) preset = file_string(file->at("preset"), where, "preset");
-    if (!q.algo) algo = is_preset_file(preset) ? preset : v;
+    if (!q.algo) {
+      algo = is_preset_file(preset) ? preset : v;
+      algo_by = where + ": key algo " + excerpt(v);
+    }
   }
   std::optional<std::string> task = q.task;
+  std::string task_where = "--task";
   if (const auto* j = file_key(file, "task_preset", q.task.has_value())) {
     task = file_string(*j, where, "task_preset");
+    task_where = where + ": key task_preset";
   }
+  // An unknown task is named where it came from, before anything else is resolved on it.
+  if (task) store.task(*task, task_where);
   if (q.task && file && file->contains("task_preset") &&
       file_string(file->at("task_preset"), where, "task_preset") != *q.task) {
     throw UsageError("--task " + *q.task + " conflicts with " + where + " (task_preset " +
@@ -250,7 +272,11 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
   if (const auto* j = file_key(file, "tuned_for", q.tuned_for.has_value())) {
     tuned_for = file_string(*j, where, "tuned_for");
   }
-  if (!algo) algo = store.task(task.value_or(std::string(kDefaultTask))).default_algo;
+  if (!algo) {
+    const TaskDef& def = store.task(task.value_or(std::string(kDefaultTask)));
+    algo = def.default_algo;
+    algo_by = "the default learner " + *algo + " of task " + def.name;
+  }
   // A file of an earlier version (no `preset` key) may record paper2014 for a learner that ran
   // elsewhere (the bug of `--algo cac-swingup-gated`): its parameter tree is what ran, so the
   // learner's own task wins over the label.
@@ -259,23 +285,24 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
     if (p.is_alias() ? p.alias_task != *task : !p.supports(*task)) task.reset();
   }
   r.learner = resolve_learner(store, *algo, task, tuned_for, "--algo");
+  const ChosenLearner chosen{r.learner.cfg.agent.algo, algo_by};
 
+  // dt is named where it came from: the flag, the file's key, or the task's default.
   const TaskDef& def = store.task(r.learner.task);
   r.dt = q.dt.value_or(def.default_dt);
+  std::string dt_source = q.dt ? q.dt_name : def.file.string() + ": key default_dt";
   if (const auto* j = file_key(file, "dt", q.dt.has_value())) {
-    r.dt = json_to<double>(*j, where + ": key dt");
-    check_dt(r.dt, where + ": key dt");
-  } else {
-    check_dt(r.dt, q.dt_name);
+    dt_source = where + ": key dt";
+    r.dt = json_to<double>(*j, dt_source);
   }
+  check_dt(r.dt, dt_source);
   r.seed = q.seed.value_or(1);
   if (const auto* j = file_key(file, "seed", q.seed.has_value())) {
     r.seed = json_to<std::uint64_t>(*j, where + ": key seed");
   }
   r.max_epochs = checked_max_epochs(q.max_epochs.value_or(kDefaultMaxEpochs), q.max_epochs_name);
   if (const auto* j = file_key(file, "max_epochs", q.max_epochs.has_value())) {
-    r.max_epochs =
-        json_to<int>(*j, where + ": key max_epochs", 1, static_cast<int>(kMaxEpochsLimit));
+    r.max_epochs = json_to<int>(*j, where + ": key max_epochs", 1, static_cast<int>(kMaxRunEpochs));
   }
   if (file) {
     nlohmann::json params = *file;
@@ -285,11 +312,17 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
     } catch (const UsageError& e) {
       throw UsageError(where + ": " + e.what());
     }
+    check_learner_kept(r.learner.cfg, chosen, where + ": key agent.algo");
   }
-  for (const auto& s : q.sets) apply_setting(r.learner.cfg, s);
+  std::string algo_set;
+  for (const auto& s : q.sets) {
+    apply_setting(r.learner.cfg, s);
+    if (s.substr(0, s.find('=')) == "agent.algo") algo_set = s.substr(0, s.find('='));
+  }
+  if (!algo_set.empty()) check_learner_kept(r.learner.cfg, chosen, "--set " + algo_set);
   check_effective_sets(r.learner.cfg, q.sets);
   // Every refusal of the trial now, before anything is written.
-  check_trial(r.learner.cfg, r.dt, q.dt_name);
+  check_trial(r.learner.cfg, r.dt, dt_source);
   return r;
 }
 

@@ -44,6 +44,9 @@ TrainConfig preset(std::string_view algo, std::string_view task);
 // Every shipped learner preset and alias name, sorted.
 std::vector<std::string> preset_names();
 
+// Largest epoch budget a run accepts: at a millisecond an epoch, 11 days.
+inline constexpr long long kMaxRunEpochs = 1000000000LL;
+
 // What a run's caller gave; nullopt (or empty) = not given.
 struct RunRequest {
   std::optional<std::string> algo;
@@ -79,6 +82,14 @@ struct ResolvedRun {
 // run that cannot start. Throws UsageError naming the flag, file or key.
 ResolvedRun resolve_run(const RunRequest& request,
                         const PresetStore& store = PresetStore::shipped());
+
+// A configuration file read beside a saved agent (`cac render --policy` with the config.json of
+// its training, or --config): a learner it names in its agent tree (agent.algo) must be the
+// agent's `agent_algo`, or the agent would run on another learner's task settings under that
+// learner's name. Throws UsageError "WHERE: key agent.algo A conflicts with AGENT_WHERE (a B
+// learner); drop one of them".
+void check_config_learner(const nlohmann::json& config, const std::string& where,
+                          std::string_view agent_algo, const std::string& agent_where);
 
 // Top-level keys of config.json besides the parameter tree ("task", "agent").
 inline constexpr std::string_view kRunKeys[] = {"algo", "preset", "task_preset", "tuned_for",

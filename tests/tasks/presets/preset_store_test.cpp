@@ -153,7 +153,114 @@ TEST_F(PresetDir, AWrongTypeIsRefusedWithFileAndKey) {
 TEST_F(PresetDir, AnExtendsCycleIsRefused) {
   write("b.json", R"({"name": "b", "extends": "c", "summary": "s", "provenance": {}})");
   write("c.json", R"({"name": "c", "extends": "b", "summary": "s", "provenance": {}})");
-  expect_refused(dir_, "a cycle?");
+  expect_refused(dir_, "a cycle of presets (b.json -> c.json -> b.json)");
+}
+
+// The preset's refusal of learner(name), or "accepted".
+std::string learner_refusal(const PresetStore& store, const std::string& name) {
+  try {
+    (void)store.learner(name, "--algo");
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+// An alias naming itself (or a pair naming each other) recursed without a limit: a crash of
+// every command that read the store. A cycle is one line naming the files, however reached.
+TEST_F(PresetDir, AliasCyclesAreRefusedNamingTheFiles) {
+  write("self.json",
+        R"({"name": "self", "summary": "s", "alias": {"preset": "self", "task": "t"}})");
+  expect_refused(dir_, "self.json: alias.preset: a cycle of presets (self.json -> self.json)");
+  fs::remove(dir_ / "self.json");
+  write("p.json", R"({"name": "p", "summary": "s", "alias": {"preset": "q", "task": "t"}})");
+  write("q.json", R"({"name": "q", "summary": "s", "alias": {"preset": "p", "task": "t"}})");
+  expect_refused(dir_, "q.json: alias.preset: a cycle of presets (p.json -> q.json -> p.json)");
+  fs::remove(dir_ / "q.json");
+  // extends an alias of itself: the two kinds of step share one resolution.
+  write("p.json", R"({"name": "p", "summary": "s", "extends": "q", "provenance": {}})");
+  write("q.json", R"({"name": "q", "summary": "s", "alias": {"preset": "p", "task": "t"}})");
+  expect_refused(dir_, "a cycle of presets (p.json -> q.json -> p.json)");
+}
+
+TEST_F(PresetDir, PresetFilesThatAliasThemselvesAreRefusedNamingTheFiles) {
+  const PresetStore store(dir_);
+  const fs::path own = dir_ / "own";
+  fs::create_directories(own);
+  std::ofstream(own / "x.json")
+      << R"({"summary": "s", "alias": {"preset": "x.json", "task": "t"}})";
+  std::ofstream(own / "y.json")
+      << R"({"summary": "s", "alias": {"preset": "z.json", "task": "t"}})";
+  std::ofstream(own / "z.json")
+      << R"({"summary": "s", "alias": {"preset": "y.json", "task": "t"}})";
+  const std::string x = (own / "x.json").string();
+  EXPECT_EQ(learner_refusal(store, x),
+            x + ": alias.preset: a cycle of presets (" + x + " -> " + x + ")");
+  const std::string msg = learner_refusal(store, (own / "y.json").string());
+  EXPECT_NE(msg.find("a cycle of presets (" + (own / "y.json").string() + " -> " +
+                     (own / "z.json").string() + " -> " + (own / "y.json").string() + ")"),
+            std::string::npos)
+      << msg;
+}
+
+// `alias` restarted the depth count of `extends`: one bound now covers both.
+TEST_F(PresetDir, ChainsThroughExtendsAndAliasAreBoundedTogether) {
+  // c0 extends c1 ... extends c8, an alias of d0, which extends d1 ... d8, which extends a:
+  // 19 presets in one resolution, none of them twice.
+  // Built by appending: gcc 12 warns falsely (-Wrestrict) of "literal" + std::string here.
+  const auto link = [](const std::string& name, const std::string& parent) {
+    std::string text = R"({"summary": "s", "provenance": {}, "name": ")";
+    text.append(name).append(R"(", "extends": ")").append(parent).append("\"}");
+    return text;
+  };
+  for (int i = 0; i < 8; ++i) {
+    for (const char* kind : {"c", "d"}) {
+      const std::string name = kind + std::to_string(i);
+      write(name + ".json", link(name, kind + std::to_string(i + 1)));
+    }
+  }
+  write("c8.json", R"({"name": "c8", "summary": "s", "alias": {"preset": "d0", "task": "t"}})");
+  write("d8.json", R"({"name": "d8", "summary": "s", "provenance": {}, "extends": "a"})");
+  expect_refused(dir_, "presets nest more than 16 deep through extends and alias (c0.json -> ");
+}
+
+// A relative path inside a preset is the preset's own folder's, not the working directory's.
+TEST_F(PresetDir, ARelativeAliasPathIsFoundBesideThePreset) {
+  const PresetStore store(dir_);
+  const fs::path own = dir_ / "own";
+  fs::create_directories(own);
+  std::ofstream(own / "target.json")
+      << R"({"summary": "s", "extends": "a", "provenance": {}, "set": {"agent.tau_c": 2.0}})";
+  std::ofstream(own / "old.json")
+      << R"({"summary": "s", "alias": {"preset": "target.json", "task": "u"}})";
+  const LearnerPreset p = store.learner((own / "old.json").string(), "--algo");
+  EXPECT_EQ(fs::path(p.alias_preset), own / "target.json");
+  EXPECT_EQ(store.learner(p.alias_preset, "--algo").set.at("agent.tau_c"), 2.0);
+}
+
+// A task named inside a preset is named as its file's key, not as --task.
+TEST_F(PresetDir, AnUnknownTaskInAPresetNamesTheFileAndKey) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "s", "provenance": {},
+                      "tasks": {"moon": {}}})");
+  expect_refused(dir_, "b.json: tasks.moon: unknown task 'moon' (t | u)");
+}
+
+// A task's default dt outside the range every trial accepts is the task file's error, named
+// with its key when the store is read, not a "--dt" the user never gave.
+TEST_F(PresetDir, ADefaultDtOutOfRangeNamesTheTaskFileAndKey) {
+  write("tasks/v.json",
+        R"({"name": "v", "summary": "s", "default_dt": 1e-300, "default_dts": [0.01],
+            "default_algo": "a"})");
+  expect_refused(dir_, "tasks/v.json: key default_dt: must be in [1e-05, 1] s, got 1e-300");
+  write("tasks/v.json",
+        R"({"name": "v", "summary": "s", "default_dt": 0.01, "default_dts": [0.01, 2],
+            "default_algo": "a"})");
+  expect_refused(dir_, "tasks/v.json: key default_dts[1]: must be in [1e-05, 1] s, got 2");
+}
+
+TEST_F(PresetDir, AFolderWithoutTasksIsRefusedNamingIt) {
+  fs::remove_all(dir_ / "tasks");
+  expect_refused(dir_, dir_.string() + ": no tasks/ folder there");
 }
 
 TEST_F(PresetDir, AFileWithoutProvenanceIsRefused) {
@@ -181,7 +288,7 @@ TEST_F(PresetDir, AnAliasNamesAPresetThatRunsOnItsTask) {
   EXPECT_EQ(p.alias_preset, "a");
   EXPECT_EQ(p.alias_task, "u");
   write("bad.json", R"({"name": "bad", "summary": "s", "alias": {"preset": "a", "task": "w"}})");
-  expect_refused(dir_, "--task: unknown task 'w'");
+  expect_refused(dir_, "bad.json: alias.task: unknown task 'w'");
 }
 
 TEST(PresetStore, AnUnknownNamePointsToTheList) {

@@ -219,5 +219,74 @@ TEST_F(ConfigFile, AnOutOfRangeIntegerIsRefusedWithTheKey) {
       << why;
 }
 
+// Every way a learner is chosen agrees, or the run is refused with one line naming both: a
+// --set or a file's agent tree that trained asace under the label cac-rbf-ct mislabelled it.
+TEST_F(ConfigFile, ALearnerOtherThanThePresetsIsRefusedNamingBoth) {
+  RunRequest q;
+  q.sets = {"agent.algo=asace"};
+  EXPECT_EQ(error_of([&] { resolve_run(q); }),
+            "--set agent.algo asace conflicts with the default learner cac-rbf-ct of task "
+            "paper2014 (a cac learner): the run would be labelled with the other; drop one of "
+            "them");
+  q = for_algo("pg");
+  q.sets = {"agent.algo=cac"};
+  EXPECT_EQ(error_of([&] { resolve_run(q); }).find("--set agent.algo cac conflicts with --algo pg"),
+            0U);
+  q.sets = {"agent.algo=pg"};  // the preset's own learner: no conflict
+  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
+
+  // A file's agent tree against its own algo, and against --algo.
+  nlohmann::json j = resolve_run(for_algo("cac")).config_json("test");
+  j["agent"]["algo"] = "asace";
+  write(j);
+  RunRequest f;
+  f.config_file = file_.string();
+  const std::string where = "--config " + file_.string();
+  EXPECT_EQ(error_of([&] { resolve_run(f); })
+                .find(where + ": key agent.algo asace conflicts with " + where +
+                      ": key algo cac (a cac learner)"),
+            0U);
+  j = resolve_run(for_algo("cac")).config_json("test");
+  j["algo"] = "pg";
+  j["preset"] = "pg";
+  write(j);  // algo pg over a cac agent tree
+  EXPECT_EQ(error_of([&] {
+              resolve_run(f);
+            }).find(where + ": key agent.algo cac conflicts with " + where + ": key algo pg"),
+            0U);
+  write({{"agent", {{"algo", "asace"}}}});
+  f.algo = "pg";
+  EXPECT_EQ(error_of([&] {
+              resolve_run(f);
+            }).find(where + ": key agent.algo asace conflicts with --algo pg"),
+            0U);
+}
+
+TEST(RunResolver, AConfigBesideAPolicyMustNameItsLearner) {
+  const nlohmann::json cfg = {{"agent", {{"algo", "pg"}}}};
+  EXPECT_EQ(
+      error_of([&] { check_config_learner(cfg, "--config c.json", "cac", "--policy p.json"); }),
+      "--config c.json: key agent.algo pg conflicts with --policy p.json (a cac learner); "
+      "drop one of them");
+  EXPECT_EQ(error_of([&] { check_config_learner(cfg, "c", "pg", "p"); }), "");
+  EXPECT_EQ(error_of([&] { check_config_learner(nlohmann::json::object(), "c", "cac", "p"); }), "");
+}
+
+// dt and the task are named where they came from: the flag, the file's key, the task's default.
+TEST_F(ConfigFile, DtAndTaskAreNamedWhereTheyCameFrom) {
+  write({{"algo", "cac"}, {"dt", 1e-7}});
+  RunRequest q;
+  q.config_file = file_.string();
+  const std::string where = "--config " + file_.string();
+  EXPECT_EQ(error_of([&] { resolve_run(q); }),
+            where + ": key dt: must be in [1e-05, 1] s, got 1e-07");
+  q.dt = 2.0;
+  EXPECT_EQ(error_of([&] { resolve_run(q); }), "--dt: must be in [1e-05, 1] s, got 2");
+  write({{"algo", "cac"}, {"task_preset", "moon"}});
+  q.dt.reset();
+  EXPECT_EQ(
+      error_of([&] { resolve_run(q); }).find(where + ": key task_preset: unknown task 'moon'"), 0U);
+}
+
 }  // namespace
 }  // namespace cac::tasks
