@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "base/error.h"
 #include "base/excerpt.h"
@@ -79,6 +80,14 @@ long long parse_int(std::string_view flag, std::string_view text) {
   return v;
 }
 
+int parse_int_option(std::string_view flag, std::string_view text) {
+  const long long v = parse_int(flag, text);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    throw UsageError(std::string(flag) + ": '" + excerpt(text) + "' is out of range for an int");
+  }
+  return static_cast<int>(v);
+}
+
 std::uint64_t parse_seed(std::string_view flag, std::string_view text) {
   std::uint64_t v = 0;
   if (!parse_number(trim(text), v)) {
@@ -117,13 +126,6 @@ std::vector<double> parse_double_list(std::string_view flag, std::string_view te
                      excerpt(text) + "'");
   }
   return out;
-}
-
-const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann::json>& file,
-                                   const char* key) {
-  if (flag_given || !file) return nullptr;
-  const auto it = file->find(key);
-  return it == file->end() ? nullptr : &*it;
 }
 
 std::string chosen_baseline(const std::vector<tasks::LabelledCell>& cells,

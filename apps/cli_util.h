@@ -1,6 +1,6 @@
 // Small helpers shared by the subcommands: strict number parsing with errors that name the
-// flag, the flag > file > default precedence of settings, and progress on stderr: a live line
-// on a terminal, periodic one-line records in a batch job's log.
+// flag, output folders, and progress on stderr: a live line on a terminal, periodic one-line
+// records in a batch job's log.
 #pragma once
 
 #include <chrono>
@@ -15,8 +15,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_lock.h"
+#include "tasks/sweep/sweep_report.h"
 
 namespace cac::app {
 
@@ -24,6 +24,9 @@ namespace cac::app {
 double parse_double(std::string_view flag, std::string_view text);
 // Parses an integer; throws UsageError naming the flag.
 long long parse_int(std::string_view flag, std::string_view text);
+// Parses an integer of an int option; throws UsageError naming the flag, with at most an
+// excerpt of the text, for one that is not an integer or does not fit an int.
+int parse_int_option(std::string_view flag, std::string_view text);
 // Parses a seed, an integer in [0, 2^64 - 1]; throws UsageError naming the flag (a negative or
 // overflowing seed would otherwise wrap around silently).
 std::uint64_t parse_seed(std::string_view flag, std::string_view text);
@@ -52,13 +55,6 @@ std::vector<double> parse_double_list(std::string_view flag, std::string_view te
                                       std::size_t expected = 0);
 // Splits "a,b,c" into non-empty strings.
 std::vector<std::string> parse_string_list(std::string_view flag, std::string_view text);
-
-// The precedence of `cac train` and `cac sweep` settings: a flag given on the command line wins,
-// then the key of the configuration file (train's --config, sweep.json on a resumed sweep), then
-// the flag's default (for train's parameters: the preset). Returns the file's value of `key`
-// when that is the one that applies, nullptr when the flag's (given or default) applies.
-const nlohmann::json* file_setting(bool flag_given, const std::optional<nlohmann::json>& file,
-                                   const char* key);
 
 // The default of --progress-interval [s]: a batch job's log shows a record every half minute,
 // often enough to follow a sweep of hours (and the "at least once a minute").

@@ -14,7 +14,8 @@
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/fileio.h"
-#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_journal.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_resume.h"
 
 namespace cac::app {
@@ -40,9 +41,32 @@ std::string dir_label(std::string dir) {
   return dir;
 }
 
+// A folder named twice would be compared with itself: its cells labelled DIR:algo twice over.
+void refuse_repeats(const std::vector<std::string>& dirs) {
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(dirs[i], dirs[j], ec) && !ec) {
+        throw UsageError("compare: " + dir_label(dirs[j]) + " is " +
+                         (dir_label(dirs[i]) == dir_label(dirs[j])
+                              ? "given twice"
+                              : "the same folder as " + dir_label(dirs[i])));
+      }
+    }
+  }
+}
+
 void run_compare(const CompareArgs& args) {
+  refuse_repeats(args.dirs);
   std::vector<tasks::StoredSweep> sweeps;
-  for (const auto& dir : args.dirs) sweeps.push_back(tasks::read_sweep_dir(dir));
+  for (const auto& dir : args.dirs) {
+    sweeps.push_back(tasks::read_sweep_dir(dir));
+    if (const int n = sweeps.back().journal_rows; n > 0) {
+      std::cerr << "cac: warning: " << dir_label(dir) << "/" << tasks::kTrialsJournal << " holds "
+                << n << " finished trial" << (n == 1 ? "" : "s")
+                << " that trials.csv lacks (its sweep was stopped or is running): included\n";
+    }
+  }
   const nlohmann::json reference = comparable_plan(sweeps.front().plan);
   for (std::size_t i = 1; i < sweeps.size(); ++i) {
     if (const auto d = tasks::first_difference(reference, comparable_plan(sweeps[i].plan))) {
@@ -80,7 +104,8 @@ void setup_compare(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "compare", "Comparison table (intervals, median ratios, Fisher tests) across sweep folders");
   cmd->footer(
-      "Reads DIR/sweep.json and DIR/trials.csv of each folder (finished trials only) and prints "
+      "Reads DIR/sweep.json and DIR/trials.csv of each folder (finished trials only, with those "
+      "of DIR/trials.journal.csv that trials.csv lacks when its sweep was stopped) and prints "
       "the tables of summary.md over all of them: per algorithm and dt the successes with a "
       "Wilson interval, median and p90 epochs and seconds over all trials with bootstrap "
       "intervals (seeded as in the folder's own summary), then per dt each algorithm against "

@@ -15,6 +15,8 @@
 #include "base/excerpt.h"
 #include "base/fileio.h"
 #include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_journal.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_summarize.h"
 
 namespace cac::app {
@@ -22,10 +24,10 @@ namespace {
 
 struct SummarizeArgs {
   std::vector<std::string> files;  // [LABEL=]FILE
-  int max_epochs = 0;
-  std::string seed = "1";  // text, as cac sweep --seed: the default sweep's root seed
-  std::string baseline;    // a label; empty: the first cell's
-  std::string csv;         // the comparison as CSV, if given
+  std::string max_epochs;          // text: parse_int_option names the flag
+  std::string seed = "1";          // text, as cac sweep --seed: the default sweep's root seed
+  std::string baseline;            // a label; empty: the first cell's
+  std::string csv;                 // the comparison as CSV, if given
 };
 
 tasks::TrialsInput read_input(const std::string& arg) {
@@ -42,23 +44,54 @@ tasks::TrialsInput read_input(const std::string& arg) {
     throw UsageError(excerpt(in.file) + ": no such file");
   }
   in.rows = tasks::parse_stored_trials(read_file(in.file), in.file);
+  // A sweep's trials.csv whose sweep was stopped (or is running) lacks the trials of the
+  // journal beside it, as --resume and compare read them.
+  const std::filesystem::path path(in.file);
+  const std::filesystem::path journal = path.parent_path() / tasks::kTrialsJournal;
+  if (path.filename() == tasks::kTrialsCsv && std::filesystem::exists(journal)) {
+    in.journal = journal.string();
+    const int n = tasks::merge_stored_journal(read_file(journal), in.journal, in.rows);
+    if (n > 0) {
+      std::cerr << "cac: warning: " << in.journal << " holds " << n << " finished trial"
+                << (n == 1 ? "" : "s")
+                << " that trials.csv lacks (its sweep was stopped or is running): included\n";
+    }
+  }
   if (in.rows.empty()) throw UsageError(in.file + ": no trials");
   return in;
 }
 
+// A file named twice would pool every trial with itself.
+void refuse_repeats(const std::vector<tasks::TrialsInput>& inputs) {
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < inputs.size(); ++j) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(inputs[i].file, inputs[j].file, ec) && !ec) {
+        throw UsageError("summarize: " + inputs[j].file + " is " +
+                         (inputs[i].file == inputs[j].file ? "given twice"
+                                                           : "the same file as " + inputs[i].file));
+      }
+    }
+  }
+}
+
 void run_summarize(const SummarizeArgs& args) {
   const std::uint64_t seed = parse_seed("--seed", args.seed);
+  const int cap = parse_int_option("--max-epochs", args.max_epochs);
   std::vector<tasks::TrialsInput> inputs;
-  for (const auto& f : args.files) inputs.push_back(read_input(f));
-  const auto cells = tasks::summarize_trials(inputs, args.max_epochs, seed);
+  for (const auto& f : args.files) {
+    inputs.push_back(read_input(f));
+    refuse_repeats(inputs);
+  }
+  const auto cells = tasks::summarize_trials(inputs, cap, seed);
   const std::string baseline = chosen_baseline(cells, args.baseline);
   std::cout << "Trials:";
   for (const auto& in : inputs) std::cout << " " << in.file;
-  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, args.max_epochs);
-  const std::string table = tasks::format_comparison_markdown(cells, baseline, args.max_epochs);
+  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, cap);
+  const std::string table = tasks::format_comparison_markdown(cells, baseline, cap);
   if (!table.empty()) std::cout << "\n" << table;
   if (!args.csv.empty()) {
-    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, args.max_epochs));
+    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, cap));
   }
 }
 
@@ -75,7 +108,8 @@ void setup_summarize(CLI::App& app) {
       "(LABEL:algo if it holds several algorithms); without it a row's algo is its label. A "
       "success after more than --max-epochs epochs counts as a failure, so sweeps of different "
       "budgets compare at one. With the sweep's --seed and --max-epochs a folder's trials.csv "
-      "gives its summary.md's numbers. See docs/sweep.md.");
+      "gives its summary.md's numbers; the trials of a stopped sweep's journal beside its "
+      "trials.csv are included. A file given twice is refused. See docs/sweep.md.");
   auto args = std::make_shared<SummarizeArgs>();
   cmd->add_option("files", args->files, "[LABEL=]TRIALS.csv, one or more")->required();
   cmd->add_option("--max-epochs", args->max_epochs,

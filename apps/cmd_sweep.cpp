@@ -10,7 +10,6 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -25,14 +24,15 @@
 #include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
-#include "base/json_input.h"
 #include "base/params.h"
 #include "tasks/cartpole/cartpole_trial.h"
 #include "tasks/cartpole/trial_limits.h"
 #include "tasks/presets/preset_store.h"
 #include "tasks/presets/run_resolver.h"
+#include "tasks/presets/sweep_learners.h"
 #include "tasks/sweep/sweep.h"
 #include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_request.h"
 #ifdef CAC_WITH_MPI
 #include "tasks/sweep/sweep_mpi.h"
 #endif
@@ -50,10 +50,12 @@ struct SweepArgs {
   std::string task{tasks::kDefaultTask};
   std::string tuned_for;
   std::string dts;  // empty: the task preset's default
-  int trials = kDefaultTrials;
+  // Counts as text, parsed by parse_int_option: the parser's own message would quote a
+  // 309-digit value whole.
+  std::string trials = std::to_string(kDefaultTrials);
   std::string seed = "1";  // text: a negative or overflowing seed must not wrap around
-  int max_epochs = kDefaultMaxEpochs;
-  int threads = 0;  // set from hardware_concurrency unless --threads is given
+  std::string max_epochs = std::to_string(kDefaultMaxEpochs);
+  std::string threads;  // hardware concurrency unless --threads is given
   std::string out = kDefaultOutDir;
   bool resume = false;
   std::vector<std::string> sets;
@@ -80,131 +82,34 @@ std::string progress_line(const tasks::SweepPlan& plan, const tasks::SweepProgre
   return line;
 }
 
-// Each algorithm's preset on the task, then every --set in order.
-std::vector<tasks::LearnerRun> make_learners(const std::vector<std::string>& algos,
-                                             const std::string& task,
-                                             const std::optional<std::string>& tuned_for,
-                                             const std::vector<std::string>& sets) {
-  const tasks::PresetStore& store = tasks::PresetStore::shipped();
-  std::vector<tasks::LearnerRun> learners;
-  for (const auto& algo : algos) {
-    tasks::LearnerRun l = tasks::resolve_learner(store, algo, task, tuned_for, "--algos");
-    const core::Algo learner = l.cfg.agent.algo;
-    for (const auto& s : sets) apply_setting(l.cfg, s);
-    // One --set for every algorithm must not turn them all into the same learner: rows
-    // labelled "cac" would then come from another algorithm.
-    if (l.cfg.agent.algo != learner) {
-      throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
-    }
-    l.cfg.validate();
-    learners.push_back(std::move(l));
-  }
-  // A --set that no algorithm of the sweep uses is a mistake (one that some use is not: it is
-  // given to all of them).
-  for (const auto& s : sets) {
-    const std::string key = s.substr(0, s.find('='));
-    std::optional<std::string> why;
-    bool used = false;
-    for (const auto& l : learners) {
-      const auto r = tasks::inert_reason(l.cfg, key);
-      if (!r) used = true;
-      if (!why) why = r;
-    }
-    if (!used) throw UsageError("--set " + key + ": has no effect on any algorithm here: " + *why);
-  }
-  return learners;
-}
-
-// The task of a sweep without --task: the one its algorithms run on by default (an alias's
-// pinned task, else paper2014); algorithms that disagree are refused, since one sweep is one
-// task.
-std::string default_task(const std::vector<std::string>& algos) {
-  const tasks::PresetStore& store = tasks::PresetStore::shipped();
-  std::string task;
-  std::string first;
-  for (const auto& algo : algos) {
-    const std::string t =
-        tasks::resolve_learner(store, algo, std::nullopt, std::nullopt, "--algos").task;
-    if (task.empty()) {
-      task = t;
-      first = algo;
-    } else if (t != task) {
-      std::string msg = "--algos: " + first;
-      msg += " runs on task " + task;
-      msg += ", " + algo;
-      msg += " on " + t;
-      msg += ": one sweep is one task (give --task, or sweep them apart)";
-      throw UsageError(msg);
-    }
-  }
-  return task;
-}
-
-// DIR/sweep.json parsed, if there is one (for --resume).
-std::optional<nlohmann::json> stored_plan(const std::filesystem::path& dir) {
-  const std::filesystem::path path = dir / tasks::kSweepJson;
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  const std::string text = read_file(path);
-  nlohmann::json j;
-  try {
-    j = parse_json_input(text);
-  } catch (const UsageError& e) {
-    throw UsageError(path.string() + ": not valid JSON: " + e.what());
-  }
-  if (!j.is_object()) throw UsageError(path.string() + ": not a sweep configuration");
-  return j;
-}
-
-// The plan's value for `flag`: from the flag if given; with --resume and a stored sweep, from
-// its sweep.json key (through the checked reader, `bounds` an integer's range); otherwise the
-// flag's default.
-template <class T, class FromFlag, class... Bounds>
-T plan_value(const std::optional<nlohmann::json>& stored, const std::filesystem::path& dir,
-             const std::function<bool(const char*)>& given, const char* flag, const char* key,
-             FromFlag from_flag, Bounds... bounds) {
-  const nlohmann::json* j = file_setting(given(flag), stored, key);
-  if (j == nullptr) return from_flag();
-  return json_to<T>(*j, (dir / tasks::kSweepJson).string() + ": key " + key, bounds...);
-}
-
 // The plan from the flags. With --resume, flags left out are those of the stored sweep:
 // `cac sweep --out DIR --resume` continues whatever DIR holds; flags that are given must match.
 tasks::SweepPlan make_plan(const SweepArgs& args, const std::function<bool(const char*)>& given) {
   const std::filesystem::path dir = out_dir("--out", args.out);
-  const std::optional<nlohmann::json> stored =
-      args.resume ? stored_plan(dir) : std::optional<nlohmann::json>();
-  tasks::SweepPlan plan;
-  plan.algos = plan_value<std::vector<std::string>>(stored, dir, given, "--algos", "algos", [&] {
-    return parse_string_list("--algos", args.algos);
-  });
-  plan.task = plan_value<std::string>(stored, dir, given, "--task", "task", [&] {
-    return given("--task") ? args.task : default_task(plan.algos);
-  });
-  const tasks::TaskDef& task = tasks::PresetStore::shipped().task(plan.task);
-  plan.dts = plan_value<std::vector<double>>(stored, dir, given, "--dts", "dts", [&] {
-    return args.dts.empty() ? task.default_dts : parse_double_list("--dts", args.dts);
-  });
-  if (const nlohmann::json* j = file_setting(given("--tuned-for"), stored, "tuned_for")) {
-    if (!j->is_string()) {
-      throw UsageError((dir / tasks::kSweepJson).string() + ": bad value of 'tuned_for'");
-    }
-    plan.tuned_for = j->get<std::string>();
-  } else if (given("--tuned-for")) {
-    plan.tuned_for = args.tuned_for;
+  tasks::PlanRequest q;
+  if (given("--algos")) q.algos = parse_string_list("--algos", args.algos);
+  if (given("--task")) q.task = args.task;
+  if (given("--tuned-for")) q.tuned_for = args.tuned_for;
+  if (given("--dts")) {
+    q.dts = args.dts.empty() ? std::vector<double>() : parse_double_list("--dts", args.dts);
   }
-  // A count read from the file must be one already: validate() names the flag.
-  constexpr int kMaxCount = std::numeric_limits<int>::max();
-  plan.trials = plan_value<int>(
-      stored, dir, given, "--trials", "trials", [&] { return args.trials; }, 1, kMaxCount);
-  plan.seed = plan_value<std::uint64_t>(stored, dir, given, "--seed", "seed",
-                                        [&] { return parse_seed("--seed", args.seed); });
-  plan.max_epochs = plan_value<int>(
-      stored, dir, given, "--max-epochs", "max_epochs", [&] { return args.max_epochs; }, 1,
-      kMaxCount);
-  plan.sets = plan_value<std::vector<std::string>>(stored, dir, given, "--set", "sets",
-                                                   [&] { return args.sets; });
+  if (given("--trials")) q.trials = parse_int_option("--trials", args.trials);
+  if (given("--seed")) q.seed = parse_seed("--seed", args.seed);
+  if (given("--max-epochs")) q.max_epochs = parse_int_option("--max-epochs", args.max_epochs);
+  if (given("--set")) q.sets = args.sets;
+  tasks::PlanDefaults defaults;
+  defaults.algos = parse_string_list("--algos", kDefaultAlgos);
+  defaults.trials = kDefaultTrials;
+  defaults.max_epochs = kDefaultMaxEpochs;
+  defaults.task = [](const std::vector<std::string>& algos) {
+    return tasks::sweep_task(tasks::PresetStore::shipped(), algos);
+  };
+  defaults.dts = [](const std::string& task, const std::string& where) {
+    return tasks::PresetStore::shipped().task(task, where).default_dts;
+  };
+  tasks::SweepPlan plan = tasks::request_plan(
+      q, defaults, args.resume ? tasks::read_stored_plan(dir) : std::nullopt, dir);
   plan.version = CAC_VERSION;
-  plan.validate();
   return plan;
 }
 
@@ -302,8 +207,8 @@ std::string threads_text(int n) { return std::to_string(n) + (n == 1 ? " thread"
 tasks::SweepPlan configured_plan(const SweepArgs& args,
                                  const std::function<bool(const char*)>& given) {
   tasks::SweepPlan plan = make_plan(args, given);
-  const std::vector<tasks::LearnerRun> learners =
-      make_learners(plan.algos, plan.task, plan.tuned_for, plan.sets);
+  const std::vector<tasks::LearnerRun> learners = tasks::sweep_learners(
+      tasks::PresetStore::shipped(), plan.algos, plan.task, plan.tuned_for, plan.sets);
   for (std::size_t a = 0; a < plan.algos.size(); ++a) {
     // Every trial's refusal now, before DIR holds anything: a sweep that stopped at its first
     // trial would leave a sweep.json that refuses every later run.
@@ -318,7 +223,7 @@ tasks::SweepPlan configured_plan(const SweepArgs& args,
 
 int thread_count(const SweepArgs& args, const std::function<bool(const char*)>& given,
                  int fallback) {
-  const int threads = given("--threads") ? args.threads : fallback;
+  const int threads = given("--threads") ? parse_int_option("--threads", args.threads) : fallback;
   if (threads < 1) throw UsageError("--threads: must be >= 1, got " + std::to_string(threads));
   return threads;
 }

@@ -15,7 +15,7 @@
 #include "apps/gnuplot.h"
 #include "base/enum_names.h"
 #include "base/number.h"
-#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_stats.h"
 
 namespace cac::app {

@@ -5,6 +5,7 @@ add_library(cac_presets
   preset_files.cpp
   preset_store.cpp
   run_resolver.cpp
+  sweep_learners.cpp
 )
 target_include_directories(cac_presets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cac_presets PUBLIC cac_base cac_cartpole PRIVATE $<BUILD_INTERFACE:cac_warnings>)

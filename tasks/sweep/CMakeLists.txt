@@ -9,6 +9,8 @@ add_library(cac_sweep
   sweep_journal.cpp
   sweep_lock.cpp
   sweep_plan.cpp
+  sweep_report.cpp
+  sweep_request.cpp
   sweep_resume.cpp
   sweep_seeds.cpp
   sweep_stats.cpp

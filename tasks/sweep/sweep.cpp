@@ -18,6 +18,7 @@
 #include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_journal.h"
 #include "tasks/sweep/sweep_lock.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_resume.h"
 
 namespace cac::tasks {
@@ -114,9 +115,14 @@ class SweepQueue final : public TrialQueue {
       const std::lock_guard<std::mutex> g(mu_);
       report();
     }
-    run_pool(workers);
-    // Also after a failed trial or a signal: what finished is kept for --resume. Only once
-    // trials.csv holds every finished trial may the journal go.
+    try {
+      run_pool(workers);
+    } catch (...) {
+      fail(std::current_exception());
+    }
+    // Also after a failed trial, a signal or threads that could not start: what finished is
+    // kept for --resume, and the readable files never show fewer trials than the journal holds.
+    // Only once trials.csv holds every finished trial may the journal go.
     write_results(snapshot());
     journal_.remove();
     if (error_) std::rethrow_exception(error_);
@@ -141,9 +147,10 @@ class SweepQueue final : public TrialQueue {
 
   void finished(std::size_t index, const TrialRecord& out) override {
     const TrialTask& t = tasks_.at(index);
-    if (out.success() != out.epochs_to_success.has_value() || out.epochs < 0 || out.steps < 0) {
+    // What --resume, compare and summarize would refuse to read is refused as it is made.
+    if (const auto why = record_inconsistency(out, plan_.max_epochs)) {
       dropped(1);
-      throw RuntimeFailure(trial_name(t) + " returned an inconsistent result");
+      throw RuntimeFailure(trial_name(t) + " returned an inconsistent result: " + *why);
     }
     const auto t0 = Clock::now();
     const std::string row = format_trial_row(t, out);  // outside the lock
@@ -231,19 +238,56 @@ class SweepQueue final : public TrialQueue {
   void run_pool(const std::vector<Worker>& workers) {
     std::size_t live_workers = workers.size();
     std::condition_variable workers_done;
+    std::condition_variable start;
+    bool go = false;  // every thread is made: the workers may start
     std::vector<std::jthread> pool;
     pool.reserve(workers.size());
-    for (const Worker& w : workers) {
-      pool.emplace_back([&, this] {
-        try {
-          w(*this);
-        } catch (...) {
-          fail(std::current_exception());
-        }
+    try {
+      for (const Worker& w : workers) {
+        pool.emplace_back([&, this] {
+          {
+            std::unique_lock<std::mutex> lk(mu_);
+            start.wait(lk, [&] { return go; });
+          }
+          try {
+            w(*this);
+          } catch (...) {
+            fail(std::current_exception());
+          }
+          const std::lock_guard<std::mutex> g(mu_);
+          if (--live_workers == 0) workers_done.notify_all();
+        });
+      }
+    } catch (...) {
+      // Not all threads could be made (a process limit): no trial has run yet, and none does,
+      // rather than a sweep on fewer threads than asked for or a failure after hours of work.
+      // The threads made see the sweep stopping and return at once.
+      std::string why = "unknown error";
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        why = e.what();
+      } catch (...) {
+      }
+      {
         const std::lock_guard<std::mutex> g(mu_);
-        if (--live_workers == 0) workers_done.notify_all();
-      });
+        const std::string most = std::to_string(std::max<std::size_t>(1, pool.size()));
+        stop_with(std::make_exception_ptr(RuntimeFailure(
+            "--threads " + std::to_string(options_.threads) + ": only " +
+            std::to_string(pool.size()) + " of the " + std::to_string(workers.size()) +
+            " worker threads needed could be started (" + why +
+            "); no trial was run (give --threads " + most + " or fewer)")));
+        go = true;
+      }
+      start.notify_all();
+      pool.clear();  // joins
+      return;
     }
+    {
+      const std::lock_guard<std::mutex> g(mu_);
+      go = true;
+    }
+    start.notify_all();
     // Meanwhile this thread keeps time: the readable files follow the journal within the
     // rewrite interval even if the next trial takes an hour, a signal stops workers that are
     // only waiting, and the progress line's clock moves during long trials.

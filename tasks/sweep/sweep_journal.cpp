@@ -7,6 +7,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <tuple>
 #include <utility>
 
 #include "base/error.h"
@@ -29,29 +31,62 @@ std::string errno_text() { return std::strerror(errno); }
 
 }  // namespace
 
-int merge_journal(const SweepPlan& plan, std::string_view text, const std::string& file,
-                  SweepResults& results) {
+std::vector<std::string_view> journal_rows(std::string_view text, const std::string& file) {
   // Only complete lines count: what follows the last '\n' is an append that never finished.
   const std::size_t complete = text.rfind('\n');
-  if (complete == std::string_view::npos) return 0;  // created, header not yet written
-  const auto lines = split(text.substr(0, complete), '\n');
+  if (complete == std::string_view::npos) return {};  // created, header not yet written
+  auto lines = split(text.substr(0, complete), '\n');
   const std::string header = trials_csv_header();
   if (lines.empty() || std::string(lines[0]) + "\n" != header) {
     throw UsageError(file + ": not a trials journal (expected header " +
                      header.substr(0, header.size() - 1) + ")");
   }
+  lines.erase(lines.begin());
+  return lines;
+}
+
+int merge_journal(const SweepPlan& plan, std::string_view text, const std::string& file,
+                  SweepResults& results) {
+  const auto rows = journal_rows(text, file);
   int taken = 0;
-  for (std::size_t li = 1; li < lines.size(); ++li) {
-    const std::string where = file + " line " + std::to_string(li + 1) + ": ";
-    const auto [idx, record] = parse_trials_row(plan, lines[li], false, where);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string where = file + " line " + std::to_string(i + 2) + ": ";
+    const auto [idx, record] = parse_trials_row(plan, rows[i], false, where);
     if (results[idx]) {
       if (!same_result(*results[idx], record)) {
-        throw UsageError(where + "trial " + excerpt(lines[li]) +
+        throw UsageError(where + "trial " + excerpt(rows[i]) +
                          " contradicts the same trial in trials.csv or earlier in the journal");
       }
       continue;
     }
     results[idx] = record;
+    ++taken;
+  }
+  return taken;
+}
+
+int merge_stored_journal(std::string_view text, const std::string& file,
+                         std::vector<StoredTrial>& rows) {
+  // A trial is named by its algo, dt, trial index and seed.
+  using Key = std::tuple<std::string, double, int, std::uint64_t>;
+  std::map<Key, TrialRecord> known;
+  for (const auto& r : rows) known.emplace(Key{r.algo, r.dt, r.trial, r.seed}, r.record);
+  const auto lines = journal_rows(text, file);
+  int taken = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string where = file + " line " + std::to_string(i + 2) + ": ";
+    StoredTrial t = parse_stored_row(lines[i], false, where);
+    const auto [it, added] = known.emplace(Key{t.algo, t.dt, t.trial, t.seed}, t.record);
+    if (!added) {
+      if (!same_result(it->second, t.record)) {
+        throw UsageError(where + "trial " + excerpt(lines[i]) +
+                         " contradicts the same trial in trials.csv or earlier in the journal");
+      }
+      continue;
+    }
+    t.line = static_cast<int>(i + 2);
+    t.from_journal = true;
+    rows.push_back(std::move(t));
     ++taken;
   }
   return taken;

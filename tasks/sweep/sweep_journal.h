@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
@@ -22,6 +24,17 @@ inline constexpr const char* kTrialsJournal = "trials.journal.csv";
 // A row that contradicts trials.csv or an earlier row is refused. Returns the rows taken.
 int merge_journal(const SweepPlan& plan, std::string_view text, const std::string& file,
                   SweepResults& results);
+
+// The journal's rows as text: its complete lines after the header (a cut last line is no row).
+// Throws UsageError naming `file` for another header.
+std::vector<std::string_view> journal_rows(std::string_view text, const std::string& file);
+
+// The journal's rows (read without a plan, as parse_stored_row reads them) added to `rows` (those
+// of the trials.csv beside it), for `cac summarize` of a stopped sweep's trials.csv: the rows of
+// trials already in `rows` with the same record bar wall_s are skipped, one that contradicts them
+// is refused (UsageError naming `file` and the line). Returns the rows added.
+int merge_stored_journal(std::string_view text, const std::string& file,
+                         std::vector<StoredTrial>& rows);
 
 // The open journal of a running sweep. Not thread-safe: the sweep appends under its lock.
 class TrialJournal {

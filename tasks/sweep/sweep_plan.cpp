@@ -129,6 +129,31 @@ std::vector<std::size_t> schedule_order(const SweepPlan& plan) {
   return order;
 }
 
+std::optional<std::string> record_inconsistency(const TrialRecord& r, int cap) {
+  const auto n = [](long long v) { return std::to_string(v); };
+  if (r.success() != r.epochs_to_success.has_value()) {
+    return std::string(r.success() ? "a success without epochs_to_success"
+                                   : "epochs_to_success for a failed trial");
+  }
+  if (r.epochs < 1) return "epochs " + n(r.epochs) + ": a trial runs at least one epoch";
+  if (r.epochs_to_success && (*r.epochs_to_success < 1 || *r.epochs_to_success > r.epochs)) {
+    return "epochs_to_success " + n(*r.epochs_to_success) + " is not in 1..epochs (" + n(r.epochs) +
+           ")";
+  }
+  if (cap > 0 && r.epochs > cap) {
+    return "epochs " + n(r.epochs) + " exceeds the sweep's max_epochs " + n(cap);
+  }
+  // Every finished epoch takes a step; a diverged trial's last epoch has none counted.
+  const long long finished = r.diverged() ? r.epochs - 1 : r.epochs;
+  if (r.steps < finished) {
+    return "steps " + n(r.steps) + " for " + n(finished) + " finished epochs (each takes a step)";
+  }
+  if (!std::isfinite(r.wall_s) || r.wall_s < 0.0) {
+    return "wall_s " + format_double(r.wall_s) + " is not a finite time >= 0";
+  }
+  return std::nullopt;
+}
+
 std::string trial_name(const TrialTask& task) {
   return "trial " + task.algo + " dt=" + format_double(task.dt) + " #" +
          std::to_string(task.trial) + " (seed " + std::to_string(task.seed) + ")";

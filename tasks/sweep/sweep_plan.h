@@ -89,6 +89,12 @@ struct TrialRecord {
   bool diverged() const { return outcome == TrialOutcome::Diverged; }
 };
 
+// Why `r` cannot be what a trial of at most `cap` epochs (0: not known) returned, or nullopt:
+// every trial runs at least one epoch and every finished epoch at least one step (a diverged
+// trial counts the epoch it diverged in, without its steps); a success comes at an epoch it
+// ran; no trial runs past the cap. Checked for every record a sweep keeps and every row read.
+std::optional<std::string> record_inconsistency(const TrialRecord& r, int cap);
+
 // Results of a sweep: one optional record per canonical task index (empty = not run yet).
 using SweepResults = std::vector<std::optional<TrialRecord>>;
 

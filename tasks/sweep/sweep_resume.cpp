@@ -16,6 +16,9 @@ namespace cac::tasks {
 
 namespace {
 
+// What a sweep.json holds, for the refusal of one that is not an object.
+constexpr const char* kSweepJsonIs = "a sweep configuration";
+
 std::string dump_short(const nlohmann::json& j) {
   constexpr std::size_t kMaxShown = 60;  // keep the one-line error readable
   std::string s = j.is_null() ? std::string("(missing)") : j.dump();
@@ -91,18 +94,13 @@ void fill_added_keys(nlohmann::json& stored, const nlohmann::json& requested) {
 // The stored sweep.json against the requested plan; true if the request grows --trials.
 bool check_stored_plan(const std::filesystem::path& json_path, const SweepPlan& plan,
                        const nlohmann::json& requested) {
-  nlohmann::json stored;
-  try {
-    stored = parse_json_input(read_file(json_path));
-  } catch (const UsageError& e) {
-    throw UsageError(json_path.string() + ": not valid JSON: " + e.what());
-  }
+  nlohmann::json stored = read_json_object(json_path, kSweepJsonIs);
   // More trials per cell may be asked for: seeds do not depend on --trials, so the finished
   // trials are the first ones of the larger sweep. Everything else must match.
   fill_added_keys(stored, requested);
   bool more_trials = false;
   // Read checked: 2^64 - 1 read as long long would wrap to -1, "fewer" trials than asked for.
-  if (stored.is_object() && stored.contains("trials") && stored["trials"].is_number_integer() &&
+  if (stored.contains("trials") && stored["trials"].is_number_integer() &&
       json_to<int>(stored["trials"], json_path.string() + ": key trials", 1,
                    std::numeric_limits<int>::max()) < plan.trials) {
     stored["trials"] = plan.trials;
@@ -164,12 +162,7 @@ StoredSweep read_sweep_dir(const std::filesystem::path& dir) {
     throw UsageError(json_path.string() + ": no such file (not a sweep folder)");
   }
   StoredSweep s;
-  try {
-    s.json = parse_json_input(read_file(json_path));
-  } catch (const UsageError& e) {
-    throw UsageError(json_path.string() + ": not valid JSON: " + e.what());
-  }
-  if (!s.json.is_object()) throw UsageError(json_path.string() + ": not a sweep configuration");
+  s.json = read_json_object(json_path, kSweepJsonIs);
   try {
     s.plan = plan_from_json(s.json, json_path.string());
   } catch (const UsageError& e) {
@@ -185,6 +178,13 @@ StoredSweep read_sweep_dir(const std::filesystem::path& dir) {
   s.results = std::filesystem::exists(trials_path)
                   ? parse_trials_csv(s.plan, read_file(trials_path), trials_path.string())
                   : SweepResults(s.plan.tasks());
+  // A sweep that was stopped (kill -9, a dead MPI rank) or is running has finished trials that
+  // trials.csv does not hold yet: they are in the journal, as --resume reads them.
+  const std::filesystem::path journal_path = dir / kTrialsJournal;
+  if (std::filesystem::exists(journal_path)) {
+    s.journal_rows =
+        merge_journal(s.plan, read_file(journal_path), journal_path.string(), s.results);
+  }
   return s;
 }
 

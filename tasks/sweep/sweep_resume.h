@@ -34,13 +34,16 @@ std::optional<JsonDifference> first_difference(const nlohmann::json& stored,
 SweepResults open_sweep(const SweepPlan& plan, const std::filesystem::path& dir, bool resume);
 
 // A sweep folder read for reporting (`cac compare`): its sweep.json as stored, the plan in it,
-// and the finished trials of trials.csv (none if the file is missing). Throws UsageError naming
-// the file: no sweep.json, invalid JSON, a missing or mistyped key, a plan that does not
-// validate, or a trials.csv that parse_trials_csv refuses.
+// and the finished trials of trials.csv (none if the file is missing) and of the journal (the
+// trials of a stopped or running sweep that trials.csv lacks, merged as --resume merges them).
+// Throws UsageError naming the file: no sweep.json, invalid JSON, a missing or mistyped key, a
+// plan that does not validate, or a trials.csv or journal that parse_trials_csv or
+// merge_journal refuses.
 struct StoredSweep {
   nlohmann::json json;
   SweepPlan plan;
   SweepResults results;
+  int journal_rows = 0;  // of the results, those found only in the journal
 };
 StoredSweep read_sweep_dir(const std::filesystem::path& dir);
 

@@ -51,8 +51,8 @@ std::vector<LabelledCell> summarize_trials(const std::vector<TrialsInput>& input
     });
     for (std::size_t i = 0; i < in.rows.size(); ++i) {
       const StoredTrial& row = in.rows[i];
-      // Line numbers as in the file: the header is line 1.
-      const std::string where = in.file + " line " + std::to_string(i + 2) + ": ";
+      const std::string where =
+          (row.from_journal ? in.journal : in.file) + " line " + std::to_string(row.line) + ": ";
       if (row.record.outcome == TrialOutcome::Stuck && row.record.epochs < cap) {
         throw UsageError(where + "a trial stuck after " + std::to_string(row.record.epochs) +
                          " epochs, fewer than --max-epochs " + std::to_string(cap) +

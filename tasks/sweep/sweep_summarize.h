@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_report.h"
 
 namespace cac::tasks {
 
@@ -16,6 +17,7 @@ struct TrialsInput {
   std::string file;  // as named, for messages
   std::string label;
   std::vector<StoredTrial> rows;
+  std::string journal;  // the journal its rows marked from_journal come from, for messages
 };
 
 // The cells over `inputs` at the epoch cap `cap`, labels in order of first appearance and dts

@@ -36,11 +36,13 @@ expect=$(dirname "$0")/expect_exit.sh
 t="$work/both/trials.csv"
 bash "$expect" 2 "nowhere.csv: no such file" -- "$bin" summarize "$work/nowhere.csv" --max-epochs 60
 bash "$expect" 2 "sweep.json: not a trials.csv" -- "$bin" summarize "$work/both/sweep.json" --max-epochs 60
-printf 'algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\ncac,0.01,0,1,0,,60,5,0,stuck\n' >"$work/stuck.csv"
+printf 'algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\ncac,0.01,0,1,0,,60,600,0,stuck\n' >"$work/stuck.csv"
 bash "$expect" 2 "stuck.csv line 2: a trial stuck after 60 epochs, fewer than --max-epochs 100" -- \
   "$bin" summarize "$work/stuck.csv" --max-epochs 100
+bash "$expect" 2 "summarize: .* is given twice" -- "$bin" summarize "$t" "$t" --max-epochs 60
+cp "$t" "$work/copy.csv"  # the same rows in another file
 bash "$expect" 2 "trial seed [0-9]+ is already in cac at dt 0.02" -- \
-  "$bin" summarize "$t" "$t" --max-epochs 60
+  "$bin" summarize "$t" "$work/copy.csv" --max-epochs 60
 # The file part may be cut short (excerpt) when the path is long, as in the ASan build folder.
 bash "$expect" 2 "summarize: '=.*' is not \[LABEL=\]TRIALS.csv" -- "$bin" summarize "=$t" --max-epochs 60
 bash "$expect" 2 "--baseline: 'sarsa' is not one of 'cac', 'pg'" -- \

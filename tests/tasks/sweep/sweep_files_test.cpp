@@ -1,6 +1,7 @@
 // Tests of tasks/sweep/sweep_files.cpp: trials.csv round trips, summary.csv on a known cell, and
 // the strict reader's refusals.
 #include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_report.h"
 
 #include <gtest/gtest.h>
 
@@ -209,6 +210,68 @@ TEST(SweepFormat, StoredTrialsReadEveryRowWithoutAPlan) {
       "old.csv");
   ASSERT_EQ(legacy.size(), 1U);
   EXPECT_EQ(legacy[0].record.outcome, TrialOutcome::Stuck);
+}
+
+// Rows that no trial can have produced fed the statistics of --resume, compare and summarize
+// without a word: each reader refuses them naming the file and line (and, with a plan, a row
+// beyond its epoch cap).
+TEST(SweepFormat, InconsistentRowsAreRefusedByEveryReader) {
+  const SweepPlan p = small_plan();  // max_epochs 60
+  const std::string header =
+      "algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\n";
+  const std::string seed = std::to_string(trial_seed(p.seed, "cac", 0.01, 1));
+  const auto planned = [&](const std::string& record) {
+    try {
+      parse_trials_csv(p, header + "cac,0.01,1," + seed + "," + record + "\n", "d/trials.csv");
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto stored = [&](const std::string& record) {
+    try {
+      parse_stored_trials(header + "cac,0.01,1," + seed + "," + record + "\n", "d/t.csv");
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(planned("1,999999,1,500,0.1,success"),
+            "d/trials.csv line 2: epochs_to_success 999999 is not in 1..epochs (1)");
+  EXPECT_EQ(stored("1,999999,1,500,0.1,success"),
+            "d/t.csv line 2: epochs_to_success 999999 is not in 1..epochs (1)");
+  EXPECT_EQ(stored("1,0,1,500,0.1,success"),
+            "d/t.csv line 2: epochs_to_success 0 is not in 1..epochs (1)");
+  EXPECT_EQ(stored("0,,0,0,0.1,stuck"),
+            "d/t.csv line 2: epochs 0: a trial runs at least one epoch");
+  EXPECT_EQ(stored("0,,5,0,0.1,stuck"),
+            "d/t.csv line 2: steps 0 for 5 finished epochs (each takes a step)");
+  EXPECT_EQ(planned("0,,5,4,0.1,stuck"),
+            "d/trials.csv line 2: steps 4 for 5 finished epochs (each takes a step)");
+  // A trial that diverged in its first epoch has no step counted: consistent.
+  EXPECT_EQ(stored("0,,1,0,0.1,diverged"), "no error");
+  EXPECT_EQ(stored("0,,2,0,0.1,diverged"),
+            "d/t.csv line 2: steps 0 for 1 finished epochs (each takes a step)");
+  // Beyond the plan's cap: only a reader with a plan knows the cap.
+  EXPECT_EQ(planned("0,,2147483647,2147483647,0.1,stuck"),
+            "d/trials.csv line 2: epochs 2147483647 exceeds the sweep's max_epochs 60");
+  EXPECT_EQ(stored("0,,2147483647,2147483647,0.1,stuck"), "no error");
+  EXPECT_EQ(planned("0,,60,60,0.1,stuck"), "no error");
+  EXPECT_EQ(planned("0,,60,60,inf,stuck").find("d/trials.csv line 2: bad wall_s"), 0U);
+}
+
+TEST(SweepFormat, RecordInconsistencyNamesWhatNoTrialGives) {
+  TrialRecord r;
+  r.outcome = TrialOutcome::Success;
+  r.epochs = 3;
+  r.steps = 3;
+  EXPECT_EQ(record_inconsistency(r, 0), "a success without epochs_to_success");
+  r.epochs_to_success = 3;
+  EXPECT_EQ(record_inconsistency(r, 0), std::nullopt);
+  EXPECT_EQ(record_inconsistency(r, 3), std::nullopt);
+  EXPECT_EQ(record_inconsistency(r, 2), "epochs 3 exceeds the sweep's max_epochs 2");
+  r.wall_s = -1.0;
+  EXPECT_EQ(record_inconsistency(r, 0), "wall_s -1 is not a finite time >= 0");
 }
 
 }  // namespace

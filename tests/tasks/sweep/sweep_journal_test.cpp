@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "base/fileio.h"
@@ -90,6 +91,32 @@ TEST_F(SweepDir, JournalOfAnotherSweepOrFormatIsRefused) {
     ADD_FAILURE() << "expected UsageError";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("FILE line 3"), std::string::npos) << e.what();
+  }
+}
+
+// `cac summarize` of a stopped sweep's trials.csv: the journal's rows that the file lacks are
+// added once, marked as the journal's (for messages), and a contradiction is refused.
+TEST(SweepJournalStored, RowsTheFileLacksAreAddedOnce) {
+  const SweepPlan p = small_plan();
+  std::vector<StoredTrial> rows = parse_stored_trials(trials_csv_header() + row(p, 0), "t.csv");
+  const std::string journal = trials_csv_header() + row(p, 0) + row(p, 3) + row(p, 3) +
+                              row(p, 5).substr(0, 9);  // the last append cut
+  EXPECT_EQ(merge_stored_journal(journal, "j.csv", rows), 1);
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_FALSE(rows[0].from_journal);
+  EXPECT_TRUE(rows[1].from_journal);
+  EXPECT_EQ(rows[1].line, 3);
+  EXPECT_EQ(rows[1].trial, make_tasks(p)[3].trial);
+  TrialTask t = make_tasks(p)[0];
+  TrialRecord other = fake_trial(t);
+  other.epochs += 1;
+  if (other.epochs_to_success) other.epochs_to_success = other.epochs;
+  other.steps = other.epochs * 100;
+  try {
+    merge_stored_journal(trials_csv_header() + format_trial_row(t, other), "j.csv", rows);
+    ADD_FAILURE() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).find("j.csv line 2: trial "), 0U) << e.what();
   }
 }
 

@@ -13,6 +13,7 @@
 #include "base/params.h"
 #include "tasks/cartpole/cartpole_trial.h"
 #include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_journal.h"
 #include "tests/tasks/sweep/sweep_fixture.h"
 
 namespace cac::tasks {
@@ -135,6 +136,30 @@ TEST_F(SweepDir, OpenReadsKeysAddedSinceTheFolderAsTheirDefaults) {
   SweepPlan force = p;
   force.configs["pg"]["task"]["actuation"] = "force";
   EXPECT_THROW(open_sweep(force, dir("old"), true), UsageError);
+}
+
+// `cac compare` of a folder whose sweep was killed: the journal's trials count, as --resume
+// counts them, and the caller is told how many.
+TEST_F(SweepDir, AStoredSweepMergesItsJournal) {
+  const SweepPlan p = small_plan();
+  fs::create_directories(dir("d"));
+  open_sweep(p, dir("d"), false);
+  SweepResults done(p.tasks());
+  const auto tasks = make_tasks(p);
+  for (std::size_t i = 0; i < 3; ++i) done[i] = fake_trial(tasks[i]);
+  write_file_atomic(dir("d") / kTrialsCsv, format_trials_csv(p, done));
+  std::string journal = trials_csv_header();
+  for (std::size_t i = 1; i < 6; ++i) {
+    journal += format_trial_row(tasks[i], done[i] ? *done[i] : fake_trial(tasks[i]));
+  }
+  write_file_atomic(dir("d") / kTrialsJournal, journal);
+  const StoredSweep s = read_sweep_dir(dir("d"));
+  EXPECT_EQ(s.journal_rows, 3);
+  std::size_t finished = 0;
+  for (const auto& r : s.results) finished += r ? 1 : 0;
+  EXPECT_EQ(finished, 6U);
+  fs::remove(dir("d") / kTrialsJournal);
+  EXPECT_EQ(read_sweep_dir(dir("d")).journal_rows, 0);
 }
 
 }  // namespace

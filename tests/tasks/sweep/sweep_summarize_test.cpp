@@ -29,7 +29,7 @@ SweepResults sweep_like(const SweepPlan& p) {
 }
 
 TrialsInput input(const std::string& label, const std::string& csv) {
-  return {"t.csv", label, parse_stored_trials(csv, "t.csv")};
+  return {"t.csv", label, parse_stored_trials(csv, "t.csv"), ""};
 }
 
 TEST(SweepSummarize, AFoldersTrialsCsvGivesItsSweepsCells) {
