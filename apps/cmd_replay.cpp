@@ -1,5 +1,6 @@
 // `cac replay`: drives the cart-pole physics with an input sequence from a file or stdin and
-// prints the trajectory as CSV (see docs/cli.md). All input is validated before any output.
+// prints the trajectory as CSV (see docs/cli.md). All input is validated before any output;
+// the output is streamed, so memory holds the input once and a fixed buffer, not the trajectory.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,7 +11,6 @@
 
 #include "apps/cli_util.h"
 #include "apps/commands.h"
-#include "base/csv.h"
 #include "base/enum_names.h"
 #include "base/error.h"
 #include "base/fileio.h"
@@ -46,13 +46,37 @@ std::string read_stdin() {
 
 // 17 significant digits: the file's format since its first version (it reads back exactly).
 constexpr int kReplayDigits = 17;
+// Output bytes gathered before a write: a 64 MiB input gives gigabytes of rows.
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
 
-void add_row(CsvTable& out, double t, const sim::CartPoleState& s) {
-  for (const double v : {t, s.x, s.x_dot, s.theta, s.theta_dot}) {
-    out.add(format_significant(v, kReplayDigits));
+// The CSV on stdout, written a buffer at a time.
+class RowWriter {
+ public:
+  RowWriter() {
+    buf_.reserve(kFlushBytes + kFlushBytes / 8);
+    buf_ = "t,x,x_dot,theta,theta_dot\n";
   }
-  out.end_row();
-}
+  void add(double t, const sim::CartPoleState& s) {
+    bool first = true;
+    for (const double v : {t, s.x, s.x_dot, s.theta, s.theta_dot}) {
+      if (!first) buf_ += ',';
+      buf_ += format_significant(v, kReplayDigits);
+      first = false;
+    }
+    buf_ += '\n';
+    if (buf_.size() >= kFlushBytes) flush();
+  }
+  void flush() {
+    if (std::fwrite(buf_.data(), 1, buf_.size(), stdout) != buf_.size() ||
+        std::fflush(stdout) != 0) {
+      throw RuntimeFailure("replay: error writing stdout");
+    }
+    buf_.clear();
+  }
+
+ private:
+  std::string buf_;
+};
 
 // --engine keeps the wording of its first version, which differs from the task.engine key's.
 sim::Engine parse_engine(const std::string& text) {
@@ -94,31 +118,35 @@ void run_replay(const ReplayOptions& o) {
   } catch (const UsageError& e) {
     throw UsageError(std::string("--forces: ") + e.what());
   }
-  const std::vector<double> inputs =
-      parse_number_lines("--forces " + (o.forces == "-" ? "stdin" : o.forces), text);
+  // The whole input is checked before the first row is written, and read again as it is
+  // replayed: the numbers are not kept.
+  const std::string label = "--forces " + (o.forces == "-" ? "stdin" : o.forces);
+  const std::size_t lines = for_each_number_line(label, text, [](double) {});
   // An empty file is a mistake (a wrong or truncated file); empty stdin is a pipeline that
   // produced no input, and replays as the initial state alone.
-  if (inputs.empty() && o.forces != "-") {
+  if (lines == 0 && o.forces != "-") {
     throw UsageError("--forces " + o.forces + ": empty file (expected one number per line)");
   }
 
   auto engine = sim::make_engine(engine_kind, integrator, sim::CartPoleParams{});
   engine->reset(s0);
-  CsvTable out{"t", "x", "x_dot", "theta", "theta_dot"};
-  add_row(out, 0.0, engine->state());
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    engine->step(actuation, inputs[i], h);
+  RowWriter out;
+  out.add(0.0, engine->state());
+  std::size_t i = 0;
+  for_each_number_line(label, text, [&](double input) {
+    engine->step(actuation, input, h);
+    ++i;
     const sim::CartPoleState s = engine->state();
     if (!sim::finite(s)) {
+      // The rows so far may be on stdout already: the exit code and this line say they stop.
+      out.flush();
       throw RuntimeFailure("replay: the physics diverged (non-finite state) at input line " +
-                           std::to_string(i + 1));
+                           std::to_string(i) + "; the rows before it are written");
     }
     // Time as step index times h, not a running sum, so it carries no accumulated rounding.
-    add_row(out, static_cast<double>(i + 1) * h, s);
-  }
-  const std::string& text_out = out.text();
-  std::fwrite(text_out.data(), 1, text_out.size(), stdout);
-  if (std::fflush(stdout) != 0) throw RuntimeFailure("replay: error writing stdout");
+    out.add(static_cast<double>(i) * h, s);
+  });
+  out.flush();
 }
 
 void setup_replay(CLI::App& app) {

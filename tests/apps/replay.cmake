@@ -32,6 +32,25 @@ set(R ${CAC_BIN} replay)
 set(OK_ARGS --forces ${REPLAY_DIR}/forces.txt --step 0.01)
 add_test(NAME cli.replay.output COMMAND bash ${REPLAY_DIR}/check_output.sh ${CAC_BIN} ${REPLAY_DIR})
 add_test(NAME cli.replay.help COMMAND ${R} --help)
+# The rows are streamed a buffer at a time: an output of several buffers is whole and in order;
+# a divergence mid-file exits 1 after the rows before it, with one line naming the input line.
+file(WRITE ${REPLAY_DIR}/diverges.txt "1\n1e300\n1e300\n1e300\n")
+file(WRITE ${REPLAY_DIR}/check_stream.sh [=[
+set -u
+bin=$1; dir=$2
+seq 1 30000 | awk '{ print ($1 % 7) - 3 }' > "$dir/long.txt"
+"$bin" replay --state 0,0,0.1,0 --forces "$dir/long.txt" --step 0.001 --engine analytic > "$dir/long.csv" || exit 1
+[ "$(wc -l < "$dir/long.csv")" -eq 30002 ] || { echo "expected 30002 lines"; exit 1; }
+[ "$(wc -c < "$dir/long.csv")" -gt 2097152 ] || { echo "output smaller than two buffers"; exit 1; }
+# Rows in order: each row's t is its index times the step.
+awk -F, 'NR > 1 { d = $1 - (NR - 2) * 0.001; if (d < -1e-9 || d > 1e-9) { print "row " NR ": t = " $1; exit 1 } }' "$dir/long.csv" || exit 1
+"$bin" replay --state 0,0,0,0 --forces "$dir/diverges.txt" --step 0.01 --engine analytic > "$dir/div.csv" 2> "$dir/div.err"
+[ $? -eq 1 ] || { echo "a divergence did not exit 1"; exit 1; }
+grep -qx 'cac: failure: replay: the physics diverged (non-finite state) at input line 3; the rows before it are written' "$dir/div.err" || { cat "$dir/div.err"; exit 1; }
+[ "$(wc -l < "$dir/div.csv")" -eq 4 ] || { echo "expected the header and 3 rows before the divergence"; exit 1; }
+exit 0
+]=])
+add_test(NAME cli.replay.stream_and_diverged COMMAND bash ${REPLAY_DIR}/check_stream.sh ${CAC_BIN} ${REPLAY_DIR})
 add_test(NAME cli.replay.analytic_each_integrator
          COMMAND bash -c "for i in semi-implicit euler rk4; do $0 replay --state 0,0,0.1,0 --forces $1 --step 0.01 --engine analytic --integrator $i --actuation acceleration >/dev/null || exit 1; done"
                  ${CAC_BIN} ${REPLAY_DIR}/forces.txt)
