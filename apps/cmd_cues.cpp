@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "base/csv.h"
 #include "base/enum_names.h"
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/number.h"
@@ -61,14 +63,12 @@ std::vector<CueCritic> parse_critics(const std::string& s) {
   throw UsageError("--critic: unknown critic '" + s + "' (cascade|tdlambda|both)");
 }
 
-// Critics one run averages at most (the paper's figure uses 100).
-constexpr int kMaxNets = 100000;
-
+// A count of the run: an integer the run's int fields hold; CueRun::validate has the limits.
 int parse_count(const char* flag, const std::string& text) {
   const long long v = parse_int(flag, text);
-  constexpr long long kMaxCount = 1'000'000'000;  // keeps the int fields meaningful
-  if (v < 0 || v > kMaxCount)
-    throw UsageError(std::string(flag) + ": '" + text + "' is out of range");
+  if (v < 0 || v > std::numeric_limits<int>::max()) {
+    throw UsageError(std::string(flag) + ": '" + excerpt(text) + "' is out of range");
+  }
   return static_cast<int>(v);
 }
 
@@ -184,10 +184,6 @@ void run_cues(const CuesOptions& opt) {
   const std::vector<CueCritic> critics = parse_critics(opt.critic);
   tasks::CueRun run;
   run.nets = parse_count("--nets", opt.nets);
-  // Each net keeps its probe traces until the averages are taken.
-  if (run.nets > kMaxNets) {
-    throw UsageError("--nets: " + opt.nets + " exceeds the limit of " + std::to_string(kMaxNets));
-  }
   run.early = parse_count("--early", opt.early);
   run.late = parse_count("--late", opt.late);
   const double record_interval = progress_interval(opt.progress_interval);

@@ -82,7 +82,7 @@ constexpr long long kMaxFrames = 1'000'000;
 
 int parse_positive_int(const char* flag, const std::string& text) {
   const long long v = parse_int(flag, text);
-  constexpr long long kMaxPixels = 16384;  // well beyond any video; guards absurd allocations
+  constexpr long long kMaxPixels = render::kMaxImageSide;  // the renderer's own limit
   if (v <= 0 || v > kMaxPixels) {
     throw UsageError(std::string(flag) + ": " + text + " must be in 1.." +
                      std::to_string(kMaxPixels));

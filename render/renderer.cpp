@@ -6,9 +6,11 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/error.h"
+#include "base/number.h"
 #include "render/edge_boxes.h"
 #include "render/gl_context.h"
 #include "render/math3d.h"
@@ -129,16 +131,18 @@ struct Draw {
 }  // namespace
 
 void RenderOptions::validate() const {
-  if (width <= 0) throw UsageError("render width " + std::to_string(width) + " must be positive");
-  if (height <= 0) {
-    throw UsageError("render height " + std::to_string(height) + " must be positive");
+  for (const auto& [name, side] : {std::pair{"width", width}, std::pair{"height", height}}) {
+    if (side < 1 || side > kMaxImageSide) {
+      throw UsageError(std::string("render ") + name + " " + std::to_string(side) +
+                       " must be in 1.." + std::to_string(kMaxImageSide));
+    }
   }
   if (msaa < 0 || msaa > kMaxMsaaSamples) {
     throw UsageError("render msaa " + std::to_string(msaa) + " must be in 0.." +
                      std::to_string(kMaxMsaaSamples));
   }
   if (!(view_width_m > 0.0) || !std::isfinite(view_width_m)) {
-    throw UsageError("render view_width_m " + std::to_string(view_width_m) + " must be positive");
+    throw UsageError("render view_width_m " + format_double(view_width_m) + " must be positive");
   }
 }
 

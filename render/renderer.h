@@ -12,6 +12,10 @@
 
 namespace cac::render {
 
+// Pixels of an image side at most: well beyond any video, and a guard against an absurd
+// allocation (16384 x 16384 RGB is 768 MiB).
+inline constexpr int kMaxImageSide = 16384;
+
 struct RenderOptions {
   int width = 640;   // [px]
   int height = 480;  // [px]
@@ -29,7 +33,7 @@ struct RenderOptions {
   // marks (+-2.4 m) with a margin when the camera sits on the track origin.
   double view_width_m = 6.0;
 
-  // Throws UsageError naming the first invalid field.
+  // Throws UsageError naming the first invalid field (a side outside 1..kMaxImageSide).
   void validate() const;
 };
 

@@ -157,10 +157,10 @@ class CartPoleEnv(EnvBase):
         self.metadata = {"render_modes": ["rgb_array"], "render_fps": 1.0 / self.dt}
         self.render_mode = render_mode
         self.observation_space, self.action_space = spaces_of(self._core)
-        self._render_args = (int(render_width), int(render_height), 4, bool(render_overlay),
-                             render_camera)
-        if render_mode == "rgb_array":
-            _cac.Frames(*self._render_args)  # bad render options fail here, not at render()
+        self._render_args = (render_width, render_height, 4, bool(render_overlay), render_camera)
+        if render_mode == "rgb_array" or _cac.has_render:
+            # Bad render options fail here, whatever the mode, not at the first render().
+            _cac.Frames(*self._render_args)
         self._frames = None
 
     def reset(self, *, seed=None, options=None):

@@ -30,6 +30,8 @@ class TwoCue:
             self.critics = [critic]
         else:
             raise ValueError(f"--critic: unknown critic '{critic}' (cascade|tdlambda|both)")
+        # Refused now, as `cac cues` refuses them before it starts, not in run().
+        _cac.check_two_cue(self.critics[0], nets, early, late, seed, **params)
         self.nets, self.early, self.late, self.seed = nets, early, late, seed
         self.params = params
 

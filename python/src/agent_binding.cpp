@@ -100,27 +100,25 @@ class AgentHandle {
   bool in_episode_ = false;
 };
 
-// The learner preset on a task (for its tuned section), resolved as `cac train` resolves
-// --algo and --task (None = the default: the task's learner, paper2014), with `--set agent.*`
-// keywords.
-AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, double dt,
+// The learner preset on a task (for its tuned section), resolved by `cac train`'s resolver
+// (None = the flag's default: the task's learner, paper2014), with `--set agent.*` keywords and
+// dt: the same refusals as the CLI's, a learner other than the preset's among them.
+AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, const py::object& dt,
                  const py::object& seed, const py::object& task_arg, const py::kwargs& params) {
-  const tasks::PresetStore& store = tasks::PresetStore::shipped();
-  std::optional<std::string> task;
-  if (!task_arg.is_none()) task = task_arg.cast<std::string>();
-  const std::string algo =
-      algo_arg.is_none() ? store.task(task.value_or(std::string(tasks::kDefaultTask))).default_algo
-                         : algo_arg.cast<std::string>();
-  tasks::TrainConfig cfg = tasks::resolve_learner(store, algo, task, std::nullopt, "algo").cfg;
-  const std::vector<std::string> sets = kwargs_as_sets(params, "agent.");
-  for (const auto& s : sets) apply_setting(cfg, s);
-  tasks::check_effective_sets(cfg, sets);
-  cfg.validate();
+  tasks::RunRequest q;
+  q.dt_name = "dt";
+  q.seed_name = "seed";
+  if (!task_arg.is_none()) q.task = task_arg.cast<std::string>();
+  if (!algo_arg.is_none()) q.algo = algo_arg.cast<std::string>();
+  q.dt = read_real(dt, "dt");
+  q.sets = kwargs_as_sets(params, "agent.");
+  const tasks::ResolvedRun run = tasks::resolve_run(q);
   const auto s = read_seed(seed);
   if (!s) throw UsageError("seed: the agent needs an integer seed >= 0");
   // The trial seed, as `cac train --seed`: the agent draws from its derived stream, so an agent
   // and an env both seeded with S reproduce that trial.
-  return AgentHandle(core::make_agent(cfg.agent, dt, obs_dim, action_dim, tasks::agent_seed(*s)));
+  return AgentHandle(
+      core::make_agent(run.cfg().agent, run.dt, obs_dim, action_dim, tasks::agent_seed(*s)));
 }
 
 }  // namespace
@@ -128,7 +126,7 @@ AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, double
 void bind_agent(py::module_& m) {
   py::class_<AgentHandle>(m, "Agent", "The connectionist actor-critic learner (core::Agent)")
       .def(py::init(&make), py::arg("algo") = py::none(), py::arg("obs_dim"),
-           py::arg("action_dim") = 1, py::arg("dt") = 0.01, py::arg("seed") = 1,
+           py::arg("action_dim") = 1, py::arg("dt") = py::float_(0.01), py::arg("seed") = 1,
            py::arg("task") = py::none())
       .def("act", &AgentHandle::act, py::arg("obs"), py::arg("reward"))
       .def("end_episode", &AgentHandle::end_episode, py::arg("obs"), py::arg("reward"),

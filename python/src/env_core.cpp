@@ -11,6 +11,7 @@
 #include "python/src/numpy_io.h"
 #include "python/src/settings.h"
 #include "tasks/cartpole/cartpole_trial.h"
+#include "tasks/cartpole/trial_limits.h"
 #include "tasks/presets/preset_store.h"
 
 namespace cac::python {
@@ -31,13 +32,23 @@ tasks::CartPoleTaskParams task_params(const std::string& task, const std::string
 
 double task_dt(const std::string& task, const py::object& dt) {
   const tasks::TaskDef& preset = tasks::PresetStore::shipped().task(task);
-  if (dt.is_none()) return preset.default_dt;
-  const double v = dt.cast<double>();
-  if (!(std::isfinite(v) && v > 0.0)) {
-    throw UsageError("--dt: dt must be a finite number > 0 [s], got " + format_double(v));
-  }
-  return v;
+  // The task file's default is in range (the store checks it); a given one is checked with
+  // the task by EnvCore.
+  return dt.is_none() ? preset.default_dt : read_real(dt, "dt");
 }
+
+namespace {
+
+// The task, once what a trial would refuse of it at dt is refused (before it is built).
+const tasks::CartPoleTaskParams& checked(const tasks::CartPoleTaskParams& params, double dt) {
+  tasks::check_task(params, dt, "dt");
+  return params;
+}
+
+}  // namespace
+
+EnvCore::EnvCore(const tasks::CartPoleTaskParams& params, double dt)
+    : task_(checked(params, dt), dt) {}
 
 std::span<const double> EnvCore::reset(std::optional<std::uint64_t> seed,
                                        const std::optional<sim::CartPoleState>& start) {

@@ -19,7 +19,7 @@ namespace cac::python {
 // validated. Throws UsageError with the CLI's messages.
 tasks::CartPoleTaskParams task_params(const std::string& task, const std::string& engine,
                                       const pybind11::kwargs& params);
-// dt as given, or the task preset's default when none; throws UsageError unless finite > 0.
+// dt as given (a real number), or the task preset's default when none.
 double task_dt(const std::string& task, const pybind11::object& dt);
 
 // Everything an EnvCore carries between calls: restore() continues bit for bit (get_state(),
@@ -35,7 +35,9 @@ struct EnvSnapshot {
 
 class EnvCore {
  public:
-  EnvCore(const tasks::CartPoleTaskParams& params, double dt) : task_(params, dt) {}
+  // Throws UsageError for what a trial of `cac train` would refuse of the task at dt
+  // (tasks::check_task: dt's range, the substeps and epoch-length limits), naming "dt" or the key.
+  EnvCore(const tasks::CartPoleTaskParams& params, double dt);
 
   // A seed: restarts the episode count from that root (episode 1 draws with
   // tasks::epoch_seed(seed, 1), as epoch 1 of `cac train --seed SEED`); none: the next episode

@@ -1,6 +1,7 @@
 // cac._cac.train and cac._cac.two_cue: one trial of `cac train` and the two-cue experiment of
 // `cac cues`, on the same presets, keys and seeds, with the GIL released while they run.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -64,14 +65,19 @@ py::dict train(const py::object& task_arg, const py::object& algo_arg, const py:
                const py::object& seed_arg, const py::object& max_epochs_arg,
                const py::object& tuned_for_arg, const py::kwargs& params) {
   tasks::RunRequest q;
+  q.dt_name = "dt";
+  q.seed_name = "seed";
+  q.max_epochs_name = "max_epochs";
   if (!task_arg.is_none()) q.task = task_arg.cast<std::string>();
   if (!algo_arg.is_none()) q.algo = algo_arg.cast<std::string>();
   if (!tuned_for_arg.is_none()) q.tuned_for = tuned_for_arg.cast<std::string>();
-  if (!dt_arg.is_none()) q.dt = dt_arg.cast<double>();
+  if (!dt_arg.is_none()) q.dt = read_real(dt_arg, "dt");
   const auto seed = read_seed(seed_arg);
   if (!seed) throw UsageError("seed: a trial needs an integer seed >= 0");
   q.seed = *seed;
-  if (!max_epochs_arg.is_none()) q.max_epochs = max_epochs_arg.cast<long long>();
+  if (!max_epochs_arg.is_none()) {
+    q.max_epochs = read_int(max_epochs_arg, "max_epochs", 1, tasks::kMaxRunEpochs);
+  }
   q.sets = kwargs_as_sets(params, "");
   const tasks::ResolvedRun run = tasks::resolve_run(q);
   const tasks::TrainConfig& cfg = run.cfg();
@@ -101,22 +107,38 @@ py::dict train(const py::object& task_arg, const py::object& algo_arg, const py:
   return out;
 }
 
-// One critic's run of `cac cues`: td.csv's columns (phase, probe, step, td_mean, td_sem,
-// value_mean), one row per probe step.
-py::dict two_cue(const std::string& critic_name, int nets, int early, int late,
-                 const py::object& seed_arg, const py::kwargs& params) {
-  const auto critic = parse_enum<tasks::CueCritic>("--critic", critic_name);
+// What `cac cues` would run for these arguments, checked as it checks them (the counts are
+// Python integers of any size, refused as out of range rather than wrapped).
+struct CueSetup {
+  tasks::CueCritic critic;
   tasks::CueRun run;
-  run.nets = nets;
-  run.early = early;
-  run.late = late;
+  tasks::CueExperimentParams params;
+};
+CueSetup cue_setup(const std::string& critic_name, const py::object& nets, const py::object& early,
+                   const py::object& late, const py::object& seed_arg, const py::kwargs& params) {
+  // The range `cac cues` parses a count in; CueRun::validate has the limits.
+  constexpr long long kIntMax = std::numeric_limits<int>::max();
+  CueSetup c{parse_enum<tasks::CueCritic>("--critic", critic_name), {}, {}};
+  c.run.nets = static_cast<int>(read_int(nets, "--nets", 0, kIntMax));
+  c.run.early = static_cast<int>(read_int(early, "--early", 0, kIntMax));
+  c.run.late = static_cast<int>(read_int(late, "--late", 0, kIntMax));
   const auto seed = read_seed(seed_arg);
   if (!seed) throw UsageError("seed: the experiment needs an integer seed >= 0");
-  run.seed = *seed;
-  run.validate();
-  tasks::CueExperimentParams p;
-  apply_kwargs(p, params, "");
-  p.validate();
+  c.run.seed = *seed;
+  c.run.validate();
+  apply_kwargs(c.params, params, "");
+  c.params.validate();
+  return c;
+}
+
+// One critic's run of `cac cues`: td.csv's columns (phase, probe, step, td_mean, td_sem,
+// value_mean), one row per probe step.
+py::dict two_cue(const std::string& critic_name, const py::object& nets, const py::object& early,
+                 const py::object& late, const py::object& seed_arg, const py::kwargs& params) {
+  const CueSetup c = cue_setup(critic_name, nets, early, late, seed_arg, params);
+  const tasks::CueCritic critic = c.critic;
+  const tasks::CueRun& run = c.run;
+  const tasks::CueExperimentParams& p = c.params;
   tasks::CueResult r;
   {
     const py::gil_scoped_release release;
@@ -159,6 +181,14 @@ void bind_experiments(py::module_& m) {
   m.def("two_cue", &two_cue, py::arg("critic") = "cascade", py::arg("nets") = 100,
         py::arg("early") = 100, py::arg("late") = 400, py::arg("seed") = 1,
         "One critic of the two-cue experiment, as `cac cues` (td.csv's columns)");
+  m.def(
+      "check_two_cue",
+      [](const std::string& critic, const py::object& nets, const py::object& early,
+         const py::object& late, const py::object& seed,
+         const py::kwargs& params) { (void)cue_setup(critic, nets, early, late, seed, params); },
+      py::arg("critic") = "cascade", py::arg("nets") = 100, py::arg("early") = 100,
+      py::arg("late") = 400, py::arg("seed") = 1,
+      "Refuses (ValueError) what two_cue would refuse for these arguments, without running it");
 }
 
 }  // namespace cac::python

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/number.h"
 
 namespace cac::python {
@@ -29,6 +30,40 @@ void check_finite(std::span<const double> v, std::string_view what) {
   }
 }
 
+std::string type_name(py::handle h) {
+  return py::str(py::type::of(h).attr("__name__")).cast<std::string>();
+}
+
+// "WHAT: expected N number(s), got a TYPE".
+UsageError not_numbers(std::string_view what, std::size_t n, const std::string& got) {
+  return UsageError(std::string(what) + ": expected " + std::to_string(n) + " number(s), got a " +
+                    got);
+}
+
+// Text and complex numbers convert to float64 (numpy parses "0.5", drops an imaginary part):
+// refused before any conversion, as the CLI refuses them.
+void require_real(py::handle values, std::size_t n, std::string_view what) {
+  PyObject* obj = values.ptr();
+  if (PyUnicode_Check(obj) || PyBytes_Check(obj) || PyComplex_Check(obj)) {
+    throw not_numbers(what, n, type_name(values));
+  }
+  if (PyFloat_Check(obj) || PyLong_Check(obj)) return;
+  py::array a;
+  try {
+    a = py::array::ensure(values);
+  } catch (const py::error_already_set&) {
+    a = {};
+  }
+  if (!a) {
+    PyErr_Clear();
+    return;  // not array-like: the conversion names it
+  }
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
+    throw not_numbers(what, n, "sequence of " + py::str(a.dtype()).cast<std::string>());
+  }
+}
+
 }  // namespace
 
 void read_numbers(py::handle values, std::span<double> out, std::string_view what) {
@@ -42,6 +77,7 @@ void read_numbers(py::handle values, std::span<double> out, std::string_view wha
       a = py::reinterpret_borrow<py::array_t<double, py::array::c_style | py::array::forcecast>>(
           values);
     } else {
+      require_real(values, out.size(), what);
       try {
         a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
       } catch (const py::error_already_set&) {
@@ -49,9 +85,7 @@ void read_numbers(py::handle values, std::span<double> out, std::string_view wha
       }
       if (!a) {
         PyErr_Clear();
-        throw UsageError(std::string(what) + ": expected " + std::to_string(out.size()) +
-                         " number(s), got a " +
-                         py::str(py::type::of(values).attr("__name__")).cast<std::string>());
+        throw not_numbers(what, out.size(), type_name(values));
       }
     }
     if (static_cast<std::size_t>(a.size()) != out.size()) {
@@ -63,11 +97,35 @@ void read_numbers(py::handle values, std::span<double> out, std::string_view wha
   check_finite(out, what);
 }
 
+double read_real(py::handle value, std::string_view what) {
+  double v = 0.0;
+  read_numbers(value, std::span<double>(&v, 1), what);
+  return v;
+}
+
+long long read_int(py::handle value, std::string_view what, long long lo, long long hi) {
+  if (PyBool_Check(value.ptr()) || PyIndex_Check(value.ptr()) == 0) {
+    throw UsageError(std::string(what) + ": expected an integer, got a " + type_name(value));
+  }
+  const py::int_ n(py::reinterpret_borrow<py::object>(value));
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+  if (PyErr_Occurred() != nullptr) {
+    PyErr_Clear();
+    overflow = 1;
+  }
+  if (overflow != 0 || v < lo || v > hi) {
+    throw UsageError(std::string(what) + ": must be in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got " +
+                     excerpt(py::str(py::handle(n)).cast<std::string>()));
+  }
+  return v;
+}
+
 std::optional<std::uint64_t> read_seed(py::handle seed) {
   if (seed.is_none()) return std::nullopt;
   if (PyBool_Check(seed.ptr()) || PyIndex_Check(seed.ptr()) == 0) {
-    throw UsageError("seed: expected an integer >= 0 or None, got a " +
-                     py::str(py::type::of(seed).attr("__name__")).cast<std::string>());
+    throw UsageError("seed: expected an integer >= 0 or None, got a " + type_name(seed));
   }
   const py::int_ value(py::reinterpret_borrow<py::object>(seed));
   const unsigned long long v = PyLong_AsUnsignedLongLong(value.ptr());

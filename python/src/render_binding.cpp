@@ -2,6 +2,7 @@
 // The process has one renderer (one OSMesa context, the safe choice with Mesa), made on the
 // first frame, rebuilt only when a frame needs other options, and freed at interpreter exit.
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "base/error.h"
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
+#include "python/src/numpy_io.h"
 
 #if CAC_WITH_RENDER
 #include "render/camera.h"
@@ -59,10 +61,15 @@ render::Renderer& renderer_for(const render::RenderOptions& o, const sim::CartPo
 // One environment's view: its camera follows the cart as `cac render --camera follow` does.
 class Frames {
  public:
-  Frames(int width, int height, int msaa, bool overlay, const std::string& camera) {
-    options_.width = width;
-    options_.height = height;
-    options_.msaa = msaa;
+  // Sizes as Python integers, checked whole: render/'s limits, not a C++ int's wrap or a
+  // TypeError for one too large to convert.
+  Frames(const py::object& width, const py::object& height, const py::object& msaa, bool overlay,
+         const std::string& camera) {
+    constexpr long long kIntMin = std::numeric_limits<int>::min();
+    constexpr long long kIntMax = std::numeric_limits<int>::max();
+    options_.width = static_cast<int>(read_int(width, "render width", kIntMin, kIntMax));
+    options_.height = static_cast<int>(read_int(height, "render height", kIntMin, kIntMax));
+    options_.msaa = static_cast<int>(read_int(msaa, "render msaa", kIntMin, kIntMax));
     options_.overlay = overlay;
     options_.validate();
     if (camera != "follow" && camera != "fixed") {
@@ -115,9 +122,10 @@ class Frames {
 void bind_render(py::module_& m) {
   m.attr("has_render") = true;
   py::class_<Frames>(m, "Frames", "rgb_array frames of a CartPoleCore (OSMesa)")
-      .def(py::init<int, int, int, bool, const std::string&>(), py::arg("width") = 640,
-           py::arg("height") = 480, py::arg("msaa") = 4, py::arg("overlay") = false,
-           py::arg("camera") = "follow")
+      .def(py::init<const py::object&, const py::object&, const py::object&, bool,
+                    const std::string&>(),
+           py::arg("width") = 640, py::arg("height") = 480, py::arg("msaa") = 4,
+           py::arg("overlay") = false, py::arg("camera") = "follow")
       .def("frame", &Frames::frame, py::arg("env"));
   // Before the interpreter tears down, not in a static destructor after it (Mesa's own
   // process-wide state may be gone by then).

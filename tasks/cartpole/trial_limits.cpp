@@ -29,22 +29,27 @@ void check_dt(double dt, std::string_view flag) {
   }
 }
 
-void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag) {
+void check_task(const CartPoleTaskParams& task, double dt, std::string_view dt_flag) {
   check_dt(dt, dt_flag);
-  cfg.validate();
-  if (cfg.task.substeps > kMaxSubsteps) {
-    throw UsageError("task.substeps: " + std::to_string(cfg.task.substeps) +
-                     " exceeds the limit of " + std::to_string(kMaxSubsteps));
+  task.validate();
+  if (task.substeps > kMaxSubsteps) {
+    throw UsageError("task.substeps: " + std::to_string(task.substeps) + " exceeds the limit of " +
+                     std::to_string(kMaxSubsteps));
   }
   // In double: success_s / dt may not fit a step count.
-  const double steps = cfg.task.success_steps > 0 ? static_cast<double>(cfg.task.success_steps)
-                                                  : cfg.task.success_s / dt;
+  const double steps =
+      task.success_steps > 0 ? static_cast<double>(task.success_steps) : task.success_s / dt;
   if (steps > static_cast<double>(kMaxEpochSteps)) {
-    throw UsageError(
-        std::string(cfg.task.success_steps > 0 ? "task.success_steps" : "task.success_s") +
-        ": a successful epoch of " + format_double(std::ceil(steps)) + " steps at dt " +
-        format_double(dt) + " s exceeds the limit of " + std::to_string(kMaxEpochSteps) + " steps");
+    throw UsageError(std::string(task.success_steps > 0 ? "task.success_steps" : "task.success_s") +
+                     ": a successful epoch of " + format_double(std::ceil(steps)) +
+                     " steps at dt " + format_double(dt) + " s exceeds the limit of " +
+                     std::to_string(kMaxEpochSteps) + " steps");
   }
+}
+
+void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag) {
+  check_task(cfg.task, dt, dt_flag);
+  cfg.validate();
   check_units("agent.actor.hidden_units", cfg.agent.actor.hidden_units);
   check_units("agent.critic.hidden_units", cfg.agent.critic.hidden_units);
   // The agent's dt-derived parameters are checked where they are made; building the agent once

@@ -24,9 +24,14 @@ inline constexpr int kMaxHiddenUnits = 10000;
 // Throws UsageError "FLAG: must be in [1e-05, 1] s, got V" unless dt is in [kMinDt, kMaxDt].
 void check_dt(double dt, std::string_view flag);
 
-// Everything a trial of `cfg` at `dt` would refuse, thrown now: dt's range (naming `dt_flag`),
-// the configuration, the limits above, and the parameters the agent derives from dt (its
-// critic's discount). Throws UsageError naming the flag or key.
+// Everything a task at `dt` would refuse, thrown now: dt's range (naming `dt_flag`), the task's
+// own checks, its substeps and the steps of a successful epoch against the limits above. What
+// an environment of the Python module checks (the CLI's ranges there too).
+void check_task(const CartPoleTaskParams& task, double dt, std::string_view dt_flag);
+
+// Everything a trial of `cfg` at `dt` would refuse, thrown now: check_task, the configuration,
+// the limits above, and the parameters the agent derives from dt (its critic's discount).
+// Throws UsageError naming the flag or key.
 void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag);
 
 }  // namespace cac::tasks

@@ -6,6 +6,7 @@
 #include <ctime>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "base/error.h"
 #include "base/interrupt.h"
@@ -150,7 +151,17 @@ void CueExperimentParams::validate() const {
 
 void CueRun::validate() const {
   if (nets < 1) throw UsageError("--nets: must be >= 1, got " + std::to_string(nets));
+  if (nets > kMaxCueNets) {
+    throw UsageError("--nets: " + std::to_string(nets) + " exceeds the limit of " +
+                     std::to_string(kMaxCueNets));
+  }
   if (early < 1) throw UsageError("--early: must be >= 1, got " + std::to_string(early));
+  for (const auto& [flag, n] : {std::pair{"--early", early}, std::pair{"--late", late}}) {
+    if (n > kMaxCueTrials) {
+      throw UsageError(std::string(flag) + ": " + std::to_string(n) + " exceeds the limit of " +
+                       std::to_string(kMaxCueTrials) + " trials");
+    }
+  }
   if (late <= early) {
     throw UsageError("--late: must be > --early (" + std::to_string(early) + "), got " +
                      std::to_string(late));

@@ -51,12 +51,20 @@ struct CueExperimentParams {
   }
 };
 
+// Critics one run averages at most (the paper's figure uses 100): each keeps its probe traces
+// until the averages are taken.
+inline constexpr int kMaxCueNets = 100000;
+// Training trials before a probe at most: beyond it a run takes days.
+inline constexpr int kMaxCueTrials = 1'000'000'000;
+
 struct CueRun {
   int nets = 100;          // independently seeded critics averaged per step
   int early = 100;         // [trials] training before the early probes
   int late = 400;          // [trials] training before the late probes
   std::uint64_t seed = 1;  // root seed; net i's seeds derive from (seed, i) only
-  void validate() const;   // throws UsageError naming --nets / --early / --late
+  // Throws UsageError naming --nets / --early / --late: below 1 (late: not above early) or
+  // beyond kMaxCueNets / kMaxCueTrials.
+  void validate() const;
 };
 
 enum class CuePhase : int { Early = 0, Late = 1 };
