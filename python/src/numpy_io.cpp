@@ -70,6 +70,13 @@ void read_numbers(py::handle values, std::span<double> out, std::string_view wha
   PyObject* obj = values.ptr();
   if (out.size() == 1 && PyFloat_Check(obj)) {
     out[0] = PyFloat_AS_DOUBLE(obj);
+  } else if (out.size() == 1 && PyLong_Check(obj) && !PyBool_Check(obj)) {
+    out[0] = PyLong_AsDouble(obj);  // an int beyond a double's range sets OverflowError
+    if (PyErr_Occurred() != nullptr) {
+      PyErr_Clear();
+      throw UsageError(std::string(what) + ": " + excerpt(py::str(values).cast<std::string>()) +
+                       " is out of range for a real number");
+    }
   } else {
     // Exact float64 C-contiguous arrays are read in place; anything else converts (once).
     py::array_t<double, py::array::c_style | py::array::forcecast> a;

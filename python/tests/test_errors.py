@@ -89,6 +89,7 @@ def test_bad_call_arguments():
         ({"dt": 1e-7}, r"^dt: must be in \[1e-05, 1\] s, got 1e-07$"),
         ({"dt": 2}, r"^dt: must be in \[1e-05, 1\] s, got 2$"),
         ({"dt": "0.01"}, r"^dt: expected 1 number\(s\), got a str$"),
+        ({"dt": 10**400}, r"^dt: 1000.*\.\.\. is out of range for a real number$"),
         ({"success_s": 1e300}, r"^task.success_s: a successful epoch of .* exceeds the limit"),
         ({"substeps": 10**6}, r"^task.substeps: 1000000 exceeds the limit of 1000$"),
     ],
