@@ -72,7 +72,7 @@ constexpr long long kMaxFrames = 1'000'000;
 
 int parse_positive_int(const char* flag, const std::string& text) {
   const long long v = parse_int(flag, text);
-  constexpr long long kMaxPixels = 16384;  // well beyond any video; guards absurd allocations
+  constexpr long long kMaxPixels = render::kMaxImageSide;  // the renderer's own limit
   if (v <= 0 || v > kMaxPixels) {
     throw UsageError(std::string(flag) + ": " + text + " must be in 1.." +
                      std::to_string(kMaxPixels));
@@ -86,12 +86,12 @@ RenderPlan make_plan(const RenderArgs& a) {
   e.render.width = parse_positive_int("--width", a.width);
   e.render.height = parse_positive_int("--height", a.height);
   e.fps = parse_double("--fps", a.fps);
-  if (e.fps <= 0.0) throw UsageError("--fps: " + a.fps + " must be > 0");
+  if (e.fps <= 0.0) throw UsageError("--fps: " + excerpt(a.fps) + " must be > 0");
   e.seconds = parse_double("--seconds", a.seconds);
-  if (e.seconds <= 0.0) throw UsageError("--seconds: " + a.seconds + " must be > 0");
+  if (e.seconds <= 0.0) throw UsageError("--seconds: " + excerpt(a.seconds) + " must be > 0");
   if (e.seconds * e.fps > static_cast<double>(kMaxFrames)) {
-    throw UsageError("--seconds: " + a.seconds + " s at --fps " + a.fps + " exceeds the limit of " +
-                     std::to_string(kMaxFrames) + " frames");
+    throw UsageError("--seconds: " + excerpt(a.seconds) + " s at --fps " + excerpt(a.fps) +
+                     " exceeds the limit of " + std::to_string(kMaxFrames) + " frames");
   }
   const long long msaa = parse_int("--msaa", a.msaa);
   if (msaa < 0 || msaa > 16) throw UsageError("--msaa: " + a.msaa + " must be in 0..16");
@@ -103,7 +103,7 @@ RenderPlan make_plan(const RenderArgs& a) {
   } else if (a.camera == "fixed") {
     e.camera = render::CameraMode::Fixed;
   } else {
-    throw UsageError("--camera: '" + a.camera + "' is not follow or fixed");
+    throw UsageError("--camera: '" + excerpt(a.camera) + "' is not follow or fixed");
   }
   if (!a.video.empty()) {
     if (e.render.width % 2 != 0) {

@@ -13,7 +13,7 @@
 
 #include "apps/gnuplot.h"
 #include "base/number.h"
-#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_stats.h"
 
 namespace cac::app {

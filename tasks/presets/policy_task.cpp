@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/json_input.h"
 #include "base/params.h"
@@ -28,12 +29,13 @@ std::string policy_task_name(const PolicyTaskRequest& a, const nlohmann::json& j
     if (!it->is_string()) throw UsageError("--config: " + file + ": task_preset is not a string");
     name = it->get<std::string>();
     if (!a.task.empty() && a.task != name) {
-      throw UsageError("--task " + a.task + " conflicts with --config " + file + " (task_preset " +
-                       name + "); drop one of them");
+      throw UsageError("--task " + excerpt(a.task) + " conflicts with --config " + file +
+                       " (task_preset " + name + "); drop one of them");
     }
   }
   if (!a.task.empty()) name = a.task;
-  PresetStore::shipped().task(name);  // UsageError "--task: unknown task ..."
+  const bool from_file = a.task.empty() && it != j.end();  // an unknown one named at its source
+  PresetStore::shipped().task(name, from_file ? "--config " + file + ": key task_preset" : "--task");
   return name;
 }
 
@@ -49,12 +51,13 @@ PolicyTask configured_task(const PolicyTaskRequest& a, std::string_view algo) {
   nlohmann::json j = nlohmann::json::object();
   if (!cfg_file.empty()) {
     try {
-      j = parse_json_input(read_file(cfg_file));
+      j = read_json_object(cfg_file, "a configuration");
     } catch (const UsageError& e) {
-      throw UsageError("--config: " + cfg_file.string() + " is not valid JSON: " + e.what());
+      throw UsageError(std::string("--config: ") + e.what());
     }
-    if (!j.is_object())
-      throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
+    // What is rendered is the policy's learner: a configuration of another is refused.
+    check_config_learner(j, "--config " + cfg_file.string(), algo,
+                         "--policy " + a.policy.string());
   }
   const std::string name = policy_task_name(a, j, cfg_file.string());
   PolicyTask out;
