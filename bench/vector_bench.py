@@ -57,6 +57,13 @@ def contenders(n):
     out["cac analytic"] = (cac.CartPoleVectorEnv(n, engine="analytic", **GYM_TASK), signed, False)
     out["cac analytic, copy=False"] = (
         cac.CartPoleVectorEnv(n, engine="analytic", copy=False, **GYM_TASK), signed, False)
+    # precision="fast": the opt-in SIMD loop (polynomial sine, reciprocals; not the single
+    # environment's bits, within the bounds docs/python.md states).
+    out["cac analytic, fast"] = (
+        cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", **GYM_TASK), signed, False)
+    out["cac analytic, fast, copy=False"] = (
+        cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", copy=False, **GYM_TASK),
+        signed, False)
     out["cac bullet"] = (cac.CartPoleVectorEnv(n, engine="bullet", **BULLET_TASK), signed, False)
     out["cac bullet, 2 threads"] = (
         cac.CartPoleVectorEnv(n, engine="bullet", threads=2, **BULLET_TASK), signed, True)
@@ -155,7 +162,11 @@ def speed(args):
         rows += [("Gymnasium / cac analytic (CPU per env-step)", "gymnasium", "cac analytic", 0),
                  ("Gymnasium / cac analytic, copy=False", "gymnasium",
                   "cac analytic, copy=False", 0),
+                 ("Gymnasium / cac analytic, fast", "gymnasium", "cac analytic, fast", 0),
+                 ("Gymnasium / cac analytic, fast, copy=False", "gymnasium",
+                  "cac analytic, fast, copy=False", 0),
                  ("Gymnasium / cac bullet", "gymnasium", "cac bullet", 0)]
+    rows += [("cac analytic (exact) / fast", "cac analytic", "cac analytic, fast", 0)]
     rows += [("cac bullet, 2 threads / 1 thread, wall time", "cac bullet, 2 threads",
               "cac bullet", 1),
              ("cac bullet, 2 threads / 1 thread, CPU time", "cac bullet, 2 threads",
@@ -170,15 +181,18 @@ def speed(args):
               " | ".join(f"{med(n, 'cac bullet, 2 threads', 1) / b:.2f}x" for n in sizes) + " |")
     n = max(sizes)
     call_us, reset_ns, share = breakdown(n, args.steps)
-    total = med(n, "cac analytic")
-    arrays = total - med(n, "cac analytic, copy=False")
-    print(f"\nWhere an analytic env-step at {n} environments goes ({total:.1f} ns, CPU): the "
-          f"Python call {call_us:.2f} µs per step() of one environment, "
-          f"{call_us * 1e3 / n:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
-          f"copy=False) {arrays:.1f} ns; auto-reset {reset_ns:.1f} ns per reset x "
-          f"{share:.3f} resets per env-step = {reset_ns * share:.1f} ns; the physics, rules and "
-          f"observation the remaining {total - call_us * 1e3 / n - arrays - reset_ns * share:.1f}"
-          f" ns.")
+    for label, name in (("an analytic", "cac analytic"), ("a fast analytic", "cac analytic, fast")):
+        if (n, name) not in table:
+            continue
+        total = med(n, name)
+        arrays = total - med(n, name + ", copy=False")
+        rest = total - call_us * 1e3 / n - arrays - reset_ns * share
+        print(f"\nWhere {label} env-step at {n} environments goes ({total:.1f} ns, CPU): the "
+              f"Python call {call_us:.2f} µs per step() of one environment, "
+              f"{call_us * 1e3 / n:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
+              f"copy=False) {arrays:.1f} ns; auto-reset {reset_ns:.1f} ns per reset x "
+              f"{share:.3f} resets per env-step = {reset_ns * share:.1f} ns; the physics, rules "
+              f"and observation the remaining {rest:.1f} ns.")
 
 
 MEMORY_PROBE = """

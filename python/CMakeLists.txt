@@ -15,8 +15,17 @@ pybind11_add_module(cac_python_core MODULE
   src/settings.cpp
   src/vector_batch.cpp
   src/vector_binding.cpp
+  src/vector_draws.cpp
+  src/vector_fast.cpp
   src/vector_pool.cpp
+  src/vector_simd.cpp
 )
+# The vector env's SIMD kernels agree bit for bit only if the compiler fuses no multiply-add of
+# its own (the AVX2 and AVX-512 ones could, the generic one cannot); the rules' loop vectorizes
+# only with comparisons that may be made early (the files' heads say why; no value changes).
+set_source_files_properties(src/vector_draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/vector_fast.cpp PROPERTIES COMPILE_OPTIONS
+                                                           "-ffp-contract=off;-fno-trapping-math")
 set_target_properties(cac_python_core PROPERTIES OUTPUT_NAME _cac LIBRARY_OUTPUT_DIRECTORY
                                                                   ${CAC_PYTHON_DIR})
 target_compile_definitions(cac_python_core PRIVATE CAC_VERSION="${PROJECT_VERSION}")

@@ -25,11 +25,19 @@ class CartPoleVectorEnv(VectorBase):
 
     n: 1 to cac.MAX_VECTOR_ENVS (2**20). threads: threads that step the environments (1 to
     256; the results are the same for any count). copy: False returns the env's own arrays
-    from reset() and step(), overwritten by the next call (no allocation per call)."""
+    from reset() and step(), overwritten by the next call (no allocation per call).
+    precision: "exact" (each environment bit for bit a CartPoleEnv) or "fast" (engine
+    "analytic", observation "scaled", the Euler integrators: one SIMD loop with a polynomial
+    sine, within 128 unit roundoffs of the exact step from the same state, the same episode
+    starts; docs/python.md); self.simd names the fast loop's kernel (None when exact), every
+    kernel giving the same bits."""
 
     def __init__(self, n, task="paper2014", dt=None, engine="bullet", threads=1, copy=True,
-                 **params):
-        self._core = _cac.CartPoleVectorCore(n, task, dt, engine, threads, copy, **params)
+                 precision="exact", **params):
+        self._core = _cac.CartPoleVectorCore(n, task, dt, engine, threads, copy, precision,
+                                             **params)
+        self.precision = self._core.precision
+        self.simd = self._core.simd
         single = _cac.CartPoleCore(task, dt, engine, **params)
         self.num_envs = int(n)
         self.task = task
@@ -78,7 +86,7 @@ class CartPoleVectorEnv(VectorBase):
 
 
 def make_vector_env(num_envs, task="paper2014", dt=None, engine="bullet", max_episode_steps=None,
-                    render_mode=None, threads=1, copy=True, **params):
+                    render_mode=None, threads=1, copy=True, precision="exact", **params):
     """The vector_entry_point of the registry (gymnasium.make_vec(id, num_envs=n,
     vectorization_mode="vector_entry_point")): the native CartPoleVectorEnv. make_vec passes the
     id's max_episode_steps, the task's episode length at its default dt: that one leaves the
@@ -91,4 +99,4 @@ def make_vector_env(num_envs, task="paper2014", dt=None, engine="bullet", max_ep
         if int(max_episode_steps) != registered:
             params["success_steps"] = int(max_episode_steps)
     return CartPoleVectorEnv(num_envs, task=task, dt=dt, engine=engine, threads=threads, copy=copy,
-                             **params)
+                             precision=precision, **params)

@@ -4,7 +4,9 @@
 #include "python/src/vector_batch.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -25,19 +27,59 @@ bool AnalyticBatch::supports(const tasks::CartPoleTaskParams& p) {
   return p.engine == sim::Engine::Analytic && p.observation == tasks::Observation::Scaled;
 }
 
-AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt)
+AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt,
+                             Precision precision, Simd simd)
     : params_(params),
       dt_(dt),
       physics_h_(0.0),
       success_steps_(0),
       fail_theta_rad_(params.fail_theta_deg * kDegToRad),
       input_max_(params.actuation == sim::Actuation::Force ? params.f_max : params.a_max),
-      dim_(0) {
+      dim_(0),
+      precision_(precision),
+      simd_(simd) {
   // One task of the configuration validates it and gives the derived step counts.
   const tasks::CartPoleTask probe(params_, dt_);
   physics_h_ = dt_ / params_.substeps;
   success_steps_ = probe.success_steps();
   dim_ = probe.observation_dim();
+  const auto& q = params_;
+  // As reset() converts them.
+  draws_ = {q.init_theta_mean_deg * kDegToRad,
+            q.init_theta_deg * kDegToRad,
+            q.init_x,
+            q.init_x_dot,
+            q.init_theta_dot,
+            q.observe_cart,
+            q.track == tasks::Track::Relative,
+            q.x_scale,
+            q.x_dot_scale,
+            q.theta_scale,
+            q.theta_dot_scale};
+  if (precision_ == Precision::Fast) {
+    if (params_.integrator == sim::Integrator::RK4) {
+      throw UsageError(
+          "precision: 'fast' steps the Euler integrators (euler, semi-implicit); rk4 has no "
+          "fast loop: use precision='exact'");
+    }
+    const auto& p = params_;
+    fast_ = FastTask{sim::fast::Coefficients::of(p.physics),
+                     physics_h_,
+                     input_max_,
+                     p.integrator == sim::Integrator::SemiImplicitEuler,
+                     p.actuation == sim::Actuation::Force,
+                     p.observe_cart,
+                     p.track == tasks::Track::Relative ? 1.0 : 0.0,
+                     p.free_joint ? std::numeric_limits<double>::infinity() : fail_theta_rad_,
+                     p.fail_x,
+                     static_cast<double>(success_steps_),
+                     p.reward_fail,
+                     p.reward_step,
+                     1.0 / p.x_scale,
+                     1.0 / p.x_dot_scale,
+                     1.0 / p.theta_scale,
+                     1.0 / p.theta_dot_scale};
+  }
   for (auto* v : {&x_, &x_dot_, &theta_, &theta_dot_, &start_x_, &input_}) v->assign(n, 0.0);
   restart_.assign(n, 0.0);
   steps_.assign(n, 0.0);
@@ -158,6 +200,46 @@ RulesPass rules_pass_for(bool observe_cart, bool relative) {
 
 void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actions,
                          const StepOutputs& out) {
+  if (precision_ == Precision::Exact) {
+    step_exact(begin, end, actions, out);
+    finish(begin, end, out);
+    return;
+  }
+  step_fast(begin, end, actions, out);
+  finish(begin, end, out);
+}
+
+void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* actions,
+                              const StepOutputs& out) {
+  const auto dim = static_cast<std::size_t>(dim_);
+  const FastBlock b{end - begin,
+                    &x_[begin],
+                    &x_dot_[begin],
+                    &theta_[begin],
+                    &theta_dot_[begin],
+                    &start_x_[begin],
+                    actions + begin,
+                    &steps_[begin],
+                    &ended_[begin],
+                    &restart_[begin],
+                    out.obs + begin * dim,
+                    out.rewards + begin,
+                    out.terminated + begin,
+                    out.truncated + begin};
+  if (fast_step(simd_, fast_, params_.substeps, b)) throw_not_finite(begin, end);
+}
+
+void AnalyticBatch::throw_not_finite(std::size_t begin, std::size_t end) const {
+  for (std::size_t i = begin; i < end; ++i) {
+    if (restart_[i] == 0.0 && !sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
+      throw RuntimeFailure("non-finite cart-pole state at step " +
+                           std::to_string(static_cast<long long>(steps_[i])));
+    }
+  }
+}
+
+void AnalyticBatch::step_exact(std::size_t begin, std::size_t end, const double* actions,
+                               const StepOutputs& out) {
   const auto& p = params_;
   const std::size_t n = end - begin;
   for (std::size_t i = begin; i < end; ++i) {
@@ -185,38 +267,97 @@ void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actio
   const bool finite = rules_pass_for(p.observe_cart, p.track == tasks::Track::Relative)(
       rules, n, &x_[begin], &x_dot_[begin], &theta_[begin], &theta_dot_[begin], &start_x_[begin],
       &restart_[begin], &steps_[begin], &ended_[begin], out.obs + begin * dim, out.rewards + begin);
-  if (!finite) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (restart_[i] == 0.0 && !sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
-        throw RuntimeFailure("non-finite cart-pole state at step " +
-                             std::to_string(static_cast<long long>(steps_[i])));
-      }
-    }
-  }
-  // What the vector pass leaves out: the flags as bools, the cos-theta reward, the observation
-  // noise (each environment's own generator: the order across environments does not matter)
-  // and the environments that restart.
-  const bool cos_reward = p.reward == tasks::RewardKind::CosTheta;
-  const bool noisy = p.obs_noise_std > 0.0;
+  if (!finite) throw_not_finite(begin, end);
+  // The flags as bools.
   for (std::size_t i = begin; i < end; ++i) {
     out.terminated[i] = ended_[i] == 1.0;
     out.truncated[i] = ended_[i] == 2.0;
   }
-  if (!cos_reward && !noisy &&
-      std::find(&restart_[begin], &restart_[begin] + n, 1.0) == &restart_[begin] + n) {
-    return;
-  }
-  for (std::size_t i = begin; i < end; ++i) {
-    double* o = out.obs + i * dim;
-    if (restart_[i] != 0.0) {
-      reset(i, std::nullopt, o);
-      out.rewards[i] = 0.0;
-      out.terminated[i] = false;
-      out.truncated[i] = false;
-      continue;
+}
+
+// What the vector passes leave out: the cos-theta reward, the observation noise (each
+// environment's own generator: the order across environments does not matter) and the
+// environments that restart.
+void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs& out) {
+  const auto& p = params_;
+  const auto dim = static_cast<std::size_t>(dim_);
+  const bool cos_reward = p.reward == tasks::RewardKind::CosTheta;
+  const bool noisy = p.obs_noise_std > 0.0;
+  if (cos_reward || noisy) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (restart_[i] != 0.0) continue;
+      if (cos_reward && !out.terminated[i]) out.rewards[i] = std::cos(theta_[i]) * dt_;
+      if (noisy) add_noise(i, out.obs + i * dim);
     }
-    if (cos_reward && !out.terminated[i]) out.rewards[i] = std::cos(theta_[i]) * dt_;
+  }
+  // The restarts, found by their bits (a few in a hundred environments restart per step: a
+  // branch per environment would mispredict on each of them), then drawn together.
+  constexpr std::size_t kBlock = 1024;
+  constexpr std::size_t kWords = kBlock / 64;
+  static_assert(kRestarts >= kBlock);
+  std::uint64_t words[kWords];
+  static thread_local Restarts r;  // 112 KiB: not on the stack of a Python thread
+  std::size_t count = 0;
+  for (std::size_t b = begin; b < end; b += kBlock) {
+    const std::size_t m = std::min(kBlock, end - b);
+    if (count + m > kRestarts) {
+      restart(r, count, out);
+      count = 0;
+    }
+    restart_words(simd_, m, &restart_[b], words);
+    for (std::size_t w = 0; w * 64 < m; ++w) {
+      for (std::uint64_t bits = words[w]; bits != 0; bits &= bits - 1) {
+        r.index[count++] = b + w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      }
+    }
+  }
+  restart(r, count, out);
+}
+
+// EnvCore::reset(nullopt) of r.index[0, count), as reset() does it one at a time.
+void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& out) {
+  if (count == 0) return;
+  const auto dim = static_cast<std::size_t>(dim_);
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t i = r.index[j];
+    if (seeded_[i] == 0) {
+      root_[i] = entropy_seed();
+      seeded_[i] = 1;
+    }
+    r.root[j] = root_[i];
+    r.episode[j] = static_cast<std::uint64_t>(++episode_[i]);
+  }
+  restart_draws(simd_, draws_,
+                {count, r.root.data(), r.episode.data(), r.words.data(), r.x.data(), r.x_dot.data(),
+                 r.theta.data(), r.theta_dot.data(), r.obs.data()});
+  // Through raw pointers: the stores below cannot alias the vectors' own pointers.
+  double* const x = x_.data();
+  double* const x_dot = x_dot_.data();
+  double* const theta = theta_.data();
+  double* const theta_dot = theta_dot_.data();
+  double* const start_x = start_x_.data();
+  double* const steps = steps_.data();
+  double* const ended = ended_.data();
+  Rng* const rng = rng_.data();
+  const bool noisy = params_.obs_noise_std > 0.0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t i = r.index[j];
+    rng[i].set_state({{r.words[4 * j], r.words[4 * j + 1], r.words[4 * j + 2], r.words[4 * j + 3]},
+                      rng[i].state().spare,
+                      false});
+    x[i] = r.x[j];
+    x_dot[i] = r.x_dot[j];
+    theta[i] = r.theta[j];
+    theta_dot[i] = r.theta_dot[j];
+    start_x[i] = r.x[j];
+    steps[i] = 0.0;
+    ended[i] = 0.0;
+    double* o = out.obs + i * dim;
+    for (std::size_t k = 0; k < dim; ++k) o[k] = r.obs[j * dim + k];
     if (noisy) add_noise(i, o);
+    out.rewards[i] = 0.0;
+    out.terminated[i] = false;
+    out.truncated[i] = false;
   }
 }
 

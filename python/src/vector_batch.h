@@ -3,15 +3,18 @@
 // time-out, reward, scaled observation with its noise) in one loop, with no call per
 // environment. Each environment is what an EnvCore over the same task would be, bit for bit
 // (tests/python test_vector.py); configurations this does not cover (see supports) step one
-// EnvCore per environment instead.
+// EnvCore per environment instead. With Precision::Fast the Euler integrators step through
+// vector_fast.h's fused SIMD loop instead: within its bounds of those bits, not equal to them.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "base/rng.h"
+#include "python/src/vector_fast.h"
 #include "tasks/cartpole/cartpole_task.h"
 
 namespace cac::python {
@@ -25,18 +28,25 @@ struct StepOutputs {
   bool* truncated;
 };
 
+// Exact: each environment bit for bit an EnvCore; Fast: the fused loop (Euler integrators).
+enum class Precision { Exact, Fast };
+
 class AnalyticBatch {
  public:
   // The analytic engine with the scaled observation (any integrator, actuation, substeps,
   // friction, track, reward, noise, free joint).
   static bool supports(const tasks::CartPoleTaskParams& p);
 
-  // n environments of the task (validated as CartPoleTask validates it; throws UsageError).
-  AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt);
+  // n environments of the task (validated as CartPoleTask validates it; throws UsageError, as
+  // it does for Precision::Fast with RK4). simd: the fast loop's kernel (supported by the CPU).
+  AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt,
+                Precision precision = Precision::Exact, Simd simd = Simd::Generic);
 
   std::size_t size() const { return ended_.size(); }
   int observation_dim() const { return dim_; }
   int episode(std::size_t i) const { return episode_[i]; }
+  Precision precision() const { return precision_; }
+  Simd simd() const { return simd_; }
 
   // EnvCore::reset(seed, nullopt) of environment i: a seed restarts its episode count from that
   // root; none starts its next episode. Writes its first observation to obs.
@@ -50,6 +60,25 @@ class AnalyticBatch {
   void step(std::size_t begin, std::size_t end, const double* actions, const StepOutputs& out);
 
  private:
+  // The physics and the constant rules of [begin, end), exactly or by the fused loop; then the
+  // rest (cos-theta reward, noise, restarts) for both.
+  void step_exact(std::size_t begin, std::size_t end, const double* actions,
+                  const StepOutputs& out);
+  void step_fast(std::size_t begin, std::size_t end, const double* actions, const StepOutputs& out);
+  void finish(std::size_t begin, std::size_t end, const StepOutputs& out);
+  // Scratch of up to kRestarts restarts (one per thread that steps, 112 KiB): the restarts of a
+  // step are drawn together, a vector's width of them per instruction.
+  static constexpr std::size_t kRestarts = 1024;
+  struct Restarts {
+    std::array<std::size_t, kRestarts> index;
+    std::array<std::uint64_t, kRestarts> root;
+    std::array<std::uint64_t, kRestarts> episode;
+    std::array<std::uint64_t, 4 * kRestarts> words;
+    std::array<double, kRestarts> x, x_dot, theta, theta_dot;
+    std::array<double, 4 * kRestarts> obs;
+  };
+  void restart(Restarts& r, std::size_t count, const StepOutputs& out);
+  void throw_not_finite(std::size_t begin, std::size_t end) const;
   void observe(std::size_t i, double* obs);
   void add_noise(std::size_t i, double* obs);  // CartPoleTask's input noise, in index order
   double origin(std::size_t i) const;
@@ -61,6 +90,10 @@ class AnalyticBatch {
   double fail_theta_rad_;
   double input_max_;  // [N] or [m/s^2] at action +-1
   int dim_;
+  Precision precision_;
+  Simd simd_;
+  FastTask fast_{};
+  RestartDraws draws_{};
   // Per environment: the cart-pole's state, its epoch's start x, its input, and as doubles for
   // the vector pass the step count, how the last step ended (0 running, 1 failed, 2 timed out)
   // and whether this step restarts it; then EnvCore's episode protocol (root seed, episodes

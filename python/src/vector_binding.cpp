@@ -19,10 +19,12 @@
 #include <pybind11/stl.h>
 
 #include "base/error.h"
+#include "base/excerpt.h"
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
 #include "python/src/vector_batch.h"
+#include "python/src/vector_fast.h"
 #include "python/src/vector_pool.h"
 
 namespace cac::python {
@@ -61,6 +63,31 @@ long long read_count(const py::handle& v, long long lo, long long hi, const std:
   return x;
 }
 
+Precision read_precision(const std::string& name) {
+  if (name == "exact") return Precision::Exact;
+  if (name == "fast") return Precision::Fast;
+  throw UsageError("precision: expected 'exact' or 'fast', got '" + excerpt(name) + "'");
+}
+
+// "auto": the widest kernel this CPU runs; a named one must be among them.
+Simd read_simd(const std::string& name) {
+  if (name == "auto") return best_simd();
+  const auto s = parse_simd(name);
+  std::string runs;
+  for (const Simd k : {Simd::Generic, Simd::Avx2, Simd::Avx512}) {
+    if (simd_supported(k))
+      runs += std::string(runs.empty() ? "" : ", ") + std::string(simd_name(k));
+  }
+  if (!s) {
+    throw UsageError("simd: expected 'auto', 'generic', 'avx2' or 'avx512', got '" + excerpt(name) +
+                     "'");
+  }
+  if (!simd_supported(*s)) {
+    throw UsageError("simd: this CPU does not run '" + excerpt(name) + "' (it runs " + runs + ")");
+  }
+  return *s;
+}
+
 // The arrays a step returns: fresh ones, or the env's own (copy=False).
 struct StepArrays {
   py::array_t<double> obs;
@@ -79,12 +106,17 @@ struct StepArrays {
 class VectorCore {
  public:
   VectorCore(std::size_t n, const tasks::CartPoleTaskParams& params, double dt, int threads,
-             bool copy)
-      : copy_(copy) {
+             bool copy, Precision precision, Simd simd)
+      : copy_(copy), simd_(simd) {
     if (AnalyticBatch::supports(params)) {
-      batch_.emplace(n, params, dt);
+      batch_.emplace(n, params, dt, precision, simd);
       dim_ = batch_->observation_dim();
     } else {
+      if (precision == Precision::Fast) {
+        throw UsageError(
+            "precision: 'fast' is for engine='analytic' with observation='scaled' (this "
+            "configuration steps one task per environment): use precision='exact'");
+      }
       envs_.reserve(n);
       for (std::size_t i = 0; i < n; ++i) envs_.emplace_back(params, dt);
       dim_ = envs_.front().task().observation_dim();
@@ -99,6 +131,14 @@ class VectorCore {
   int observation_dim() const { return dim_; }
   int threads() const { return pool_->threads(); }
   bool batched() const { return batch_.has_value(); }
+  std::string precision() const {
+    return batch_ && batch_->precision() == Precision::Fast ? "fast" : "exact";
+  }
+  // The fast loop's kernel, or None.
+  py::object simd() const {
+    if (!batch_ || batch_->precision() != Precision::Fast) return py::none();
+    return py::str(std::string(simd_name(batch_->simd())));
+  }
 
   // seed None: every environment's next episode; an int S: environment i restarts from root
   // seed S + i (Gymnasium's rule; S + n - 1 must not pass 2^64 - 1, so no two collide); a
@@ -143,7 +183,7 @@ class VectorCore {
   py::tuple step(const py::handle& actions) {
     const std::unique_lock<std::mutex> lock = take_busy();
     if (!was_reset_) throw std::logic_error("step() before reset(): call reset() first");
-    read_numbers(actions, actions_, "actions");  // all finite, or nothing moves
+    read_actions(actions);  // all finite, or nothing moves
     std::optional<StepArrays> fresh;
     if (copy_) fresh.emplace(ssize(), dim_);
     StepArrays& arrays = copy_ ? *fresh : *buffers_;
@@ -182,6 +222,20 @@ class VectorCore {
     return lock;
   }
 
+  // A float64 array of n numbers is copied by a SIMD loop that counts the numbers that are not
+  // finite; anything else (and an array with such a number, for its message) through
+  // read_numbers.
+  void read_actions(const py::handle& actions) {
+    if (py::array_t<double, py::array::c_style>::check_(actions)) {
+      const auto a = py::reinterpret_borrow<py::array_t<double, py::array::c_style>>(actions);
+      if (static_cast<std::size_t>(a.size()) == n_ &&
+          copy_finite(simd_, n_, a.data(), actions_.data()) == 0) {
+        return;
+      }
+    }
+    read_numbers(actions, actions_, "actions");
+  }
+
   void step_envs(std::size_t begin, std::size_t end, const double* a, const StepOutputs& out) {
     const auto dim = static_cast<std::size_t>(dim_);
     for (std::size_t i = begin; i < end; ++i) {
@@ -213,6 +267,7 @@ class VectorCore {
   std::mutex busy_;  // one reset() or step() at a time
   int dim_ = 0;
   bool was_reset_ = false;
+  Simd simd_ = Simd::Generic;
 };
 
 }  // namespace
@@ -221,22 +276,28 @@ void bind_vector(py::module_& m) {
   py::class_<VectorCore>(m, "CartPoleVectorCore", "n cart-pole tasks stepped in one call")
       .def(py::init([](const py::handle& n, const std::string& task, const py::object& dt,
                        const std::string& engine, const py::handle& threads, bool copy,
+                       const std::string& precision, const std::string& simd,
                        const py::kwargs& params) {
              const auto count = static_cast<std::size_t>(
                  read_count(n, 1, kMaxEnvs, "n: the number of environments"));
              const auto t =
                  static_cast<int>(read_count(threads, 1, kMaxThreads, "threads: the thread count"));
+             const Precision p = read_precision(precision);
+             const Simd s = read_simd(simd);
              return std::make_unique<VectorCore>(count, task_params(task, engine, params),
-                                                 task_dt(task, dt), t, copy);
+                                                 task_dt(task, dt), t, copy, p, s);
            }),
            py::arg("n"), py::arg("task") = "paper2014", py::arg("dt") = py::none(),
-           py::arg("engine") = "bullet", py::arg("threads") = 1, py::arg("copy") = true)
+           py::arg("engine") = "bullet", py::arg("threads") = 1, py::arg("copy") = true,
+           py::arg("precision") = "exact", py::arg("simd") = "auto")
       .def("reset", &VectorCore::reset, py::arg("seed") = py::none())
       .def("step", &VectorCore::step, py::arg("actions"))
       .def_property_readonly("num_envs", &VectorCore::ssize)
       .def_property_readonly("observation_dim", &VectorCore::observation_dim)
       .def_property_readonly("threads", &VectorCore::threads)
       .def_property_readonly("batched", &VectorCore::batched)
+      .def_property_readonly("precision", &VectorCore::precision)
+      .def_property_readonly("simd", &VectorCore::simd)
       .def_property_readonly("episodes", &VectorCore::episodes);
   m.attr("MAX_VECTOR_ENVS") = kMaxEnvs;
 }

@@ -1,0 +1,79 @@
+// The restarts' draws of the analytic vector env, for each SIMD kernel (see vector_fast.h).
+// Compiled with -ffp-contract=off and nothing else of vector_fast.cpp's: Rng's inline functions
+// must be inlined here (with other floating-point options GCC would call them instead), and no
+// multiply-add of uniform() may be fused, so every kernel gives the scalar generator's bits.
+#include "python/src/vector_fast.h"
+
+#include "base/rng.h"
+
+namespace cac::python {
+
+namespace {
+
+// tasks::epoch_seed (cartpole_trial.cpp) spelled out, so that the loop computes it in its lanes
+// instead of calling it: derive_seed with the tag of "cartpole.epoch". test_vector.py compares
+// every restart with single environments, which call tasks::epoch_seed.
+const std::uint64_t kEpochTag = hash_tag("cartpole.epoch");
+
+// CartPoleTask::reset's draws and AnalyticBatch::observe for each restart of the block: each
+// lane's Rng lives in registers (its array is scalarized), so the loop vectorizes where the
+// instruction set has 64-bit multiplies and conversions (AVX-512; AVX2 lacks the conversion).
+template <bool kCart>
+[[gnu::always_inline]] inline void draw_loop(const RestartDraws d, std::size_t r,
+                                             const std::uint64_t* __restrict root,
+                                             const std::uint64_t* __restrict episode,
+                                             std::uint64_t* __restrict words, double* __restrict x,
+                                             double* __restrict x_dot, double* __restrict theta,
+                                             double* __restrict theta_dot, double* __restrict obs) {
+  constexpr std::size_t kDim = kCart ? 4 : 2;
+  for (std::size_t j = 0; j < r; ++j) {
+    Rng rng(derive_seed(root[j], {kEpochTag, episode[j]}));
+    // Draw order is CartPoleTask::reset's: theta, x, x_dot, theta_dot.
+    const double th = d.theta_mean + rng.uniform(-d.theta_range, d.theta_range);
+    const double xs = rng.uniform(-d.x_range, d.x_range);
+    const double xd = rng.uniform(-d.x_dot_range, d.x_dot_range);
+    const double td = rng.uniform(-d.theta_dot_range, d.theta_dot_range);
+    const RngState st = rng.state();
+    words[4 * j] = st.words[0];
+    words[4 * j + 1] = st.words[1];
+    words[4 * j + 2] = st.words[2];
+    words[4 * j + 3] = st.words[3];
+    x[j] = xs;
+    x_dot[j] = xd;
+    theta[j] = th;
+    theta_dot[j] = td;
+    double* o = obs + j * kDim;
+    if constexpr (kCart) {
+      o[0] = (xs - (d.relative ? xs : 0.0)) / d.x_scale;
+      o[1] = xd / d.x_dot_scale;
+    }
+    o[kDim - 2] = th / d.theta_scale;
+    o[kDim - 1] = td / d.theta_dot_scale;
+  }
+}
+
+[[gnu::always_inline]] inline void draws(const RestartDraws& d, const RestartBlock& b) {
+  if (d.observe_cart) {
+    draw_loop<true>(d, b.r, b.root, b.episode, b.words, b.x, b.x_dot, b.theta, b.theta_dot, b.obs);
+  } else {
+    draw_loop<false>(d, b.r, b.root, b.episode, b.words, b.x, b.x_dot, b.theta, b.theta_dot, b.obs);
+  }
+}
+
+void draws_generic(const RestartDraws& d, const RestartBlock& b) { draws(d, b); }
+#ifdef CAC_TARGET_AVX2
+CAC_TARGET_AVX2 void draws_avx2(const RestartDraws& d, const RestartBlock& b) { draws(d, b); }
+CAC_TARGET_AVX512 void draws_avx512(const RestartDraws& d, const RestartBlock& b) { draws(d, b); }
+#endif
+
+}  // namespace
+
+void restart_draws(Simd simd, const RestartDraws& d, const RestartBlock& b) {
+#ifdef CAC_TARGET_AVX2
+  if (simd == Simd::Avx512) return draws_avx512(d, b);
+  if (simd == Simd::Avx2) return draws_avx2(d, b);
+#endif
+  draws_generic(d, b);
+}
+
+}  // namespace cac::python

@@ -1,0 +1,106 @@
+// The analytic vector env's loops over many environments, compiled for each SIMD kernel
+// (vector_simd.h): the opt-in fast step (precision="fast": the physics of sim/fast_cartpole.h
+// and the task's rules fused in one loop; every kernel gives the same bits: none fuses a
+// multiply-add), and for both precisions
+// the restarts' draws and the actions' copy (bit for bit what the scalar code gives, on any
+// kernel).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "python/src/vector_simd.h"
+#include "sim/fast_cartpole.h"
+
+namespace cac::python {
+
+// What the fused loop needs of the task, by value; rules as AnalyticBatch's exact pass.
+struct FastTask {
+  sim::fast::Coefficients k;
+  double h;            // physics step [s]
+  double input_max;    // [N] or [m/s^2] at action +-1
+  bool semi_implicit;  // else explicit Euler (RK4 has no fast kernel)
+  bool force;          // else a prescribed acceleration
+  bool observe_cart;   // observation (x - origin, x_dot, theta, theta_dot), else (theta, ...)
+  double relative;     // 1: the track's origin is the episode's start x; 0: x = 0
+  double fail_theta;   // [rad], +inf with a free joint
+  double fail_x;       // [m]
+  double success_steps;
+  double reward_fail;
+  double reward_step;
+  double inv_x_scale;
+  double inv_x_dot_scale;
+  double inv_theta_scale;
+  double inv_theta_dot_scale;
+};
+
+// m environments' arrays, from one environment on. The step reads actions and ended (0 running,
+// else the episode ended at the previous step) and writes the state, steps, ended (0, 1 failed,
+// 2 timed out), restart (1 if the episode had ended: this step restarts it, its results are
+// replaced), obs (m rows), rewards and the flags.
+struct FastBlock {
+  std::size_t m;
+  double* x;
+  double* x_dot;
+  double* theta;
+  double* theta_dot;
+  const double* start_x;
+  const double* actions;
+  double* steps;
+  double* ended;
+  double* restart;
+  double* obs;
+  double* rewards;
+  bool* terminated;
+  bool* truncated;
+};
+
+// One control step of the environments [0, m) of `b` with `substeps` physics steps of t.h:
+// each block of them is checked for an angle beyond sim::fast::kSinCosMaxArg first, whose sine
+// and cosine then come from libm (so each environment's arithmetic depends on its own state
+// alone, never on its neighbours or the chunking). Returns true if an environment that did not
+// restart may have a state that is no longer finite (or one whose components sum beyond the
+// largest double).
+bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b);
+
+// What CartPoleTask::reset draws an episode's start from, and how it observes it.
+struct RestartDraws {
+  double theta_mean;       // [rad]
+  double theta_range;      // [rad]: theta = theta_mean + uniform(-theta_range, theta_range)
+  double x_range;          // [m]
+  double x_dot_range;      // [m/s]
+  double theta_dot_range;  // [rad/s]
+  bool observe_cart;
+  bool relative;  // the track's origin is the start x (so the observed x is 0)
+  double x_scale;
+  double x_dot_scale;
+  double theta_scale;
+  double theta_dot_scale;
+};
+
+// r restarts at once: from root[j] and episode[j] (the environment's root seed and the number of
+// the episode it starts), the generator's four words after its four draws (words[4 j + k]), the
+// start state and its observation row without noise (obs, r rows): each bit for bit what
+// Rng(tasks::epoch_seed(root, episode)) and CartPoleTask::reset give (the same integer and
+// floating-point operations, none fused), in lanes of the kernel's vector width.
+struct RestartBlock {
+  std::size_t r;
+  const std::uint64_t* root;
+  const std::uint64_t* episode;
+  std::uint64_t* words;
+  double* x;
+  double* x_dot;
+  double* theta;
+  double* theta_dot;
+  double* obs;
+};
+void restart_draws(Simd simd, const RestartDraws& d, const RestartBlock& b);  // vector_draws.cpp
+
+// words[w] gets bit k set for restart[64 w + k] != 0, k < 64, over [0, m): which environments
+// restart, found without a branch per environment.
+void restart_words(Simd simd, std::size_t m, const double* restart, std::uint64_t* words);
+
+// Copies n numbers and returns how many of them are not finite.
+std::size_t copy_finite(Simd simd, std::size_t n, const double* from, double* to);
+
+}  // namespace cac::python
