@@ -190,81 +190,44 @@ struct Loops {
   }
 };
 
-template <bool kSemi, bool kForce, bool kCart, bool kLibm>
-struct Generic {
-  using L = Loops<false, kSemi, kForce, kCart, kLibm>;
-  static std::uint64_t step(const FastTask& t, const FastBlock& b, const double* ls,
-                            const double* lc) {
-    return L::step(t, b, ls, lc);
-  }
-  static void physics(const FastTask& t, const FastBlock& b, const double* ls, const double* lc) {
-    L::physics(t, b, ls, lc);
-  }
-  static std::int64_t far(std::size_t m, const double* theta) { return far_count(m, theta); }
-  static void bits(std::size_t m, const double* restart, std::uint64_t* words) {
-    restart_bits(m, restart, words);
-  }
-  static void flags(std::size_t m, const double* ended, bool* terminated, bool* truncated) {
-    flag_loop(m, ended, terminated, truncated);
-  }
-  static std::size_t copy(std::size_t n, const double* from, double* to) {
-    return copy_loop(n, from, to);
-  }
-};
+// A kernel's functions, each compiled for the instruction set of the attribute ATTR (none: the
+// build's baseline). One macro for the three: they differ by the attribute alone (which cannot
+// be parenthesized, hence the NOLINT).
+// NOLINTBEGIN(bugprone-macro-parentheses)
+#define CAC_FAST_KERNEL(NAME, ATTR)                                                         \
+  template <bool kSemi, bool kForce, bool kCart, bool kLibm>                                \
+  struct NAME {                                                                             \
+    using L = Loops<false, kSemi, kForce, kCart, kLibm>;                                    \
+    ATTR static std::uint64_t step(const FastTask& t, const FastBlock& b, const double* ls, \
+                                   const double* lc) {                                      \
+      return L::step(t, b, ls, lc);                                                         \
+    }                                                                                       \
+    ATTR static void physics(const FastTask& t, const FastBlock& b, const double* ls,       \
+                             const double* lc) {                                            \
+      L::physics(t, b, ls, lc);                                                             \
+    }                                                                                       \
+    ATTR static std::int64_t far(std::size_t m, const double* theta) {                      \
+      return far_count(m, theta);                                                           \
+    }                                                                                       \
+    ATTR static void bits(std::size_t m, const double* restart, std::uint64_t* words) {     \
+      restart_bits(m, restart, words);                                                      \
+    }                                                                                       \
+    ATTR static void flags(std::size_t m, const double* ended, bool* terminated,            \
+                           bool* truncated) {                                               \
+      flag_loop(m, ended, terminated, truncated);                                           \
+    }                                                                                       \
+    ATTR static std::size_t copy(std::size_t n, const double* from, double* to) {           \
+      return copy_loop(n, from, to);                                                        \
+    }                                                                                       \
+  };
+// NOLINTEND(bugprone-macro-parentheses)
 
+CAC_FAST_KERNEL(Generic, )
 #ifdef CAC_TARGET_AVX2
-template <bool kSemi, bool kForce, bool kCart, bool kLibm>
-struct Avx2 {
-  using L = Loops<false, kSemi, kForce, kCart, kLibm>;
-  CAC_TARGET_AVX2 static std::uint64_t step(const FastTask& t, const FastBlock& b, const double* ls,
-                                            const double* lc) {
-    return L::step(t, b, ls, lc);
-  }
-  CAC_TARGET_AVX2 static void physics(const FastTask& t, const FastBlock& b, const double* ls,
-                                      const double* lc) {
-    L::physics(t, b, ls, lc);
-  }
-  CAC_TARGET_AVX2 static std::int64_t far(std::size_t m, const double* theta) {
-    return far_count(m, theta);
-  }
-  CAC_TARGET_AVX2 static void bits(std::size_t m, const double* restart, std::uint64_t* words) {
-    restart_bits(m, restart, words);
-  }
-  CAC_TARGET_AVX2 static void flags(std::size_t m, const double* ended, bool* terminated,
-                                    bool* truncated) {
-    flag_loop(m, ended, terminated, truncated);
-  }
-  CAC_TARGET_AVX2 static std::size_t copy(std::size_t n, const double* from, double* to) {
-    return copy_loop(n, from, to);
-  }
-};
-
-template <bool kSemi, bool kForce, bool kCart, bool kLibm>
-struct Avx512 {
-  using L = Loops<false, kSemi, kForce, kCart, kLibm>;
-  CAC_TARGET_AVX512 static std::uint64_t step(const FastTask& t, const FastBlock& b,
-                                              const double* ls, const double* lc) {
-    return L::step(t, b, ls, lc);
-  }
-  CAC_TARGET_AVX512 static void physics(const FastTask& t, const FastBlock& b, const double* ls,
-                                        const double* lc) {
-    L::physics(t, b, ls, lc);
-  }
-  CAC_TARGET_AVX512 static std::int64_t far(std::size_t m, const double* theta) {
-    return far_count(m, theta);
-  }
-  CAC_TARGET_AVX512 static void bits(std::size_t m, const double* restart, std::uint64_t* words) {
-    restart_bits(m, restart, words);
-  }
-  CAC_TARGET_AVX512 static void flags(std::size_t m, const double* ended, bool* terminated,
-                                      bool* truncated) {
-    flag_loop(m, ended, terminated, truncated);
-  }
-  CAC_TARGET_AVX512 static std::size_t copy(std::size_t n, const double* from, double* to) {
-    return copy_loop(n, from, to);
-  }
-};
+CAC_FAST_KERNEL(Avx2, CAC_TARGET_AVX2)
+CAC_FAST_KERNEL(Avx512, CAC_TARGET_AVX512)
 #endif
+#undef CAC_FAST_KERNEL
 
 // One kernel's functions for every configuration: step[semi][force][cart][libm],
 // physics[semi][force][libm].
