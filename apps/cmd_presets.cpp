@@ -1,6 +1,7 @@
 // `cac presets`: the learner presets and tasks that --algo and --task name, with where their
 // numbers come from; `cac presets NAME` prints one preset's effective configuration.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,6 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "base/error.h"
+#include "base/fileio.h"
+#include "base/json_input.h"
 #include "base/params.h"
 #include "tasks/presets/preset_store.h"
 #include "tasks/presets/run_resolver.h"
@@ -52,6 +56,40 @@ std::string docs_of(const nlohmann::json& provenance) {
   return provenance.value("note", "");
 }
 
+// The per-environment presets of `python3 -m cac` (presets/gym/*.json, docs/gymnasium.md): the
+// Python side reads and checks them whole; here only what the listing shows.
+void list_gym_presets(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::cout << "\nGymnasium environments (python3 -m cac train --env ID; docs/gymnasium.md):\n\n";
+  for (const auto& f : files) {
+    nlohmann::json j;
+    try {
+      j = parse_json_input(read_file(f));
+    } catch (const UsageError& e) {
+      throw UsageError(f.string() + ": malformed JSON: " + e.what());
+    }
+    if (!j.is_object() || !j.contains("env") || !j["env"].is_string()) {
+      throw UsageError(f.string() + ": expected an object with the string key 'env'");
+    }
+    // A key of the wrong type shows as empty: checking the file is the Python side's.
+    const auto text = [](const nlohmann::json& o, const char* key) {
+      return o.is_object() && o.contains(key) && o[key].is_string() ? o[key].get<std::string>()
+                                                                    : std::string();
+    };
+    const nlohmann::json prov = j.value("provenance", nlohmann::json::object());
+    const std::string docs = text(prov, "docs");
+    std::cout << "  " << padded(j["env"].get<std::string>()) << text(j, "summary") << "\n"
+              << "  " << padded("") << "tuning: " << (docs.empty() ? text(prov, "note") : docs)
+              << "\n";
+  }
+}
+
 void list_presets(const tasks::PresetStore& store) {
   std::cout << "Learner presets (--algo NAME; a preset file NAME.json works too). Tasks marked *"
                " have a recorded tuning.\n\n";
@@ -73,6 +111,7 @@ void list_presets(const tasks::PresetStore& store) {
               << "  " << padded("") << "default dt " << t.default_dt << " s, learner "
               << t.default_algo << "\n";
   }
+  list_gym_presets(store.dir() / "gym");
   std::cout << "\nFiles: " << store.dir().string()
             << ". `cac presets NAME` prints a preset's effective configuration.\n";
 }

@@ -30,11 +30,13 @@ if(CAC_WITH_RENDER)
 endif()
 set_target_properties(${cac_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The pure-Python files, copied on every build that changed them.
+# The pure-Python files, copied on every build that changed them (cac/ and its subpackage
+# cac/gym/, the `python3 -m cac` command line).
 file(GLOB CAC_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cac/*.py)
+file(GLOB CAC_PYTHON_GYM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cac/gym/*.py)
 set(copied)
-foreach(src ${CAC_PYTHON_SOURCES})
-  get_filename_component(name ${src} NAME)
+foreach(src ${CAC_PYTHON_SOURCES} ${CAC_PYTHON_GYM_SOURCES})
+  file(RELATIVE_PATH name ${CMAKE_CURRENT_SOURCE_DIR}/cac ${src})
   add_custom_command(OUTPUT ${CAC_PYTHON_DIR}/${name}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${CAC_PYTHON_DIR}/${name}
                      DEPENDS ${src})
@@ -68,4 +70,6 @@ install(CODE "
   endif()
   file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${cac_py_dir}/cac\" TYPE FILE
        FILES \"$<TARGET_FILE:cac_python_core>\" ${CAC_PYTHON_SOURCES})
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${cac_py_dir}/cac/gym\" TYPE FILE
+       FILES ${CAC_PYTHON_GYM_SOURCES})
 ")

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # ctest python.gymnasium: extracts Gymnasium's source from ../shared/third_party into the build
 # folder (once) and runs python/tests/with_gymnasium (the example's CI run included). Without
-# ../shared the test is skipped (exit 77) and says so.
+# ../shared the test is skipped (exit 77) and says so. CAC_THIRD_PARTY_DIR names another folder
+# holding the tarball (a worktree whose ../shared is elsewhere).
 # Usage: python_gymnasium.sh SOURCE_DIR BUILD_DIR PYTHON
 set -euo pipefail
 src=$1; build=$2; python=$3
-tarball=$(ls "$src"/../shared/third_party/gymnasium-*.tar.gz 2>/dev/null | head -1 || true)
+third_party=${CAC_THIRD_PARTY_DIR:-$src/../shared/third_party}
+tarball=$(ls "$third_party"/gymnasium-*.tar.gz 2>/dev/null | head -1 || true)
 if [ -z "$tarball" ]; then
-  echo "python.gymnasium: skipped: no ../shared/third_party/gymnasium-*.tar.gz beside $src"
+  echo "python.gymnasium: skipped: no gymnasium-*.tar.gz in $third_party"
   exit 77
 fi
 dest=$build/third_party/$(basename "$tarball" .tar.gz)

@@ -3,6 +3,7 @@
 // -> RuntimeError), so Python sees the CLI's one-line messages.
 #include <pybind11/pybind11.h>
 
+#include "base/data_dir.h"
 #include "base/error.h"
 #include "python/src/bindings.h"
 
@@ -12,6 +13,9 @@ PYBIND11_MODULE(_cac, m) {
   m.doc() = "cac: the Bullet cart-pole and the connectionist actor-critic (compiled core)";
   // CMake's project version, as `cac --version` prints it.
   m.attr("__version__") = CAC_VERSION;
+  // The run-time data folder (presets/ inside), as the binary finds it: CAC_DATA_DIR, else
+  // share/cac beside the installed module, else the source tree (base/data_dir.h).
+  m.def("data_dir", [] { return cac::data_dir().string(); });
   // By value: pybind11 takes a plain `void (*)(std::exception_ptr)`.
   // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr p) {
