@@ -84,9 +84,8 @@ def main():
     try:
         import gymnasium
     except ImportError:
-        print("gymnasium is not importable: put its source on PYTHONPATH (tests/python_gymnasium.sh "
-              "extracts ../shared/third_party/gymnasium-*.tar.gz into the build folder)",
-              file=sys.stderr)
+        print("gymnasium is not importable: `pip install gymnasium` where the Python package "
+              "index is reachable (docs/gymnasium.md)", file=sys.stderr)
         return 2
     env = gymnasium.make("CartPole-v1")
     agent = cac.Agent(a.algo, obs_dim=4, dt=CARTPOLE_V1_DT, seed=a.seed)

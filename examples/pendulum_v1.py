@@ -5,13 +5,15 @@ grid over (θ, θ̇) (cac.RbfCode), the action a in [-1, 1] is the torque 2a N·
 time constants are in seconds at Pendulum's dt of 0.05 s. Returns are Gymnasium's own.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/pendulum_v1.py \\
-        [--learner cac|pg|nocritic] [--seeds 11-15] [--episodes 500] [--set KEY=VALUE ...] \\
-        [--grid 12,7] [--out DIR]
+        [--learner cac|pg|nocritic] [--setting tuned|preset] [--seeds 11-15] [--episodes 500] \\
+        [--set KEY=VALUE ...] [--grid 12,7] [--out DIR]
 
-Gymnasium is imported if it is importable, else extracted from ../shared/third_party (as the
-python.gymnasium test does) into build/third_party. Prints, per seed, the best mean return over
-20 consecutive episodes, the episode at which that mean first reached -300 (the goal of issue 24),
-the mean over the last 20 episodes and the greedy policy's mean return; with --out, writes
+The default setting of each learner is the study's pick (docs/pendulum.md, "Budget"), so
+`--learner cac --seeds 11-15` gives the docs' headline row; `--setting preset` runs the preset as
+it is. Gymnasium must be importable (`pip install gymnasium` where the package index is
+reachable; docs/gymnasium.md). Prints, per seed, the best mean return over 20 consecutive
+episodes, the episode at which that mean first reached -300 (the goal of issue 24), the mean over
+the last 100 episodes (exploration on) and the greedy policy's mean return; with --out, writes
 returns.csv (one row per episode), summary.csv (one row per seed) and probe.csv (V and the mean
 action of each seed's final learner over a (θ, θ̇) grid). Exit 2 on a bad argument or without
 Gymnasium. docs/pendulum.md reports the study made with it (docs/data/pendulum/run.sh).
@@ -19,11 +21,9 @@ Gymnasium. docs/pendulum.md reports the study made with it (docs/data/pendulum/r
 
 import argparse
 import csv
-import glob
 import math
 import os
 import sys
-import tarfile
 import tempfile
 import time
 
@@ -31,7 +31,6 @@ import numpy as np
 
 import cac
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PENDULUM_DT = 0.05  # [s] Pendulum-v1's step (its dt)
 MAX_TORQUE = 2.0  # [N m] Pendulum-v1's torque bound: the agent's a in [-1, 1] is scaled to it
 MAX_SPEED = 8.0  # [rad/s] Pendulum-v1 clips θ̇ to this: the grid's θ̇ axis spans it
@@ -41,6 +40,7 @@ MAX_SPEED = 8.0  # [rad/s] Pendulum-v1 clips θ̇ to this: the grid's θ̇ axis 
 HANGING_COST = math.pi**2
 GOAL_RETURN = -300.0  # issue 24: a mean return >= -300 over 20 consecutive episodes
 GOAL_WINDOW = 20
+LAST_MEAN = 100  # the docs' "last 100 episodes" mean (with exploration on)
 GREEDY_EPISODES = 10  # the mean policy's evaluation after learning, on a copy of the learner
 PROBE_THETA = 24  # the probe grid over (θ, θ̇) of probe.csv
 PROBE_THETA_DOT = 17
@@ -53,31 +53,22 @@ LEARNERS = {
     "pg": ("pg", {}),
     "nocritic": ("cac-nocritic", {}),
 }
+# The study's picks (docs/pendulum.md, "Budget"): the default setting of each learner here, so
+# that `--learner cac --seeds 11-15` gives the docs' headline row; `--setting preset` runs the
+# presets' swing-up sections as they are (the study's "untuned preset" rows).
+PICKS = {
+    "cac": {"actor.learning_rate": 30.0, "actor.noise_std": 0.15},
+    "pg": {"actor.learning_rate": 10.0, "actor.noise_std": 0.3},
+    "nocritic": {"actor.learning_rate": 3.0, "actor.noise_std": 0.3},
+}
 
 
 def import_gymnasium():
-    """gymnasium, importable or extracted from ../shared/third_party into build/third_party."""
+    """gymnasium, or None when it is not importable."""
     try:
         import gymnasium
-
-        return gymnasium
     except ImportError:
-        pass
-    pattern = os.path.join(REPO, "..", "shared", "third_party", "gymnasium-*.tar.gz")
-    tarballs = sorted(glob.glob(pattern))
-    if not tarballs:
         return None
-    stem = os.path.basename(tarballs[0])[: -len(".tar.gz")]
-    dest = os.path.join(REPO, "build", "third_party", stem)
-    if not os.path.isfile(os.path.join(dest, "gymnasium", "__init__.py")):
-        os.makedirs(dest, exist_ok=True)
-        with tarfile.open(tarballs[0]) as tar:
-            # The data filter (refusing paths outside dest) where this Python has it (3.12+).
-            extra = {"filter": "data"} if hasattr(tarfile, "data_filter") else {}
-            tar.extractall(dest, **extra)
-    sys.path.insert(0, dest)
-    import gymnasium
-
     return gymnasium
 
 
@@ -194,15 +185,19 @@ def main(argv=None):
     p.add_argument("--learner", default="cac", choices=sorted(LEARNERS))
     p.add_argument("--seeds", default="11-15", help="e.g. 11-15 or 1,2")
     p.add_argument("--episodes", type=int, default=500)
+    p.add_argument("--setting", default="tuned", choices=["tuned", "preset"],
+                   help="tuned: the study's pick for the learner (default); preset: the "
+                   "preset's swing-up section as it is")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="an agent key (cac.Agent's keywords)")
+                   help="an agent key (cac.Agent's keywords), over the setting's")
     p.add_argument("--grid", default="12,7", help="centres on θ (circle) and θ̇ (±8 rad/s)")
     p.add_argument("--label", default="", help="the setting's name in the CSVs")
     p.add_argument("--out", help="folder for returns.csv, summary.csv and probe.csv (appended)")
     a = p.parse_args(argv)
     try:
         seeds = parse_seeds(a.seeds)
-        sets = dict(parse_set(s) for s in a.set)
+        sets = {**(PICKS[a.learner] if a.setting == "tuned" else {}),
+                **dict(parse_set(s) for s in a.set)}
         parts = a.grid.split(",")
         if len(parts) != 2 or not all(n.strip().isdigit() for n in parts):
             raise ValueError(f"--grid: expected two counts N_THETA,N_THETA_DOT, got '{a.grid}'")
@@ -216,28 +211,29 @@ def main(argv=None):
         return 2
     gym = import_gymnasium()
     if gym is None:
-        print("pendulum_v1.py: needs gymnasium (pip install gymnasium, or ../shared/third_party)",
-              file=sys.stderr)
+        print("pendulum_v1.py: needs gymnasium: `pip install gymnasium` where the Python package "
+              "index is reachable (docs/gymnasium.md)", file=sys.stderr)
         return 2
-    label = a.label or a.learner
+    label = a.label or (a.learner if a.setting == "tuned" else f"{a.learner} untuned")
     if a.out:
         os.makedirs(a.out, exist_ok=True)
-    print(f"{'setting':<24} {'seed':>4} {'best20':>8} {'first>=-300':>11} {'last20':>8} "
+    print(f"{'setting':<24} {'seed':>4} {'best20':>8} {'first>=-300':>11} {'last100':>8} "
           f"{'greedy':>8} {'cpu_s':>6}")
     for seed in seeds:
         returns, greedy, rows, cpu = train(gym, a.learner, seed, a.episodes, code, sets)
         best, first, last = window_stats(returns)
-        print(f"{label:<24} {seed:>4} {best:8.1f} {str(first or '-'):>11} {last:8.1f} "
+        last100 = float(np.mean(returns[-LAST_MEAN:]))
+        print(f"{label:<24} {seed:>4} {best:8.1f} {str(first or '-'):>11} {last100:8.1f} "
               f"{greedy:8.1f} {cpu:6.1f}", flush=True)
         if a.out:
             write_rows(a.out, "returns.csv", ["setting", "learner", "seed", "episode", "return"],
                        [(label, a.learner, seed, k + 1, f"{r:.6g}") for k, r in enumerate(returns)])
             write_rows(a.out, "summary.csv",
                        ["setting", "learner", "seed", "episodes", "grid", "sets", "best20",
-                        "first_goal_episode", "last20", "greedy_mean", "cpu_s"],
+                        "first_goal_episode", "last20", "greedy_mean", "cpu_s", "last100"],
                        [(label, a.learner, seed, a.episodes, "x".join(map(str, grid)),
                          " ".join(f"{k}={v}" for k, v in sets.items()), f"{best:.1f}", first or "",
-                         f"{last:.1f}", f"{greedy:.1f}", f"{cpu:.1f}")])
+                         f"{last:.1f}", f"{greedy:.1f}", f"{cpu:.1f}", f"{last100:.1f}")])
             write_rows(a.out, "probe.csv",
                        ["setting", "learner", "seed", "theta", "theta_dot", "value", "action"],
                        [(label, a.learner, seed, f"{t:.6g}", f"{td:.6g}", f"{v:.6g}", f"{u:.6g}")

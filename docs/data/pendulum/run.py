@@ -297,7 +297,8 @@ def main():
         return redraw(a.out)
     gym = pv.import_gymnasium()
     if gym is None:
-        print("run.py: needs gymnasium (../shared/third_party)", file=sys.stderr)
+        print("run.py: needs gymnasium: `pip install gymnasium` (docs/gymnasium.md)",
+              file=sys.stderr)
         return 2
     os.makedirs(a.out, exist_ok=True)
     code = pv.make_code(GRID)
