@@ -216,7 +216,6 @@ def main():
     if os.path.isfile(os.path.join(HERE, "picks.json")):
         with open(os.path.join(HERE, "picks.json")) as f:
             picks = json.load(f)
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
     out = ["# The classic-control table (docs/gymnasium.md): final seeds "
            f"{plan['final_seeds'][0]}–{plan['final_seeds'][-1]}, never tuned on\n",
            "Score: the final learner's mean return over 100 deterministic episodes (exploration "
@@ -226,7 +225,9 @@ def main():
            "than the score; median over seeds (a seed that never reached it counts as beyond "
            "the budget) with a percentile bootstrap 95% interval, and the range of those that "
            "did.\n"]
-    for env, spec in plan["envs"].items():
+    for k, (env, spec) in enumerate(plan["envs"].items()):
+        # a stream per environment: one environment's rows never move another's intervals
+        rng = np.random.default_rng([BOOTSTRAP_SEED, k])
         out.append(f"\n## {env}: goal {spec['goal']:g} within {spec['steps']:,} steps\n")
         out.append("| learner | seeds reaching the goal [Wilson 95%] | score, mean over seeds "
                    "[bootstrap 95%] | median (min – max) | steps to the goal, median [bootstrap 95%] "
