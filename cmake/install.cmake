@@ -41,6 +41,24 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/cacConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/cacConfig.cmake ${PROJECT_BINARY_DIR}/cacConfigVersion.cmake
         DESTINATION ${CAC_CMAKE_INSTALL_DIR})
 
+# pkg-config (cmake/cac.pc.in): the same static libraries in link order (a library before the
+# ones it uses), with Requires: for the dependencies that ship a .pc of their own. The prefix is
+# found from the .pc file's own folder, so the install can move.
+set(CAC_PKGCONFIG_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH CAC_PC_PREFIX_FROM_PCDIR /${CAC_PKGCONFIG_INSTALL_DIR} /)
+string(REGEX REPLACE "/$" "" CAC_PC_PREFIX_FROM_PCDIR "${CAC_PC_PREFIX_FROM_PCDIR}")
+set(CAC_PC_REQUIRES "eigen3 nlohmann_json bullet-float64")
+set(cac_pc_libs cac_sweep cac_presets cac_cues cac_cartpole)
+if(CAC_WITH_RENDER)
+  list(APPEND cac_pc_libs cac_render)
+  string(APPEND CAC_PC_REQUIRES " osmesa libpng")
+endif()
+list(APPEND cac_pc_libs cac_sim cac_core cac_base)
+list(TRANSFORM cac_pc_libs PREPEND "-l")
+string(JOIN " " CAC_PC_LIBS ${cac_pc_libs})
+configure_file(${CMAKE_CURRENT_LIST_DIR}/cac.pc.in ${PROJECT_BINARY_DIR}/cac.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/cac.pc DESTINATION ${CAC_PKGCONFIG_INSTALL_DIR})
+
 # Run-time data, found by base/data_dir.h relative to the binary or the Python module. The
 # gnuplot scripts are compiled into the binary (apps/plot_scripts.cpp): no file needed.
 if(EXISTS ${PROJECT_SOURCE_DIR}/presets)
@@ -50,8 +68,17 @@ install(FILES README.md CHANGELOG.md LICENSE CITATION.cff DESTINATION ${CMAKE_IN
 
 # ---- The Debian package: cpack -G DEB in the build folder -> cac_<version>_<arch>.deb ----
 set(CPACK_PACKAGE_NAME cac)
-set(CPACK_PACKAGE_VENDOR "cac")
-set(CPACK_PACKAGE_CONTACT "cac maintainers <cac@localhost>")
+# The maintainer is the first author of CITATION.cff (the name and address of the commits), read
+# from it so the two cannot differ; there is no project web page, so no Homepage field.
+file(STRINGS ${PROJECT_SOURCE_DIR}/CITATION.cff cac_cff_author REGEX "^  - name: " LIMIT_COUNT 1)
+file(STRINGS ${PROJECT_SOURCE_DIR}/CITATION.cff cac_cff_email REGEX "^    email: " LIMIT_COUNT 1)
+string(REGEX REPLACE "^  - name: \"(.*)\"$" "\\1" cac_cff_author "${cac_cff_author}")
+string(REGEX REPLACE "^    email: \"(.*)\"$" "\\1" cac_cff_email "${cac_cff_email}")
+if(NOT cac_cff_author OR NOT cac_cff_email)
+  message(FATAL_ERROR "CITATION.cff: no first author with name and email for the package maintainer")
+endif()
+set(CPACK_PACKAGE_VENDOR "${cac_cff_author}")
+set(CPACK_PACKAGE_CONTACT "${cac_cff_author} <${cac_cff_email}>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "Connectionist actor-critic on a Bullet cart-pole (Johard & Ruffaldi, ICRA 2014)")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -62,7 +89,6 @@ set(CPACK_SET_DESTDIR ON)
 set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/cac")
 # The shared libraries of the binary and the module (Bullet, OSMesa, libpng, Open MPI) are
 # found by dpkg-shlibdeps; the Python module needs numpy at import.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -21,6 +21,21 @@ for dep in libbullet python3-numpy libc6; do
   grep -q "$dep" "$work/control" || { cat "$work/control"; echo "Depends lacks $dep"; exit 1; }
 done
 
+# The maintainer is CITATION.cff's first author, the name and address of the commits; no
+# invented Homepage.
+src=$(cd "$(dirname "$0")/../.." && pwd)
+name=$(sed -n 's/^  - name: "\(.*\)"$/\1/p' "$src/CITATION.cff" | head -1)
+email=$(sed -n 's/^    email: "\(.*\)"$/\1/p' "$src/CITATION.cff" | head -1)
+got=$(dpkg-deb -f "$deb" Maintainer)
+[ "$got" = "$name <$email>" ] || { echo "Maintainer '$got' is not CITATION.cff's '$name <$email>'"; exit 1; }
+[ -z "$(dpkg-deb -f "$deb" Homepage)" ] || { echo "the package has a Homepage field"; exit 1; }
+# `apt-get install ./cac_VERSION_ARCH.deb`, as the README gives it, resolves on this machine
+# (simulated: -s changes nothing).
+if command -v apt-get > /dev/null; then
+  apt-get install -s "$deb" > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; echo "apt-get install of the .deb fails"; exit 1; }
+  grep -q "^Inst cac " "$work/apt.log" || { cat "$work/apt.log"; echo "apt-get would not install cac"; exit 1; }
+fi
+
 root=$work/root
 dpkg -x "$deb" "$root"
 for f in usr/bin/cac usr/include/cac/core/agent.h usr/lib/cmake/cac/cacConfig.cmake \

@@ -13,7 +13,7 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$wor
 cd "$work"
 
 for f in bin/cac include/cac/core/agent.h include/cac/sim/cartpole_engine.h \
-         lib/cmake/cac/cacConfig.cmake lib/cmake/cac/cacConfigVersion.cmake \
+         lib/cmake/cac/cacConfig.cmake lib/cmake/cac/cacConfigVersion.cmake lib/pkgconfig/cac.pc \
          share/doc/cac/LICENSE share/doc/cac/CHANGELOG.md; do
   [ -e "$prefix/$f" ] || { echo "install lacks $f"; exit 1; }
 done
@@ -49,4 +49,15 @@ cmake --build "$work/consumer" > "$work/build.log" 2>&1 || { cat "$work/build.lo
 out=$("$work/consumer/consumer")
 echo "$out" | tail -2
 echo "$out" | grep -qx "cac package $version" || { echo "consumer saw another version"; exit 1; }
-echo "install.consumer: ok"
+
+# The same consumer without CMake: pkg-config's flags alone (cac.pc) compile and link it.
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+flags=$(pkg-config --cflags --libs cac) || { echo "pkg-config does not find cac.pc"; exit 1; }
+[ "$(pkg-config --modversion cac)" = "$version" ] || { echo "cac.pc has another version"; exit 1; }
+cxx=(c++)
+command -v ccache > /dev/null && cxx=(ccache c++)
+# shellcheck disable=SC2086 # the flags are words
+"${cxx[@]}" -std=c++20 -O1 -DCAC_PACKAGE_VERSION="\"$version\"" "$src/tests/install/consumer/main.cpp" \
+  $flags -o "$work/consumer_pc" > "$work/pc_build.log" 2>&1 || { cat "$work/pc_build.log"; echo "$flags"; exit 1; }
+"$work/consumer_pc" | grep -qx "cac package $version" || { echo "the pkg-config consumer failed"; exit 1; }
+echo "install.consumer: ok (CMake package and pkg-config)"
