@@ -1,21 +1,19 @@
-// The gnuplot scripts: the training learning curve and value map; Figure 2, one datablock per
-// algorithm (dodged dt, median, p10, p90) drawn as error-bar lines above a strip of success
-// counts, or for one dt a dot-and-interval chart; and the Figure 3 panels of TD signal.
+// The gnuplot scripts of train and sweep: the training learning curve and value map; Figure 2,
+// one datablock per algorithm (dodged dt, median, p10, p90) drawn as error-bar lines above a
+// strip of success counts, or for one dt a dot-and-interval chart. (Figure 3: plot_cues.cpp.)
 #include "apps/plot_scripts.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include "apps/gnuplot.h"
-#include "base/enum_names.h"
 #include "base/number.h"
-#include "tasks/sweep/sweep_files.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_stats.h"
 
 namespace cac::app {
@@ -65,11 +63,14 @@ std::string tics_of(const tasks::SweepPlan& plan, bool labelled) {
   return tics;
 }
 
-// Left margin (screen fraction) wide enough for the longest algorithm name as a y tic label.
+// Left margin (screen fraction) wide enough for the longest algorithm name as a y tic label (as
+// gnuplot_text shows it, without its quotes), and never more than half the figure.
 double left_margin(const tasks::SweepPlan& plan) {
+  constexpr double kMaxLeftMargin = 0.5;
   std::size_t longest = 0;
-  for (const auto& a : plan.algos) longest = std::max(longest, a.size());
-  return std::max(kLeftMargin, kCharPx * static_cast<double>(longest + 2) / kWidthPx);
+  for (const auto& a : plan.algos) longest = std::max(longest, gnuplot_text(a).size() - 2);
+  return std::clamp(kCharPx * static_cast<double>(longest + 2) / kWidthPx, kLeftMargin,
+                    kMaxLeftMargin);
 }
 
 // Horizontal offset factor of algorithm `a` of `n` at the plan's dts (1 for a lone algorithm).
@@ -102,7 +103,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
   std::string s;
   s += "set terminal pngcairo size " + std::to_string(kWidthPx) + "," + std::to_string(height) +
        " noenhanced font 'Sans,11'\n";
-  s += "set output @OUTPUT@\n";
+  s += "set output\n";
   std::string plots;
   for (std::size_t a = 0; a < n_algos; ++a) {
     std::string rows;
@@ -121,7 +122,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
     s += "EOD\n";
     if (!plots.empty()) plots += ", \\\n     ";
     plots += block + " using 1:2:3:4 with yerrorlines lw 2 pt " + point_type(a) +
-             " ps 1.1 lc rgb '" + color(a) + "' title '" + plan.algos[a] + "'";
+             " ps 1.1 lc rgb '" + color(a) + "' title " + gnuplot_text(plan.algos[a]);
   }
   // Double quotes: gnuplot expands \n only there.
   s += "set multiplot title \"Epochs to success against time step: median over successful "
@@ -152,7 +153,7 @@ std::string fig2_lines(const tasks::SweepPlan& plan, const tasks::SweepResults& 
        num(static_cast<double>(n_algos) - 0.5) + ":-0.5]\n";
   std::string ytics;
   for (std::size_t a = 0; a < n_algos; ++a) {
-    ytics += (a == 0 ? "" : ", ") + std::string("'") + plan.algos[a] + "' " + std::to_string(a);
+    ytics += (a == 0 ? "" : ", ") + gnuplot_text(plan.algos[a]) + " " + std::to_string(a);
   }
   s += "set ytics (" + ytics + ") scale 0\n";
   for (std::size_t a = 0; a < n_algos; ++a) {
@@ -176,7 +177,7 @@ std::string fig2_dots(const tasks::SweepPlan& plan, const tasks::SweepResults& r
   std::string s;
   s += "set terminal pngcairo size " + std::to_string(kWidthPx) + "," +
        std::to_string(kMainHeightPx) + " noenhanced font 'Sans,11'\n";
-  s += "set output @OUTPUT@\n";
+  s += "set output\n";
   s += "set title \"Epochs to success at dt " + num(plan.dts.front()) +
        " s: median over all trials (a failure counts as beyond the cap), bar its bootstrap "
        "95% interval\\n" +
@@ -188,7 +189,7 @@ std::string fig2_dots(const tasks::SweepPlan& plan, const tasks::SweepResults& r
   s += "set yrange [*:" + num(cap * kCapHeadroom) + "]\n";
   std::string tics;
   for (std::size_t a = 0; a < n_algos; ++a) {
-    tics += (a == 0 ? "" : ", ") + std::string("'") + plan.algos[a] + "' " + std::to_string(a);
+    tics += (a == 0 ? "" : ", ") + gnuplot_text(plan.algos[a]) + " " + std::to_string(a);
   }
   s += "set xtics (" + tics + ")" + (n_algos > 4 ? " rotate by -25" : "") + "\n";
   s += "set arrow from graph 0, first " + num(cap) + " to graph 1, first " + num(cap) +
@@ -225,96 +226,13 @@ std::string fig2_dots(const tasks::SweepPlan& plan, const tasks::SweepResults& r
   return s;
 }
 
-// ---- Figure 3 ----
-
-// Nine significant digits: the cue CSVs' precision, plenty for a plot.
-constexpr int kCueDigits = 9;
-
-std::string fmt(double v) { return format_significant(v, kCueDigits); }
-
-struct CriticStyle {
-  const char* color;
-  const char* label;
-};
-// TD(lambda) reads the delay line under `paper` and `csc`, microstimuli under `microstimulus`.
-CriticStyle style(tasks::CueCritic c, tasks::InputCode code) {
-  if (c == tasks::CueCritic::Cascade) return {"#1f5fb4", "cascade critic"};
-  return code == tasks::InputCode::Microstimulus
-             ? CriticStyle{"#d2561e", "TD({/Symbol l}), microstimuli"}
-             : CriticStyle{"#d2561e", "TD({/Symbol l}), delay line"};
-}
-
-const char* probe_title(tasks::TrialType t) {
-  switch (t) {
-    case tasks::TrialType::Both:
-      return "cue 2 given";
-    case tasks::TrialType::Cue2Omitted:
-      return "cue 2 omitted";
-    case tasks::TrialType::RewardOmitted:
-      return "reward omitted";
-  }
-  return "";
-}
-
-std::string block_name(tasks::CueCritic c, tasks::CuePhase ph, tasks::TrialType pt) {
-  return std::string(enum_name(c)) + "_" + std::string(enum_name(ph)) + "_" +
-         std::string(enum_name(pt));
-}
-
-// gnuplot datablock: step, mean, mean - sem, mean + sem.
-std::string datablock(const std::string& name, const tasks::ProbeStats& s) {
-  std::ostringstream o;
-  o << '$' << name << " << EOD\n";
-  for (std::size_t t = 0; t < s.td_mean.size(); ++t) {
-    o << t << ' ' << fmt(s.td_mean[t]) << ' ' << fmt(s.td_mean[t] - s.td_sem[t]) << ' '
-      << fmt(s.td_mean[t] + s.td_sem[t]) << '\n';
-  }
-  o << "EOD\n";
-  return o.str();
-}
-
-// One panel (phase, probe): the event marks, the title and the curves of every critic.
-void cues_panel(std::ostringstream& o, const std::vector<tasks::CueResult>& results,
-                const tasks::TwoCueParams& task, const tasks::CueRun& run, tasks::CuePhase ph,
-                tasks::TrialType pt) {
-  const tasks::TrialSpec spec = tasks::trial_spec(pt);
-  o << "unset arrow\nunset label\n";
-  // Omitted events stay marked, in light grey, at their scheduled time. Labels alternate
-  // heights so that cue 2 and the reward (5 steps apart) do not collide.
-  auto mark = [&](int step, const char* name, const char* omitted_name, bool present,
-                  double label_y) {
-    const char* col = present ? "#444444" : "#aaaaaa";
-    o << "set arrow from " << step << ", graph 0 to " << step << ", graph 1 nohead dt 2 lc rgb '"
-      << col << "' lw 1.2 back\n"
-      << "set label '" << (present ? name : omitted_name) << "' at " << step + 0.3 << ", graph "
-      << label_y << " left font 'Sans,10' tc rgb '" << col << "'\n";
-  };
-  constexpr double kLabelHigh = 0.955;
-  constexpr double kLabelLow = 0.895;
-  mark(task.cue1_step, "cue 1", "no cue 1", true, kLabelHigh);
-  mark(task.cue2_step, "cue 2", "no cue 2", spec.cue2, kLabelLow);
-  mark(task.reward_step, "reward", "no reward", spec.reward, kLabelHigh);
-  o << "set title '" << (ph == tasks::CuePhase::Early ? "early" : "late") << " (after "
-    << (ph == tasks::CuePhase::Early ? run.early : run.late) << " trials), " << probe_title(pt)
-    << "'\n";
-  o << "plot 0 notitle lc rgb '#888888' lw 1";
-  for (const tasks::CueResult& r : results) {
-    const std::string name = block_name(r.critic, ph, pt);
-    const CriticStyle st = style(r.critic, task.input_code);
-    o << ", $" << name << " using 1:3:4 with filledcurves lc rgb '" << st.color << "' notitle"
-      << ", $" << name << " using 1:2 with linespoints pt 7 ps 0.6 lw 2 lc rgb '" << st.color
-      << "' title '" << st.label << "'";
-  }
-  o << "\n";
-}
-
 // Columns of epochs.csv: epoch, steps, balanced_s, outcome, return (0-based index 4).
 constexpr std::size_t kReturnColumn = 4;
 
 // Whether epochs.csv's return tells more than the outcome: on the balancing task it is only
 // 0 or -1 (the failure signal), a second axis of dots that repeats the balance time.
-bool return_is_informative(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
+bool return_is_informative(const std::string& csv) {
+  std::istringstream in(csv);
   std::string line;
   std::set<std::string> values;
   std::getline(in, line);  // header
@@ -328,42 +246,41 @@ bool return_is_informative(const std::filesystem::path& csv) {
 
 }  // namespace
 
-std::string learning_curve_script(const std::filesystem::path& csv, const std::string& title,
+std::string learning_curve_script(const std::string& csv, const std::string& title,
                                   double success_s, int epochs) {
   const bool with_return = return_is_informative(csv);
   std::ostringstream os;
-  os << "set terminal pngcairo size 900,500 font 'sans,10'\n"
-     << "set output @OUTPUT@\n"
-     << "set datafile separator ','\n"
+  os << "set terminal pngcairo size 900,500 noenhanced font 'sans,10'\n"
+     << "set output\n"
+     << gnuplot_datablock("epochs", csv) << "set datafile separator ','\n"
      << "set key top left autotitle columnhead\n"
      << "set xlabel 'epoch'\nset ylabel 'balanced [s]'\n";
   if (with_return) os << "set y2label 'return (summed reward)'\nset y2tics\nset ytics nomirror\n";
   os << "set yrange [0:" << success_s * 1.1 << "]\n"
-     << "set title '" << title << "'\n";
+     << "set title " << gnuplot_text(title) << "\n";
   if (epochs > 1) os << "set xrange [1:" << epochs << "]\n";
   if (epochs > 200) os << "set logscale x\n";
-  os << "plot " << gnuplot_quote(csv)
-     << " using 1:3 with linespoints pt 7 ps 0.4 title 'balance time', " << success_s
+  os << "plot $epochs using 1:3 with linespoints pt 7 ps 0.4 title 'balance time', " << success_s
      << " with lines dt 2 title 'success'";
-  if (with_return) os << ", '' using 1:5 axes x1y2 with points pt 6 ps 0.4 title 'return'";
+  if (with_return) os << ", $epochs using 1:5 axes x1y2 with points pt 6 ps 0.4 title 'return'";
   os << "\n";
   return os.str();
 }
 
-std::string value_map_script(const std::filesystem::path& csv, const std::string& title) {
+std::string value_map_script(const std::string& csv, const std::string& title) {
   std::ostringstream os;
-  os << "set terminal pngcairo size 1200,500 font 'sans,10'\n"
-     << "set output @OUTPUT@\n"
-     << "set datafile separator ','\n"
-     << "set multiplot layout 1,2 title '" << title << "'\n"
+  os << "set terminal pngcairo size 1200,500 noenhanced font 'sans,10'\n"
+     << "set output\n"
+     << gnuplot_datablock("map", csv) << "set datafile separator ','\n"
+     << "set multiplot layout 1,2 title " << gnuplot_text(title) << "\n"
      << "set xlabel 'theta [deg] (0 = upright)'\nset ylabel 'theta dot [rad/s]'\n"
      << "set xrange [-180:180]\nset autoscale yfix\nset xtics 90\nset view map\n"
      << "set palette rgb 33,13,10\n";
   // The grid is a regular lattice (theta fastest): drawn as an image, every cell filled, where
   // squares at the points left white rows between them.
   const auto plot = [&](int column, const char* what) {
-    os << "set title '" << what << "'\nplot " << gnuplot_quote(csv)
-       << " using ($1*180/pi):2:" << column << " every ::1 with image notitle\n";
+    os << "set title '" << what << "'\nplot $map using ($1*180/pi):2:" << column
+       << " every ::1 with image notitle\n";
   };
   plot(3, "critic value V");
   plot(4, "actor: greedy action");
@@ -378,46 +295,6 @@ std::string fig2_script(const tasks::SweepPlan& plan, const tasks::SweepResults&
 std::string plot_fig2(const tasks::SweepPlan& plan, const tasks::SweepResults& results,
                       const std::filesystem::path& png) {
   return run_gnuplot(fig2_script(plan, results), png);
-}
-
-std::string cues_script(const std::vector<tasks::CueResult>& results,
-                        const tasks::TwoCueParams& task, const tasks::CueRun& run,
-                        const CuePlot& plot) {
-  std::ostringstream o;
-  double lo = 0.0;
-  double hi = 0.0;
-  for (const tasks::CueResult& r : results) {
-    for (tasks::CuePhase ph : tasks::kCuePhases) {
-      for (tasks::TrialType pt : plot.probes) {
-        const auto& s = r.at(ph, pt);
-        for (std::size_t t = 0; t < s.td_mean.size(); ++t) {
-          lo = std::min(lo, s.td_mean[t] - s.td_sem[t]);
-          hi = std::max(hi, s.td_mean[t] + s.td_sem[t]);
-        }
-        o << datablock(block_name(r.critic, ph, pt), s);
-      }
-    }
-  }
-  const double pad = 0.08 * (hi - lo + 1e-12);
-  o << "set terminal pngcairo size " << plot.width << "," << plot.height
-    << " font 'Sans,12' enhanced\n"
-    << "set output @OUTPUT@\n"
-    << "set multiplot layout 2," << plot.probes.size() << " title \"" << plot.title
-    << "\\n{/*0.8 mean of " << (results.empty() ? 0 : results.front().nets)
-    << " critics per curve; band = ±1 SEM, mostly thinner than the line}\" font 'Sans,15'\n"
-    << "set xrange [-0.5:" << task.trial_steps - 0.5 << "]\n"
-    << "set yrange [" << fmt(lo - pad) << ":" << fmt(hi + pad) << "]\n"
-    << "set xtics 0,5\nset mxtics 5\nset grid ytics lc rgb '#dddddd'\n"
-    << "set xlabel 'step within trial (0-based)'\n"
-    << "set ylabel 'TD signal {/Symbol d}(t)'\n"
-    // The steps before cue 1 are flat at 0 in every panel: room for the key.
-    << "set key at graph 0.02, graph 0.86 left top box opaque font 'Sans,10' samplen 2\n"
-    << "set style fill transparent solid 0.22 noborder\n";
-  for (tasks::CuePhase ph : tasks::kCuePhases) {
-    for (tasks::TrialType pt : plot.probes) cues_panel(o, results, task, run, ph, pt);
-  }
-  o << "unset multiplot\n";
-  return o.str();
 }
 
 }  // namespace cac::app
