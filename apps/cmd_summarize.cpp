@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,9 @@
 #include "base/output.h"
 #include "tasks/sweep/sweep_files.h"
 #include "tasks/sweep/sweep_journal.h"
+#include "tasks/sweep/sweep_plan.h"
 #include "tasks/sweep/sweep_report.h"
+#include "tasks/sweep/sweep_request.h"
 #include "tasks/sweep/sweep_summarize.h"
 
 namespace cac::app {
@@ -32,8 +35,16 @@ struct SummarizeArgs {
   bool overwrite = false;          // --csv may replace an existing file
 };
 
-tasks::TrialsInput read_input(const std::string& arg) {
-  tasks::TrialsInput in;
+// An input and, for a sweep folder's trials.csv, the cap its sweep ran with.
+struct SummarizeInput {
+  tasks::TrialsInput trials;
+  std::optional<int> sweep_cap;  // max_epochs of the sweep.json beside it
+  std::string plan_file;         // that sweep.json, for messages
+};
+
+SummarizeInput read_input(const std::string& arg) {
+  SummarizeInput out;
+  tasks::TrialsInput& in = out.trials;
   const auto eq = arg.find('=');
   in.file = eq == std::string::npos ? arg : arg.substr(eq + 1);
   if (eq != std::string::npos) {
@@ -60,7 +71,51 @@ tasks::TrialsInput read_input(const std::string& arg) {
     }
   }
   if (in.rows.empty()) throw UsageError(in.file + ": no trials");
-  return in;
+  // A sweep folder's trials.csv: its sweep.json says the cap its failures ran to.
+  if (path.filename() == tasks::kTrialsCsv) {
+    if (const auto stored = tasks::read_stored_plan(path.parent_path())) {
+      out.plan_file = (path.parent_path() / tasks::kSweepJson).string();
+      out.sweep_cap = tasks::plan_from_json(*stored, out.plan_file).max_epochs;
+    }
+  }
+  return out;
+}
+
+// The cap: --max-epochs, else the sweeps' own (the smallest, when they differ: sweeps of
+// different budgets compare at one); without a sweep.json beside every input it must be given.
+int chosen_cap(const SummarizeArgs& args, const std::vector<SummarizeInput>& inputs) {
+  if (!args.max_epochs.empty()) return parse_int_option("--max-epochs", args.max_epochs);
+  std::optional<int> cap;
+  for (const auto& in : inputs) {
+    if (!in.sweep_cap) {
+      throw UsageError("--max-epochs is required: " + excerpt_path(in.trials.file) +
+                       " has no sweep.json beside it to say the cap its trials ran to");
+    }
+    cap = cap ? std::min(*cap, *in.sweep_cap) : *in.sweep_cap;
+  }
+  return *cap;
+}
+
+// One line when the cap is below a sweep's own (a re-censoring), with the successes it removed.
+std::string recensor_note(const std::vector<SummarizeInput>& inputs, int cap) {
+  std::string below;  // the inputs whose sweep ran further
+  long long removed = 0;
+  long long successes = 0;
+  for (const auto& in : inputs) {
+    if (in.sweep_cap && *in.sweep_cap > cap) {
+      below += (below.empty() ? "" : ", ") + in.plan_file + " " + std::to_string(*in.sweep_cap);
+    }
+    for (const auto& row : in.trials.rows) {
+      if (!row.record.success()) continue;
+      ++successes;
+      if (*row.record.epochs_to_success > cap) ++removed;
+    }
+  }
+  if (below.empty() && removed == 0) return "";
+  return "Re-censored at " + std::to_string(cap) + " epochs" +
+         (below.empty() ? "" : " (below the sweep's own cap: " + below + ")") + ": " +
+         std::to_string(removed) + " of " + std::to_string(successes) +
+         " successes came later and count as failures.\n";
 }
 
 // A file named twice would pool every trial with itself.
@@ -79,12 +134,15 @@ void refuse_repeats(const std::vector<tasks::TrialsInput>& inputs) {
 
 void run_summarize(const SummarizeArgs& args) {
   const std::uint64_t seed = parse_seed("--seed", args.seed);
-  const int cap = parse_int_option("--max-epochs", args.max_epochs);
+  if (!args.max_epochs.empty()) parse_int_option("--max-epochs", args.max_epochs);  // flag first
+  std::vector<SummarizeInput> read;
   std::vector<tasks::TrialsInput> inputs;
   for (const auto& f : args.files) {
-    inputs.push_back(read_input(f));
+    read.push_back(read_input(f));
+    inputs.push_back(read.back().trials);
     refuse_repeats(inputs);
   }
+  const int cap = chosen_cap(args, read);
   const auto cells = tasks::summarize_trials(inputs, cap, seed);
   const std::string baseline = chosen_baseline(cells, args.baseline);
   // Every input is read: --csv must name none of them (nor, without --overwrite, any file).
@@ -92,7 +150,8 @@ void run_summarize(const SummarizeArgs& args) {
   // File names and labels come from the inputs: printed with their control bytes escaped.
   std::string text = "Trials:";
   for (const auto& in : inputs) text += " " + in.file;
-  text += "\n\n" + tasks::format_intervals_markdown(cells, cap);
+  text += "\n\n" + recensor_note(read, cap);
+  text += tasks::format_intervals_markdown(cells, cap);
   const std::string table = tasks::format_comparison_markdown(cells, baseline, cap);
   if (!table.empty()) text += "\n" + table;
   std::cout << terminal_text(text);
@@ -104,8 +163,7 @@ void run_summarize(const SummarizeArgs& args) {
 
 void setup_summarize(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "summarize",
-      "Interval and comparison tables of cac sweep over stored trials.csv files (no sweep.json)");
+      "summarize", "Interval and comparison tables of cac sweep over stored trials.csv files");
   cmd->footer(
       "Reads each trials.csv (a sweep's, or one kept without its folder) and prints the tables "
       "of summary.md over all of them: per label and dt the successes with a Wilson interval, "
@@ -114,15 +172,18 @@ void setup_summarize(CLI::App& app) {
       "p). Rows of one label and dt from several files are pooled. LABEL= names a file's rows "
       "(LABEL:algo if it holds several algorithms); without it a row's algo is its label. A "
       "success after more than --max-epochs epochs counts as a failure, so sweeps of different "
-      "budgets compare at one. With the sweep's --seed and --max-epochs a folder's trials.csv "
-      "gives its summary.md's numbers; the trials of a stopped sweep's journal beside its "
+      "budgets compare at one (a line then says how many successes that removed). A sweep "
+      "folder's trials.csv gives the cap: without --max-epochs it is its sweep.json's (the "
+      "smallest of several); a file without one needs --max-epochs. With the sweep's --seed a "
+      "folder's trials.csv gives its summary.md's numbers; the trials of a stopped sweep's journal "
+      "beside its "
       "trials.csv are included. A file given twice is refused. See docs/sweep.md.");
   auto args = std::make_shared<SummarizeArgs>();
   cmd->add_option("files", args->files, "[LABEL=]TRIALS.csv, one or more")->required();
   cmd->add_option("--max-epochs", args->max_epochs,
-                  "The cap the trials were judged by (epochs, >= 1): a failure counts as beyond "
-                  "it; at most the sweep's own --max-epochs")
-      ->required();
+                  "The cap the trials are judged by (epochs, >= 1): a failure counts as beyond "
+                  "it; at most the sweep's own. Default: the sweep.json beside each trials.csv "
+                  "(required for a file without one)");
   cmd->add_option("--seed", args->seed,
                   "Root seed of the bootstrap intervals (the sweep's --seed reproduces its "
                   "summary)")

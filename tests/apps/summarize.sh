@@ -49,7 +49,23 @@ bash "$expect" 2 "--baseline: 'sarsa' is not one of 'cac', 'pg'" -- \
   "$bin" summarize "$t" --max-epochs 60 --baseline sarsa
 bash "$expect" 2 "--seed" -- "$bin" summarize "$t" --max-epochs 60 --seed -3
 bash "$expect" 2 "--max-epochs must be >= 1" -- "$bin" summarize "$t" --max-epochs 0
-bash "$expect" 2 "--max-epochs" -- "$bin" summarize "$t"
+bash "$expect" 2 "--max-epochs is required: .*copy.csv has no sweep.json beside it" -- \
+  "$bin" summarize "$work/copy.csv"
+bash "$expect" 2 "--max-epochs is required: .*copy.csv has no sweep.json" -- \
+  "$bin" summarize "$t" "$work/copy.csv"
+
+# Without --max-epochs a folder's trials.csv is judged at its sweep.json's cap: the same tables.
+"$bin" summarize "$t" --seed 5 >"$work/nocap.md"
+cmp "$work/nocap.md" "$work/sum.md" || { echo "the sweep's own cap differs from --max-epochs 60"; exit 1; }
+grep -q "Re-censored" "$work/sum.md" && { echo "a re-censoring line at the sweep's own cap"; exit 1; }
+# Below it, one line says so and counts the successes it removed: those after epoch CAP.
+for cap in 1 8; do
+  later=$(awk -F, -v c=$cap 'NR > 1 && $5 == 1 && $6 > c' "$t" | wc -l)
+  all=$(awk -F, 'NR > 1 && $5 == 1' "$t" | wc -l)
+  "$bin" summarize "$t" --max-epochs $cap >"$work/recensor.md"
+  grep -qx "Re-censored at $cap epochs (below the sweep's own cap: .*sweep.json 60): $later of $all successes came later and count as failures." "$work/recensor.md" \
+    || { echo "no re-censoring line at $cap ($later of $all)"; cat "$work/recensor.md"; exit 1; }
+done
 printf 'algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\n' >"$work/empty.csv"
 bash "$expect" 2 "empty.csv: no trials" -- "$bin" summarize "$work/empty.csv" --max-epochs 60
 printf 'algo,dt,trial,seed,success,epochs_to_success,epochs,steps,wall_s,outcome\ncac,0.01,0,1,1,x,5,5,0,success\n' >"$work/bad.csv"
