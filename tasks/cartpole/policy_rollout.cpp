@@ -43,4 +43,34 @@ std::vector<RolloutSample> roll_out_policy(core::Agent& agent, CartPoleTaskParam
   return samples;
 }
 
+EpochRecord evaluate_episode(core::Agent& agent, const CartPoleTaskParams& task, double dt,
+                             std::uint64_t seed, int k) {
+  if (agent.observation_dim() != task.observation_dim()) {
+    throw UsageError("the policy observes " + std::to_string(agent.observation_dim()) +
+                     " values, the task gives " + std::to_string(task.observation_dim()));
+  }
+  CartPoleTask env(task, dt);
+  agent.set_exploration(false);
+  return run_epoch(agent, env, epoch_seed(seed, k), k);
+}
+
+PolicyEvaluation evaluate_policy(core::Agent& agent, const CartPoleTaskParams& task, double dt,
+                                 int episodes, std::uint64_t seed,
+                                 const std::function<void()>& after_episode) {
+  if (episodes < 1 || episodes > kMaxEvaluationEpisodes) {
+    throw UsageError("--episodes: must be in 1.." + std::to_string(kMaxEvaluationEpisodes) +
+                     ", got " + std::to_string(episodes));
+  }
+  PolicyEvaluation out;
+  out.returns.reserve(static_cast<std::size_t>(episodes));
+  out.lengths.reserve(static_cast<std::size_t>(episodes));
+  for (int k = 1; k <= episodes; ++k) {
+    const EpochRecord rec = evaluate_episode(agent, task, dt, seed, k);
+    out.returns.push_back(rec.episode_return);
+    out.lengths.push_back(rec.steps);
+    if (after_episode) after_episode();
+  }
+  return out;
+}
+
 }  // namespace cac::tasks

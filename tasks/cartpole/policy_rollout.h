@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/agent.h"
 #include "sim/cartpole_types.h"
 #include "tasks/cartpole/cartpole_task.h"
+#include "tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 
@@ -32,5 +34,30 @@ double action_max(const CartPoleTaskParams& task);
 // observe what the task gives, or if seconds / dt exceeds kMaxRolloutSteps.
 std::vector<RolloutSample> roll_out_policy(core::Agent& agent, CartPoleTaskParams task, double dt,
                                            double seconds, std::uint64_t seed);
+
+// Episodes of an evaluation at most (`cac evaluate --episodes`): its bootstrap draws
+// kBootstrapResamples means of this many returns.
+inline constexpr int kMaxEvaluationEpisodes = 100'000;
+
+// Episode k (1-based) of an evaluation of `agent` on `task` at control step `dt` [s]: one
+// epoch of the task's own protocol (it ends at the task's success time, a failure or the track's
+// end) from the start state epoch_seed(seed, k) draws, with exploration off. The actor then
+// emits its mean output and keeps its traces clear, so it does not learn: the result depends on
+// the saved weights and k alone, not on the episodes before (a critic may still update its own
+// weights, which no action reads). Throws UsageError if the agent does not observe what the task
+// gives.
+EpochRecord evaluate_episode(core::Agent& agent, const CartPoleTaskParams& task, double dt,
+                             std::uint64_t seed, int k);
+
+struct PolicyEvaluation {
+  std::vector<double> returns;     // summed reward of each episode, in order
+  std::vector<long long> lengths;  // its control steps
+};
+
+// Episodes 1..episodes of evaluate_episode; `after_episode` (optional) runs after each, e.g. to
+// poll for an interrupt. Throws UsageError for episodes outside 1..kMaxEvaluationEpisodes.
+PolicyEvaluation evaluate_policy(core::Agent& agent, const CartPoleTaskParams& task, double dt,
+                                 int episodes, std::uint64_t seed,
+                                 const std::function<void()>& after_episode = {});
 
 }  // namespace cac::tasks

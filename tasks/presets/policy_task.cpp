@@ -35,7 +35,8 @@ std::string policy_task_name(const PolicyTaskRequest& a, const nlohmann::json& j
   }
   if (!a.task.empty()) name = a.task;
   const bool from_file = a.task.empty() && it != j.end();  // an unknown one named at its source
-  PresetStore::shipped().task(name, from_file ? "--config " + file + ": key task_preset" : "--task");
+  PresetStore::shipped().task(name,
+                              from_file ? "--config " + file + ": key task_preset" : "--task");
   return name;
 }
 
@@ -56,11 +57,11 @@ PolicyTask configured_task(const PolicyTaskRequest& a, std::string_view algo) {
       throw UsageError(std::string("--config: ") + e.what());
     }
     // What is rendered is the policy's learner: a configuration of another is refused.
-    check_config_learner(j, "--config " + cfg_file.string(), algo,
-                         "--policy " + a.policy.string());
+    check_config_learner(j, "--config " + cfg_file.string(), algo, "--policy " + a.policy.string());
   }
   const std::string name = policy_task_name(a, j, cfg_file.string());
   PolicyTask out;
+  out.name = name;
   // The algorithm's preset decides the observation (boxes for asace); saved agents name one.
   const PresetStore& store = PresetStore::shipped();
   out.task = resolve_learner(store, algo, name, std::nullopt, "--policy's algorithm").cfg.task;

@@ -19,6 +19,7 @@ struct PolicyTaskRequest {
 };
 
 struct PolicyTask {
+  std::string name;  // the task preset's name
   CartPoleTaskParams task;
   double dt = 0.0;        // [s], checked against the trial's range
   bool dt_given = false;  // from a config; else the policy's own training dt

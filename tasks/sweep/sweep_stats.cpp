@@ -128,6 +128,28 @@ Interval percentile_interval(std::vector<double> replicates) {
   return {replicates[lo], replicates[hi]};
 }
 
+Bootstrap bootstrap_mean(const std::vector<double>& values, std::uint64_t seed, int resamples) {
+  if (values.empty()) throw std::invalid_argument("bootstrap_mean: empty sample");
+  const std::size_t n = values.size();
+  Bootstrap b;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  b.value = sum / static_cast<double>(n);
+  Rng rng(seed);
+  b.replicates.reserve(static_cast<std::size_t>(resamples));
+  for (int r = 0; r < resamples; ++r) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      // uniform() < 1, so the index is below n; its bias is below n / 2^53.
+      s += values[static_cast<std::size_t>(rng.uniform() * static_cast<double>(n))];
+    }
+    b.replicates.push_back(s / static_cast<double>(n));
+  }
+  std::sort(b.replicates.begin(), b.replicates.end());
+  b.interval = percentile_interval(b.replicates);
+  return b;
+}
+
 Bootstrap bootstrap_quantile(std::vector<double> values, double p, std::uint64_t seed,
                              int resamples) {
   if (values.empty()) throw std::invalid_argument("bootstrap of an empty sample");

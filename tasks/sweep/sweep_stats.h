@@ -82,6 +82,13 @@ struct Bootstrap {
 Bootstrap bootstrap_quantile(std::vector<double> values, double p, std::uint64_t seed,
                              int resamples = kBootstrapResamples);
 
+// The mean of `values` and its percentile bootstrap: `resamples` resamples of size n drawn with
+// replacement (indices uniform from an Rng seeded with `seed`), each one's mean; the interval as
+// percentile_interval's. Deterministic in `seed`. Throws std::invalid_argument on an empty
+// sample.
+Bootstrap bootstrap_mean(const std::vector<double>& values, std::uint64_t seed,
+                         int resamples = kBootstrapResamples);
+
 // The percentile interval of bootstrap replicates (any order): the 2.5th percentile rounded
 // down to an order statistic, the 97.5th rounded up. Throws on an empty input.
 Interval percentile_interval(std::vector<double> replicates);

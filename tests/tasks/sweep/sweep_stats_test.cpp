@@ -265,5 +265,35 @@ TEST(SweepCompare, MedianRatioConventionAndCensoring) {
   EXPECT_FALSE(compare_cells(failing, failing, kCap).ratio.has_value());
 }
 
+// The bootstrap of a mean: the sample mean itself; an interval around it, degenerate on a
+// constant sample; the replicates' mean close to the sample mean (the bootstrap distribution is
+// centred on it: within 5 standard errors sigma / sqrt(n R)); their spread the standard error
+// sigma / sqrt(n) (population sigma) within 5%; deterministic in the seed.
+TEST(SweepBootstrapMean, CentredOnTheSampleMeanWithItsStandardError) {
+  std::vector<double> v;
+  for (int i = 0; i < 40; ++i) v.push_back(i % 4 == 0 ? -1.0 : 0.0);  // p = 1/4
+  const Bootstrap b = bootstrap_mean(v, 7);
+  EXPECT_DOUBLE_EQ(b.value, -0.25);
+  EXPECT_LE(b.interval.lo, b.value);
+  EXPECT_GE(b.interval.hi, b.value);
+  ASSERT_EQ(b.replicates.size(), static_cast<std::size_t>(kBootstrapResamples));
+  double mean = 0.0;
+  for (double r : b.replicates) mean += r;
+  mean /= static_cast<double>(b.replicates.size());
+  double var = 0.0;
+  for (double r : b.replicates) var += (r - mean) * (r - mean);
+  var /= static_cast<double>(b.replicates.size());
+  const double se = std::sqrt(0.25 * 0.75 / 40.0);
+  EXPECT_NEAR(mean, -0.25, 5.0 * se / std::sqrt(static_cast<double>(kBootstrapResamples)));
+  EXPECT_NEAR(std::sqrt(var), se, 0.05 * se);
+  const Bootstrap again = bootstrap_mean(v, 7);
+  EXPECT_EQ(again.replicates, b.replicates);
+  EXPECT_NE(bootstrap_mean(v, 8).replicates, b.replicates);
+  const Bootstrap flat = bootstrap_mean(std::vector<double>(9, 3.5), 1);
+  EXPECT_EQ(flat.interval.lo, 3.5);
+  EXPECT_EQ(flat.interval.hi, 3.5);
+  EXPECT_THROW(bootstrap_mean({}, 1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace cac::tasks
