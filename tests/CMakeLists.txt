@@ -1,18 +1,20 @@
 # Test suites: tests/<module>/<source>_test.cpp mirrors <module>/<source>.cpp one to one.
-# Each test file becomes its own executable linked to its module; CLI smoke tests live in
-# tests/apps/*.cmake (one file per subcommand).
+# Each module's test files are one executable, <module>_tests, linked to the module; CLI smoke
+# tests live in tests/apps/*.cmake (one file per subcommand). CTest labels: `unit` for these,
+# with the module's name; a suite whose name ends in `_slow` (minutes under the sanitizers) is
+# labelled `slow` instead of `unit`, so the sanitizer stage leaves it out by label.
 set(CAC_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(cac_module_tests module)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
-  foreach(src ${sources})
-    get_filename_component(name ${src} NAME_WE)
-    set(target ${module}_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
-    target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
-    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
-  endforeach()
+  set(target ${module}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
+  target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-*_slow.*:*_slow/*" PROPERTIES LABELS "unit;${module}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "*_slow.*:*_slow/*" PROPERTIES LABELS "slow;${module}")
 endfunction()
 
 cac_module_tests(base)
@@ -29,7 +31,8 @@ foreach(src ${apps_unit_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(apps_${name} ${src})
   target_link_libraries(apps_${name} PRIVATE cac_plots GTest::gtest_main cac_warnings)
-  gtest_discover_tests(apps_${name} TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(apps_${name} TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit;apps")
 endforeach()
 
 # CLI smoke and bad-input tests, run against the built binary.
@@ -106,3 +109,29 @@ if(NOT CAC_SANITIZE)
     set_tests_properties(install.wheel PROPERTIES TIMEOUT 1200)
   endif()
 endif()
+
+# Labels of the tests named here and in tests/apps/*.cmake, by their prefix (the unit tests'
+# labels are set where they are discovered): `ctest -L cli`, `-LE 'slow|mpi'`. The MPI ones
+# carry `mpi` as well, so a stage without MPI (the sanitizer build) leaves them out by label.
+get_property(cac_named_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${cac_named_tests})
+  string(REGEX MATCH "^[a-z]+" prefix "${t}")
+  set(labels "")
+  if(prefix STREQUAL "cli")
+    set(labels cli)
+  elseif(prefix STREQUAL "python")
+    set(labels python)
+  elseif(prefix STREQUAL "install")
+    set(labels install)
+  elseif(prefix STREQUAL "slurm")
+    set(labels "slurm;mpi")
+  elseif(prefix STREQUAL "layering" OR prefix STREQUAL "docs")
+    set(labels docs)
+  endif()
+  if(t MATCHES "mpi")
+    list(APPEND labels mpi)
+  endif()
+  if(labels)
+    set_tests_properties(${t} PROPERTIES LABELS "${labels}")
+  endif()
+endforeach()

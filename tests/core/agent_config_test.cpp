@@ -345,7 +345,7 @@ AgentConfig continuous_actor(Algo algo, double tau_n) {
 // The expected actor weight change over one second of experience is the same at dt and dt/4
 // under the continuous rule, for white and OU noise, with the reward itself (cac, no critic)
 // and with the PG baseline; under the per-step rule (gamma_a fixed per step) it is not.
-TEST(TimeInvariance, ActorMeanWeightChangePerSecondDoesNotDependOnDt) {
+TEST(TimeInvariance_slow, ActorMeanWeightChangePerSecondDoesNotDependOnDt) {
   constexpr int kReplicates = 4000;
   for (const Algo algo : {Algo::Cac, Algo::Pg}) {
     for (const double tau_n : {0.0, 0.1}) {
@@ -394,7 +394,7 @@ Eigen::VectorXd critic_weight_change(const AgentConfig& cfg, double dt, double x
   return critic_weights(critic) - before;
 }
 
-TEST(TimeInvariance, CriticMeanWeightChangePerSecondDoesNotDependOnDt) {
+TEST(TimeInvariance_slow, CriticMeanWeightChangePerSecondDoesNotDependOnDt) {
   constexpr int kReplicates = 400;
   AgentConfig cfg;
   cfg.critic.hidden_units = 3;

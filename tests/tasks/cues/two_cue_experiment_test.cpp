@@ -63,9 +63,9 @@ void expect_reward_prediction(const ProbeStats& e, const ProbeStats& l) {
 
 // Each gtest case runs in its own process under ctest, so every critic's full runs (3 seeds x
 // 100 nets x 400 trials) are checked in one case to compute them once.
-class cue_signatures : public ::testing::TestWithParam<CueCritic> {};
+class cue_signatures_slow : public ::testing::TestWithParam<CueCritic> {};
 
-TEST_P(cue_signatures, HoldForEverySeed) {
+TEST_P(cue_signatures_slow, HoldForEverySeed) {
   const CueCritic critic = GetParam();
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -93,7 +93,7 @@ TEST_P(cue_signatures, HoldForEverySeed) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(both_critics, cue_signatures,
+INSTANTIATE_TEST_SUITE_P(both_critics, cue_signatures_slow,
                          ::testing::Values(CueCritic::Cascade, CueCritic::TdLambda),
                          [](const auto& param_info) {
                            return std::string(enum_name(param_info.param));
@@ -111,9 +111,9 @@ struct TimedCase {
 };
 void PrintTo(const TimedCase& c, std::ostream* os) { *os << enum_name(c.code); }
 
-class timed_cascade : public ::testing::TestWithParam<TimedCase> {};
+class timed_cascade_slow : public ::testing::TestWithParam<TimedCase> {};
 
-TEST_P(timed_cascade, ShowsTheOmissionDip) {
+TEST_P(timed_cascade_slow, ShowsTheOmissionDip) {
   const TimedCase c = GetParam();
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -132,7 +132,7 @@ TEST_P(timed_cascade, ShowsTheOmissionDip) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(codes, timed_cascade,
+INSTANTIATE_TEST_SUITE_P(codes, timed_cascade_slow,
                          ::testing::Values(TimedCase{InputCode::Csc, true, false},
                                            TimedCase{InputCode::Microstimulus, false, true}),
                          [](const auto& param_info) {
@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(codes, timed_cascade,
 
 // TD(lambda) on the chosen temporal code: with the CSC (its own code under `paper` too) the
 // dip; on microstimuli as well.
-TEST(timed_tdlambda, ShowsTheOmissionDipOnEveryTemporalCode) {
+TEST(timed_tdlambda_slow, ShowsTheOmissionDipOnEveryTemporalCode) {
   for (InputCode code : {InputCode::Csc, InputCode::Microstimulus}) {
     for (std::uint64_t seed : kSeeds) {
       SCOPED_TRACE(std::string(enum_name(code)) + " seed " + std::to_string(seed));
@@ -153,7 +153,7 @@ TEST(timed_tdlambda, ShowsTheOmissionDipOnEveryTemporalCode) {
 }
 
 // Under `csc` TD(lambda) reads the same delay line as under `paper`: identical results.
-TEST(timed_tdlambda, CscIsItsPaperCode) {
+TEST(timed_tdlambda_slow, CscIsItsPaperCode) {
   CueRun run;
   run.early = 5;
   run.late = 10;
