@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "base/error.h"
 #include "base/excerpt.h"
 #include "base/params.h"
 #include "tasks/presets/preset_store.h"
@@ -54,6 +55,40 @@ std::string docs_of(const nlohmann::json& provenance) {
   return provenance.value("note", "");
 }
 
+// The task's best learners as measured, one line each ("" if none is recorded).
+std::string best_lines(const tasks::TaskDef& t, const std::string& indent) {
+  std::string out;
+  if (t.best_cac)
+    out += indent + "best CAC: " + t.best_cac->preset + " (" + t.best_cac->evidence + ")\n";
+  if (t.best_any) {
+    out +=
+        indent + "best learner found: " + t.best_any->preset + " (" + t.best_any->evidence + ")\n";
+  }
+  return out;
+}
+
+// `cac presets --task T`: the learners that run on T, the default and the best marked.
+void list_task(const tasks::PresetStore& store, const std::string& name) {
+  const tasks::TaskDef& t = store.task(name, "--task");
+  std::ostringstream out;
+  out << "Task " << name << ": " << t.summary << "\n  default dt " << t.default_dt << " s, learner "
+      << t.default_algo << "\n"
+      << best_lines(t, "  ") << "\nLearners that run on " << name
+      << " (* tuned for it; <- default, [best CAC], [best found]):\n\n";
+  for (const auto& n : store.learner_names()) {
+    const tasks::LearnerPreset p = store.learner(n, "presets");
+    if (p.is_alias() ? p.alias_task != name : !p.supports(name)) continue;
+    const std::vector<std::string> tuned = p.tuned_tasks();
+    const bool is_tuned = std::find(tuned.begin(), tuned.end(), name) != tuned.end();
+    std::string marks;
+    if (n == t.default_algo) marks += " <- default";
+    if (t.best_cac && n == t.best_cac->preset) marks += " [best CAC]";
+    if (t.best_any && n == t.best_any->preset) marks += " [best found]";
+    out << "  " << padded(n + (is_tuned ? "*" : "")) << p.summary << marks << "\n";
+  }
+  std::cout << terminal_text(out.str());
+}
+
 // Both print through a buffer and terminal_text: summaries, notes and names come from preset
 // files, which may hold control bytes (a NUL, an ESC sequence) a terminal must never get.
 void list_presets(const tasks::PresetStore& store) {
@@ -76,10 +111,12 @@ void list_presets(const tasks::PresetStore& store) {
     const tasks::TaskDef& t = store.task(name);
     out << "  " << padded(name) << t.summary << "\n"
         << "  " << padded("") << "default dt " << t.default_dt << " s, learner " << t.default_algo
-        << "\n";
+        << "\n"
+        << best_lines(t, "  " + padded(""));
   }
   out << "\nFiles: " << store.dir().string()
-      << ". `cac presets NAME` prints a preset's effective configuration.\n";
+      << ". `cac presets NAME` prints a preset's effective configuration; `cac presets --task T` "
+         "the learners of task T with its best marked.\n";
   std::cout << terminal_text(out.str());
 }
 
@@ -134,14 +171,21 @@ void setup_presets(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "presets", "List the learner presets and tasks, or print one preset's configuration");
   sub->add_option("NAME", args->name, "a preset name or a preset file NAME.json");
-  sub->add_option("--task", args->task, "the task to show NAME on (default: its own)");
+  sub->add_option("--task", args->task,
+                  "the task to show NAME on (default: its own); without NAME: the learners that "
+                  "run on the task, its default and best marked");
   sub->add_option("--tuned-for", args->tuned_for,
                   "the task whose tuned values to apply (default: --task's own)");
   sub->add_flag("--json", args->json, "print NAME's configuration as a config.json");
   sub->footer("Preset files: presets/*.json (format: presets/README.md).");
   sub->callback([args]() {
     const tasks::PresetStore& store = tasks::PresetStore::shipped();
-    if (args->name.empty()) {
+    if (args->name.empty() && !args->task.empty()) {
+      if (!args->tuned_for.empty() || args->json) {
+        throw UsageError("presets: --tuned-for and --json need a preset NAME");
+      }
+      list_task(store, args->task);
+    } else if (args->name.empty()) {
       list_presets(store);
     } else {
       show_preset(*args, store);

@@ -21,8 +21,11 @@ namespace {
 
 constexpr std::array<std::string_view, 7> kLearnerKeys{"name",  "summary", "extends",   "set",
                                                        "tasks", "alias",   "provenance"};
-constexpr std::array<std::string_view, 8> kTaskKeys{
-    "name", "summary", "default_dt", "default_dts", "default_algo", "set", "source", "provenance"};
+constexpr std::array<std::string_view, 9> kTaskKeys{"name",        "summary",      "default_dt",
+                                                    "default_dts", "default_algo", "set",
+                                                    "source",      "provenance",   "best"};
+constexpr std::array<std::string_view, 2> kBestKeys{"cac", "any"};
+constexpr std::array<std::string_view, 2> kBestEntryKeys{"preset", "evidence"};
 constexpr std::array<std::string_view, 2> kSectionKeys{"set", "provenance"};
 
 template <std::size_t N>
@@ -110,6 +113,18 @@ TaskDef read_task_file(const fs::path& file) {
   }
   TrainConfig probe;
   apply_keys(probe, t.set, where);  // every key and value checked now, not at a run
+  if (j.contains("best")) {
+    const nlohmann::json& best = object_key(j, "best", where);
+    check_keys(best, kBestKeys, where + ": best");
+    for (const char* which : {"cac", "any"}) {
+      if (!best.contains(which)) continue;
+      const std::string at = where + ": best." + which;
+      const nlohmann::json& e = object_key(best, which, where + ": best");
+      check_keys(e, kBestEntryKeys, at);
+      TaskDef::Best b{string_key(e, "preset", at, true), string_key(e, "evidence", at, true)};
+      (std::string_view(which) == "cac" ? t.best_cac : t.best_any) = std::move(b);
+    }
+  }
   return t;
 }
 

@@ -122,6 +122,16 @@ PresetStore::PresetStore(const fs::path& dir) : dir_(dir) {
       throw UsageError(t.file.string() + ": default_algo " + t.default_algo +
                        " does not run on task " + name);
     }
+    // A best learner named by the task runs on it.
+    for (const auto* b : {&t.best_cac, &t.best_any}) {
+      if (!b->has_value()) continue;
+      const std::string at =
+          t.file.string() + ": best." + (b == &t.best_cac ? "cac" : "any") + ".preset";
+      const LearnerPreset bp = learner((*b)->preset, at);
+      if (!bp.is_alias() && !bp.supports(name)) {
+        throw UsageError(at + ": " + (*b)->preset + " does not run on task " + name);
+      }
+    }
   }
 }
 

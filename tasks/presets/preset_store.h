@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,8 +26,17 @@ struct TaskDef {
   double default_dt = 0.01;         // [s] of `cac train` without --dt
   std::vector<double> default_dts;  // [s] of `cac sweep` without --dts
   std::string default_algo;         // the learner of `cac train` without --algo
-  nlohmann::json set;               // dotted key -> value: the rules
-  std::string source;               // where the rules come from
+  // The best learners found for the task, as measured (docs/results.md): "cac" the best CAC,
+  // "any" the best of every learner; each a preset and the evidence (the interval that says
+  // so). Either may be missing (not measured).
+  struct Best {
+    std::string preset;
+    std::string evidence;
+  };
+  std::optional<Best> best_cac;
+  std::optional<Best> best_any;
+  nlohmann::json set;  // dotted key -> value: the rules
+  std::string source;  // where the rules come from
   std::filesystem::path file;
 };
 

@@ -258,6 +258,55 @@ TEST_F(PresetDir, ADefaultDtOutOfRangeNamesTheTaskFileAndKey) {
   expect_refused(dir_, "tasks/v.json: key default_dts[1]: must be in [1e-05, 1] s, got 2");
 }
 
+// A task's best learners (`best.cac`, `best.any`): read with their evidence; one that does not
+// run on the task, an unknown preset or key, or an entry without evidence is the task file's
+// error, named with its key.
+TEST_F(PresetDir, ATasksBestLearnersAreCheckedAndRead) {
+  write("tasks/t.json",
+        R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "best": {"cac": {"preset": "a", "evidence": "8/8 [0.68, 1]"}}})");
+  const PresetStore store(dir_);
+  ASSERT_TRUE(store.task("t").best_cac.has_value());
+  EXPECT_EQ(store.task("t").best_cac->preset, "a");
+  EXPECT_EQ(store.task("t").best_cac->evidence, "8/8 [0.68, 1]");
+  EXPECT_FALSE(store.task("t").best_any.has_value());
+  write("b.json", R"({"name": "b", "summary": "runs on u only", "provenance": {},
+                      "set": {"agent.actor.learning_rate": 2.0}, "tasks": {"u": {}}})");
+  write("tasks/t.json",
+        R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "best": {"any": {"preset": "b", "evidence": "e"}}})");
+  expect_refused(dir_, "tasks/t.json: best.any.preset: b does not run on task t");
+  write("tasks/t.json",
+        R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "best": {"any": {"preset": "zz", "evidence": "e"}}})");
+  expect_refused(dir_, "tasks/t.json: best.any.preset");
+  write("tasks/t.json",
+        R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "best": {"fastest": {"preset": "a", "evidence": "e"}}})");
+  expect_refused(dir_, "tasks/t.json: best: unknown key 'fastest'");
+  write("tasks/t.json",
+        R"({"name": "t", "summary": "a task", "default_dt": 0.01, "default_dts": [0.01],
+            "default_algo": "a", "best": {"cac": {"preset": "a"}}})");
+  expect_refused(dir_, "tasks/t.json: best.cac");
+}
+
+// The shipped tasks mark a best learner with its evidence, each a preset that runs there.
+TEST(PresetStore, ShippedTasksMarkTheirBestLearners) {
+  const PresetStore& store = PresetStore::shipped();
+  int marks = 0;
+  for (const auto& name : store.task_names()) {
+    const TaskDef& t = store.task(name);
+    for (const auto* b : {&t.best_cac, &t.best_any}) {
+      if (!b->has_value()) continue;
+      ++marks;
+      EXPECT_FALSE((*b)->evidence.empty()) << name;
+      const LearnerPreset p = store.learner((*b)->preset, "test");
+      EXPECT_TRUE(p.is_alias() || p.supports(name)) << name << ": " << (*b)->preset;
+    }
+  }
+  EXPECT_GT(marks, 0);
+}
+
 TEST_F(PresetDir, AFolderWithoutTasksIsRefusedNamingIt) {
   fs::remove_all(dir_ / "tasks");
   expect_refused(dir_, dir_.string() + ": no tasks/ folder there");
