@@ -76,6 +76,25 @@ endif()
 # The fuzz targets' corpus replays (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
+# The docs (label docs): every repository path README.md, docs/ and presets/README.md name
+# exists and none points outside the repository (check_paths.py); every command of their fenced
+# blocks runs as written, runs smaller (a long one) or is skipped with a reason, as
+# tests/docs/commands.tsv says, and a command it does not list fails (check_commands.py; about
+# 60 s on 2 loaded cores, budget 90 s). Debian's python3, stdlib only.
+if(DEFINED Python_EXECUTABLE)
+  set(cac_docs_python ${Python_EXECUTABLE})
+else()
+  find_program(cac_docs_python NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+add_test(NAME docs.paths
+         COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.commands
+         COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(docs.paths docs.commands PROPERTIES LABELS docs)
+set_tests_properties(docs.commands PROPERTIES TIMEOUT 600)
+
 # Layering: only sim includes Bullet, only render includes GL, core includes no other module.
 add_test(NAME layering.includes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
