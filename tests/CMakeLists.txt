@@ -80,7 +80,8 @@ add_subdirectory(fuzz)
 # exists and none points outside the repository (check_paths.py); every command of their fenced
 # blocks runs as written, runs smaller (a long one) or is skipped with a reason, as
 # tests/docs/commands.tsv says, and a command it does not list fails (check_commands.py; about
-# 60 s on 2 loaded cores, budget 90 s). Debian's python3, stdlib only.
+# 60 s on 2 loaded cores, budget 90 s; not in the sanitizer build, whose -O0 training runs would
+# take many times that to test the docs, not the code). Debian's python3, stdlib only.
 if(DEFINED Python_EXECUTABLE)
   set(cac_docs_python ${Python_EXECUTABLE})
 else()
@@ -89,11 +90,13 @@ endif()
 add_test(NAME docs.paths
          COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
                  ${PROJECT_SOURCE_DIR})
-add_test(NAME docs.commands
-         COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(docs.paths docs.commands PROPERTIES LABELS docs)
-set_tests_properties(docs.commands PROPERTIES TIMEOUT 600)
+set_tests_properties(docs.paths PROPERTIES LABELS docs)
+if(NOT CAC_SANITIZE)
+  add_test(NAME docs.commands
+           COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs.commands PROPERTIES LABELS docs TIMEOUT 600)
+endif()
 
 # Layering: only sim includes Bullet, only render includes GL, core includes no other module.
 add_test(NAME layering.includes
