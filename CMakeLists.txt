@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.20)
 # The one version: `cac --version`, config.json, cac.__version__, the CMake package, the .deb and
 # the wheel all read it from here (CHANGELOG.md says what each version changed).
-project(cac VERSION 0.2.0 LANGUAGES CXX)
+project(cac VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
