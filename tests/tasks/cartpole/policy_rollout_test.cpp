@@ -52,7 +52,9 @@ TEST(PolicyEvaluation, AnEpisodeFollowsTheTasksProtocol) {
     const bool failed = ev.returns[i] == c.task.reward_fail;
     EXPECT_TRUE(failed || ev.returns[i] == 0.0) << ev.returns[i];
     EXPECT_LE(ev.lengths[i], success_steps);
-    if (!failed) EXPECT_EQ(ev.lengths[i], success_steps);
+    if (!failed) {
+      EXPECT_EQ(ev.lengths[i], success_steps);
+    }
   }
 }
 
