@@ -56,6 +56,9 @@ if(CAC_WITH_RENDER)
 endif()
 
 include(GNUInstallDirs)
+# Every install rule belongs to the `cac` package unless it names another component (the MPI
+# plugin is the `mpi` one: the cac-mpi package, cmake/install.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME cac)
 add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -15,5 +15,7 @@ if(CAC_WITH_RENDER)
 endif()
 if(CAC_WITH_MPI)
   target_link_libraries(cac PRIVATE cac_sweep_mpi)
+  # Not linked, loaded by an MPI sweep: built with the binary so that mpirun finds it.
+  add_dependencies(cac cac_mpi)
   target_compile_definitions(cac PRIVATE CAC_WITH_MPI=1)
 endif()

@@ -18,6 +18,12 @@ foreach(lib ${cac_exported})
 endforeach()
 
 install(TARGETS cac RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The MPI plugin (tasks/sweep/mpi_load.h), where the binary looks for it: ../lib/cac/ from its
+# folder, whatever the libdir (so bin/ must stay the binary's folder). Its own component, so that
+# only the cac-mpi package needs Open MPI.
+if(CAC_WITH_MPI)
+  install(TARGETS cac_mpi LIBRARY DESTINATION lib/cac COMPONENT mpi)
+endif()
 install(TARGETS ${cac_exported} EXPORT cacTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac)
@@ -66,8 +72,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/presets)
 endif()
 install(FILES README.md CHANGELOG.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
-# ---- The Debian package: cpack -G DEB in the build folder -> cac_<version>_<arch>.deb ----
+# ---- The Debian packages: cpack -G DEB in the build folder -> cac_<version>_<arch>.deb and,
+# with MPI, cac-mpi_<version>_<arch>.deb (the plugin alone, so that cac needs no Open MPI) ----
 set(CPACK_PACKAGE_NAME cac)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL cac)
+set(CPACK_DEBIAN_CAC_PACKAGE_NAME cac)
 # The maintainer is the first author of CITATION.cff (the name and address of the commits), read
 # from it so the two cannot differ; there is no project web page, so no Homepage field.
 file(STRINGS ${PROJECT_SOURCE_DIR}/CITATION.cff cac_cff_author REGEX "^  - name: " LIMIT_COUNT 1)
@@ -89,15 +99,25 @@ set(CPACK_SET_DESTDIR ON)
 set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-# The shared libraries of the binary and the module (Bullet, OSMesa, libpng, Open MPI) are
-# found by dpkg-shlibdeps; the Python module needs numpy at import.
+# The shared libraries of each package's files (Bullet, OSMesa, libpng; Open MPI for the plugin)
+# are found by dpkg-shlibdeps; the Python module needs numpy at import.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3-numpy")
+set(CPACK_DEBIAN_CAC_PACKAGE_DEPENDS "python3 (>= 3.11), python3-numpy")
 # Plots and videos call these programs; without them `cac` says so and skips the figure.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")
-# The headers and the CMake package need the dependencies' headers to compile against;
-# Gymnasium (not packaged in Debian 12) turns on the registry and base classes.
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS
+set(CPACK_DEBIAN_CAC_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")
+# The headers and the CMake package need the dependencies' headers to compile against; cac-mpi
+# runs sweeps under mpirun or srun (a laptop never needs it, hence not a recommendation).
+set(CPACK_DEBIAN_CAC_PACKAGE_SUGGESTS
     "cmake, pkg-config, libeigen3-dev, nlohmann-json3-dev, libbullet-dev, libosmesa6-dev, libpng-dev")
+if(CAC_WITH_MPI)
+  list(APPEND CPACK_COMPONENTS_ALL mpi)
+  string(PREPEND CPACK_DEBIAN_CAC_PACKAGE_SUGGESTS "cac-mpi (= ${PROJECT_VERSION}), ")
+  set(CPACK_DEBIAN_MPI_PACKAGE_NAME cac-mpi)
+  # The plugin's table must be the binary's version (mpi_transport.h), hence the same cac.
+  set(CPACK_DEBIAN_MPI_PACKAGE_DEPENDS "cac (= ${PROJECT_VERSION})")
+  # Below the summary line (CPack puts CPACK_PACKAGE_DESCRIPTION_SUMMARY first).
+  set(CPACK_DEBIAN_MPI_DESCRIPTION
+      "MPI sweeps: the Open MPI plugin libcac_mpi.so, loaded by cac sweep under mpirun or srun.")
+endif()
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -4,7 +4,7 @@
 #   cues/     (cac_cues)     the two-cue conditioning experiment (the paper's Figure 3)
 #   presets/  (cac_presets)  the presets as data (presets/) and the one run resolver
 #   sweep/    (cac_sweep)    trials x time steps: plan, seeds, queue, journal, files, resume, lock,
-#                            MPI (cac_sweep_mpi)
+#                            MPI (cac_sweep_mpi; its MPI calls in the plugin cac_mpi)
 # cac_tasks is all four, for the binary, the Python module and the tests.
 add_subdirectory(cartpole)
 add_subdirectory(cues)

@@ -96,9 +96,13 @@ if(NOT CAC_SANITIZE)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${cac_install_python}")
   set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)
   # The Debian package (cpack -G DEB), unpacked into a scratch root and run from there.
+  set(cac_install_mpirun "")
+  if(CAC_WITH_MPI)
+    set(cac_install_mpirun ${MPIEXEC_EXECUTABLE})
+  endif()
   add_test(NAME install.deb
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
-                   ${PROJECT_VERSION} "${cac_install_python}")
+                   ${PROJECT_VERSION} "${cac_install_python}" "${cac_install_mpirun}")
   set_tests_properties(install.deb PROPERTIES TIMEOUT 300)
   # The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
   # and the libraries once more, in build-pip/).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layers and the only edges allowed between them, checked two ways: every #include "M/..."
 # in module X must name an allowed M, and each module's CMake target must link exactly its
-# allowed cac_* modules. Also: Bullet headers only in sim/, GL headers only in render/.
+# allowed cac_* modules. Also: Bullet headers only in sim/, GL headers only in render/, mpi.h
+# only in the MPI plugin.
 set -u
 root=${1:-.}
 cd "$root" || exit 2
@@ -88,5 +89,8 @@ bullet=$(srcs base core tasks render apps python tests bench | xargs grep -lE '#
 if [ -n "$bullet" ]; then echo "Bullet headers outside sim/: $bullet"; status=1; fi
 gl=$(srcs base core sim tasks apps python | xargs grep -lE '#include *[<"]GL/' 2>/dev/null || true)
 if [ -n "$gl" ]; then echo "GL headers outside render/: $gl"; status=1; fi
+# MPI only in its plugin (libcac_mpi.so): the binary links no MPI library (tasks/sweep/mpi_load.h).
+mpi=$(srcs base core sim tasks render apps python bench | xargs grep -lE '#include *[<"]mpi\.h' 2>/dev/null | grep -vx 'tasks/sweep/mpi_plugin.cpp' || true)
+if [ -n "$mpi" ]; then echo "mpi.h outside tasks/sweep/mpi_plugin.cpp: $mpi"; status=1; fi
 [ $status -eq 0 ] && echo "layering ok"
 exit $status

@@ -19,8 +19,18 @@ add_library(cac_sweep
 target_include_directories(cac_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cac_sweep PUBLIC cac_base cac_cartpole PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
 
-# The sweep's MPI transport, a target of its own so that the build without MPI is unchanged.
+# The sweep over MPI ranks, a target of its own so that the build without MPI is unchanged. It
+# links no MPI library: its MPI calls are those of the plugin libcac_mpi.so (mpi_transport.h),
+# loaded only under mpirun or srun from ../lib/cac/ beside the binary (mpi_load.h), so `cac`
+# runs where Open MPI is not installed. The plugin is the only code that includes mpi.h.
 if(CAC_WITH_MPI)
-  add_library(cac_sweep_mpi sweep_mpi.cpp)
-  target_link_libraries(cac_sweep_mpi PUBLIC cac_sweep PRIVATE MPI::MPI_CXX Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
+  add_library(cac_sweep_mpi sweep_mpi.cpp mpi_load.cpp)
+  target_link_libraries(cac_sweep_mpi PUBLIC cac_sweep PRIVATE ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
+  add_library(cac_mpi MODULE mpi_plugin.cpp)
+  target_include_directories(cac_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(cac_mpi PRIVATE MPI::MPI_CXX cac_warnings)
+  # Only the entry point is exported. In the build tree the plugin sits where the installed one
+  # does relative to the binary (build/apps/cac -> build/lib/cac/, bin/cac -> lib/cac/).
+  set_target_properties(cac_mpi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/cac)
 endif()

@@ -5,8 +5,6 @@
 // on one tag from every rank, a byte buffer: a header, packed records, then an error's text.
 #include "tasks/sweep/sweep_mpi.h"
 
-#include <mpi.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -23,6 +21,7 @@
 
 #include "base/error.h"
 #include "base/interrupt.h"
+#include "tasks/sweep/mpi_load.h"
 
 namespace cac::tasks::mpi {
 
@@ -115,8 +114,9 @@ TrialRecord unpack(const Packed& p) {
   return r;
 }
 
+// Every call of the plugin's table returns 0 on success.
 void check(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw RuntimeFailure(std::string("MPI: ") + what + " failed");
+  if (rc != 0) throw RuntimeFailure(std::string("MPI: ") + what + " failed");
 }
 
 double seconds_since(Clock::time_point t) {
@@ -144,22 +144,21 @@ std::vector<char> encode(const Header& h, const std::vector<Packed>& records,
 // Receives, without spinning, the next message from `source` on `tag` as `T`s, or nothing if
 // `give_up()` says so first.
 template <class T, class GiveUp>
-std::optional<std::vector<T>> receive(int source, int tag, MPI_Datatype type, GiveUp give_up) {
-  MPI_Status st;
+std::optional<std::vector<T>> receive(const CacMpiTransport& mpi, int source, int tag, int type,
+                                      GiveUp give_up) {
   int flag = 0;
+  int sender = 0;
+  int n = 0;
   auto pause = kFirstPoll;
   while (true) {
-    check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+    check(mpi.iprobe(source, tag, type, &flag, &sender, &n), "MPI_Iprobe");
     if (flag != 0) break;
     if (give_up()) return std::nullopt;
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, kLongestPoll);
   }
-  int n = 0;
-  MPI_Get_count(&st, type, &n);
   std::vector<T> data(static_cast<std::size_t>(n));
-  check(MPI_Recv(data.data(), n, type, st.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-        "MPI_Recv");
+  check(mpi.recv(data.data(), n, type, sender, tag), "MPI_Recv");
   return data;
 }
 
@@ -167,9 +166,14 @@ std::optional<std::vector<T>> receive(int source, int tag, MPI_Datatype type, Gi
 // records sent back in batches (kFlushS), until kStop, a signal or a failed trial.
 class Server {
  public:
-  Server(const std::vector<TrialTask>& tasks, int thread, const TrialFn& trial,
-         std::atomic<int>& started, int kill_after)
-      : tasks_(tasks), thread_(thread), trial_(trial), started_(started), kill_after_(kill_after) {}
+  Server(const CacMpiTransport& mpi, const std::vector<TrialTask>& tasks, int thread,
+         const TrialFn& trial, std::atomic<int>& started, int kill_after)
+      : mpi_(mpi),
+        tasks_(tasks),
+        thread_(thread),
+        trial_(trial),
+        started_(started),
+        kill_after_(kill_after) {}
 
   void run() {
     while (true) {
@@ -208,7 +212,7 @@ class Server {
     const auto t0 = Clock::now();
     bool first = wait;
     while (true) {
-      const auto msg = receive<std::int64_t>(0, task_tag(thread_), MPI_INT64_T,
+      const auto msg = receive<std::int64_t>(mpi_, 0, task_tag(thread_), kCacMpiInt64,
                                              [&] { return !first || interrupt_signal() != 0; });
       if (!msg) break;
       if (msg->size() == 1 && msg->front() == kStop) {
@@ -236,9 +240,8 @@ class Server {
     h.waited_s = waited_s_;
     h.waits = waits_;
     const std::vector<char> buf = encode(h, records_, text);
-    check(
-        MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, 0, kResultTag, MPI_COMM_WORLD),
-        "MPI_Send");
+    check(mpi_.send(buf.data(), static_cast<int>(buf.size()), kCacMpiBytes, 0, kResultTag),
+          "MPI_Send");
     records_.clear();
     unsent_s_ = 0.0;
     waited_s_ = 0.0;
@@ -250,6 +253,7 @@ class Server {
     send(status, code, text, failed);
   }
 
+  const CacMpiTransport& mpi_;
   const std::vector<TrialTask>& tasks_;
   const int thread_;
   const TrialFn& trial_;
@@ -276,14 +280,15 @@ struct Slot {
 
 struct Sending {
   std::vector<std::int64_t> data;
-  MPI_Request request = MPI_REQUEST_NULL;
+  CacMpiRequest* request = nullptr;  // the plugin's, until test or wait frees it
 };
 
 // Rank 0's dispatcher: a Worker of the sweep engine that stands for every thread of the other
 // ranks, so the messages cost one thread on rank 0 however many ranks there are.
 class Dispatcher {
  public:
-  Dispatcher(const Job& job, int threads_per_rank, SweepCosts& costs) : costs_(costs) {
+  Dispatcher(const Job& job, int threads_per_rank, SweepCosts& costs)
+      : mpi_(job.transport()), costs_(costs) {
     for (int r = 1; r < job.size(); ++r) {
       for (int t = 0; t < threads_per_rank; ++t) slots_.push_back({r, t});
     }
@@ -341,7 +346,7 @@ class Dispatcher {
         pause = std::min(pause * 2, kLongestPoll);
       }
     }
-    for (Sending& s : sending_) MPI_Wait(&s.request, MPI_STATUS_IGNORE);
+    for (Sending& s : sending_) mpi_.wait(s.request);
     sending_.clear();
   }
 
@@ -353,18 +358,19 @@ class Dispatcher {
   }
 
   void send(const Slot& s, std::vector<std::int64_t> data) {
-    sending_.push_back({std::move(data), MPI_REQUEST_NULL});
+    sending_.push_back({std::move(data), nullptr});
     Sending& out = sending_.back();
-    check(MPI_Isend(out.data.data(), static_cast<int>(out.data.size()), MPI_INT64_T, s.rank,
-                    task_tag(s.thread), MPI_COMM_WORLD, &out.request),
-          "MPI_Isend");
+    const int rc = mpi_.isend(out.data.data(), static_cast<int>(out.data.size()), kCacMpiInt64,
+                              s.rank, task_tag(s.thread), &out.request);
+    if (rc != 0) sending_.pop_back();
+    check(rc, "MPI_Isend");
     ++costs_.messages;
   }
 
   void complete_sends() {
     while (!sending_.empty()) {
       int done = 0;
-      check(MPI_Test(&sending_.front().request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+      check(mpi_.test(sending_.front().request, &done), "MPI_Test");
       if (done == 0) return;
       sending_.pop_front();
     }
@@ -373,19 +379,17 @@ class Dispatcher {
   bool receive_results(TrialQueue& queue) {
     bool any = false;
     while (true) {
-      MPI_Status st;
       int flag = 0;
-      check(MPI_Iprobe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+      int sender = 0;
+      int n = 0;
+      check(mpi_.iprobe(kCacMpiAnySource, kResultTag, kCacMpiBytes, &flag, &sender, &n),
+            "MPI_Iprobe");
       if (flag == 0) return any;
       any = true;
-      int n = 0;
-      MPI_Get_count(&st, MPI_BYTE, &n);
       std::vector<char> buf(static_cast<std::size_t>(n));
-      check(MPI_Recv(buf.data(), n, MPI_BYTE, st.MPI_SOURCE, kResultTag, MPI_COMM_WORLD,
-                     MPI_STATUS_IGNORE),
-            "MPI_Recv");
+      check(mpi_.recv(buf.data(), n, kCacMpiBytes, sender, kResultTag), "MPI_Recv");
       ++costs_.messages;
-      handle(queue, st.MPI_SOURCE, buf);
+      handle(queue, sender, buf);
     }
   }
 
@@ -431,6 +435,7 @@ class Dispatcher {
     }
   }
 
+  const CacMpiTransport& mpi_;
   SweepCosts& costs_;
   std::vector<Slot> slots_;
   int threads_per_rank_ = 1;
@@ -444,24 +449,21 @@ bool launched_by_mpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
 }
 
-Job::Job() {
-  int provided = 0;
-  check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided), "MPI_Init_thread");
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  if (provided < MPI_THREAD_MULTIPLE) {
-    MPI_Finalize();
+Job::Job() : mpi_(load_transport()) {
+  const int rc = mpi_.init(&rank_, &size_);
+  if (rc == kCacMpiNoThreadMultiple) {
     throw RuntimeFailure("MPI: the library does not support MPI_THREAD_MULTIPLE");
   }
+  check(rc, "MPI_Init_thread");
 }
 
-Job::~Job() { MPI_Finalize(); }
+Job::~Job() { mpi_.finalize(); }
 
 std::string Job::broadcast(const std::string& text) const {
-  int n = static_cast<int>(text.size());
-  check(MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  std::int64_t n = static_cast<std::int64_t>(text.size());
+  check(mpi_.broadcast(&n, 1, kCacMpiInt64), "MPI_Bcast");
   std::string out = rank_ == 0 ? text : std::string(static_cast<std::size_t>(n), '\0');
-  check(MPI_Bcast(out.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  check(mpi_.broadcast(out.data(), static_cast<int>(n), kCacMpiBytes), "MPI_Bcast");
   return out;
 }
 
@@ -495,8 +497,8 @@ SweepRun coordinate(const Job& job, const SweepPlan& plan, SweepOptions options,
       // the other ranks still wait for work.
       for (int r = 1; r < job.size(); ++r) {
         for (int t = 0; t < threads_per_rank; ++t) {
-          std::int64_t stop = kStop;
-          MPI_Send(&stop, 1, MPI_INT64_T, r, task_tag(t), MPI_COMM_WORLD);
+          const std::int64_t stop = kStop;
+          job.transport().send(&stop, 1, kCacMpiInt64, r, task_tag(t));
         }
       }
     }
@@ -512,7 +514,8 @@ void serve_trials(const Job& job, const SweepPlan& plan, int threads, const Tria
   std::vector<std::jthread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&, t] { Server(tasks, t, trial, started, kill_after).run(); });
+    pool.emplace_back(
+        [&, t] { Server(job.transport(), tasks, t, trial, started, kill_after).run(); });
   }
 }
 

@@ -1,10 +1,12 @@
 // The sweep's MPI transport: under mpirun or srun, rank 0 runs the sweep engine of sweep.h and
 // hands its trials to its own worker threads and, in batches, to those of the other ranks;
-// only rank 0 touches DIR. Built only with CAC_WITH_MPI (docs/sweep.md, "Clusters").
+// only rank 0 touches DIR. Built only with CAC_WITH_MPI; the MPI calls themselves are in the
+// plugin libcac_mpi.so, loaded only here (docs/sweep.md, "Clusters").
 #pragma once
 
 #include <string>
 
+#include "tasks/sweep/mpi_transport.h"
 #include "tasks/sweep/sweep.h"
 
 namespace cac::tasks::mpi {
@@ -14,7 +16,8 @@ namespace cac::tasks::mpi {
 bool launched_by_mpi();
 
 // MPI initialised with MPI_THREAD_MULTIPLE (every worker thread talks to rank 0), finalised
-// on destruction. One per process. Throws RuntimeFailure if the library lacks thread support.
+// on destruction. One per process. Loads the plugin libcac_mpi.so (mpi_load.h); throws
+// RuntimeFailure if it cannot or the library lacks thread support.
 class Job {
  public:
   Job();
@@ -23,10 +26,13 @@ class Job {
   Job& operator=(const Job&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
+  // The plugin's MPI calls.
+  const CacMpiTransport& transport() const { return mpi_; }
   // Rank 0's `text` on every rank (the sweep plan, so that no other rank reads DIR).
   std::string broadcast(const std::string& text) const;
 
  private:
+  const CacMpiTransport& mpi_;
   int rank_ = 0;
   int size_ = 1;
 };

@@ -2,9 +2,11 @@
 # ctest install.deb: `cpack -G DEB` in the build folder, then the package's control fields and,
 # unpacked into a scratch root (dpkg -x: no change to the machine), its `cac` (version, a short
 # `cac train`, data folder) and its Python module, run from outside the source and build trees.
-# Usage: deb_test.sh BUILD_DIR VERSION PYTHON
+# With MPIRUN (a build with MPI): the cac-mpi package too, that cac needs no Open MPI, that an
+# MPI sweep without the plugin fails in one line, and with it gives the threaded run's trials.
+# Usage: deb_test.sh BUILD_DIR VERSION PYTHON [MPIRUN]
 set -euo pipefail
-build=$1; version=$2; python=${3:-}
+build=$1; version=$2; python=${3:-}; mpirun=${4:-}
 command -v dpkg-deb > /dev/null || { echo "install.deb: skipped: no dpkg-deb (not Debian)"; exit 0; }
 work=$(mktemp -d /tmp/cac_deb_test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -20,6 +22,18 @@ grep -qx "Version: $version" "$work/control" || { cat "$work/control"; echo "bad
 for dep in libbullet python3-numpy libc6; do
   grep -q "$dep" "$work/control" || { cat "$work/control"; echo "Depends lacks $dep"; exit 1; }
 done
+# Open MPI is the cac-mpi package's alone: a laptop installs cac without it.
+if grep -qiE "libopenmpi|libmpi" "$work/control"; then cat "$work/control"; echo "cac Depends on MPI"; exit 1; fi
+mpi_deb=$build/cac-mpi_${version}_${arch}.deb
+if [ -n "$mpirun" ]; then
+  [ -f "$mpi_deb" ] || { echo "cpack made no $mpi_deb"; ls "$build"/*.deb; exit 1; }
+  dpkg-deb -f "$deb" Suggests | grep -q "cac-mpi (= $version)" \
+    || { echo "cac does not suggest cac-mpi (= $version)"; exit 1; }
+  dpkg-deb -f "$mpi_deb" Package Depends > "$work/mpi_control"
+  for dep in "Package: cac-mpi" libopenmpi3 "cac (= $version)"; do
+    grep -qF "$dep" "$work/mpi_control" || { cat "$work/mpi_control"; echo "cac-mpi lacks $dep"; exit 1; }
+  done
+fi
 
 # The maintainer is CITATION.cff's first author, the name and address of the commits; no
 # invented Homepage.
@@ -32,12 +46,21 @@ got=$(dpkg-deb -f "$deb" Maintainer)
 # `apt-get install ./cac_VERSION_ARCH.deb`, as the README gives it, resolves on this machine
 # (simulated: -s changes nothing).
 if command -v apt-get > /dev/null; then
-  apt-get install -s "$deb" > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; echo "apt-get install of the .deb fails"; exit 1; }
+  debs=("$deb")
+  [ -z "$mpirun" ] || debs+=("$mpi_deb")
+  apt-get install -s "${debs[@]}" > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; echo "apt-get install of the .deb fails"; exit 1; }
   grep -q "^Inst cac " "$work/apt.log" || { cat "$work/apt.log"; echo "apt-get would not install cac"; exit 1; }
+  if [ -n "$mpirun" ]; then
+    grep -q "^Inst cac-mpi " "$work/apt.log" || { cat "$work/apt.log"; echo "apt-get would not install cac-mpi"; exit 1; }
+  fi
 fi
 
 root=$work/root
 dpkg -x "$deb" "$root"
+# ldd of the binary: no MPI library (it is loaded from the plugin, under a launcher only).
+if ldd "$root/usr/bin/cac" | grep -q libmpi; then
+  ldd "$root/usr/bin/cac"; echo "the packaged cac links libmpi"; exit 1
+fi
 for f in usr/bin/cac usr/include/cac/core/agent.h usr/lib/cmake/cac/cacConfig.cmake \
          usr/share/doc/cac/LICENSE usr/lib/python3/dist-packages/cac/__init__.py; do
   [ -e "$root/$f" ] || { echo "package lacks /$f"; exit 1; }
@@ -54,5 +77,25 @@ if [ -n "$python" ]; then
     "$version $root/usr/lib/python3/dist-packages/cac/"*) ;;
     *) echo "import cac from the package says '$got'"; exit 1 ;;
   esac
+fi
+if [ -n "$mpirun" ]; then
+  source "$src/tests/apps/sweep_lib.sh"
+  "$root/usr/bin/cac" sweep "${SWEEP_ARGS[@]}" --threads 2 --out "$work/threads" > /dev/null
+  # cac alone: the MPI sweep exits 1 with one line naming the plugin and the package to install.
+  set +e
+  mpi_run 2 "$root/usr/bin/cac" sweep "${SWEEP_ARGS[@]}" --out "$work/noplugin" \
+    > /dev/null 2> "$work/noplugin.err"
+  rc=$?
+  set -e
+  [ "$rc" -eq 1 ] || { cat "$work/noplugin.err"; echo "MPI sweep without cac-mpi: exit $rc"; exit 1; }
+  line=$(grep -m1 "^cac: " "$work/noplugin.err" || true)
+  case "$line" in
+    "cac: failure: an MPI sweep needs the plugin $root/usr/lib/cac/libcac_mpi.so, which does not load"*"apt-get install cac-mpi"*) ;;
+    *) cat "$work/noplugin.err"; echo "no one-line message naming the plugin"; exit 1 ;;
+  esac
+  # With cac-mpi unpacked into the same root: the MPI sweep gives the threaded run's files.
+  dpkg -x "$mpi_deb" "$root"
+  mpi_run 2 "$root/usr/bin/cac" sweep "${SWEEP_ARGS[@]}" --out "$work/ranks" > /dev/null
+  same_results "$work/threads" "$work/ranks"
 fi
 echo "install.deb: ok ($(basename "$deb"), $(du -h "$deb" | cut -f1))"

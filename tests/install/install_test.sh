@@ -20,6 +20,12 @@ done
 if [ -d "$src/presets" ]; then
   [ -d "$prefix/share/cac/presets" ] || { echo "install lacks share/cac/presets"; exit 1; }
 fi
+# The MPI plugin, where the binary looks for it (../lib/cac/), when the build has one; the binary
+# itself links no MPI library.
+if [ -e "$build/lib/cac/libcac_mpi.so" ]; then
+  [ -e "$prefix/lib/cac/libcac_mpi.so" ] || { echo "install lacks lib/cac/libcac_mpi.so"; exit 1; }
+fi
+if ldd "$prefix/bin/cac" | grep -q libmpi; then echo "the installed cac links libmpi"; exit 1; fi
 got=$("$prefix/bin/cac" --version)
 [ "$got" = "cac $version" ] || { echo "cac --version says '$got', expected 'cac $version'"; exit 1; }
 "$prefix/bin/cac" train --seed 2 --max-epochs 3 --out "$work/train" --quiet
