@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.20)
 # The one version: `cac --version`, config.json, cac.__version__, the CMake package, the .deb and
 # the wheel all read it from here (CHANGELOG.md says what each version changed).
-project(cac VERSION 0.2.0 LANGUAGES CXX)
+project(cac VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -56,6 +56,9 @@ if(CAC_WITH_RENDER)
 endif()
 
 include(GNUInstallDirs)
+# Every install rule belongs to the `cac` package unless it names another component (the MPI
+# plugin is the `mpi` one: the cac-mpi package, cmake/install.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME cac)
 add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(sim)

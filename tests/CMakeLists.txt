@@ -1,18 +1,20 @@
 # Test suites: tests/<module>/<source>_test.cpp mirrors <module>/<source>.cpp one to one.
-# Each test file becomes its own executable linked to its module; CLI smoke tests live in
-# tests/apps/*.cmake (one file per subcommand).
+# Each module's test files are one executable, <module>_tests, linked to the module; CLI smoke
+# tests live in tests/apps/*.cmake (one file per subcommand). CTest labels: `unit` for these,
+# with the module's name; a suite whose name ends in `_slow` (minutes under the sanitizers) is
+# labelled `slow` instead of `unit`, so the sanitizer stage leaves it out by label.
 set(CAC_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(cac_module_tests module)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
-  foreach(src ${sources})
-    get_filename_component(name ${src} NAME_WE)
-    set(target ${module}_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
-    target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
-    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
-  endforeach()
+  set(target ${module}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
+  target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-*_slow.*:*_slow/*" PROPERTIES LABELS "unit;${module}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "*_slow.*:*_slow/*" PROPERTIES LABELS "slow;${module}")
 endfunction()
 
 cac_module_tests(base)
@@ -29,7 +31,8 @@ foreach(src ${apps_unit_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(apps_${name} ${src})
   target_link_libraries(apps_${name} PRIVATE cac_plots GTest::gtest_main cac_warnings)
-  gtest_discover_tests(apps_${name} TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(apps_${name} TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit;apps")
 endforeach()
 
 # CLI smoke and bad-input tests, run against the built binary.
@@ -61,8 +64,42 @@ if(CAC_WITH_PYTHON)
   set_tests_properties(python.gymnasium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "CAC_BIN=$<TARGET_FILE:cac>")
 endif()
+# docs/sweep.md's sbatch script under a one-node Slurm started for the test (tests/slurm/): the
+# time limit's exit 143 with the finished trials kept, the resume, the threaded run's trials.
+# About 3 minutes (the sweep is sized to outlast the one-minute limit), plus about 15 s to
+# install slurm-wlm and munge where missing; skipped (77) where they cannot be installed or the
+# daemons cannot run (not root). Not under the sanitizers: Open MPI's leaks (docs/sweep.md).
+if(CAC_WITH_MPI AND NOT CAC_SANITIZE)
+  add_test(NAME slurm.sbatch_time_limit
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CAC_BIN}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/slurm)
+  set_tests_properties(slurm.sbatch_time_limit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       LABELS slurm)
+endif()
 # The fuzz targets' corpus replays (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
+
+# The docs (label docs): every repository path README.md, docs/ and presets/README.md name
+# exists and none points outside the repository (check_paths.py); every command of their fenced
+# blocks runs as written, runs smaller (a long one) or is skipped with a reason, as
+# tests/docs/commands.tsv says, and a command it does not list fails (check_commands.py; about
+# 60 s on 2 loaded cores, budget 90 s; not in the sanitizer build, whose -O0 training runs would
+# take many times that to test the docs, not the code). Debian's python3, stdlib only.
+if(DEFINED Python_EXECUTABLE)
+  set(cac_docs_python ${Python_EXECUTABLE})
+else()
+  find_program(cac_docs_python NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+add_test(NAME docs.paths
+         COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.paths PROPERTIES LABELS docs)
+if(NOT CAC_SANITIZE)
+  add_test(NAME docs.commands
+           COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs.commands PROPERTIES LABELS docs TIMEOUT 600)
+endif()
 
 # Layering: only sim includes Bullet, only render includes GL, core includes no other module.
 add_test(NAME layering.includes
@@ -81,9 +118,13 @@ if(NOT CAC_SANITIZE)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${cac_install_python}")
   set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)
   # The Debian package (cpack -G DEB), unpacked into a scratch root and run from there.
+  set(cac_install_mpirun "")
+  if(CAC_WITH_MPI)
+    set(cac_install_mpirun ${MPIEXEC_EXECUTABLE})
+  endif()
   add_test(NAME install.deb
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
-                   ${PROJECT_VERSION} "${cac_install_python}")
+                   ${PROJECT_VERSION} "${cac_install_python}" "${cac_install_mpirun}")
   set_tests_properties(install.deb PROPERTIES TIMEOUT 300)
   # The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
   # and the libraries once more, in build-pip/).
@@ -94,3 +135,29 @@ if(NOT CAC_SANITIZE)
     set_tests_properties(install.wheel PROPERTIES TIMEOUT 1200)
   endif()
 endif()
+
+# Labels of the tests named here and in tests/apps/*.cmake, by their prefix (the unit tests'
+# labels are set where they are discovered): `ctest -L cli`, `-LE 'slow|mpi'`. The MPI ones
+# carry `mpi` as well, so a stage without MPI (the sanitizer build) leaves them out by label.
+get_property(cac_named_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${cac_named_tests})
+  string(REGEX MATCH "^[a-z]+" prefix "${t}")
+  set(labels "")
+  if(prefix STREQUAL "cli")
+    set(labels cli)
+  elseif(prefix STREQUAL "python")
+    set(labels python)
+  elseif(prefix STREQUAL "install")
+    set(labels install)
+  elseif(prefix STREQUAL "slurm")
+    set(labels "slurm;mpi")
+  elseif(prefix STREQUAL "layering" OR prefix STREQUAL "docs")
+    set(labels docs)
+  endif()
+  if(t MATCHES "mpi")
+    list(APPEND labels mpi)
+  endif()
+  if(labels)
+    set_tests_properties(${t} PROPERTIES LABELS "${labels}")
+  endif()
+endforeach()

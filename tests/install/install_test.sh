@@ -13,13 +13,19 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$wor
 cd "$work"
 
 for f in bin/cac include/cac/core/agent.h include/cac/sim/cartpole_engine.h \
-         lib/cmake/cac/cacConfig.cmake lib/cmake/cac/cacConfigVersion.cmake \
+         lib/cmake/cac/cacConfig.cmake lib/cmake/cac/cacConfigVersion.cmake lib/pkgconfig/cac.pc \
          share/doc/cac/LICENSE share/doc/cac/CHANGELOG.md; do
   [ -e "$prefix/$f" ] || { echo "install lacks $f"; exit 1; }
 done
 if [ -d "$src/presets" ]; then
   [ -d "$prefix/share/cac/presets" ] || { echo "install lacks share/cac/presets"; exit 1; }
 fi
+# The MPI plugin, where the binary looks for it (../lib/cac/), when the build has one; the binary
+# itself links no MPI library.
+if [ -e "$build/lib/cac/libcac_mpi.so" ]; then
+  [ -e "$prefix/lib/cac/libcac_mpi.so" ] || { echo "install lacks lib/cac/libcac_mpi.so"; exit 1; }
+fi
+if ldd "$prefix/bin/cac" | grep -q libmpi; then echo "the installed cac links libmpi"; exit 1; fi
 got=$("$prefix/bin/cac" --version)
 [ "$got" = "cac $version" ] || { echo "cac --version says '$got', expected 'cac $version'"; exit 1; }
 "$prefix/bin/cac" train --seed 2 --max-epochs 3 --out "$work/train" --quiet
@@ -49,4 +55,15 @@ cmake --build "$work/consumer" > "$work/build.log" 2>&1 || { cat "$work/build.lo
 out=$("$work/consumer/consumer")
 echo "$out" | tail -2
 echo "$out" | grep -qx "cac package $version" || { echo "consumer saw another version"; exit 1; }
-echo "install.consumer: ok"
+
+# The same consumer without CMake: pkg-config's flags alone (cac.pc) compile and link it.
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+flags=$(pkg-config --cflags --libs cac) || { echo "pkg-config does not find cac.pc"; exit 1; }
+[ "$(pkg-config --modversion cac)" = "$version" ] || { echo "cac.pc has another version"; exit 1; }
+cxx=(c++)
+command -v ccache > /dev/null && cxx=(ccache c++)
+# shellcheck disable=SC2086 # the flags are words
+"${cxx[@]}" -std=c++20 -O1 -DCAC_PACKAGE_VERSION="\"$version\"" "$src/tests/install/consumer/main.cpp" \
+  $flags -o "$work/consumer_pc" > "$work/pc_build.log" 2>&1 || { cat "$work/pc_build.log"; echo "$flags"; exit 1; }
+"$work/consumer_pc" | grep -qx "cac package $version" || { echo "the pkg-config consumer failed"; exit 1; }
+echo "install.consumer: ok (CMake package and pkg-config)"
