@@ -9,6 +9,8 @@ add_library(cac_base
   interrupt.cpp
   json_input.cpp
   number.cpp
+  params.cpp
+  params_box.cpp
   subprocess.cpp
   suggest.cpp
 )

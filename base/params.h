@@ -13,13 +13,32 @@
 //
 // Supported field types: double, int, std::int64_t, std::uint64_t, bool, std::string, and any
 // enum with a name table (base/enum_names.h), read and written by its names.
+//
+// The configuration is a tree of variants: only the keys of what a run chose exist.
+//   v.choice("critic", critic, doc)         a Choice (base/params_box.h) of registered parts:
+//                                            key critic.kind picks one, its keys are critic.*
+//   v.choice_inline("algo", algo, doc)      the same with the selector `algo` and the part's keys
+//                                            beside it, at this level
+//   v.rule("time_rule", rule, doc)          an enum that decides which of this struct's keys
+//                                            exist (visit() lists them under an `if`)
+//   v.box(params)                           a ParamsBox's keys at this level
+//   v.alias("tau_a", "actor.tau_a")         an old name, still read
+//   v.retired("critic.gamma", why)          a key that is gone, and why
+// Selectors are applied before the other keys of the same batch. A key of an alternative the
+// run did not choose is refused with the alternative that owns it ("agent.critic.hidden_units
+// belongs to agent.critic.kind=cascade; this run has kind=linear"), or dropped where it arrives
+// in bulk and had no effect (Trust::Lenient: inherited preset keys, files written by 0.2.0,
+// which held every key). A file is read as 0.2.0's when it spells a key by an old name.
 // Every function here throws cac::UsageError naming the key and the bad value; an unknown key
 // is answered with the nearest known ones ("did you mean agent.actor.noise_std?").
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -32,11 +51,32 @@
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/json_input.h"
+#include "base/params_box.h"
 #include "base/suggest.h"
 
 namespace cac {
 
+// How the keys of a Setting that belong to no chosen alternative are treated.
+enum class Trust {
+  Strict,   // refused, naming the alternative that owns the key (what the user gave this run)
+  Lenient,  // dropped (inherited keys, files of 0.2.0); an unknown key is still refused
+  Carry,    // dropped, unknown or not (a choice carrying values to a new alternative)
+  Auto,     // Lenient if the batch spells any key by an old name (a 0.2.0 file), else Strict
+};
+
+// One key and its value: --set text, or a config file's JSON value. `where` opens the messages
+// ("--set", "config").
+struct Setting {
+  std::string key;
+  std::optional<std::string> text;
+  nlohmann::json json;
+  Trust trust = Trust::Strict;
+  std::string where = "--set";
+};
+
 namespace params_detail {
+
+bool starts_with(std::string_view s, std::string_view prefix);
 
 template <class T>
 T parse_value(std::string_view key, std::string_view text) {
@@ -81,25 +121,67 @@ T from_json_value(const std::string& key, const nlohmann::json& j) {
   }
 }
 
+template <class T>
+T request_value(const SetRequest& r) {
+  return r.json ? from_json_value<T>(std::string(r.shown), *r.json)
+                : parse_value<T>(r.shown, r.text);
+}
+
+// The name a choice's selector asks for.
+std::string choice_value(const SetRequest& r);
+
+// Sets the one key of a SetRequest.
 struct Setter {
-  std::string_view key;
-  std::string_view text;
-  bool found = false;
+  const SetRequest& r;
   std::string prefix;
+  bool found = false;
+
+  bool is(std::string_view name) const {
+    return !found && r.key.size() == prefix.size() + name.size() && starts_with(r.key, prefix) &&
+           r.key.substr(prefix.size()) == name;
+  }
   template <class T>
   void operator()(std::string_view name, T& field, std::string_view /*doc*/) {
-    if (!found && prefix + std::string(name) == key) {
-      field = parse_value<T>(key, text);
-      found = true;
-    }
+    if (!is(name)) return;
+    field = request_value<T>(r);
+    found = true;
+  }
+  template <class E>
+  void rule(std::string_view name, E& field, std::string_view doc) {
+    (*this)(name, field, doc);
   }
   template <class Q>
   void nested(std::string_view name, Q& q) {
-    const std::string saved = prefix;
-    prefix += std::string(name) + ".";
+    if (found) return;
+    std::string inner = prefix + std::string(name) + ".";
+    if (!starts_with(r.key, inner)) return;
+    std::swap(prefix, inner);
     q.visit(*this);
-    prefix = saved;
+    std::swap(prefix, inner);
   }
+  void box(ParamsBox& b) {
+    if (!found) found = b.set(r, prefix);
+  }
+  void choice(std::string_view name, Choice& c, std::string_view /*doc*/) {
+    if (found) return;
+    const std::string inner = prefix + std::string(name) + ".";
+    if (r.key == inner + "kind") {
+      c.select(choice_value(r), r.shown);
+      found = true;
+    } else if (starts_with(r.key, inner)) {
+      found = c.params().set(r, inner);
+    }
+  }
+  void choice_inline(std::string_view name, Choice& c, std::string_view /*doc*/) {
+    if (is(name)) {
+      c.select(choice_value(r), r.shown);
+      found = true;
+    } else if (!found) {
+      found = c.params().set(r, prefix);
+    }
+  }
+  void alias(std::string_view /*old_key*/, std::string_view /*new_key*/) {}
+  void retired(std::string_view /*key*/, std::string_view /*why*/) {}
 };
 
 struct ToJson {
@@ -112,116 +194,246 @@ struct ToJson {
       (*out)[std::string(name)] = field;
     }
   }
+  template <class E>
+  void rule(std::string_view name, E& field, std::string_view doc) {
+    (*this)(name, field, doc);
+  }
   template <class Q>
   void nested(std::string_view name, Q& q) {
-    nlohmann::json sub = nlohmann::json::object();
+    nlohmann::json& sub = (*out)[std::string(name)];
+    if (!sub.is_object()) sub = nlohmann::json::object();
     ToJson inner{&sub};
     q.visit(inner);
-    (*out)[std::string(name)] = std::move(sub);
   }
+  void box(ParamsBox& b) { b.to_json(*out); }
+  void choice(std::string_view name, Choice& c, std::string_view /*doc*/) {
+    nlohmann::json& sub = (*out)[std::string(name)];
+    if (!sub.is_object()) sub = nlohmann::json::object();
+    sub["kind"] = std::string(c.name());
+    c.params().to_json(sub);
+  }
+  void choice_inline(std::string_view name, Choice& c, std::string_view /*doc*/) {
+    (*out)[std::string(name)] = std::string(c.name());
+    c.params().to_json(*out);
+  }
+  void alias(std::string_view, std::string_view) {}
+  void retired(std::string_view, std::string_view) {}
 };
 
-// An unknown key of a config file, as the reader of a nested struct finds it; params_from_json
-// rethrows it with the nearest keys of the whole struct (a key may sit under the wrong parent).
-struct UnknownKey : UsageError {
-  explicit UnknownKey(std::string dotted)
-      : UsageError("config: unknown key '" + dotted + "'"), key(std::move(dotted)) {}
-  std::string key;
-};
-
-struct FromJson {
-  const nlohmann::json* in;
-  std::string prefix;
-  std::size_t used = 0;
-  template <class T>
-  void operator()(std::string_view name, T& field, std::string_view /*doc*/) {
-    auto it = in->find(std::string(name));
-    if (it == in->end()) return;  // missing keys keep their defaults
-    field = from_json_value<T>(prefix + std::string(name), *it);
-    ++used;
-  }
-  template <class Q>
-  void nested(std::string_view name, Q& q) {
-    auto it = in->find(std::string(name));
-    if (it == in->end()) return;
-    if (!it->is_object())
-      throw UsageError("config key " + prefix + std::string(name) + ": expected an object");
-    FromJson inner{&*it, prefix + std::string(name) + ".", 0};
-    q.visit(inner);
-    if (inner.used != it->size()) inner.report_unknown(q);
-    ++used;
-  }
-  template <class Q>
-  void report_unknown(Q& q) {
-    for (auto it = in->begin(); it != in->end(); ++it) {
-      KeyFinder finder{it.key(), false};
-      q.visit(finder);
-      if (!finder.found) throw UnknownKey(prefix + it.key());
-    }
-  }
-  struct KeyFinder {
-    std::string key;
-    bool found;
-    template <class T>
-    void operator()(std::string_view name, T&, std::string_view) {
-      if (name == key) found = true;
-    }
-    template <class Q>
-    void nested(std::string_view name, Q&) {
-      if (name == key) found = true;
-    }
-  };
-};
+// "doc (a | b | c)" for a selector.
+std::string selector_doc(std::string_view doc, const std::vector<std::string>& choices);
 
 struct KeyLister {
-  std::vector<std::pair<std::string, std::string>>* out;
+  std::vector<KeyInfo>* out;
   std::string prefix;
   template <class T>
   void operator()(std::string_view name, T&, std::string_view doc) {
-    out->emplace_back(prefix + std::string(name), std::string(doc));
+    out->push_back({prefix + std::string(name), std::string(doc), KeyRole::Field, {}, {}});
+  }
+  template <class E>
+  void rule(std::string_view name, E& field, std::string_view doc) {
+    std::vector<std::string> choices;
+    for (const auto& n : enum_names(E{})) choices.emplace_back(n.name);
+    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
+                    choices, std::string(enum_name(field))});
   }
   template <class Q>
   void nested(std::string_view name, Q& q) {
     KeyLister inner{out, prefix + std::string(name) + "."};
     q.visit(inner);
   }
+  void box(ParamsBox& b) { b.list(prefix, *out); }
+  void choice(std::string_view name, Choice& c, std::string_view doc) {
+    const std::string inner = prefix + std::string(name) + ".";
+    const std::vector<std::string> choices = c.space().names();
+    out->push_back({inner + "kind", selector_doc(doc, choices), KeyRole::Selector, choices,
+                    std::string(c.name())});
+    c.params().list(inner, *out);
+  }
+  void choice_inline(std::string_view name, Choice& c, std::string_view doc) {
+    const std::vector<std::string> choices = c.space().names();
+    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
+                    choices, std::string(c.name())});
+    c.params().list(prefix, *out);
+  }
+  void alias(std::string_view old_key, std::string_view new_key) {
+    out->push_back(
+        {prefix + std::string(old_key), prefix + std::string(new_key), KeyRole::Alias, {}, {}});
+  }
+  void retired(std::string_view key, std::string_view why) {
+    out->push_back({prefix + std::string(key), std::string(why), KeyRole::Retired, {}, {}});
+  }
 };
 
-// Every dotted key of `params`.
 template <class P>
-std::vector<std::string> dotted_keys(P& params) {
-  std::vector<std::pair<std::string, std::string>> keys;
-  KeyLister l{&keys, ""};
-  params.visit(l);
-  std::vector<std::string> out;
-  out.reserve(keys.size());
-  for (auto& [key, doc] : keys) out.push_back(std::move(key));
+std::vector<KeyInfo> list_keys(const P& params) {
+  std::vector<KeyInfo> out;
+  KeyLister l{&out, ""};
+  const_cast<P&>(params).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   return out;
+}
+
+template <class P>
+bool set_key(P& params, const SetRequest& r) {
+  Setter s{r, ""};
+  params.visit(s);
+  return s.found;
+}
+
+// The entry for `key`, or nullptr.
+const KeyInfo* find_key(const std::vector<KeyInfo>& keys, std::string_view key);
+// The keys a user may give (fields and selectors), for "did you mean".
+std::vector<std::string> settable_keys(const std::vector<KeyInfo>& keys);
+
+// Where a key that this configuration lacks lives: the selector values (outermost first)
+// under which it exists, and what it is there.
+struct Owner {
+  std::vector<std::pair<std::string, std::string>> path;  // (selector, value) to switch
+  std::string current;                                    // the first selector's value now
+  KeyInfo info;
+};
+// "KEY belongs to SEL=VALUE; this run has kind=CURRENT" (or why a retired key is gone).
+std::string owner_message(std::string_view shown, const Owner& owner);
+
+// Up to two selector changes away from `params` (BFS): the first configuration that has `key`.
+template <class P>
+std::optional<Owner> find_owner(const P& params, std::string_view key) {
+  struct State {
+    P cfg;
+    Owner path;
+  };
+  std::vector<State> level;
+  level.push_back({params, {}});
+  constexpr int kMaxChanges = 2;
+  for (int depth = 0; depth < kMaxChanges; ++depth) {
+    std::vector<State> next;
+    for (const State& s : level) {
+      for (const KeyInfo& sel : list_keys(s.cfg)) {
+        if (sel.role != KeyRole::Selector) continue;
+        for (const std::string& value : sel.choices) {
+          if (value == sel.value) continue;
+          State t = s;
+          const SetRequest r{sel.key, sel.key, value, nullptr};
+          if (!set_key(t.cfg, r)) continue;
+          t.path.path.emplace_back(sel.key, value);
+          if (t.path.path.size() == 1) t.path.current = sel.value;
+          const std::vector<KeyInfo> keys = list_keys(t.cfg);
+          if (const KeyInfo* k = find_key(keys, key)) {
+            t.path.info = *k;
+            return t.path;
+          }
+          next.push_back(std::move(t));
+        }
+      }
+    }
+    level = std::move(next);
+  }
+  return std::nullopt;
+}
+
+// The key an alias stands for (itself if none), and whether it was one.
+std::string canonical_key(const std::vector<KeyInfo>& keys, const std::string& key, bool* alias);
+
+[[noreturn]] void throw_unplaced(const Setting& s, const std::string& key,
+                                 const std::vector<KeyInfo>& keys);
+
+// Trust::Auto becomes Lenient when some key of the batch is an old name or a retired key
+// (here or in another alternative): the batch is a 0.2.0 file, which held every key.
+template <class P>
+void resolve_auto_trust(const P& params, std::vector<Setting>& settings) {
+  bool any_auto = false;
+  for (const Setting& s : settings) any_auto = any_auto || s.trust == Trust::Auto;
+  if (!any_auto) return;
+  const std::vector<KeyInfo> keys = list_keys(params);
+  bool legacy = false;
+  for (const Setting& s : settings) {
+    if (s.trust != Trust::Auto || legacy) continue;
+    const KeyInfo* k = find_key(keys, s.key);
+    if (k) {
+      legacy = k->role == KeyRole::Alias || k->role == KeyRole::Retired;
+    } else if (const auto o = find_owner(params, s.key)) {
+      legacy = o->info.role == KeyRole::Alias || o->info.role == KeyRole::Retired;
+    }
+  }
+  for (Setting& s : settings) {
+    if (s.trust == Trust::Auto) s.trust = legacy ? Trust::Lenient : Trust::Strict;
+  }
+}
+
+inline SetRequest request_of(const Setting& s, const std::string& key) {
+  return SetRequest{key, s.key, s.text ? std::string_view(*s.text) : std::string_view(),
+                    s.text ? nullptr : &s.json};
 }
 
 }  // namespace params_detail
 
-// Sets one field from "key" and its text value. Throws UsageError for an unknown key (naming
-// up to three nearest known keys) or a value that does not parse. Dotted keys reach nested
-// structs ("critic.hidden_units").
+// Applies a batch of settings: the selectors first (outermost first, repeated while a choice
+// brings new ones), then the other keys in order. Keys of an unchosen alternative follow each
+// setting's Trust.
 template <class P>
-void set_param(P& params, std::string_view key, std::string_view value) {
-  params_detail::Setter s{key, value, false, ""};
-  params.visit(s);
-  if (!s.found) {
-    throw UsageError("--set: unknown key '" + excerpt(key) + "'" +
-                     did_you_mean(key, params_detail::dotted_keys(params)));
+void apply_settings(P& params, std::vector<Setting> settings) {
+  using namespace params_detail;
+  resolve_auto_trust(params, settings);
+  std::vector<bool> done(settings.size(), false);
+  std::vector<std::string> key(settings.size());
+  while (true) {
+    const std::vector<KeyInfo> keys = list_keys(params);
+    std::vector<std::size_t> selectors;
+    for (std::size_t i = 0; i < settings.size(); ++i) {
+      if (done[i]) continue;
+      key[i] = canonical_key(keys, settings[i].key, nullptr);
+      const KeyInfo* k = find_key(keys, key[i]);
+      if (k && k->role == KeyRole::Selector) selectors.push_back(i);
+    }
+    if (selectors.empty()) break;
+    std::stable_sort(selectors.begin(), selectors.end(), [&](std::size_t a, std::size_t b) {
+      return std::count(key[a].begin(), key[a].end(), '.') <
+             std::count(key[b].begin(), key[b].end(), '.');
+    });
+    for (const std::size_t i : selectors) {
+      set_key(params, request_of(settings[i], key[i]));
+      done[i] = true;
+    }
+  }
+  const std::vector<KeyInfo> keys = list_keys(params);
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    if (done[i]) continue;
+    const Setting& s = settings[i];
+    const KeyInfo* k = find_key(keys, key[i]);
+    if (k && k->role == KeyRole::Field) {
+      set_key(params, request_of(s, key[i]));
+      continue;
+    }
+    if (s.trust == Trust::Carry) continue;
+    if (k && k->role == KeyRole::Retired) {
+      if (s.trust == Trust::Strict) {
+        throw UsageError(s.where + ": " + excerpt(s.key) + ": no longer a key: " + k->doc);
+      }
+      continue;
+    }
+    if (const auto owner = find_owner(params, key[i])) {
+      if (s.trust == Trust::Strict) throw UsageError(s.where + ": " + owner_message(s.key, *owner));
+      continue;
+    }
+    throw_unplaced(s, key[i], keys);
   }
 }
+
+// Sets one field from "key" and its text value. Throws UsageError for an unknown key (naming
+// up to three nearest known keys), a key of an alternative this configuration did not choose,
+// or a value that does not parse. Dotted keys reach nested structs ("critic.hidden_units").
+template <class P>
+void set_param(P& params, std::string_view key, std::string_view value) {
+  apply_settings(params, {Setting{std::string(key), std::string(value), {}, Trust::Strict}});
+}
+
+// "key=value" as a Setting; throws UsageError if there is no '='.
+Setting parse_assignment(std::string_view assignment, Trust trust = Trust::Strict);
 
 // Applies "key=value". Throws UsageError if there is no '='.
 template <class P>
 void apply_setting(P& params, std::string_view assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    throw UsageError("--set: expected KEY=VALUE, got '" + excerpt(assignment) + "'");
-  }
-  set_param(params, assignment.substr(0, eq), assignment.substr(eq + 1));
+  apply_settings(params, {parse_assignment(assignment)});
 }
 
 // All fields as nested JSON. (visit is non-const by design; nothing is modified.)
@@ -233,28 +445,97 @@ nlohmann::json params_to_json(const P& params) {
   return j;
 }
 
-// Reads fields from JSON; missing keys keep their current values, unknown keys (with the
-// nearest known ones) and wrong types or out-of-range numbers throw UsageError naming the key.
-template <class P>
-void params_from_json(P& params, const nlohmann::json& j) {
-  if (!j.is_object()) throw UsageError("config: expected a JSON object");
-  params_detail::FromJson f{&j, "", 0};
-  try {
-    params.visit(f);
-    if (f.used != j.size()) f.report_unknown(params);
-  } catch (const params_detail::UnknownKey& e) {
-    throw UsageError("config: unknown key '" + excerpt(e.key) + "'" +
-                     did_you_mean(e.key, params_detail::dotted_keys(params)));
-  }
-}
+namespace params_detail {
+// Dotted keys and their values of a nested JSON object; a member stays whole where `keys`
+// names it (so a wrong type is reported on the key), else an object is entered.
+void flatten_json(const nlohmann::json& j, const std::string& prefix,
+                  const std::vector<KeyInfo>& keys, Trust trust, const std::string& where,
+                  std::vector<Setting>& out);
+}  // namespace params_detail
 
-// (key, doc) for every field, dotted for nested structs: for --help and docs.
+// The settings of a nested JSON object (a config file) for apply_settings.
 template <class P>
-std::vector<std::pair<std::string, std::string>> param_keys(P& params) {
-  std::vector<std::pair<std::string, std::string>> out;
-  params_detail::KeyLister l{&out, ""};
-  params.visit(l);
+std::vector<Setting> settings_from_json(const P& params, const nlohmann::json& j, Trust trust,
+                                        const std::string& where = "config") {
+  if (!j.is_object()) throw UsageError(where + ": expected a JSON object");
+  std::vector<Setting> out;
+  params_detail::flatten_json(j, "", params_detail::list_keys(params), trust, where, out);
   return out;
 }
+
+// Reads fields from JSON; missing keys keep their current values, unknown keys (with the
+// nearest known ones) and wrong types or out-of-range numbers throw UsageError naming the key.
+// Trust::Auto reads a 0.2.0 file (one that spells an old key name) leniently.
+template <class P>
+void params_from_json(P& params, const nlohmann::json& j, Trust trust = Trust::Auto) {
+  apply_settings(params, settings_from_json(params, j, trust));
+}
+
+// (key, doc) for every field and selector, dotted for nested structs: for --help and docs.
+template <class P>
+std::vector<std::pair<std::string, std::string>> param_keys(const P& params) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (KeyInfo& k : params_detail::list_keys(params)) {
+    if (k.role == KeyRole::Field || k.role == KeyRole::Selector)
+      out.emplace_back(std::move(k.key), std::move(k.doc));
+  }
+  return out;
+}
+
+// A params struct behind the ParamsBox interface (base/params_box.h). P has visit() and
+// validate(std::string_view prefix); instantiate it where P's part is registered.
+template <class P>
+class Boxed final : public ParamsBox {
+ public:
+  Boxed() = default;
+  explicit Boxed(P p) : value_(std::move(p)) {}
+
+  std::unique_ptr<ParamsBox> clone() const override { return std::make_unique<Boxed>(*this); }
+  bool set(const SetRequest& r, const std::string& prefix) override {
+    params_detail::Setter s{r, prefix};
+    value_.visit(s);
+    return s.found;
+  }
+  void to_json(nlohmann::json& out) const override {
+    params_detail::ToJson t{&out};
+    const_cast<P&>(value_).visit(t);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  }
+  void list(const std::string& prefix, std::vector<KeyInfo>& out) const override {
+    params_detail::KeyLister l{&out, prefix};
+    const_cast<P&>(value_).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  }
+  void validate(std::string_view prefix) const override { value_.validate(prefix); }
+  void carry_from(const ParamsBox& from) override {
+    nlohmann::json j = nlohmann::json::object();
+    from.to_json(j);
+    Root root{this};
+    apply_settings(root, settings_from_json(root, j, Trust::Carry, "carry"));
+  }
+  const void* data(const std::type_info& t) const override {
+    return t == typeid(P) ? &value_ : nullptr;
+  }
+
+ private:
+  struct Root {
+    ParamsBox* box;
+    template <class V>
+    void visit(V& v) {
+      v.box(*box);
+    }
+  };
+  P value_;
+};
+
+template <class P>
+std::unique_ptr<ParamsBox> make_params_box(P p = P{}) {
+  return std::make_unique<Boxed<P>>(std::move(p));
+}
+
+// A part without parameters.
+struct NoParams {
+  template <class V>
+  void visit(V& /*v*/) {}
+  void validate(std::string_view /*prefix*/) const {}
+};
 
 }  // namespace cac

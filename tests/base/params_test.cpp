@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "base/part_list.h"
+
 #include <gtest/gtest.h>
 
 namespace cac {
@@ -169,6 +171,232 @@ TEST(Params, ConfigNumbersAreRangeCheckedBeforeConversion) {
   params_from_json(o, {{"inner", {{"count", 1e3}}}, {"seed", 18446744073709551615ULL}});
   EXPECT_EQ(o.inner.count, 1000);
   EXPECT_EQ(o.seed, 18446744073709551615ULL);
+}
+
+// ---- The tree of variants: choices of registered parts, rules, old names ----
+
+struct CircleParams {
+  double radius = 1.0;
+  std::string color = "red";
+  template <class V>
+  void visit(V& v) {
+    v("radius", radius, "radius [m]");
+    v("color", color, "colour");
+  }
+  void validate(std::string_view prefix) const {
+    if (!(radius > 0)) throw UsageError(std::string(prefix) + "radius: must be > 0");
+  }
+};
+
+struct BoxParams {
+  double width = 2.0;
+  std::string color = "red";
+  template <class V>
+  void visit(V& v) {
+    v("width", width, "width [m]");
+    v("color", color, "colour");
+  }
+  void validate(std::string_view /*prefix*/) const {}
+};
+
+struct Part {
+  std::string_view name;
+  std::string_view summary;
+  std::unique_ptr<ParamsBox> (*params)();
+};
+
+const PartList<Part>& shapes() {
+  static const PartList<Part> list(
+      "shape", {{"circle", "a round one", [] { return make_params_box<CircleParams>(); }},
+                {"box", "a square one", [] { return make_params_box<BoxParams>(); }}});
+  return list;
+}
+
+struct LiParams {
+  int cells = 4;
+  template <class V>
+  void visit(V& v) {
+    v("cells", cells, "cells [count]");
+  }
+  void validate(std::string_view /*prefix*/) const {}
+};
+struct LeadParams {
+  int plates = 6;
+  template <class V>
+  void visit(V& v) {
+    v("plates", plates, "plates [count]");
+  }
+  void validate(std::string_view /*prefix*/) const {}
+};
+const PartList<Part>& batteries() {
+  static const PartList<Part> list(
+      "battery", {{"li", "lithium", [] { return make_params_box<LiParams>(); }},
+                  {"lead", "lead-acid", [] { return make_params_box<LeadParams>(); }}});
+  return list;
+}
+
+struct GasParams {
+  double octane = 95.0;
+  template <class V>
+  void visit(V& v) {
+    v("octane", octane, "octane [1]");
+  }
+  void validate(std::string_view /*prefix*/) const {}
+};
+struct HybridParams {
+  Choice battery{batteries(), "li"};
+  template <class V>
+  void visit(V& v) {
+    v.choice("battery", battery, "the battery");
+  }
+  void validate(std::string_view prefix) const {
+    battery.params().validate(std::string(prefix) + "battery.");
+  }
+};
+const PartList<Part>& engines() {
+  static const PartList<Part> list(
+      "engine", {{"gas", "petrol", [] { return make_params_box<GasParams>(); }},
+                 {"hybrid", "petrol and battery", [] { return make_params_box<HybridParams>(); }}});
+  return list;
+}
+
+struct Scene {
+  Choice shape{shapes(), "circle"};
+  Choice engine{engines(), "gas"};
+  Tone tone = Tone::Low;
+  double hum = 1.0;     // low tone only
+  double shriek = 2.0;  // high tone only
+  template <class V>
+  void visit(V& v) {
+    v.alias("shape_kind", "shape.kind");
+    v.alias("size", "shape.radius");
+    v.retired("gamma", "derived from tau");
+    v.choice("shape", shape, "what is drawn");
+    v.choice_inline("engine", engine, "what drives it");
+    v.rule("tone", tone, "the tone");
+    if (tone == Tone::Low) {
+      v("hum", hum, "hum [1]");
+    } else {
+      v("shriek", shriek, "shriek [1]");
+    }
+  }
+};
+
+std::vector<std::string> keys_of(const Scene& s) {
+  std::vector<std::string> out;
+  for (const auto& [key, doc] : param_keys(s)) out.push_back(key);
+  return out;
+}
+
+TEST(ParamsTree, OnlyTheChosenAlternativesKeysExist) {
+  Scene s;
+  EXPECT_EQ(keys_of(s), (std::vector<std::string>{"shape.kind", "shape.radius", "shape.color",
+                                                  "engine", "octane", "tone", "hum"}));
+  apply_setting(s, "shape.kind=box");
+  apply_setting(s, "engine=hybrid");
+  apply_setting(s, "tone=high");
+  EXPECT_EQ(keys_of(s),
+            (std::vector<std::string>{"shape.kind", "shape.width", "shape.color", "engine",
+                                      "battery.kind", "battery.cells", "tone", "shriek"}));
+  const nlohmann::json j = params_to_json(s);
+  EXPECT_EQ(j, nlohmann::json::parse(R"({"shape": {"kind": "box", "width": 2.0, "color": "red"},
+      "engine": "hybrid", "battery": {"kind": "li", "cells": 4}, "tone": "high",
+      "shriek": 2.0})"));
+  Scene back;
+  params_from_json(back, j);
+  EXPECT_EQ(params_to_json(back), j);
+  EXPECT_EQ(back.shape.name(), "box");
+  EXPECT_EQ(back.engine.as<HybridParams>().battery.name(), "li");
+}
+
+TEST(ParamsTree, AKeyOfAnUnchosenAlternativeNamesItsOwner) {
+  Scene s;
+  const auto set = [&](const char* a) { return refusal([&] { apply_setting(s, a); }); };
+  EXPECT_EQ(set("shape.width=3"),
+            "--set: shape.width belongs to shape.kind=box; this run has kind=circle");
+  EXPECT_EQ(set("shriek=1"), "--set: shriek belongs to tone=high; this run has tone=low");
+  // Two choices away: the engine, then its battery.
+  EXPECT_EQ(set("battery.plates=2"),
+            "--set: battery.plates belongs to engine=hybrid, battery.kind=lead; this run has "
+            "engine=gas");
+  EXPECT_EQ(set("gamma=1"), "--set: gamma: no longer a key: derived from tau");
+  EXPECT_EQ(set("shape.kind=oval"), "shape.kind: unknown shape 'oval' (expected circle | box)");
+  EXPECT_EQ(set("shape.radus=3"), "--set: unknown key 'shape.radus' (did you mean shape.radius?)");
+  EXPECT_EQ(refusal([&] {
+              params_from_json(s, {{"shape", {{"width", 3}}}});
+            }),
+            "config: shape.width belongs to shape.kind=box; this run has kind=circle");
+  EXPECT_EQ(params_to_json(s), params_to_json(Scene{}));  // nothing changed
+}
+
+// In one batch the selectors go first, so the order of the keys does not matter; a key of
+// the alternative the batch leaves is refused (Strict) or dropped (Lenient).
+TEST(ParamsTree, SelectorsComeFirstInABatch) {
+  Scene s;
+  apply_settings(s, {parse_assignment("battery.cells=7"), parse_assignment("engine=hybrid")});
+  EXPECT_EQ(s.engine.as<HybridParams>().battery.as<LiParams>().cells, 7);
+  Scene t;
+  EXPECT_EQ(
+      refusal([&] {
+        apply_settings(t, {parse_assignment("shape.radius=3"), parse_assignment("shape.kind=box")});
+      }),
+      "--set: shape.radius belongs to shape.kind=circle; this run has kind=box");
+  Scene u;
+  apply_settings(u, {parse_assignment("shape.radius=3", Trust::Lenient),
+                     parse_assignment("shape.kind=box", Trust::Lenient),
+                     parse_assignment("shape.width=5", Trust::Lenient)});
+  EXPECT_EQ(u.shape.as<BoxParams>().width, 5.0);
+  // Lenient drops the keys of other alternatives, never a key that exists nowhere.
+  EXPECT_EQ(refusal([&] { apply_settings(u, {parse_assignment("zzz=1", Trust::Lenient)}); }),
+            "--set: unknown key 'zzz'");
+}
+
+// Switching a choice keeps the values of the keys both alternatives have.
+TEST(ParamsTree, SwitchingCarriesTheSharedKeys) {
+  Scene s;
+  apply_setting(s, "shape.color=blue");
+  apply_setting(s, "shape.radius=4");
+  apply_setting(s, "shape.kind=box");
+  EXPECT_EQ(s.shape.as<BoxParams>().color, "blue");
+  EXPECT_EQ(s.shape.as<BoxParams>().width, 2.0);
+  apply_setting(s, "shape.kind=box");  // the same alternative again: nothing is reset
+  EXPECT_EQ(s.shape.as<BoxParams>().color, "blue");
+  apply_setting(s, "shape.kind=circle");
+  EXPECT_EQ(s.shape.as<CircleParams>().radius, 1.0);  // the box had none to carry
+  EXPECT_EQ(s.shape.as<CircleParams>().color, "blue");
+}
+
+// A file that spells an old name is a 0.2.0 file, which held every key: the keys of the
+// alternatives it did not choose are dropped. A file in today's tree is read strictly.
+TEST(ParamsTree, OldNamesAreReadAndMarkAnOldFile) {
+  Scene s;
+  params_from_json(s, {{"shape_kind", "box"},
+                       {"shape", {{"radius", 9.0}, {"width", 4.0}}},
+                       {"shriek", 5.0},
+                       {"gamma", 0.9}});
+  EXPECT_EQ(s.shape.name(), "box");
+  EXPECT_EQ(s.shape.as<BoxParams>().width, 4.0);
+  EXPECT_EQ(s.shriek, 2.0);
+  Scene t;
+  apply_setting(t, "size=3");
+  EXPECT_EQ(t.shape.as<CircleParams>().radius, 3.0);
+  EXPECT_EQ(refusal([&] {
+              params_from_json(t, {{"shape", {{"kind", "box"}, {"radius", 9.0}}}});
+            }),
+            "config: shape.radius belongs to shape.kind=circle; this run has kind=box");
+  EXPECT_EQ(t.shape.name(), "box");  // the selector went first
+}
+
+TEST(ParamsTree, ABoxValidatesItsOwnKeys) {
+  Scene s;
+  apply_setting(s, "shape.radius=-1");
+  EXPECT_EQ(refusal([&] { s.shape.params().validate("shape."); }), "shape.radius: must be > 0");
+  Scene copy = s;  // a deep copy
+  apply_setting(copy, "shape.radius=2");
+  EXPECT_EQ(s.shape.as<CircleParams>().radius, -1.0);
+  EXPECT_TRUE(s.shape.holds<CircleParams>());
+  EXPECT_FALSE(s.shape.holds<BoxParams>());
+  EXPECT_THROW((void)s.shape.as<BoxParams>(), std::logic_error);
 }
 
 TEST(Params, KeyListIsDotted) {
