@@ -20,13 +20,13 @@
 #include "base/interrupt.h"
 #include "base/number.h"
 #include "base/params.h"
+#include "core/critics/registry.h"
 #include "tasks/cues/two_cue_experiment.h"
 
 namespace cac::app {
 
 namespace {
 
-using tasks::CueCritic;
 using tasks::CuePhase;
 using tasks::CueResult;
 using tasks::kProbeTypes;
@@ -54,11 +54,10 @@ constexpr int kCueDigits = 9;
 
 std::string fmt(double v) { return format_significant(v, kCueDigits); }
 
-// One critic by name, or "both" (not a critic, so not in CueCritic's table).
-std::vector<CueCritic> parse_critics(const std::string& s) {
-  if (s == "both") return {CueCritic::Cascade, CueCritic::TdLambda};
-  if (const auto c = enum_from_name<CueCritic>(s)) return {*c};
-  throw UsageError("--critic: unknown critic '" + s + "' (cascade|tdlambda|both)");
+// One registered critic by name, or "both", the figure's two (checked by the experiment).
+std::vector<std::string> parse_critics(const std::string& s) {
+  if (s == "both") return tasks::figure_critics();
+  return {s};
 }
 
 // Critics one run averages at most (the paper's figure uses 100).
@@ -84,7 +83,7 @@ std::string td_csv(const std::vector<CueResult>& results) {
       for (TrialType pt : kProbeTypes) {
         const tasks::ProbeStats& s = r.at(ph, pt);
         for (std::size_t t = 0; t < s.td_mean.size(); ++t) {
-          csv.add(enum_name(r.critic)).add(enum_name(ph)).add(enum_name(pt)).add(t);
+          csv.add(r.critic).add(enum_name(ph)).add(enum_name(pt)).add(t);
           csv.add(fmt(s.td_mean[t])).add(fmt(s.td_sem[t])).add(fmt(s.value_mean[t]));
           csv.end_row();
         }
@@ -103,7 +102,7 @@ std::string summary_csv(const std::vector<CueResult>& results, const EventSteps&
         const tasks::ProbeStats& s = r.at(ph, pt);
         for (const auto& [name, step] : {std::pair{"cue1", ev.cue1}, std::pair{"cue2", ev.cue2},
                                          std::pair{"reward", ev.reward}}) {
-          csv.add(enum_name(r.critic)).add(enum_name(ph)).add(enum_name(pt)).add(name).add(step);
+          csv.add(r.critic).add(enum_name(ph)).add(enum_name(pt)).add(name).add(step);
           csv.add(fmt(s.td_at(step))).add(fmt(s.sem_at(step))).add(enum_name(code));
           csv.end_row();
         }
@@ -145,7 +144,7 @@ void print_summary(const std::vector<CueResult>& results, const tasks::CueRun& r
   std::printf("%-9s %-5s %-8s %22s %22s %22s\n", "critic", "phase", "probe", "cue1 (mean±sem)",
               "cue2", "reward");
   for (const CueResult& r : results) {
-    const std::string critic(enum_name(r.critic));
+    const std::string& critic = r.critic;
     for (CuePhase ph : kCuePhases) {
       for (TrialType pt : kProbeTypes) {
         const auto& s = r.at(ph, pt);
@@ -181,7 +180,8 @@ std::string plot_figures(const std::vector<CueResult>& results, const tasks::Two
 }
 
 void run_cues(const CuesOptions& opt) {
-  const std::vector<CueCritic> critics = parse_critics(opt.critic);
+  const std::vector<std::string> critics = parse_critics(opt.critic);
+  tasks::CueExperimentParams params(critics);
   tasks::CueRun run;
   run.nets = parse_count("--nets", opt.nets);
   // Each net keeps its probe traces until the averages are taken.
@@ -195,8 +195,9 @@ void run_cues(const CuesOptions& opt) {
   if (seed < 0) throw UsageError("--seed: must be >= 0, got " + opt.seed);
   run.seed = static_cast<std::uint64_t>(seed);
   run.validate();
-  tasks::CueExperimentParams params;
-  for (const std::string& s : opt.sets) apply_setting(params, s);
+  std::vector<Setting> sets;
+  for (const std::string& s : opt.sets) sets.push_back(parse_assignment(s));
+  apply_settings(params, std::move(sets));
   params.validate();
 
   const OutDir claim(out_dir("--out", opt.out), "cues",
@@ -214,9 +215,8 @@ void run_cues(const CuesOptions& opt) {
   Progress progress({opt.quiet, record_interval, "cac cues", "nets"});
   const long long all_nets = static_cast<long long>(critics.size()) * run.nets;
   long long nets_before = 0;  // of the critics already run
-  for (CueCritic c : critics) {
-    const std::string name(enum_name(c));
-    results.push_back(tasks::run_cue_experiment(params, c, run, [&](int done) {
+  for (const std::string& name : critics) {
+    results.push_back(tasks::run_cue_experiment(params, name, run, [&](int done) {
       throw_if_interrupted();  // nothing is written before every net finished
       progress.update(nets_before + done, all_nets, [&] {
         return "cues: " + name + " net " + std::to_string(done) + "/" + std::to_string(run.nets);
@@ -233,7 +233,7 @@ void run_cues(const CuesOptions& opt) {
   write_file_atomic(out / "timeline.json", timeline_json(t).dump(2) + "\n");
   nlohmann::json result = nlohmann::json::object();
   for (const CueResult& r : results) {
-    result[std::string(enum_name(r.critic))] = {
+    result[r.critic] = {
         {"nets", r.nets}, {"trials", run.late}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}};
   }
   write_file_atomic(out / "result.json", result.dump(2) + "\n");
@@ -247,7 +247,10 @@ void setup_cues(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("cues",
                                      "Two-cue conditioning, the Figure 3 reproduction: TD signal "
                                      "of the cascade critic and of TD(lambda)");
-  cmd->add_option("--critic", opt->critic, "cascade | tdlambda | both (default both)");
+  const std::vector<std::string> both = tasks::figure_critics();
+  cmd->add_option("--critic", opt->critic,
+                  core::critic_parts().choices(" | ") + " | both (" + both.front() + " and " +
+                      both.back() + ", the default)");
   cmd->add_option("--nets", opt->nets,
                   "independently seeded critics averaged per step (default 100)");
   cmd->add_option("--early", opt->early, "training trials before the early probes (default 100)");
@@ -256,7 +259,9 @@ void setup_cues(CLI::App& app) {
                   "root seed; net i derives its seeds from (seed, i) (default 1)");
   cmd->add_option("--out", opt->out, "output directory (default out/cues)");
   cmd->add_option("--set", opt->sets,
-                  "KEY=VALUE parameter override, repeatable (task.*, cascade.*, tdlambda.*)");
+                  "KEY=VALUE parameter override, repeatable (task.*, and CRITIC.* for each critic "
+                  "of the run, e.g. " +
+                      both.front() + ".gamma)");
   cmd->add_flag("--quiet", opt->quiet, "no progress line and no plot warning");
   cmd->add_flag("--overwrite", opt->overwrite,
                 "replace the results of an earlier run in --out (refused otherwise)");

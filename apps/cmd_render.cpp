@@ -228,7 +228,9 @@ PolicyTask policy_task(const RenderArgs& a, std::string_view algo) {
     throw UsageError("--config: " + cfg_file.string() + " has no \"task\" object");
   }
   try {
-    params_from_json(out.task, j["task"]);
+    // A config.json of 0.2.0 holds every task key, the unchosen actuation's too.
+    const bool old = legacy_layout(tasks::TrainConfig{}, j);
+    params_from_json(out.task, j["task"], old ? Trust::Lenient : Trust::Strict);
     out.task.validate();
   } catch (const UsageError& e) {
     throw UsageError("--config: " + cfg_file.string() + ": " + e.what());

@@ -89,11 +89,15 @@ std::vector<tasks::LearnerRun> make_learners(const std::vector<std::string>& alg
   std::vector<tasks::LearnerRun> learners;
   for (const auto& algo : algos) {
     tasks::LearnerRun l = tasks::resolve_learner(store, algo, task, tuned_for, "--algos");
-    const core::Algo learner = l.cfg.agent.algo;
-    for (const auto& s : sets) apply_setting(l.cfg, s);
+    const std::string learner(l.cfg.agent.algo_name());
+    // Each --set goes to every algorithm that has the key; the others drop it (below: one
+    // that no algorithm has is refused).
+    std::vector<Setting> settings;
+    for (const auto& s : sets) settings.push_back(parse_assignment(s, Trust::Lenient));
+    apply_settings(l.cfg, std::move(settings));
     // One --set for every algorithm must not turn them all into the same learner: rows
     // labelled "cac" would then come from another algorithm.
-    if (l.cfg.agent.algo != learner) {
+    if (l.cfg.agent.algo_name() != learner) {
       throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
     }
     l.cfg.validate();
@@ -102,15 +106,13 @@ std::vector<tasks::LearnerRun> make_learners(const std::vector<std::string>& alg
   // A --set that no algorithm of the sweep uses is a mistake (one that some use is not: it is
   // given to all of them).
   for (const auto& s : sets) {
-    const std::string key = s.substr(0, s.find('='));
-    std::optional<std::string> why;
+    const std::string key = parse_assignment(s).key;
     bool used = false;
-    for (const auto& l : learners) {
-      const auto r = tasks::inert_reason(l.cfg, key);
-      if (!r) used = true;
-      if (!why) why = r;
+    for (const auto& l : learners) used = used || has_key(l.cfg, key);
+    if (!used) {
+      throw UsageError("--set " + key + ": has no effect on any algorithm here: " +
+                       missing_key_reason(learners.front().cfg, key));
     }
-    if (!used) throw UsageError("--set " + key + ": has no effect on any algorithm here: " + *why);
   }
   return learners;
 }

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "apps/gnuplot.h"
@@ -233,15 +235,21 @@ constexpr int kCueDigits = 9;
 std::string fmt(double v) { return format_significant(v, kCueDigits); }
 
 struct CriticStyle {
-  const char* color;
-  const char* label;
+  std::string color;
+  std::string label;
 };
-// TD(lambda) reads the delay line under `paper` and `csc`, microstimuli under `microstimulus`.
-CriticStyle style(tasks::CueCritic c, tasks::InputCode code) {
-  if (c == tasks::CueCritic::Cascade) return {"#1f5fb4", "cascade critic"};
-  return code == tasks::InputCode::Microstimulus
-             ? CriticStyle{"#d2561e", "TD({/Symbol l}), microstimuli"}
-             : CriticStyle{"#d2561e", "TD({/Symbol l}), delay line"};
+// The figure's two critics as the paper draws them (TD(lambda) reads the delay line under
+// `paper` and `csc`, microstimuli under `microstimulus`); any other registered critic in a
+// colour of its own, labelled with its name.
+CriticStyle style(const std::string& critic, tasks::InputCode code, std::size_t index) {
+  const std::vector<std::string> figure = tasks::figure_critics();
+  if (critic == figure.front()) return {"#1f5fb4", "cascade critic"};
+  if (critic == figure.back()) {
+    return {"#d2561e", code == tasks::InputCode::Microstimulus ? "TD({/Symbol l}), microstimuli"
+                                                               : "TD({/Symbol l}), delay line"};
+  }
+  constexpr std::array<const char*, 4> kPalette = {"#2a9d2a", "#8e5bb5", "#8c564b", "#1aa6b7"};
+  return {kPalette[index % kPalette.size()], critic + " critic"};
 }
 
 const char* probe_title(tasks::TrialType t) {
@@ -256,9 +264,13 @@ const char* probe_title(tasks::TrialType t) {
   return "";
 }
 
-std::string block_name(tasks::CueCritic c, tasks::CuePhase ph, tasks::TrialType pt) {
-  return std::string(enum_name(c)) + "_" + std::string(enum_name(ph)) + "_" +
-         std::string(enum_name(pt));
+// A gnuplot datablock name: letters, digits and '_' only.
+std::string block_name(const std::string& critic, tasks::CuePhase ph, tasks::TrialType pt) {
+  std::string name = critic + "_" + std::string(enum_name(ph)) + "_" + std::string(enum_name(pt));
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
 }
 
 // gnuplot datablock: step, mean, mean - sem, mean + sem.
@@ -298,9 +310,10 @@ void cues_panel(std::ostringstream& o, const std::vector<tasks::CueResult>& resu
     << (ph == tasks::CuePhase::Early ? run.early : run.late) << " trials), " << probe_title(pt)
     << "'\n";
   o << "plot 0 notitle lc rgb '#888888' lw 1";
-  for (const tasks::CueResult& r : results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const tasks::CueResult& r = results[i];
     const std::string name = block_name(r.critic, ph, pt);
-    const CriticStyle st = style(r.critic, task.input_code);
+    const CriticStyle st = style(r.critic, task.input_code, i);
     o << ", $" << name << " using 1:3:4 with filledcurves lc rgb '" << st.color << "' notitle"
       << ", $" << name << " using 1:2 with linespoints pt 7 ps 0.6 lw 2 lc rgb '" << st.color
       << "' title '" << st.label << "'";

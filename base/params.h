@@ -34,7 +34,6 @@
 #pragma once
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -52,6 +51,7 @@
 #include "base/excerpt.h"
 #include "base/json_input.h"
 #include "base/params_box.h"
+#include "base/params_visit.h"
 #include "base/suggest.h"
 
 namespace cac {
@@ -75,210 +75,6 @@ struct Setting {
 };
 
 namespace params_detail {
-
-bool starts_with(std::string_view s, std::string_view prefix);
-
-template <class T>
-T parse_value(std::string_view key, std::string_view text) {
-  std::string s(text);  // not const: `return s` below moves it
-  if constexpr (std::is_same_v<T, std::string>) {
-    return s;
-  } else if constexpr (NamedEnum<T>) {
-    return parse_enum<T>(key, s);
-  } else if constexpr (std::is_same_v<T, bool>) {
-    if (s == "true" || s == "1" || s == "on" || s == "yes") return true;
-    if (s == "false" || s == "0" || s == "off" || s == "no") return false;
-    throw UsageError("--set " + std::string(key) + ": '" + excerpt(s) +
-                     "' is not a boolean (true|false)");
-  } else if constexpr (std::is_floating_point_v<T>) {
-    T v{};
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) {
-      throw UsageError("--set " + std::string(key) + ": '" + excerpt(s) +
-                       "' is not a finite number");
-    }
-    return v;
-  } else {
-    static_assert(std::is_integral_v<T>);
-    T v{};
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
-      throw UsageError("--set " + std::string(key) + ": '" + excerpt(s) + "' is not an integer");
-    }
-    return v;
-  }
-}
-
-// A config file's value for `key`: through the checked reader of every input file
-// (base/json_input.h), so an integer key refuses 1e30 and 4294967297 instead of wrapping them.
-template <class T>
-T from_json_value(const std::string& key, const nlohmann::json& j) {
-  const std::string where = "config key " + key;
-  if constexpr (NamedEnum<T>) {
-    return parse_enum<T>(key, json_to<std::string>(j, where));
-  } else {
-    return json_to<T>(j, where);
-  }
-}
-
-template <class T>
-T request_value(const SetRequest& r) {
-  return r.json ? from_json_value<T>(std::string(r.shown), *r.json)
-                : parse_value<T>(r.shown, r.text);
-}
-
-// The name a choice's selector asks for.
-std::string choice_value(const SetRequest& r);
-
-// Sets the one key of a SetRequest.
-struct Setter {
-  const SetRequest& r;
-  std::string prefix;
-  bool found = false;
-
-  bool is(std::string_view name) const {
-    return !found && r.key.size() == prefix.size() + name.size() && starts_with(r.key, prefix) &&
-           r.key.substr(prefix.size()) == name;
-  }
-  template <class T>
-  void operator()(std::string_view name, T& field, std::string_view /*doc*/) {
-    if (!is(name)) return;
-    field = request_value<T>(r);
-    found = true;
-  }
-  template <class E>
-  void rule(std::string_view name, E& field, std::string_view doc) {
-    (*this)(name, field, doc);
-  }
-  template <class Q>
-  void nested(std::string_view name, Q& q) {
-    if (found) return;
-    std::string inner = prefix + std::string(name) + ".";
-    if (!starts_with(r.key, inner)) return;
-    std::swap(prefix, inner);
-    q.visit(*this);
-    std::swap(prefix, inner);
-  }
-  void box(ParamsBox& b) {
-    if (!found) found = b.set(r, prefix);
-  }
-  void choice(std::string_view name, Choice& c, std::string_view /*doc*/) {
-    if (found) return;
-    const std::string inner = prefix + std::string(name) + ".";
-    if (r.key == inner + "kind") {
-      c.select(choice_value(r), r.shown);
-      found = true;
-    } else if (starts_with(r.key, inner)) {
-      found = c.params().set(r, inner);
-    }
-  }
-  void choice_inline(std::string_view name, Choice& c, std::string_view /*doc*/) {
-    if (is(name)) {
-      c.select(choice_value(r), r.shown);
-      found = true;
-    } else if (!found) {
-      found = c.params().set(r, prefix);
-    }
-  }
-  void alias(std::string_view /*old_key*/, std::string_view /*new_key*/) {}
-  void retired(std::string_view /*key*/, std::string_view /*why*/) {}
-};
-
-struct ToJson {
-  nlohmann::json* out;
-  template <class T>
-  void operator()(std::string_view name, T& field, std::string_view /*doc*/) {
-    if constexpr (NamedEnum<T>) {
-      (*out)[std::string(name)] = std::string(enum_name(field));
-    } else {
-      (*out)[std::string(name)] = field;
-    }
-  }
-  template <class E>
-  void rule(std::string_view name, E& field, std::string_view doc) {
-    (*this)(name, field, doc);
-  }
-  template <class Q>
-  void nested(std::string_view name, Q& q) {
-    nlohmann::json& sub = (*out)[std::string(name)];
-    if (!sub.is_object()) sub = nlohmann::json::object();
-    ToJson inner{&sub};
-    q.visit(inner);
-  }
-  void box(ParamsBox& b) { b.to_json(*out); }
-  void choice(std::string_view name, Choice& c, std::string_view /*doc*/) {
-    nlohmann::json& sub = (*out)[std::string(name)];
-    if (!sub.is_object()) sub = nlohmann::json::object();
-    sub["kind"] = std::string(c.name());
-    c.params().to_json(sub);
-  }
-  void choice_inline(std::string_view name, Choice& c, std::string_view /*doc*/) {
-    (*out)[std::string(name)] = std::string(c.name());
-    c.params().to_json(*out);
-  }
-  void alias(std::string_view, std::string_view) {}
-  void retired(std::string_view, std::string_view) {}
-};
-
-// "doc (a | b | c)" for a selector.
-std::string selector_doc(std::string_view doc, const std::vector<std::string>& choices);
-
-struct KeyLister {
-  std::vector<KeyInfo>* out;
-  std::string prefix;
-  template <class T>
-  void operator()(std::string_view name, T&, std::string_view doc) {
-    out->push_back({prefix + std::string(name), std::string(doc), KeyRole::Field, {}, {}});
-  }
-  template <class E>
-  void rule(std::string_view name, E& field, std::string_view doc) {
-    std::vector<std::string> choices;
-    for (const auto& n : enum_names(E{})) choices.emplace_back(n.name);
-    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
-                    choices, std::string(enum_name(field))});
-  }
-  template <class Q>
-  void nested(std::string_view name, Q& q) {
-    KeyLister inner{out, prefix + std::string(name) + "."};
-    q.visit(inner);
-  }
-  void box(ParamsBox& b) { b.list(prefix, *out); }
-  void choice(std::string_view name, Choice& c, std::string_view doc) {
-    const std::string inner = prefix + std::string(name) + ".";
-    const std::vector<std::string> choices = c.space().names();
-    out->push_back({inner + "kind", selector_doc(doc, choices), KeyRole::Selector, choices,
-                    std::string(c.name())});
-    c.params().list(inner, *out);
-  }
-  void choice_inline(std::string_view name, Choice& c, std::string_view doc) {
-    const std::vector<std::string> choices = c.space().names();
-    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
-                    choices, std::string(c.name())});
-    c.params().list(prefix, *out);
-  }
-  void alias(std::string_view old_key, std::string_view new_key) {
-    out->push_back(
-        {prefix + std::string(old_key), prefix + std::string(new_key), KeyRole::Alias, {}, {}});
-  }
-  void retired(std::string_view key, std::string_view why) {
-    out->push_back({prefix + std::string(key), std::string(why), KeyRole::Retired, {}, {}});
-  }
-};
-
-template <class P>
-std::vector<KeyInfo> list_keys(const P& params) {
-  std::vector<KeyInfo> out;
-  KeyLister l{&out, ""};
-  const_cast<P&>(params).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
-  return out;
-}
-
-template <class P>
-bool set_key(P& params, const SetRequest& r) {
-  Setter s{r, ""};
-  params.visit(s);
-  return s.found;
-}
 
 // The entry for `key`, or nullptr.
 const KeyInfo* find_key(const std::vector<KeyInfo>& keys, std::string_view key);
@@ -310,6 +106,9 @@ std::optional<Owner> find_owner(const P& params, std::string_view key) {
     for (const State& s : level) {
       for (const KeyInfo& sel : list_keys(s.cfg)) {
         if (sel.role != KeyRole::Selector) continue;
+        bool switched = false;  // a selector is switched once on a path
+        for (const auto& step : s.path.path) switched = switched || step.first == sel.key;
+        if (switched) continue;
         for (const std::string& value : sel.choices) {
           if (value == sel.value) continue;
           State t = s;
@@ -419,6 +218,31 @@ void apply_settings(P& params, std::vector<Setting> settings) {
   }
 }
 
+// Whether `key` (an old name read as today's) is a field or selector of params as it stands.
+template <class P>
+bool has_key(const P& params, const std::string& key) {
+  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  const KeyInfo* k =
+      params_detail::find_key(keys, params_detail::canonical_key(keys, key, nullptr));
+  return k != nullptr && (k->role == KeyRole::Field || k->role == KeyRole::Selector);
+}
+
+// Why `key` is no key of params: "KEY belongs to SEL=VALUE; this run has ...", why a retired
+// key is gone, or "unknown key 'KEY'".
+template <class P>
+std::string missing_key_reason(const P& params, const std::string& key) {
+  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  const std::string canonical = params_detail::canonical_key(keys, key, nullptr);
+  if (const KeyInfo* k = params_detail::find_key(keys, canonical);
+      k != nullptr && k->role == KeyRole::Retired) {
+    return excerpt(key) + ": no longer a key: " + k->doc;
+  }
+  if (const auto owner = params_detail::find_owner(params, canonical)) {
+    return params_detail::owner_message(key, *owner);
+  }
+  return "unknown key '" + excerpt(key) + "'";
+}
+
 // Sets one field from "key" and its text value. Throws UsageError for an unknown key (naming
 // up to three nearest known keys), a key of an alternative this configuration did not choose,
 // or a value that does not parse. Dotted keys reach nested structs ("critic.hidden_units").
@@ -469,6 +293,15 @@ std::vector<Setting> settings_from_json(const P& params, const nlohmann::json& j
 template <class P>
 void params_from_json(P& params, const nlohmann::json& j, Trust trust = Trust::Auto) {
   apply_settings(params, settings_from_json(params, j, trust));
+}
+
+// Whether JSON `j` for `params` is in 0.2.0's layout (it spells a key by an old name): then a
+// part of it read alone (a config.json's task tree) is read with Trust::Lenient too.
+template <class P>
+bool legacy_layout(const P& params, const nlohmann::json& j) {
+  std::vector<Setting> s = settings_from_json(params, j, Trust::Auto);
+  params_detail::resolve_auto_trust(params, s);
+  return !s.empty() && s.front().trust == Trust::Lenient;
 }
 
 // (key, doc) for every field and selector, dotted for nested structs: for --help and docs.

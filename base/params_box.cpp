@@ -42,15 +42,30 @@ Choice::Choice(const PartSpace& space, std::string_view name) : space_(&space), 
 }
 
 Choice::Choice(const Choice& other)
-    : space_(other.space_), index_(other.index_), params_(other.params_->clone()) {}
+    : space_(other.space_),
+      index_(other.index_),
+      params_(other.params_->clone()),
+      defaults_(other.defaults_) {}
 
 Choice& Choice::operator=(const Choice& other) {
   if (this != &other) {
     space_ = other.space_;
     index_ = other.index_;
     params_ = other.params_->clone();
+    defaults_ = other.defaults_;
   }
   return *this;
+}
+
+void Choice::set_defaults(std::vector<std::pair<std::string, std::string>> defaults) {
+  defaults_ = std::move(defaults);
+  apply_defaults(*params_);
+}
+
+void Choice::apply_defaults(ParamsBox& box) const {
+  for (const auto& [key, text] : defaults_) {
+    (void)box.set(SetRequest{key, key, text, nullptr}, "");  // an alternative without it: none
+  }
 }
 
 void Choice::select(std::string_view name, std::string_view shown) {
@@ -61,17 +76,15 @@ void Choice::select(std::string_view name, std::string_view shown) {
   }
   if (*i == index_) return;
   std::unique_ptr<ParamsBox> next = space_->make_params(*i);
+  apply_defaults(*next);
   next->carry_from(*params_);
   params_ = std::move(next);
   index_ = *i;
 }
 
-const void* Choice::checked(const std::type_info& t) const {
-  const void* p = params_->data(t);
-  if (p == nullptr) {
-    throw std::logic_error(std::string(space_->noun()) + " '" + std::string(name()) +
-                           "' does not hold the parameters asked for");
-  }
+const void* ParamsBox::checked(const std::type_info& t) const {
+  const void* p = data(t);
+  if (p == nullptr) throw std::logic_error("a params box asked for a type it does not hold");
   return p;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -59,6 +60,19 @@ class ParamsBox {
   virtual void carry_from(const ParamsBox& from) = 0;
   // The params struct if it is of type `t`, else nullptr.
   virtual const void* data(const std::type_info& t) const = 0;
+
+  // The params struct; throws std::logic_error if it is not a P (a bug).
+  template <class P>
+  const P& as() const {
+    return *static_cast<const P*>(checked(typeid(P)));
+  }
+  template <class P>
+  P& as() {
+    return *const_cast<P*>(static_cast<const P*>(checked(typeid(P))));  // NOLINT
+  }
+
+ private:
+  const void* checked(const std::type_info& t) const;
 };
 
 // The registered alternatives of one kind of part (the critics, the algorithms, ...).
@@ -93,19 +107,23 @@ class Choice {
   ParamsBox& params() { return *params_; }
   const ParamsBox& params() const { return *params_; }
 
-  // Switches to alternative `name` with its defaults, keeping the values of the keys both have;
-  // nothing changes if it is the current one. Throws UsageError "<shown>: unknown <noun> 'x'
-  // (expected a | b)".
+  // Switches to alternative `name` with its defaults (and the owner's, below), keeping the
+  // values of the keys both have; nothing changes if it is the current one. Throws UsageError
+  // "<shown>: unknown <noun> 'x' (expected a | b)".
   void select(std::string_view name, std::string_view shown);
+  // The owner's defaults for whichever alternative it holds: (key, --set text) pairs applied
+  // to the current alternative now and to every one selected later, where it has the key
+  // (cac's critics follow dt, a critic by itself does not).
+  void set_defaults(std::vector<std::pair<std::string, std::string>> defaults);
 
   // The alternative's params struct; throws std::logic_error if it is not a P (a bug).
   template <class P>
   const P& as() const {
-    return *static_cast<const P*>(checked(typeid(P)));
+    return params_->as<P>();
   }
   template <class P>
   P& as() {
-    return *const_cast<P*>(static_cast<const P*>(checked(typeid(P))));  // NOLINT
+    return params_->as<P>();
   }
   template <class P>
   bool holds() const {
@@ -113,11 +131,12 @@ class Choice {
   }
 
  private:
-  const void* checked(const std::type_info& t) const;
+  void apply_defaults(ParamsBox& box) const;
 
   const PartSpace* space_;
   std::size_t index_;
   std::unique_ptr<ParamsBox> params_;
+  std::vector<std::pair<std::string, std::string>> defaults_;
 };
 
 }  // namespace cac

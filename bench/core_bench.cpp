@@ -7,7 +7,8 @@
 
 #include "base/params.h"
 #include "core/agent.h"
-#include "core/cascade_critic.h"
+#include "core/algos/cac.h"
+#include "core/critics/cascade_critic.h"
 #include "tasks/cartpole/cartpole_trial.h"
 #include "tasks/presets/run_resolver.h"
 
@@ -20,8 +21,9 @@ void run_agent(benchmark::State& state, const char* setting) {
   // Core's defaults with the cart-pole critic (its defaults are a task preset) in core's
   // default activation: the learner this benchmark has always timed.
   cac::core::AgentConfig cfg;
-  cfg.critic = cac::tasks::preset("cac").agent.critic;
-  cfg.critic.activation = cac::core::Activation::RationalTanh;
+  cfg.algo.as<cac::core::CacParams>().critic =
+      cac::tasks::preset("cac").agent.algo.as<cac::core::CacParams>().critic;
+  cac::apply_setting(cfg, "critic.activation=rational-tanh");
   cac::apply_setting(cfg, setting);
   auto agent = cac::core::make_agent(cfg, kCartPoleDt, 2, 1, kSeed);
   agent->begin_episode();
@@ -46,7 +48,7 @@ void BM_PgAgentStep(benchmark::State& state) { run_agent(state, "algo=pg"); }
 void BM_TwoCueCriticStep(benchmark::State& state) {
   const cac::core::CascadeCriticParams params;  // reference two-cue values: 4 inputs, H = 7
   cac::Rng rng(kSeed);
-  cac::core::CascadeCritic critic(params, 4, rng);
+  cac::core::CascadeCritic critic(params, cac::core::CriticSetup{4, 0.98, 0.0}, rng);
   constexpr int kTrialSteps = 140;  // 40-step trial + 100-step gap (spec §6)
   std::array<double, 4> x{};
   int t = 0;

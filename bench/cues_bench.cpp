@@ -6,7 +6,8 @@
 
 namespace {
 
-void BM_CueNet(benchmark::State& state, cac::tasks::CueCritic critic, cac::tasks::InputCode code) {
+// `critic`: a registered critic's name (core/critics/registry.h).
+void BM_CueNet(benchmark::State& state, const char* critic, cac::tasks::InputCode code) {
   cac::tasks::CueExperimentParams params;
   params.task.input_code = code;
   const cac::tasks::CueRun run;  // early 100, late 400
@@ -19,17 +20,13 @@ void BM_CueNet(benchmark::State& state, cac::tasks::CueCritic critic, cac::tasks
                          benchmark::Counter::kIsRate);
 }
 
-using cac::tasks::CueCritic;
 using cac::tasks::InputCode;
-BENCHMARK_CAPTURE(BM_CueNet, cascade, CueCritic::Cascade, InputCode::Paper)
+BENCHMARK_CAPTURE(BM_CueNet, cascade, "cascade", InputCode::Paper)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CueNet, tdlambda, "tdlambda", InputCode::Paper)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CueNet, cascade_csc, "cascade", InputCode::Csc)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CueNet, cascade_microstimulus, "cascade", InputCode::Microstimulus)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CueNet, tdlambda, CueCritic::TdLambda, InputCode::Paper)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CueNet, cascade_csc, CueCritic::Cascade, InputCode::Csc)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CueNet, cascade_microstimulus, CueCritic::Cascade, InputCode::Microstimulus)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CueNet, tdlambda_microstimulus, CueCritic::TdLambda, InputCode::Microstimulus)
+BENCHMARK_CAPTURE(BM_CueNet, tdlambda_microstimulus, "tdlambda", InputCode::Microstimulus)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

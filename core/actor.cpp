@@ -14,32 +14,13 @@ namespace {
 // Every emitted action lies in [-1, 1]; tasks scale it (e.g. a_max * out).
 constexpr double kActionBound = 1.0;
 
-void require(bool ok, std::string_view prefix, const char* field, const std::string& why) {
-  if (!ok) throw UsageError(std::string(prefix) + field + ": " + why);
-}
-
 }  // namespace
-
-void ActorParams::validate(std::string_view prefix) const {
-  require(hidden_units >= 0, prefix, "hidden_units",
-          "must be >= 0, got " + std::to_string(hidden_units));
-  require(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
-          "must be finite and >= 0, got " + std::to_string(noise_std));
-  require(std::isfinite(noise_correlation) && noise_correlation >= 0.0 && noise_correlation < 1.0,
-          prefix, "noise_correlation",
-          "must be in [0, 1), got " + std::to_string(noise_correlation));
-  require(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
-          "trace_decay", "must be in [0, 1), got " + std::to_string(trace_decay));
-  require(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
-          "must be finite and >= 0, got " + std::to_string(learning_rate));
-  require(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
-  require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix, "init_weight_range",
-          "must be finite and >= 0, got " + std::to_string(init_weight_range));
-}
 
 Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
     : p_(p), act_(p.activation), n_inputs_(n_inputs), n_bias_(p.bias_input ? 1 : 0) {
   p_.validate();
+  if (p_.time_rule != ActorTimeRule::PerStep)
+    throw UsageError("actor: the constants must be per step (effective_actor_params)");
   if (n_inputs < 1)
     throw UsageError("actor: n_inputs must be >= 1, got " + std::to_string(n_inputs));
   if (n_outputs < 1)

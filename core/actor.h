@@ -11,48 +11,15 @@
 
 #include "base/rng.h"
 #include "core/activation.h"
+#include "core/actor_params.h"
 #include "core/json_eigen.h"
 
 namespace cac::core {
 
-// Defaults are the cart-pole prototype's values (spec §5).
-struct ActorParams {
-  int hidden_units = 0;     // optional hidden layer of noisy units (0 = none)
-  double noise_std = 0.05;  // s: sigma_j ~ N(0, s^2) fresh each step [action units]
-  // rho: 0 = white noise (the paper). > 0: Gaussian AR(1) noise (an Ornstein-Uhlenbeck process
-  // sampled every step, rho = exp(-dt/tau_n)) with stationary std s,
-  // sigma(t) = rho sigma(t-1) + sqrt(1-rho^2) s eta(t), drawn stationary at each episode start;
-  // the trace then takes the exact score of that process (docs/learner.md §3).
-  double noise_correlation = 0.0;  // [per step]
-  double trace_decay = 0.95;       // gamma_a per step
-  double learning_rate = 1.0;      // epsilon_a (1/s^2 folded in)
-  bool bias_input = false;         // whether each unit has a constant bias input
-  double bias_value = 1.0;         // value of that bias input
-  double init_weight_range = 0.0;  // w ~ U(+-range); 0 => w0 = 0
-  Activation activation = Activation::Tanh;
-
-  // Throws cac::UsageError naming the first bad field as prefix + name.
-  void validate(std::string_view prefix = "") const;
-
-  template <class V>
-  void visit(V& v) {
-    v("hidden_units", hidden_units, "hidden noisy units of the actor, 0 = none [units]");
-    v("noise_std", noise_std,
-      "std s of the node-perturbation noise, fresh each step [action units]");
-    v("noise_correlation", noise_correlation,
-      "AR(1) correlation rho of the noise per step, in [0,1); 0 = white noise [per step]");
-    v("trace_decay", trace_decay, "actor eligibility-trace decay gamma_a, in [0,1) [per step]");
-    v("learning_rate", learning_rate, "actor step epsilon_a, 1/s^2 folded in [1]");
-    v("bias_input", bias_input, "give each actor unit a constant bias input [bool]");
-    v("bias_value", bias_value, "value of the actor's bias input [1]");
-    v("init_weight_range", init_weight_range, "initial actor weights ~ U(+-range), 0 => all 0 [1]");
-    v("activation", activation, "actor activation: tanh | rational-tanh");
-  }
-};
-
 class Actor {
  public:
-  // Initial weights from `rng`; the actor then takes its own noise stream rng.split().
+  // Initial weights from `rng`; the actor then takes its own noise stream rng.split(). `p` is
+  // per step (effective_actor_params makes it so).
   Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng);
 
   // w_j <- w_j + epsilon_a * r_int * e_j, with the traces up to t-1.

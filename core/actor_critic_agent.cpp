@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "base/error.h"
 #include "base/params.h"
 #include "base/rng.h"
+#include "core/codes/registry.h"
 #include "core/json_eigen.h"
 
 namespace cac::core {
@@ -21,18 +23,19 @@ Actor make_seeded_actor(const ActorParams& p, int obs_dim, int action_dim, std::
 
 }  // namespace
 
-ActorCriticAgent::ActorCriticAgent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
-                                   std::uint64_t seed)
+ActorCriticAgent::ActorCriticAgent(const AgentConfig& cfg, const ActorSetup& actor,
+                                   std::unique_ptr<ActorSignal> signal, const AgentShape& shape)
     : cfg_(cfg),
-      dt_(dt),
-      obs_dim_(obs_dim),
-      action_dim_(action_dim),
-      seed_(seed),
-      signal_(make_actor_signal(cfg, dt, obs_dim, seed)),
-      code_(make_actor_code(cfg.actor_code, obs_dim)),
+      dt_(shape.dt),
+      obs_dim_(shape.obs_dim),
+      action_dim_(shape.action_dim),
+      seed_(shape.seed),
+      signal_(std::move(signal)),
+      code_(make_actor_code(actor.code, shape.obs_dim)),
       coded_(static_cast<std::size_t>(code_ ? code_->dim() : 0), 0.0),
-      actor_(make_seeded_actor(effective_actor_params(cfg, dt), code_ ? code_->dim() : obs_dim,
-                               action_dim, seed)) {}
+      actor_(make_seeded_actor(effective_actor_params(actor.actor, shape.dt),
+                               code_ ? code_->dim() : shape.obs_dim, shape.action_dim,
+                               shape.seed)) {}
 
 void ActorCriticAgent::check_obs(std::span<const double> obs) const {
   if (static_cast<int>(obs.size()) != obs_dim_) {

@@ -1,15 +1,16 @@
-// The one agent: the RL-neuron actor driven by a pluggable signal r_int (core/actor_signal.h):
-// a critic's TD error (algo cac, spec §4, paper eq. 10) or the reward minus an EWMA baseline
-// (algo pg). It owns the step order, the episode protocol and the save format.
+// The actor-critic agent: the RL-neuron actor driven by a pluggable signal r_int
+// (core/actor_signal.h): a critic's TD error (algo cac, spec §4, paper eq. 10) or the reward
+// minus an EWMA baseline (algo pg). It owns the step order, the episode protocol and the save
+// format; the algorithms of core/algos/ build it.
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "core/actor.h"
 #include "core/actor_code.h"
+#include "core/actor_setup.h"
 #include "core/actor_signal.h"
 #include "core/agent.h"
 
@@ -18,12 +19,12 @@ namespace cac::core {
 class ActorCriticAgent final : public Agent {
  public:
   // Actor from derive_seed(seed, "actor") whatever the signal, so switching algorithm or
-  // critic kind leaves the actor's initialisation and noise unchanged. cfg is validated by
-  // make_agent.
-  ActorCriticAgent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
-                   std::uint64_t seed);
+  // critic kind leaves the actor's initialisation and noise unchanged. cfg (saved with the
+  // agent) is validated by make_agent; `actor` is its actor setup.
+  ActorCriticAgent(const AgentConfig& cfg, const ActorSetup& actor,
+                   std::unique_ptr<ActorSignal> signal, const AgentShape& shape);
 
-  std::string_view algo() const override { return enum_name(cfg_.algo); }
+  std::string_view algo() const override { return cfg_.algo_name(); }
   void begin_episode() override;
   void act(std::span<const double> obs, double reward, std::span<double> action) override;
   void end_episode(std::span<const double> obs, double reward, EpisodeEnd end) override;
@@ -52,8 +53,8 @@ class ActorCriticAgent final : public Agent {
   int action_dim_;
   std::uint64_t seed_;
   std::unique_ptr<ActorSignal> signal_;
-  std::optional<ActorCode> code_;  // the actor's input code (actor_code.kind != none)
-  std::vector<double> coded_;      // its output, the actor's input
+  std::unique_ptr<ActorCode> code_;  // the actor's input code (none: nullptr)
+  std::vector<double> coded_;        // its output, the actor's input
   Actor actor_;
   bool first_step_ = true;  // t = 0 of an episode: no r_int yet
   double r_int_ = 0.0;

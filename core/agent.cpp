@@ -8,8 +8,8 @@
 #include "base/fileio.h"
 #include "base/json_input.h"
 #include "base/params.h"
-#include "core/actor_critic_agent.h"
-#include "core/ase_ace_agent.h"
+#include "core/actor_params.h"
+#include "core/algos/registry.h"
 
 namespace cac::core {
 
@@ -21,9 +21,7 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim
     throw UsageError("agent: observation dimension must be >= 1, got " + std::to_string(obs_dim));
   if (action_dim < 1)
     throw UsageError("agent: action dimension must be >= 1, got " + std::to_string(action_dim));
-  if (cfg.algo == Algo::Asace)
-    return std::make_unique<AseAceAgent>(cfg, dt, obs_dim, action_dim, seed);
-  return std::make_unique<ActorCriticAgent>(cfg, dt, obs_dim, action_dim, seed);
+  return algorithm_parts().of(cfg.algo).make(cfg, AgentShape{dt, obs_dim, action_dim, seed});
 }
 
 namespace {
@@ -48,9 +46,10 @@ std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
     throw UsageError("missing or bad 'format_version'");
   }
   const auto version = json_to<std::int64_t>(j["format_version"], "key format_version");
-  if (version != kAgentFormatVersion) {
+  if (version < kAgentFormatOldest || version > kAgentFormatVersion) {
     throw UsageError("unsupported format_version " + std::to_string(version) +
-                     " (this build reads " + std::to_string(kAgentFormatVersion) + ")");
+                     " (this build reads " + std::to_string(kAgentFormatOldest) + " to " +
+                     std::to_string(kAgentFormatVersion) + ")");
   }
   if (!j.contains("algo") || !j["algo"].is_string()) throw UsageError("missing or bad 'algo'");
   const int obs_dim = positive_int(j, "obs_dim");
@@ -62,10 +61,11 @@ std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j) {
   const auto seed = json_to<std::uint64_t>(j["seed"], "key seed");
   if (!j.contains("config")) throw UsageError("missing 'config'");
   AgentConfig cfg;
-  params_from_json(cfg, j["config"]);
-  if (enum_name(cfg.algo) != j["algo"].get<std::string>()) {
+  // A version 1 file holds 0.2.0's flat configuration with every key: read as such.
+  params_from_json(cfg, j["config"], version < kAgentFormatVersion ? Trust::Lenient : Trust::Auto);
+  if (cfg.algo_name() != j["algo"].get<std::string>()) {
     throw UsageError("'algo' " + j["algo"].dump() + " disagrees with config.algo '" +
-                     std::string(enum_name(cfg.algo)) + "'");
+                     std::string(cfg.algo_name()) + "'");
   }
   auto agent = make_agent(cfg, dt, obs_dim, action_dim, seed);
   if (!j.contains("state")) throw UsageError("missing 'state'");

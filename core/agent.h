@@ -1,5 +1,6 @@
 // What tasks drive: the learner as an agent with a Gymnasium/dm_env-style episode protocol,
-// the factory and versioned save/load. The configuration is in core/agent_config.h.
+// the factory and versioned save/load. The configuration is in core/agent_config.h, the
+// algorithms in core/algos/registry.h.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,7 @@ enum class EpisodeEnd {
 class Agent {
  public:
   virtual ~Agent() = default;
-  virtual std::string_view algo() const = 0;  // "cac" | "pg"
+  virtual std::string_view algo() const = 0;  // its registered name ("cac", ...)
   // Clears every trace (defensive if the previous episode was not ended) and the episode state.
   virtual void begin_episode() = 0;
   // x(t) and r(t) (r = 0 at the first step of an episode); writes a(t) in [-1,1]^action_dim.
@@ -45,14 +46,25 @@ class Agent {
   virtual void restore_state(const nlohmann::json& state) = 0;
 };
 
+// The shape of an agent to build: control period, dimensions, seed.
+struct AgentShape {
+  double dt = 0.01;  // [s]
+  int obs_dim = 1;
+  int action_dim = 1;
+  std::uint64_t seed = 1;
+};
+
 // Throws cac::UsageError on a bad configuration, dt <= 0 or dimensions < 1.
 std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
                                   std::uint64_t seed);
 
 // Versioned JSON. load_agent throws cac::UsageError "<file>: <problem>" for a missing,
-// corrupt, truncated, wrong-format, wrong-version or wrong-shape file.
+// corrupt, truncated, wrong-format, wrong-version or wrong-shape file. Version 2 holds the
+// configuration as a tree of variants and one state per supervised-trace unit; version 1
+// (0.2.0) is read too.
 inline constexpr const char* kAgentFormat = "cac-agent";
-inline constexpr int kAgentFormatVersion = 1;
+inline constexpr int kAgentFormatVersion = 2;
+inline constexpr int kAgentFormatOldest = 1;
 std::unique_ptr<Agent> load_agent(const std::filesystem::path& file);
 std::unique_ptr<Agent> agent_from_json(const nlohmann::json& j);  // errors without the file name
 void save_agent(const Agent& agent, const std::filesystem::path& file);  // atomic

@@ -1,52 +1,43 @@
-// The critic factory and the null critic (V == 0).
+// What every critic shares: its shape and discount checks and the kind of its saved state.
 #include "core/critic.h"
 
+#include <cmath>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "base/error.h"
-#include "core/cascade_critic.h"
-#include "core/linear_critic.h"
+#include "base/number.h"
 
 namespace cac::core {
 
-Critic::Critic(CriticKind kind, int n_inputs) : kind_(kind), n_inputs_(n_inputs) {
-  if (n_inputs < 1) {
-    throw UsageError(std::string(enum_name(kind)) + " critic: n_inputs must be >= 1, got " +
-                     std::to_string(n_inputs));
+Critic::Critic(std::string_view kind, const CriticSetup& setup, bool reward_units)
+    : kind_(kind), n_inputs_(setup.n_inputs), gamma_(setup.gamma), reward_units_(reward_units) {
+  if (setup.n_inputs < 1) {
+    throw UsageError(std::string(kind) + " critic: n_inputs must be >= 1, got " +
+                     std::to_string(setup.n_inputs));
+  }
+  if (!(std::isfinite(setup.gamma) && setup.gamma > 0.0 && setup.gamma < 1.0)) {
+    throw UsageError(std::string(kind) + " critic: the discount gamma must be in (0, 1), got " +
+                     format_double(setup.gamma));
   }
 }
 
 void Critic::check_inputs(std::span<const double> x) const {
   if (static_cast<int>(x.size()) != n_inputs_) {
-    throw RuntimeFailure(std::string(enum_name(kind_)) + " critic: got " +
-                         std::to_string(x.size()) + " inputs, expected " +
-                         std::to_string(n_inputs_));
+    throw RuntimeFailure(std::string(kind_) + " critic: got " + std::to_string(x.size()) +
+                         " inputs, expected " + std::to_string(n_inputs_));
   }
 }
 
 void Critic::require_kind(const nlohmann::json& j) const {
-  const std::string_view name = enum_name(kind_);
-  if (!j.is_object() || j.value("kind", "") != name) {
-    throw UsageError("critic: expected kind '" + std::string(name) + "'");
+  if (!j.is_object() || j.value("kind", "") != kind_) {
+    throw UsageError("critic: expected kind '" + std::string(kind_) + "'");
   }
 }
 
-double NullCritic::step(std::span<const double> x, double /*reward*/) {
-  check_inputs(x);
-  return 0.0;
-}
-
-std::unique_ptr<Critic> make_critic(CriticKind kind, const CascadeCriticParams& params,
-                                    int n_inputs, Rng& rng) {
-  switch (kind) {
-    case CriticKind::Cascade:
-      return std::make_unique<CascadeCritic>(params, n_inputs, rng);
-    case CriticKind::Linear:
-      return std::make_unique<LinearCritic>(params, n_inputs);
-    case CriticKind::None:
-      return std::make_unique<NullCritic>(n_inputs);
-  }
-  throw RuntimeFailure("critic: unknown kind");  // unreachable: the switch is complete
+nlohmann::json Critic::kind_json() const {
+  return {{"kind", std::string(kind_)}, {"n_inputs", n_inputs_}};
 }
 
 }  // namespace cac::core

@@ -4,6 +4,11 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "core/json_eigen.h"
+
 namespace cac::core {
 
 SupervisedTrace::SupervisedTrace(int inputs, const TraceRule& rule, double step)
@@ -59,6 +64,33 @@ void SupervisedTrace::set_state(const Eigen::VectorXd& e1, const Eigen::VectorXd
   e2_ = e2;
   power_ = power;
   weighted_power_ = weighted_power;
+}
+
+nlohmann::json SupervisedTrace::state_json() const {
+  return {{"step", eps_},
+          {"weights", vector_to_json(theta_)},
+          {"e1", vector_to_json(e1_)},
+          {"e2", vector_to_json(e2_)},
+          {"power", power_},
+          {"weighted_power", weighted_power_}};
+}
+
+void SupervisedTrace::load_state(const nlohmann::json& j) {
+  if (!j.is_object()) throw UsageError("unit: not a JSON object");
+  Eigen::VectorXd w = theta_;
+  vector_from_json(j, "weights", w);
+  Eigen::VectorXd e1 = Eigen::VectorXd::Zero(w.size());
+  Eigen::VectorXd e2 = e1;
+  if (j.contains("e1")) vector_from_json(j, "e1", e1);
+  if (j.contains("e2")) vector_from_json(j, "e2", e2);
+  const double power = j.contains("power") ? number_from_json(j, "power") : 0.0;
+  const double weighted =
+      j.contains("weighted_power") ? number_from_json(j, "weighted_power") : power;
+  const double step = j.contains("step") ? number_from_json(j, "step") : eps_;
+  if (!(step >= 0.0)) throw UsageError("field 'step' must be >= 0");
+  theta_ = w;
+  set_state(e1, e2, power, weighted);
+  eps_ = step;
 }
 
 }  // namespace cac::core

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 namespace cac::core {
 
@@ -77,6 +78,12 @@ class SupervisedTrace {
   // Sets the traces and powers (sizes must match; the caller checks shapes).
   void set_state(const Eigen::VectorXd& e1, const Eigen::VectorXd& e2, double power,
                  double weighted_power);
+  // The unit's state, {"step", "weights", "e1", "e2", "power", "weighted_power"}, and back:
+  // weights required, the rest optional (missing traces: an episode start; a missing weighted
+  // power: the power, as before NLMS). A failed load changes nothing; throws cac::UsageError
+  // naming the field (wrong shape, non-finite value).
+  nlohmann::json state_json() const;
+  void load_state(const nlohmann::json& j);
 
  private:
   TraceRule rule_;

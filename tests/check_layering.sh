@@ -67,7 +67,8 @@ for sub in "${!sub_allowed[@]}"; do
   ok=" $sub ${sub_allowed[$sub]} "
   while IFS= read -r line; do
     file=${line%%:*}
-    dep=$(sed -E 's@.*#include *"([a-z_]+)/([a-z_]+)/.*@\1/\2@; s@.*#include *"([a-z_]+)/[a-z_]+\.h".*@\1@' <<<"$line")
+    # tasks/X/... names the sub-library X; any other module by its first folder.
+    dep=$(sed -E 's@.*#include *"tasks/([a-z_]+)/.*@tasks/\1@; s@.*#include *"([a-z_]+)/.*@\1@' <<<"$line")
     case "$dep" in tasks/*) dep=${dep#tasks/} ;; esac
     [ -d "$dep" ] || [ -d "tasks/$dep" ] || continue
     case "$ok" in *" $dep "*) ;; *)

@@ -112,9 +112,10 @@ AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, double
       algo_arg.is_none() ? store.task(task.value_or(std::string(tasks::kDefaultTask))).default_algo
                          : algo_arg.cast<std::string>();
   tasks::TrainConfig cfg = tasks::resolve_learner(store, algo, task, std::nullopt, "algo").cfg;
-  const std::vector<std::string> sets = kwargs_as_sets(params, "agent.");
-  for (const auto& s : sets) apply_setting(cfg, s);
-  tasks::check_effective_sets(cfg, sets);
+  std::vector<Setting> sets;
+  for (const auto& s : kwargs_as_sets(params, std::string(tasks::kAgentKey) + "."))
+    sets.push_back(parse_assignment(s));
+  apply_settings(cfg, std::move(sets));
   cfg.validate();
   const auto s = read_seed(seed);
   if (!s) throw UsageError("seed: the agent needs an integer seed >= 0");

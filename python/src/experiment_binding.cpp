@@ -105,7 +105,6 @@ py::dict train(const py::object& task_arg, const py::object& algo_arg, const py:
 // value_mean), one row per probe step.
 py::dict two_cue(const std::string& critic_name, int nets, int early, int late,
                  const py::object& seed_arg, const py::kwargs& params) {
-  const auto critic = parse_enum<tasks::CueCritic>("--critic", critic_name);
   tasks::CueRun run;
   run.nets = nets;
   run.early = early;
@@ -114,13 +113,13 @@ py::dict two_cue(const std::string& critic_name, int nets, int early, int late,
   if (!seed) throw UsageError("seed: the experiment needs an integer seed >= 0");
   run.seed = *seed;
   run.validate();
-  tasks::CueExperimentParams p;
+  tasks::CueExperimentParams p({critic_name});
   apply_kwargs(p, params, "");
   p.validate();
   tasks::CueResult r;
   {
     const py::gil_scoped_release release;
-    r = tasks::run_cue_experiment(p, critic, run);
+    r = tasks::run_cue_experiment(p, critic_name, run);
   }
   py::list phase, probe;
   std::vector<int> step;

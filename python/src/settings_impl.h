@@ -7,11 +7,11 @@ namespace cac::python {
 
 template <class P>
 void apply_kwargs(P& params, const pybind11::kwargs& kwargs, std::string_view prefix) {
-  for (const auto& [name, value] : kwargs) {
-    const std::string key =
-        std::string(prefix) + setting_key(pybind11::str(name).cast<std::string>());
-    set_param(params, key, setting_text(key, value));
+  std::vector<Setting> settings;
+  for (const std::string& s : kwargs_as_sets(kwargs, prefix)) {
+    settings.push_back(parse_assignment(s));
   }
+  apply_settings(params, std::move(settings));
 }
 
 }  // namespace cac::python

@@ -301,9 +301,12 @@ void CartPoleTaskParams::visit(V& v) {
   v("engine", engine, "physics engine: bullet | analytic");
   v("integrator", integrator, "integrator: semi-implicit | euler | rk4 (analytic engine)");
   v("substeps", substeps, "physics steps per control step dt [count >= 1]");
-  v("actuation", actuation, "actuation: acceleration (a_max) | force (f_max)");
-  v("a_max", a_max, "cart acceleration at action +-1 [m/s^2]");
-  v("f_max", f_max, "force on the cart at action +-1, actuation force [N]");
+  v.rule("actuation", actuation, "the action is a cart acceleration (a_max) or a force (f_max)");
+  if (actuation == sim::Actuation::Acceleration) {
+    v("a_max", a_max, "cart acceleration at action +-1 [m/s^2]");
+  } else {
+    v("f_max", f_max, "force on the cart at action +-1 [N]");
+  }
   v("init_theta_deg", init_theta_deg, "start angle uniform in +-this [deg]");
   v("init_x", init_x, "start cart position uniform in +-this [m]");
   v("init_x_dot", init_x_dot, "start cart velocity uniform in +-this [m/s]");
@@ -322,15 +325,16 @@ void CartPoleTaskParams::visit(V& v) {
   v("reward_fail", reward_fail, "reward of the failing step");
   v("reward_step", reward_step, "reward of every other step, reward constant");
   v("reward", reward, "reward of a step: constant (reward_step) | cos-theta (cos(theta) dt)");
-  v("observation", observation,
-    "observation: scaled | boxes (the 162 boxes of 1983) | trig | rbf (Gaussian grid)");
+  v.rule("observation", observation,
+         "what the agent observes: scaled | boxes (the 162 boxes of 1983) | trig | rbf (Gaussian "
+         "grid, keys rbf.*)");
   v("observe_cart", observe_cart, "also observe (x - x_origin, x_dot)");
   v("theta_scale", theta_scale, "observation theta / theta_scale [rad]");
   v("theta_dot_scale", theta_dot_scale, "observation theta_dot / theta_dot_scale [rad/s]");
   v("x_scale", x_scale, "observation (x - x_start) / x_scale [m]");
   v("x_dot_scale", x_dot_scale, "observation x_dot / x_dot_scale [m/s]");
   v("obs_noise_std", obs_noise_std, "Gaussian input noise std [scaled observation units]");
-  v.nested("rbf", rbf);
+  if (observation == Observation::Rbf) v.nested("rbf", rbf);
 }
 
 }  // namespace cac::tasks

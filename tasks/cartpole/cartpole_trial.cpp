@@ -51,12 +51,7 @@ EpochStep step_view(const core::Agent& agent, const CartPoleTask& task, std::spa
 
 void TrainConfig::validate() const {
   task.validate();
-  try {
-    agent.validate();
-  } catch (const UsageError& e) {
-    // The agent names its keys relative to itself; the train configuration nests it.
-    throw UsageError(std::string("agent.") + e.what());
-  }
+  agent.validate(std::string(kAgentKey) + ".");
 }
 
 std::uint64_t agent_seed(std::uint64_t trial_seed) { return derive_seed(trial_seed, {kAgentTag}); }

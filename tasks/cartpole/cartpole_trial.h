@@ -18,8 +18,12 @@
 
 namespace cac::tasks {
 
+// The names of a trial's two parameter trees in its keys ("task.a_max", "agent.tau_c").
+inline constexpr std::string_view kTaskKey = "task";
+inline constexpr std::string_view kAgentKey = "agent";
+
 // Everything a trial needs besides dt, seed and max_epochs. Keys "task.<field>" and
-// "agent.<field>" (e.g. "task.a_max", "agent.actor.noise_std") for config files and --set.
+// "agent.<field>" for config files and --set.
 struct TrainConfig {
   CartPoleTaskParams task;
   core::AgentConfig agent;
@@ -30,8 +34,8 @@ struct TrainConfig {
 
   template <class V>
   void visit(V& v) {
-    v.nested("task", task);
-    v.nested("agent", agent);
+    v.nested(kTaskKey, task);
+    v.nested(kAgentKey, agent);
   }
 };
 

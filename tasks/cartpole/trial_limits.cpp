@@ -11,17 +11,6 @@
 
 namespace cac::tasks {
 
-namespace {
-
-void check_units(const char* key, int units) {
-  if (units > kMaxHiddenUnits) {
-    throw UsageError(std::string(key) + ": " + std::to_string(units) + " exceeds the limit of " +
-                     std::to_string(kMaxHiddenUnits) + " units");
-  }
-}
-
-}  // namespace
-
 void check_dt(double dt, std::string_view flag) {
   if (!(std::isfinite(dt) && dt >= kMinDt && dt <= kMaxDt)) {
     throw UsageError(std::string(flag) + ": must be in [" + format_double(kMinDt) + ", " +
@@ -45,16 +34,14 @@ void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag) {
         ": a successful epoch of " + format_double(std::ceil(steps)) + " steps at dt " +
         format_double(dt) + " s exceeds the limit of " + std::to_string(kMaxEpochSteps) + " steps");
   }
-  check_units("agent.actor.hidden_units", cfg.agent.actor.hidden_units);
-  check_units("agent.critic.hidden_units", cfg.agent.critic.hidden_units);
   // The agent's dt-derived parameters are checked where they are made; building the agent once
   // (a few small matrices) runs exactly those checks.
   const CartPoleTask task(cfg.task, dt);
   try {
     (void)core::make_agent(cfg.agent, dt, task.observation_dim(), CartPoleTask::action_dim(), 0);
   } catch (const UsageError& e) {
-    throw UsageError(std::string("agent.") + e.what() + " (derived from dt " + format_double(dt) +
-                     " s)");
+    throw UsageError(std::string(kAgentKey) + "." + e.what() + " (derived from dt " +
+                     format_double(dt) + " s)");
   }
 }
 

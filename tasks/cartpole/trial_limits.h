@@ -5,6 +5,7 @@
 
 #include <string_view>
 
+#include "core/limits.h"
 #include "tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
@@ -18,15 +19,15 @@ inline constexpr double kMaxDt = 1.0;
 inline constexpr int kMaxSubsteps = 1000;
 // Control steps one successful epoch takes (success_s / dt, or task.success_steps).
 inline constexpr long long kMaxEpochSteps = 10'000'000;
-// Hidden units of the actor and of the cascade critic: their weights are H x (inputs + H).
-inline constexpr int kMaxHiddenUnits = 10000;
+// Hidden units of the actor and of the cascade critic (checked where they are validated).
+inline constexpr int kMaxHiddenUnits = core::kMaxHiddenUnits;
 
 // Throws UsageError "FLAG: must be in [1e-05, 1] s, got V" unless dt is in [kMinDt, kMaxDt].
 void check_dt(double dt, std::string_view flag);
 
 // Everything a trial of `cfg` at `dt` would refuse, thrown now: dt's range (naming `dt_flag`),
-// the configuration, the limits above, and the parameters the agent derives from dt (its
-// critic's discount). Throws UsageError naming the flag or key.
+// the configuration (with the learner's own limits), the limits above, and the parameters the
+// agent derives from dt (its critic's discount). Throws UsageError naming the flag or key.
 void check_trial(const TrainConfig& cfg, double dt, std::string_view dt_flag);
 
 }  // namespace cac::tasks

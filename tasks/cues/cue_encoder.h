@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/td_lambda.h"
+#include "core/tapped_delay_line.h"
 #include "tasks/cues/cue_code.h"
 #include "tasks/cues/two_cue.h"
 

@@ -65,6 +65,7 @@ void TwoCueParams::validate() const {
   require(std::abs(sum - 1.0) <= kProbabilitySumTolerance,
           "p_*: trial-type probabilities must sum to 1, got " + std::to_string(sum));
   microstimulus.validate("task.microstimulus.");
+  require(csc_taps >= 1, "csc_taps: must be >= 1, got " + std::to_string(csc_taps));
 }
 
 std::vector<Event> event_table(const TwoCueParams& p) {

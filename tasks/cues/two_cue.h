@@ -52,9 +52,14 @@ struct TwoCueParams {
   // true: the pre-reward pulse comes on every trial, a pure timing signal.
   bool pre_pulse_always = false;
   // What the critics see of the stream (tasks/cues/cue_encoder.h): the paper's decaying channels,
-  // or a temporal code of the two cues. TD(lambda) keeps its delay line under `paper`.
+  // or a temporal code of the two cues. TD(lambda) keeps its delay line under `paper`
+  // (tasks/cues/two_cue_experiment.h).
   InputCode input_code = InputCode::Paper;
   MicrostimulusCode microstimulus;  // parameters of InputCode::Microstimulus
+  // [steps] length of each delay line of the csc code. 26 = from cue 1 (step 14) to the last
+  // step of the 40-step trial, so every trial step after a cue has its own feature (cue 2's line
+  // runs 10 steps into the gap).
+  int csc_taps = 26;
 
   // Throws UsageError naming the first bad field.
   void validate() const;
@@ -76,9 +81,10 @@ struct TwoCueParams {
       "false: reward pulses only on rewarded trials (paper, literal); true: pre-reward pulse "
       "always");
     v("input_code", input_code,
-      "critic input: paper (decaying channels) | csc (delay line per cue, tdlambda.taps long) | "
+      "critic input: paper (decaying channels) | csc (delay line per cue, csc_taps long) | "
       "microstimulus (Ludvig et al. 2008)");
     v.nested("microstimulus", microstimulus);
+    v("csc_taps", csc_taps, "delay-line length per cue of the csc code [steps]");
   }
 };
 

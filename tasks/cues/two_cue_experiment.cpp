@@ -4,61 +4,69 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <span>
 #include <string>
 
 #include "base/error.h"
 #include "base/interrupt.h"
 #include "base/number.h"
+#include "base/params.h"
 #include "base/rng.h"
+#include "core/critic.h"
+#include "core/critics/cascade_params.h"
+#include "core/critics/registry.h"
+#include "core/critics/td_lambda_critic.h"
 
 namespace cac::tasks {
 
 namespace {
 
-// Seed-derivation tags: one stream of trial types and one of initial weights per net. Both
-// critics of a net see the same trial sequence (a paired comparison).
+// Seed-derivation tags: one stream of trial types and one of initial weights per net. Every
+// critic of a net sees the same trial sequence (a paired comparison).
 const std::uint64_t kTrialStreamTag = hash_tag("two-cue/trials");
 const std::uint64_t kCriticInitTag = hash_tag("two-cue/critic-init");
 
-// Tuned cascade settings for this task; the reasons are at CueExperimentParams::default_cascade.
+// The reference cascade (spec §2: 4 inputs, H = 7, output step 1e-3, init ±0.003, bias input
+// 1e-4, gamma 0.98) with two tuned changes, measured in docs/results.md (Figure 3):
+//  - hidden step 5e-5 instead of the reference 3e-6, which is too slow for "late cue-1 response
+//    > predicted-reward response" within 400 trials (3e-5 only just gets there; 1e-4 and more
+//    saturate the cue-1 response by trial 100; 1e-3 diverges);
+//  - readout constant input 1e-4 (as the hidden units' bias input) instead of 1: with 1, the
+//    readout's bias weight jumps by output_step * sum(gamma^k) = 0.05 at every reward (its
+//    trace sees a constant 1), and that jump, not a prediction, dominates delta(29).
 constexpr double kTunedHiddenStep = 5e-5;  // [per step]
 constexpr double kReadoutBias = 1e-4;      // [1] value of the readout's constant input
 
-// The code each critic reads: the cascade the chosen one; TD(lambda) its delay line under
-// `paper` (a linear TD(lambda) on the paper's decaying traces has no sense of time; Pan et al.'s
-// model is the CSC), else the chosen temporal code.
-InputCode critic_code(CueCritic critic, InputCode chosen) {
-  if (critic == CueCritic::TdLambda && chosen == InputCode::Paper) return InputCode::Csc;
+// The code a critic reads: the chosen one, except that TD(lambda) keeps its delay line under
+// `paper` (a linear TD(lambda) on the paper's decaying traces has no sense of time; Pan et
+// al.'s model is the CSC).
+InputCode critic_code(const Choice& critic, InputCode chosen) {
+  if (critic.holds<core::TdLambdaParams>() && chosen == InputCode::Paper) return InputCode::Csc;
   return chosen;
 }
 
-class CascadeLearner {
+// A critic on its input code. A value type: probes copy it (the code and a clone of the critic).
+class CueLearner {
  public:
-  CascadeLearner(const CueExperimentParams& p, Rng& rng)
-      : code_(critic_code(CueCritic::Cascade, p.task.input_code), p.task, p.tdlambda.taps),
-        critic_(p.cascade, code_.size(), rng) {}
-  double step(const CueObservation& o) { return critic_.step(code_.encode(o), o.reward); }
-  double value() const { return critic_.value(); }
-  static double gamma(const CueExperimentParams& p) { return p.cascade.gamma; }
+  CueLearner(const CueExperimentParams& p, const CueCriticSection& s, Rng& init)
+      : code_(critic_code(s.critic, p.task.input_code), p.task, p.task.csc_taps),
+        critic_(core::make_critic(s.critic, core::CriticSetup{code_.size(), s.gamma, 0.0}, init)) {}
+  CueLearner(const CueLearner& other) : code_(other.code_), critic_(other.critic_->clone()) {}
+  CueLearner& operator=(const CueLearner&) = delete;
+  CueLearner(CueLearner&&) noexcept = default;
+  CueLearner& operator=(CueLearner&&) noexcept = default;
+  ~CueLearner() = default;
+
+  double step(const CueObservation& o) { return critic_->step(code_.encode(o), o.reward); }
+  double value() const { return critic_->value(); }
+  double td(double reward, double v, double v_prev) const {
+    return critic_->td_error(reward, v, v_prev);
+  }
 
  private:
   CueEncoder code_;
-  core::CascadeCritic critic_;
-};
-
-class TdLambdaLearner {
- public:
-  explicit TdLambdaLearner(const CueExperimentParams& p)
-      : code_(critic_code(CueCritic::TdLambda, p.task.input_code), p.task, p.tdlambda.taps),
-        td_(p.tdlambda, code_.size()) {}
-  double step(const CueObservation& o) { return td_.step(code_.encode(o), o.reward); }
-  double value() const { return td_.value(); }
-  static double gamma(const CueExperimentParams& p) { return p.tdlambda.gamma; }
-
- private:
-  CueEncoder code_;
-  core::TdLambdaCritic td_;
+  std::unique_ptr<core::Critic> critic_;
 };
 
 // A NaN or an infinity, caught at the step where it first appears and named with where.
@@ -69,8 +77,7 @@ class TdLambdaLearner {
 
 // One learning step, its divergence (a non-finite value, or the learner's own check of its
 // weights) named with the net, the trial and the step.
-template <class Learner>
-double checked_step(Learner& learner, const CueObservation& o, int net, const std::string& trial,
+double checked_step(CueLearner& learner, const CueObservation& o, int net, const std::string& trial,
                     int step) {
   double v = 0.0;
   try {
@@ -83,10 +90,9 @@ double checked_step(Learner& learner, const CueObservation& o, int net, const st
 }
 
 // One probe trial on copies of the learner and the stream: the originals are untouched.
-template <class Learner>
-ProbeTrace probe(const Learner& learner, const TwoCueStream& stream, TrialType type, double gamma,
-                 int net, CuePhase phase) {
-  Learner l = learner;
+ProbeTrace probe(const CueLearner& learner, const TwoCueStream& stream, TrialType type, int net,
+                 CuePhase phase) {
+  CueLearner l = learner;
   TwoCueStream s = stream;
   s.begin_trial(type);
   const int n = s.params().trial_steps;
@@ -99,7 +105,7 @@ ProbeTrace probe(const Learner& learner, const TwoCueStream& stream, TrialType t
   for (int t = 0; t < n; ++t) {
     const CueObservation& o = s.next();
     const double v = checked_step(l, o, net, where, t);
-    const double td = core::intrinsic_reward(gamma, /*reward_units=*/false, o.reward, v, v_prev);
+    const double td = l.td(o.reward, v, v_prev);
     if (!std::isfinite(td)) diverged(net, where, t, "TD signal is " + format_double(td));
     out.td.push_back(td);
     out.value.push_back(v);
@@ -108,17 +114,14 @@ ProbeTrace probe(const Learner& learner, const TwoCueStream& stream, TrialType t
   return out;
 }
 
-template <class Learner>
-NetProbes train_and_probe(Learner learner, const CueExperimentParams& p, const CueRun& run, int net,
-                          bool probe_early) {
+NetProbes train_and_probe(CueLearner learner, const CueExperimentParams& p, const CueRun& run,
+                          int net, bool probe_early) {
   Rng trials(derive_seed(run.seed, {static_cast<std::uint64_t>(net), kTrialStreamTag}));
   TwoCueStream stream(p.task);
-  const double gamma = Learner::gamma(p);
   NetProbes out;
   auto probe_all = [&](CuePhase phase) {
     for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
-      out[static_cast<std::size_t>(phase)][k] =
-          probe(learner, stream, kProbeTypes[k], gamma, net, phase);
+      out[static_cast<std::size_t>(phase)][k] = probe(learner, stream, kProbeTypes[k], net, phase);
     }
   };
   for (int trial = 1; trial <= run.late; ++trial) {
@@ -133,19 +136,56 @@ NetProbes train_and_probe(Learner learner, const CueExperimentParams& p, const C
   return out;
 }
 
+Rng init_rng(const CueRun& run, int net) {
+  return Rng(derive_seed(run.seed, {static_cast<std::uint64_t>(net), kCriticInitTag}));
+}
+
 }  // namespace
 
-core::CascadeCriticParams CueExperimentParams::default_cascade() {
-  core::CascadeCriticParams c;  // reference values (spec §2)
-  c.hidden_step = kTunedHiddenStep;
-  c.readout_bias = kReadoutBias;
-  return c;
+std::vector<std::string> figure_critics() { return {"cascade", "tdlambda"}; }
+
+CueCriticSection::CueCriticSection(std::string_view kind) : critic(core::critic_parts(), kind) {
+  if (critic.holds<core::CascadeCriticParams>()) {
+    auto& c = critic.as<core::CascadeCriticParams>();
+    c.hidden_step = kTunedHiddenStep;
+    c.readout_bias = kReadoutBias;
+  }
+}
+
+CueExperimentParams::CueExperimentParams(const std::vector<std::string>& kinds) {
+  const PartSpace& parts = core::critic_parts();
+  for (const std::string& kind : kinds) {
+    if (!parts.find(kind)) {
+      throw UsageError("--critic: unknown critic '" + excerpt(kind) + "' (" + parts.choices("|") +
+                       "|both)");
+    }
+    critics.emplace_back(kind, CueCriticSection(kind));
+  }
+}
+
+const CueCriticSection& CueExperimentParams::section(std::string_view kind) const {
+  for (const auto& [name, s] : critics) {
+    if (name == kind) return s;
+  }
+  throw UsageError("two-cue experiment: no critic '" + excerpt(kind) + "' in this run");
 }
 
 void CueExperimentParams::validate() const {
   task.validate();
-  cascade.validate("cascade.");
-  tdlambda.validate();
+  for (const auto& [kind, s] : critics) {
+    const std::string prefix = kind + ".";
+    if (!(std::isfinite(s.gamma) && s.gamma > 0.0 && s.gamma < 1.0)) {
+      throw UsageError(prefix + "gamma: must be in (0, 1), got " + format_double(s.gamma));
+    }
+    s.critic.params().validate(prefix);
+    // What only building it checks (a rule that needs a clock): once, on a throwaway net.
+    Rng rng(0);
+    try {
+      (void)CueLearner(*this, s, rng);
+    } catch (const UsageError& e) {
+      throw UsageError(prefix + e.what());
+    }
+  }
 }
 
 void CueRun::validate() const {
@@ -164,13 +204,10 @@ const ProbeStats& CueResult::at(CuePhase ph, TrialType probe_type) const {
   throw RuntimeFailure("CueResult: no such probe");
 }
 
-NetProbes run_cue_net(const CueExperimentParams& p, CueCritic critic, const CueRun& run, int net,
-                      bool probe_early) {
-  if (critic == CueCritic::Cascade) {
-    Rng init(derive_seed(run.seed, {static_cast<std::uint64_t>(net), kCriticInitTag}));
-    return train_and_probe(CascadeLearner(p, init), p, run, net, probe_early);
-  }
-  return train_and_probe(TdLambdaLearner(p), p, run, net, probe_early);
+NetProbes run_cue_net(const CueExperimentParams& p, std::string_view kind, const CueRun& run,
+                      int net, bool probe_early) {
+  Rng init = init_rng(run, net);
+  return train_and_probe(CueLearner(p, p.section(kind), init), p, run, net, probe_early);
 }
 
 ProbeStats aggregate(const std::vector<const ProbeTrace*>& traces) {
@@ -198,20 +235,21 @@ ProbeStats aggregate(const std::vector<const ProbeTrace*>& traces) {
   return s;
 }
 
-CueResult run_cue_experiment(const CueExperimentParams& p, CueCritic critic, const CueRun& run,
+CueResult run_cue_experiment(const CueExperimentParams& p, std::string_view kind, const CueRun& run,
                              const std::function<void(int)>& on_net) {
   p.validate();
   run.validate();
+  (void)p.section(kind);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   std::vector<NetProbes> nets;
   nets.reserve(static_cast<std::size_t>(run.nets));
   for (int i = 0; i < run.nets; ++i) {
-    nets.push_back(run_cue_net(p, critic, run, i));
+    nets.push_back(run_cue_net(p, kind, run, i));
     if (on_net) on_net(i + 1);
   }
   CueResult r;
-  r.critic = critic;
+  r.critic = std::string(kind);
   r.nets = run.nets;
   for (std::size_t ph = 0; ph < kNumCuePhases; ++ph) {
     for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {

@@ -1,53 +1,60 @@
 // The Figure 3 protocol: train many independently seeded critics on the two-cue stream, probe
 // them after `early` and `late` trials on copies, and average the TD signal per trial step.
+// Any registered critic (core/critics/registry.h) runs; the figure compares two of them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/enum_names.h"
-#include "core/cascade_critic.h"
-#include "core/td_lambda.h"
+#include "base/params_box.h"
 #include "tasks/cues/cue_encoder.h"
 #include "tasks/cues/two_cue.h"
 
 namespace cac::tasks {
 
-// The two critics of the figure: the cascade critic (the paper's) and the TD(lambda) baseline.
-enum class CueCritic : int { Cascade = 0, TdLambda = 1 };
-constexpr auto enum_names(CueCritic) {
-  return std::array{EnumName{CueCritic::Cascade, "cascade"},
-                    EnumName{CueCritic::TdLambda, "tdlambda"}};
-}
-constexpr std::string_view enum_noun(CueCritic) { return "critic"; }
+// The critics of the paper's figure (`--critic both`): its cascade and Pan et al.'s TD(lambda).
+std::vector<std::string> figure_critics();
+
+// One critic of the experiment: the task's discount for it and its own parameters (keys
+// "<kind>.gamma", "<kind>.<its keys>"). Without a clock every parameter is per step.
+struct CueCriticSection {
+  explicit CueCriticSection(std::string_view kind);  // the kind's defaults for this task
+
+  double gamma = 0.98;  // [per step] discount of its TD signal and traces
+  Choice critic;        // of core/critics/registry.h
+
+  template <class V>
+  void visit(V& v) {
+    v("gamma", gamma, "discount per step, in (0, 1) [1]");
+    v.box(critic.params());
+  }
+};
 
 // Everything that shapes the learners and the task (the --set keys). The run's size and seed
 // are in CueRun.
 struct CueExperimentParams {
+  // The task and a section per critic of `kinds` (registered names; UsageError "--critic: ..."
+  // for another).
+  explicit CueExperimentParams(const std::vector<std::string>& kinds = figure_critics());
+
   TwoCueParams task;
-  core::CascadeCriticParams cascade = default_cascade();
-  core::TdLambdaParams tdlambda;
+  std::vector<std::pair<std::string, CueCriticSection>> critics;  // in run order
 
-  // The reference parameters (spec §2: 4 inputs, H = 7, output step 1e-3, init ±0.003, bias input
-  // 1e-4, gamma 0.98) with two tuned changes, measured in docs/results.md (Figure 3):
-  //  - hidden step 5e-5 instead of the reference 3e-6, which is too slow for "late cue-1 response
-  //    > predicted-reward response" within 400 trials (3e-5 only just gets there; 1e-4 and more
-  //    saturate the cue-1 response by trial 100; 1e-3 diverges);
-  //  - readout constant input 1e-4 (as the hidden units' bias input) instead of 1: with 1, the
-  //    readout's bias weight jumps by output_step * sum(gamma^k) = 0.05 at every reward (its
-  //    trace sees a constant 1), and that jump, not a prediction, dominates delta(29).
-  static core::CascadeCriticParams default_cascade();
-
+  const CueCriticSection& section(std::string_view kind) const;  // throws UsageError
+  // Throws UsageError naming the first bad key ("cascade.hidden_step: ...").
   void validate() const;
 
   template <class V>
   void visit(V& v) {
+    v.alias("tdlambda.taps", "task.csc_taps");  // its name before the csc code had its own key
     v.nested("task", task);
-    v.nested("cascade", cascade);
-    v.nested("tdlambda", tdlambda);
+    for (auto& [kind, section] : critics) v.nested(kind, section);
   }
 };
 
@@ -87,7 +94,7 @@ struct ProbeStats {
 };
 
 struct CueResult {
-  CueCritic critic = CueCritic::Cascade;
+  std::string critic;  // its registered kind
   int nets = 0;
   // [phase][probe index in kProbeTypes]
   std::array<std::array<ProbeStats, kProbeTypes.size()>, kNumCuePhases> stats;
@@ -99,13 +106,14 @@ struct CueResult {
 // Probes of one net: [phase][probe].
 using NetProbes = std::array<std::array<ProbeTrace, kProbeTypes.size()>, kNumCuePhases>;
 
-// Trains net `net` (seeds from run.seed and net only) for run.late trials, probing on copies.
-// probe_early = false skips the early probes (tests use it to show probes leave the learner alone).
-NetProbes run_cue_net(const CueExperimentParams& p, CueCritic critic, const CueRun& run, int net,
-                      bool probe_early = true);
+// Trains net `net` of critic `kind` (seeds from run.seed and net only) for run.late trials,
+// probing on copies. probe_early = false skips the early probes (tests use it to show probes
+// leave the learner alone).
+NetProbes run_cue_net(const CueExperimentParams& p, std::string_view kind, const CueRun& run,
+                      int net, bool probe_early = true);
 
 // All nets of one critic, aggregated. `on_net(done)`, if set, is called after each net (progress).
-CueResult run_cue_experiment(const CueExperimentParams& p, CueCritic critic, const CueRun& run,
+CueResult run_cue_experiment(const CueExperimentParams& p, std::string_view kind, const CueRun& run,
                              const std::function<void(int)>& on_net = {});
 
 // Mean and SEM (sample standard deviation / sqrt(n); 0 for n = 1) of each step over traces.

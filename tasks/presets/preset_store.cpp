@@ -166,22 +166,28 @@ bool is_preset_file(std::string_view name) {
   return name.size() > kExt.size() && name.substr(name.size() - kExt.size()) == kExt;
 }
 
-void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where) {
+void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where,
+                const std::vector<std::string>* own) {
+  std::vector<Setting> settings;
   for (auto it = set.begin(); it != set.end(); ++it) {
-    // The dotted key as the nested object of a config file, so that one reader checks both.
-    nlohmann::json nested = *it;
-    std::string key = it.key();
-    for (auto dot = key.rfind('.'); dot != std::string::npos; dot = key.rfind('.')) {
-      nested = nlohmann::json{{key.substr(dot + 1), std::move(nested)}};
-      key.resize(dot);
-    }
-    nested = nlohmann::json{{key, std::move(nested)}};
-    try {
-      params_from_json(cfg, nested);
-    } catch (const UsageError& e) {
-      throw UsageError(std::string(where) + ": " + e.what());
+    const bool inherited = own && std::find(own->begin(), own->end(), it.key()) == own->end();
+    // A dotted key holding an object is read as the nested object of a config file.
+    const nlohmann::json one = {{it.key(), *it}};
+    for (Setting& s : settings_from_json(cfg, one, inherited ? Trust::Lenient : Trust::Strict)) {
+      settings.push_back(std::move(s));
     }
   }
+  try {
+    apply_settings(cfg, std::move(settings));
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(where) + ": " + e.what());
+  }
+}
+
+const std::vector<std::string>* own_section_keys(const LearnerPreset& p, std::string_view task) {
+  const auto it = p.own_tasks.find(task);
+  static const std::vector<std::string> kNone;
+  return it == p.own_tasks.end() ? &kNone : &it->second;
 }
 
 std::vector<std::string> LearnerPreset::task_names() const {
@@ -353,15 +359,26 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   p.tasks = body["tasks"];
   p.provenance = object_key(raw_json, "provenance", where);
   p.chain.insert(p.chain.begin(), p.name);
+  for (auto it = patch["set"].begin(); it != patch["set"].end(); ++it)
+    p.own_set.push_back(it.key());
+  for (auto it = patch["tasks"].begin(); it != patch["tasks"].end(); ++it) {
+    if (!it->is_object()) continue;
+    std::vector<std::string>& own = p.own_tasks[it.key()];
+    const nlohmann::json& sec = object_key(*it, "set", where);
+    for (auto k = sec.begin(); k != sec.end(); ++k) own.push_back(k.key());
+  }
   for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) task(it.key());
   if (p.tasks.empty()) throw UsageError(where + ": runs on no task (key tasks)");
-  // The keys are checked now, on a throwaway configuration, so that a bad file is refused
-  // whatever task a run picks.
+  // The keys are checked now, on throwaway configurations resolved as a run on each task
+  // would be, so that a bad file is refused whatever task a run picks.
   TrainConfig probe;
-  apply_keys(probe, p.set, where + ": set");
+  apply_keys(probe, p.set, where + ": set", &p.own_set);
   for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) {
-    apply_keys(probe, it->value("set", nlohmann::json::object()),
-               where + ": tasks." + it.key() + ".set");
+    TrainConfig on_task = probe;
+    const TaskDef& def = task(it.key());
+    apply_keys(on_task, def.set, def.file.string() + ": set");
+    apply_keys(on_task, it->value("set", nlohmann::json::object()),
+               where + ": tasks." + it.key() + ".set", own_section_keys(p, it.key()));
   }
   return p;
 }

@@ -43,6 +43,11 @@ struct LearnerPreset {
   nlohmann::json tasks = nlohmann::json::object();  // task -> {"set": {...}, "provenance": {...}}
   nlohmann::json provenance = nlohmann::json::object();
   std::vector<std::string> chain;  // this preset, then what it extends, and so on
+  // The keys this file sets itself (of `set`, and per task of its section's set); the others
+  // are inherited through `extends`: a key of an alternative the preset does not choose is
+  // refused among its own and dropped among the inherited ones (it had no effect there).
+  std::vector<std::string> own_set;
+  std::map<std::string, std::vector<std::string>, std::less<>> own_tasks;
 
   bool is_alias() const { return !alias_preset.empty(); }
   // The tasks it runs on, in the store's task order.
@@ -87,8 +92,13 @@ class PresetStore {
 // True for a preset given as a file (a name ending in .json) rather than a shipped name.
 bool is_preset_file(std::string_view name);
 
-// Applies dotted keys with JSON values ({"agent.actor.learning_rate": 2}) to cfg, in order.
-// Throws UsageError "WHERE: ..." naming the key for an unknown key or a wrong value.
-void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where);
+// Applies dotted keys with JSON values ({"agent.actor.learning_rate": 2}) to cfg, the
+// selectors first (base/params.h). A key of an alternative cfg does not choose is refused, or
+// dropped if `own` is given and does not list it (an inherited key). Throws UsageError
+// "WHERE: ..." naming the key for an unknown key or a wrong value.
+void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where,
+                const std::vector<std::string>* own = nullptr);
+// The keys of a preset's section for `task` that the preset sets itself.
+const std::vector<std::string>* own_section_keys(const LearnerPreset& p, std::string_view task);
 
 }  // namespace cac::tasks

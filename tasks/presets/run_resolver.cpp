@@ -61,10 +61,6 @@ int checked_max_epochs(long long n, const std::string& where) {
   return static_cast<int>(n);
 }
 
-bool has_prefix(std::string_view key, std::string_view prefix) {
-  return key.substr(0, prefix.size()) == prefix;
-}
-
 }  // namespace
 
 LearnerRun resolve_learner(const PresetStore& store, std::string_view algo,
@@ -101,10 +97,10 @@ LearnerRun resolve_learner(const PresetStore& store, std::string_view algo,
                      run.tuned_for + " (it has " + join(preset.task_names(), ", ") + ")");
   }
   const std::string where = preset.file.string();
-  apply_keys(run.cfg, preset.set, where + ": set");
+  apply_keys(run.cfg, preset.set, where + ": set", &preset.own_set);
   apply_keys(run.cfg, def.set, def.file.string() + ": set");
   apply_keys(run.cfg, preset.tasks.at(run.tuned_for).value("set", nlohmann::json::object()),
-             where + ": tasks." + run.tuned_for + ".set");
+             where + ": tasks." + run.tuned_for + ".set", own_section_keys(preset, run.tuned_for));
   return run;
 }
 
@@ -117,90 +113,6 @@ TrainConfig preset(std::string_view algo, std::string_view task) {
 }
 
 std::vector<std::string> preset_names() { return PresetStore::shipped().learner_names(); }
-
-std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view key) {
-  const core::AgentConfig& a = cfg.agent;
-  const bool actor_critic = a.algo != core::Algo::Asace;
-  const bool has_critic = a.algo == core::Algo::Cac && a.critic_kind != core::CriticKind::None;
-  const bool continuous = a.actor_time_rule == core::ActorTimeRule::Continuous;
-  if (key == "agent.critic.gamma") return "derived from agent.tau_c (gamma = exp(-dt/tau_c))";
-  if (has_prefix(key, "agent.asace.") && a.algo != core::Algo::Asace) {
-    return "used by agent.algo=asace only";
-  }
-  if (!actor_critic && (has_prefix(key, "agent.actor.") || has_prefix(key, "agent.actor_code.") ||
-                        has_prefix(key, "agent.critic") || key == "agent.tau_c")) {
-    return "agent.algo=asace has its own actor and critic (agent.asace.*)";
-  }
-  const bool critic_key = has_prefix(key, "agent.critic.") ||
-                          has_prefix(key, "agent.critic_step") ||
-                          key == "agent.critic_readout_step_ratio" || key == "agent.tau_c";
-  if (critic_key && !has_critic) {
-    return a.algo == core::Algo::Pg ? "agent.algo=pg has no critic"
-                                    : "agent.critic_kind=none: there is no critic";
-  }
-  if ((key == "agent.critic.hidden_step" || key == "agent.critic.output_step") &&
-      a.critic_step_rule == core::CriticStepRule::DtScaled) {
-    return "set by agent.critic_step_rule=dt-scaled from agent.critic_step_coef (set "
-           "agent.critic_step_rule=fixed to give the steps)";
-  }
-  if ((key == "agent.critic_step_coef" || key == "agent.critic_step_dt_ref" ||
-       key == "agent.critic_readout_step_ratio") &&
-      a.critic_step_rule == core::CriticStepRule::Fixed) {
-    return "agent.critic_step_rule=fixed uses agent.critic.hidden_step and output_step";
-  }
-  if (a.critic_kind == core::CriticKind::Linear &&
-      (key == "agent.critic.hidden_units" || key == "agent.critic.hidden_step" ||
-       key == "agent.critic.hidden_init_range" || key == "agent.critic.readout_bias" ||
-       key == "agent.critic.readout_init_first" || key == "agent.critic.activation" ||
-       key == "agent.critic.tail_gain_max")) {
-    return "agent.critic_kind=linear has no hidden units";
-  }
-  if ((key == "agent.actor.trace_decay" || key == "agent.actor.noise_correlation" ||
-       key == "agent.pg_baseline_rate") &&
-      continuous) {
-    return "agent.actor_time_rule=continuous derives it from agent.tau_a, agent.tau_n and "
-           "agent.pg_baseline_rate_per_s";
-  }
-  if ((key == "agent.tau_a" || key == "agent.tau_n" || key == "agent.pg_baseline_rate_per_s") &&
-      !continuous) {
-    return "used by agent.actor_time_rule=continuous only (per-step: agent.actor.trace_decay, "
-           "noise_correlation, pg_baseline_rate)";
-  }
-  if (has_prefix(key, "agent.pg_baseline_rate") && a.algo != core::Algo::Pg) {
-    return "used by agent.algo=pg only";
-  }
-  if ((key == "agent.actor_code.centres" || key == "agent.actor_code.range") &&
-      a.actor_code.kind == core::ActorCodeKind::None) {
-    return "agent.actor_code.kind=none: the actor reads the observation";
-  }
-  if ((key == "agent.actor_code.centres" || key == "agent.actor_code.range") &&
-      a.actor_code.kind == core::ActorCodeKind::Prefix) {
-    return "agent.actor_code.kind=prefix reads the observation's first agent.actor_code.inputs "
-           "values (no grid)";
-  }
-  if (key == "agent.actor_code.inputs" && a.actor_code.kind != core::ActorCodeKind::Prefix) {
-    return "used by agent.actor_code.kind=prefix only";
-  }
-  if (has_prefix(key, "task.rbf.") && cfg.task.observation != Observation::Rbf) {
-    return "used by task.observation=rbf only";
-  }
-  if (key == "task.f_max" && cfg.task.actuation != sim::Actuation::Force) {
-    return "used by task.actuation=force only";
-  }
-  if (key == "task.a_max" && cfg.task.actuation != sim::Actuation::Acceleration) {
-    return "used by task.actuation=acceleration only";
-  }
-  return std::nullopt;
-}
-
-void check_effective_sets(const TrainConfig& cfg, const std::vector<std::string>& sets) {
-  for (const auto& s : sets) {
-    const std::string key = s.substr(0, s.find('='));
-    if (const auto why = inert_reason(cfg, key)) {
-      throw UsageError("--set " + key + ": has no effect here: " + *why);
-    }
-  }
-}
 
 nlohmann::json ResolvedRun::config_json(std::string_view version) const {
   nlohmann::json j = params_to_json(learner.cfg);
@@ -286,8 +198,11 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
       throw UsageError(where + ": " + e.what());
     }
   }
-  for (const auto& s : q.sets) apply_setting(r.learner.cfg, s);
-  check_effective_sets(r.learner.cfg, q.sets);
+  // What the user gives for this run: a key of an alternative the run does not choose is
+  // refused, naming the alternative that owns it.
+  std::vector<Setting> sets;
+  for (const auto& s : q.sets) sets.push_back(parse_assignment(s));
+  apply_settings(r.learner.cfg, std::move(sets));
   // Every refusal of the trial now, before anything is written.
   check_trial(r.learner.cfg, r.dt, q.dt_name);
   return r;

@@ -74,21 +74,15 @@ struct ResolvedRun {
   nlohmann::json config_json(std::string_view version) const;
 };
 
-// Flags > config file > preset defaults; --set last, in order; a --set key the chosen rules
-// ignore is refused; then every refusal of the trial (check_trial), so nothing is written for a
-// run that cannot start. Throws UsageError naming the flag, file or key.
+// Flags > config file > preset defaults; --set last (the selectors first, base/params.h); a
+// --set key of an alternative the run does not choose is refused, naming the alternative that
+// owns it; then every refusal of the trial (check_trial), so nothing is written for a run that
+// cannot start. Throws UsageError naming the flag, file or key.
 ResolvedRun resolve_run(const RunRequest& request,
                         const PresetStore& store = PresetStore::shipped());
 
 // Top-level keys of config.json besides the parameter tree ("task", "agent").
 inline constexpr std::string_view kRunKeys[] = {"algo", "preset", "task_preset", "tuned_for",
                                                 "dt",   "seed",   "max_epochs",  "version"};
-
-// Why `key` has no effect on cfg (the rule that owns it), or nullopt if it has one.
-std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view key);
-
-// The --set keys of `sets` that have no effect on cfg (a rule of cfg owns them), refused with
-// the rule's name: "--set agent.critic.gamma: derived from agent.tau_c (gamma = exp(-dt/tau_c))".
-void check_effective_sets(const TrainConfig& cfg, const std::vector<std::string>& sets);
 
 }  // namespace cac::tasks

@@ -48,23 +48,6 @@ std::optional<JsonDifference> diff_at(const nlohmann::json& a, const nlohmann::j
   return JsonDifference{path.empty() ? std::string("(whole file)") : path, a, b};
 }
 
-// Copies into `stored` the value in `defaults` of every key it lacks that `requested` has, at
-// any depth.
-void fill_missing(nlohmann::json& stored, const nlohmann::json& defaults,
-                  const nlohmann::json& requested) {
-  if (!stored.is_object() || !defaults.is_object() || !requested.is_object()) return;
-  for (auto it = requested.begin(); it != requested.end(); ++it) {
-    const auto fallback = defaults.find(it.key());
-    if (fallback == defaults.end()) continue;
-    const auto own = stored.find(it.key());
-    if (own == stored.end()) {
-      stored[it.key()] = *fallback;
-    } else {
-      fill_missing(*own, *fallback, it.value());
-    }
-  }
-}
-
 // A sweep.json written before a key existed is read as holding that key's default: every key
 // added since (the task preset, new agent and task parameters) defaults to the behaviour the
 // code had before it, so the folder's trials are what the current code gives with the default.
@@ -81,10 +64,18 @@ void fill_added_keys(nlohmann::json& stored, const nlohmann::json& requested) {
   const auto configs = stored.find("configs");
   const auto wanted = requested.find("configs");
   if (configs == stored.end() || wanted == requested.end()) return;
-  const nlohmann::json defaults = params_to_json(TrainConfig{});
   for (auto it = configs->begin(); it != configs->end(); ++it) {
-    const auto req = wanted->find(it.key());
-    if (req != wanted->end()) fill_missing(it.value(), defaults, *req);
+    // Each configuration read as a run reads it, and written in today's tree: a key added
+    // since takes its default, and a file of 0.2.0 (which held every key, spelled the old way)
+    // loses the keys of what it did not choose, which had no effect. One that does not read
+    // stays as stored, and differs below.
+    TrainConfig cfg;
+    try {
+      params_from_json(cfg, it.value());
+    } catch (const UsageError&) {
+      continue;
+    }
+    it.value() = params_to_json(cfg);
   }
 }
 

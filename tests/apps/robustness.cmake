@@ -77,7 +77,7 @@ set(rows
   "set_empty_value ~ 2 ~ --set task.a_max: '' is not a finite number ~ ${ROB_TRAIN} --set task.a_max="
   "set_hidden_huge ~ 2 ~ agent.actor.hidden_units: 1000000 exceeds the limit of 10000 units ~ ${ROB_TRAIN} --set agent.actor.hidden_units=1000000"
   "set_success_huge ~ 2 ~ task.success_s: .* exceeds the limit of 10000000 steps ~ ${ROB_TRAIN} --set task.success_s=1e300"
-  "set_tau_tiny ~ 2 ~ agent.critic.gamma: must be in \\(0, 1\\), got 0 \\(derived from dt 0.01 s\\) ~ ${ROB_TRAIN} --set agent.tau_c=1e-9"
+  "set_tau_tiny ~ 2 ~ agent.tau_c: the discount exp\\(-dt/tau_c\\) = 0 is not in \\(0, 1\\) \\(derived from dt 0.01 s\\) ~ ${ROB_TRAIN} --set agent.tau_c=1e-9"
   # Sweep flags.
   "sweep_seed_negative ~ 2 ~ --seed: '-1' is not an integer in \\[0, 18446744073709551615\\] ~ ${ROB_SWEEP} --out @O@ --seed -1"
   "sweep_seed_overflow ~ 2 ~ --seed: '18446744073709551616' is not an integer ~ ${ROB_SWEEP} --out @O@ --seed 18446744073709551616"
@@ -90,7 +90,7 @@ set(rows
   "sweep_trials_overflow ~ 2 ~ --trials ~ sweep --quiet --out @O@ --trials 99999999999"
   "sweep_set_substeps ~ 2 ~ task.substeps: 1000000000 exceeds the limit ~ ${ROB_SWEEP} --out @O@ --set task.substeps=1000000000"
   "sweep_algos_binary ~ 2 ~ --algos: unknown preset '\\\\x01\\\\xff ~ sweep --quiet --trials 1 --out @O@ --algos @BINARY@"
-  "sweep_set_tau_tiny ~ 2 ~ agent.critic.gamma.*derived from dt ~ ${ROB_SWEEP} --out @O@ --set agent.tau_c=1e-9"
+  "sweep_set_tau_tiny ~ 2 ~ agent.tau_c: the discount.*derived from dt ~ ${ROB_SWEEP} --out @O@ --set agent.tau_c=1e-9"
   # Sweep directories (sweep.json, trials.csv, the lock) under --resume.
   "sweep_json_binary ~ 2 ~ sweep.json: not valid JSON ~ ${ROB_SWEEP} --resume --out @D@/sweeps/json_binary"
   "sweep_json_truncated ~ 2 ~ sweep.json: not valid JSON ~ ${ROB_SWEEP} --resume --out @D@/sweeps/json_truncated"

@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "base/params.h"
+#include "core/algos/cac.h"
+#include "core/algos/pg.h"
+#include "core/codes/registry.h"
 #include "toy_task.h"
 
 namespace cac::core {
@@ -16,6 +20,18 @@ namespace {
 const CriticSignal& critic_signal(const ActorCriticAgent& a) {
   return dynamic_cast<const CriticSignal&>(a.signal());
 }
+
+// The actor-critic agent that make_agent builds for cac and pg.
+std::unique_ptr<ActorCriticAgent> make_ac(const AgentConfig& cfg, double dt, int obs_dim,
+                                          int action_dim, std::uint64_t seed) {
+  std::unique_ptr<Agent> a = make_agent(cfg, dt, obs_dim, action_dim, seed);
+  auto* ac = dynamic_cast<ActorCriticAgent*>(a.get());
+  EXPECT_NE(ac, nullptr);
+  (void)a.release();
+  return std::unique_ptr<ActorCriticAgent>(ac);
+}
+
+CacParams& cac_of(AgentConfig& cfg) { return cfg.algo.as<CacParams>(); }
 
 struct StepRecord {
   Eigen::VectorXd g;  // sigma(k) * phi'(w(k).z(k)) * z(k): the actor's eligibility increment
@@ -37,20 +53,21 @@ struct StepRecord {
 // keeps learning during the episode: g(k) is computed from the weights used at step k.
 // Tolerance 1e-10 relative: the two sides differ only by the order of ~100 additions.
 void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
-  AgentConfig cfg = test::toy_agent_config();
-  cfg.tau_c = -test::ToyTask::kDt / std::log(0.95);
-  cfg.actor.trace_decay = std::exp(-test::ToyTask::kDt / cfg.tau_c);  // == gamma_c bit for bit
-  cfg.actor.init_weight_range = 0.5;
-  cfg.actor.noise_std = 0.2;
-  cfg.actor.learning_rate = 0.3;
-  cfg.critic_step_rule = CriticStepRule::Fixed;
-  cfg.critic.hidden_step = 0.0;
-  cfg.critic.output_step = 0.0;
-  cfg.critic.reward_units = reward_units;
-  cfg.critic.readout_init_first = 0.7;
-  ActorCriticAgent agent(cfg, test::ToyTask::kDt, 2, 1, 1234);
+  AgentConfig cfg = test::configured(test::toy_agent_config(),
+                                     {"critic.step_rule=fixed", "critic.hidden_step=0",
+                                      "critic.output_step=0", "critic.readout_init_first=0.7"});
+  set_param(cfg, "critic.reward_units", reward_units ? "true" : "false");
+  CacParams& cac = cac_of(cfg);
+  cac.tau_c = -test::ToyTask::kDt / std::log(0.95);
+  ActorParams& actor = cac.actor.actor;
+  actor.trace_decay = std::exp(-test::ToyTask::kDt / cac.tau_c);  // == gamma_c bit for bit
+  actor.init_weight_range = 0.5;
+  actor.noise_std = 0.2;
+  actor.learning_rate = 0.3;
+  const auto agent_owner = make_ac(cfg, test::ToyTask::kDt, 2, 1, 1234);
+  ActorCriticAgent& agent = *agent_owner;
   const double gamma = critic_signal(agent).gamma_c();
-  ASSERT_EQ(gamma, cfg.actor.trace_decay);
+  ASSERT_EQ(gamma, actor.trace_decay);
   test::ToyTask task;
   task.max_steps = max_steps;
   Rng rng(3);
@@ -88,7 +105,7 @@ void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
     const auto& s = rec[static_cast<std::size_t>(k)];
     reinforce += s.g * (ret - s.v + std::pow(gamma, T - k) * v_final);
   }
-  reinforce *= cfg.actor.learning_rate;
+  reinforce *= actor.learning_rate;
   const Eigen::VectorXd update = (agent.actor().output_weights() - w0).row(0).transpose();
   EXPECT_LE((update - reinforce).norm(), 1e-10 * reinforce.norm())
       << "update " << update.transpose() << " reinforce " << reinforce.transpose();
@@ -105,9 +122,9 @@ TEST(ActorCriticAgent, KimuraKobayashiIdentityNormalizedUnits) {
 // r_int(t) = r(t) + gamma_c V(t) - V(t-1) at every step, 0 at t = 0, V(T) = 0 at a terminal,
 // and the actor's traces are cleared at the end of the episode.
 TEST(ActorCriticAgent, IntrinsicRewardAtEveryStep) {
-  AgentConfig cfg = test::toy_agent_config();
-  cfg.actor.init_weight_range = 0.1;
-  ActorCriticAgent agent(cfg, test::ToyTask::kDt, 2, 1, 5);
+  AgentConfig cfg = test::configured(test::toy_agent_config(), {"actor.init_weight_range=0.1"});
+  const auto agent_owner = make_ac(cfg, test::ToyTask::kDt, 2, 1, 5);
+  ActorCriticAgent& agent = *agent_owner;
   const double gamma = critic_signal(agent).gamma_c();
   EXPECT_DOUBLE_EQ(gamma, std::exp(-0.01 / 0.5));
   double v_prev = 0.0;
@@ -129,9 +146,9 @@ TEST(ActorCriticAgent, IntrinsicRewardAtEveryStep) {
 }
 
 TEST(ActorCriticAgent, WithoutCriticTheActorGetsTheReward) {
-  AgentConfig cfg = test::toy_agent_config();
-  cfg.critic_kind = CriticKind::None;
-  ActorCriticAgent agent(cfg, test::ToyTask::kDt, 2, 1, 7);
+  AgentConfig cfg = test::configured(test::toy_agent_config(), {"critic.kind=none"});
+  const auto agent_owner = make_ac(cfg, test::ToyTask::kDt, 2, 1, 7);
+  ActorCriticAgent& agent = *agent_owner;
   agent.begin_episode();
   double action = 0.0;
   const double x[2] = {0.2, 0.1};
@@ -143,10 +160,9 @@ TEST(ActorCriticAgent, WithoutCriticTheActorGetsTheReward) {
 
 // pg: r_int = r - b at every step but the first, through the whole protocol.
 TEST(ActorCriticAgent, PgIntrinsicRewardIsRewardMinusBaseline) {
-  AgentConfig cfg;
-  cfg.algo = Algo::Pg;
-  cfg.pg_baseline_rate = 0.1;
-  ActorCriticAgent agent(cfg, 0.01, 2, 1, 3);
+  AgentConfig cfg = test::configured({"algo=pg", "pg_baseline_rate=0.1"});
+  const auto agent_owner = make_ac(cfg, 0.01, 2, 1, 3);
+  ActorCriticAgent& agent = *agent_owner;
   EXPECT_EQ(agent.algo(), "pg");
   const auto& signal = dynamic_cast<const BaselineSignal&>(agent.signal());
   agent.begin_episode();
@@ -171,12 +187,13 @@ TEST(ActorCriticAgent, PgIntrinsicRewardIsRewardMinusBaseline) {
 // Same seed => the same actor initialisation and noise whatever drives it: the first action
 // of an episode (before any learning) is identical for pg and cac.
 TEST(ActorCriticAgent, SameActorWhateverTheSignal) {
-  AgentConfig cfg = test::toy_agent_config();
-  cfg.actor.init_weight_range = 0.5;
-  cfg.algo = Algo::Pg;
-  ActorCriticAgent pg(cfg, 0.01, 2, 1, 42);
-  cfg.algo = Algo::Cac;
-  ActorCriticAgent cac(cfg, 0.01, 2, 1, 42);
+  AgentConfig cfg = test::configured(test::toy_agent_config(), {"actor.init_weight_range=0.5"});
+  set_param(cfg, "algo", "pg");
+  const auto pg_owner = make_ac(cfg, 0.01, 2, 1, 42);
+  ActorCriticAgent& pg = *pg_owner;
+  set_param(cfg, "algo", "cac");
+  const auto cac_owner = make_ac(cfg, 0.01, 2, 1, 42);
+  ActorCriticAgent& cac = *cac_owner;
   EXPECT_EQ((pg.actor().output_weights() - cac.actor().output_weights()).norm(), 0.0);
   const double x[2] = {0.3, -0.4};
   double a = 0, b = 0;
@@ -191,11 +208,13 @@ TEST(ActorCriticAgent, SameActorWhateverTheSignal) {
 // observation itself: the same critic values as without a code, the actor's input the code.
 TEST(ActorCriticAgent, TheActorReadsTheCodeAndTheCriticTheObservation) {
   AgentConfig cfg = test::toy_agent_config();
-  ActorCriticAgent plain(cfg, 0.01, 2, 1, 7);
-  cfg.actor_code.kind = ActorCodeKind::RbfOdd;
-  cfg.actor_code.centres = 5;
-  ActorCriticAgent coded(cfg, 0.01, 2, 1, 7);
-  const ActorCode code(cfg.actor_code, 2);
+  const auto plain_owner = make_ac(cfg, 0.01, 2, 1, 7);
+  ActorCriticAgent& plain = *plain_owner;
+  cfg = test::configured(cfg, {"actor_code.kind=rbf-odd", "actor_code.centres=5"});
+  const auto coded_owner = make_ac(cfg, 0.01, 2, 1, 7);
+  ActorCriticAgent& coded = *coded_owner;
+  const auto code_owner = make_actor_code(cac_of(cfg).actor.code, 2);
+  const ActorCode& code = *code_owner;
   EXPECT_EQ(coded.actor().input_dim(), code.dim());
   const double x[2] = {0.3, -0.4};
   double a = 0, b = 0;
@@ -216,10 +235,11 @@ TEST(ActorCriticAgent, TheActorReadsTheCodeAndTheCriticTheObservation) {
 // by the critic only) changes the value but not the action's mean input.
 TEST(ActorCriticAgent, WithAPrefixCodeTheActorReadsTheFirstInputsAndTheCriticAll) {
   AgentConfig cfg = test::toy_agent_config();
-  ActorCriticAgent plain(cfg, 0.01, 2, 1, 7);
-  cfg.actor_code.kind = ActorCodeKind::Prefix;
-  cfg.actor_code.inputs = 1;
-  ActorCriticAgent coded(cfg, 0.01, 2, 1, 7);
+  const auto plain_owner = make_ac(cfg, 0.01, 2, 1, 7);
+  ActorCriticAgent& plain = *plain_owner;
+  cfg = test::configured(cfg, {"actor_code.kind=prefix", "actor_code.inputs=1"});
+  const auto coded_owner = make_ac(cfg, 0.01, 2, 1, 7);
+  ActorCriticAgent& coded = *coded_owner;
   EXPECT_EQ(coded.actor().input_dim(), 1);
   const double x[2] = {0.3, -0.4};
   double a = 0, b = 0;
@@ -240,7 +260,8 @@ TEST(ActorCriticAgent, LearnsTheToyBalancingTask) {
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const AgentConfig cfg = test::toy_agent_config();
-    ActorCriticAgent agent(cfg, test::ToyTask::kDt, 2, 1, seed);
+    const auto agent_owner = make_ac(cfg, test::ToyTask::kDt, 2, 1, seed);
+    ActorCriticAgent& agent = *agent_owner;
     test::ToyTask task;
     task.max_steps = 1000;
     Rng rng(seed + 100);

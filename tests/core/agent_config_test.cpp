@@ -1,10 +1,11 @@
-// Tests of the agent's configuration: defaults, validation, the effective critic parameters,
-// the typed choices, and base/params.h on the learner's parameter structs (--set access, JSON
-// round trip, unknown keys and bad values rejected with the key named).
+// Tests of the agent's configuration as a tree of variants: defaults, the keys each algorithm,
+// critic, code and rule owns, the messages that name the owner of a key a run did not choose,
+// 0.2.0's names, validation, JSON round trips, and the continuous-time rule's invariance.
 #include "core/agent_config.h"
 
 #include <cmath>
 #include <functional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,259 +15,295 @@
 #include "base/error.h"
 #include "base/params.h"
 #include "core/agent.h"
-#include "core/cascade_critic.h"
+#include "core/algos/cac.h"
+#include "core/algos/pg.h"
+#include "core/algos/registry.h"
+#include "core/critics/cascade_critic.h"
+#include "core/critics/registry.h"
+#include "toy_task.h"
 
 namespace cac::core {
 namespace {
 
+using test::configured;
+
+std::set<std::string> keys(const AgentConfig& cfg) {
+  std::set<std::string> out;
+  for (const auto& [key, doc] : param_keys(cfg)) out.insert(key);
+  return out;
+}
+
+// The refusal of a --set, or "accepted".
+std::string refusal(AgentConfig cfg, const std::string& assignment) {
+  try {
+    apply_setting(cfg, assignment);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 // Core's defaults: the cart-pole prototype's actor and coupling (spec §5); the critic's own
-// defaults are the reference two-cue values (the cart-pole's are a task preset).
+// defaults are the reference two-cue values (the cart-pole's are a task preset), its steps
+// dt-scaled under cac.
 TEST(AgentConfig, Defaults) {
   const AgentConfig cfg;
-  EXPECT_EQ(cfg.algo, Algo::Cac);
-  EXPECT_EQ(cfg.critic_kind, CriticKind::Cascade);
-  EXPECT_EQ(cfg.tau_c, 0.5);
-  EXPECT_EQ(cfg.pg_baseline_rate, 1e-3);
-  EXPECT_EQ(cfg.actor.hidden_units, 0);
-  EXPECT_FALSE(cfg.actor.bias_input);
-  EXPECT_EQ(cfg.actor.init_weight_range, 0.0);
-  EXPECT_EQ(cfg.actor.noise_std, 0.05);
-  EXPECT_EQ(cfg.actor.trace_decay, 0.95);
-  EXPECT_EQ(cfg.actor.learning_rate, 1.0);
-  EXPECT_EQ(cfg.actor.activation, Activation::Tanh);
-  EXPECT_EQ(params_to_json(cfg.critic), params_to_json(CascadeCriticParams{}));
-  EXPECT_EQ(cfg.critic_step_rule, CriticStepRule::DtScaled);
-  const auto eff = effective_critic_params(cfg, 0.01);
-  EXPECT_DOUBLE_EQ(eff.hidden_step, 1e-2 * (1 - std::exp(-0.02)));
-  EXPECT_EQ(eff.output_step, eff.hidden_step);  // critic_readout_step_ratio = 1
-  EXPECT_EQ(cfg.critic.tail_gain_max, 0.0);     // unbounded first-order tail by default
+  EXPECT_EQ(cfg.algo_name(), "cac");
+  const CacParams& cac = cfg.algo.as<CacParams>();
+  EXPECT_EQ(cac.critic.name(), "cascade");
+  EXPECT_EQ(cac.tau_c, 0.5);
+  EXPECT_EQ(cac.actor.code.name(), "none");
+  const ActorParams& a = cac.actor.actor;
+  EXPECT_EQ(a.hidden_units, 0);
+  EXPECT_FALSE(a.bias_input);
+  EXPECT_EQ(a.init_weight_range, 0.0);
+  EXPECT_EQ(a.noise_std, 0.05);
+  EXPECT_EQ(a.trace_decay, 0.95);
+  EXPECT_EQ(a.learning_rate, 1.0);
+  EXPECT_EQ(a.activation, Activation::Tanh);
+  EXPECT_EQ(a.time_rule, ActorTimeRule::PerStep);
+  CascadeCriticParams reference;
+  reference.trace.step_rule = StepRule::DtScaled;
+  EXPECT_EQ(params_to_json(cac.critic.as<CascadeCriticParams>()), params_to_json(reference));
+  EXPECT_EQ(reference.trace.tail_gain_max, 0.0);  // unbounded first-order tail by default
   cfg.validate();
+  const AgentConfig pg = configured({"algo=pg"});
+  EXPECT_EQ(pg.algo.as<PgParams>().baseline_rate, 1e-3);
 }
 
-TEST(AgentConfig, ReadoutStepRatioScalesOnlyTheReadout) {
-  AgentConfig cfg;
-  EXPECT_EQ(cfg.critic_readout_step_ratio, 1.0);
-  apply_setting(cfg, "critic_readout_step_ratio=0.25");
-  const auto eff = effective_critic_params(cfg, 0.02);
-  const double eps = 1e-2 * (1 - std::exp(-0.04)) * 2.0;
-  EXPECT_DOUBLE_EQ(eff.hidden_step, eps);
-  EXPECT_DOUBLE_EQ(eff.output_step, 0.25 * eps);
-  cfg.critic_readout_step_ratio = -1.0;
-  EXPECT_THROW(cfg.validate(), UsageError);
+// Each algorithm's keys are its own: cac's critic and tau_c, pg's baseline, asace's pair; the
+// actor's rule owns its constants, the step rule the critic's steps, the code kind its keys.
+TEST(AgentConfig, OnlyTheChosenAlternativesKeysExist) {
+  const auto cac = keys(AgentConfig{});
+  for (const char* k :
+       {"algo", "tau_c", "critic.kind", "critic.hidden_units", "critic.step_rule",
+        "critic.step_coef", "actor.time_rule", "actor.trace_decay", "actor_code.kind"}) {
+    EXPECT_TRUE(cac.count(k)) << k;
+  }
+  for (const char* k : {"critic.hidden_step", "critic.gamma", "critic_kind", "pg_baseline_rate",
+                        "asace.alpha", "actor.tau_a", "actor_code.centres"}) {
+    EXPECT_FALSE(cac.count(k)) << k;
+  }
+  const auto pg = keys(configured({"algo=pg"}));
+  EXPECT_TRUE(pg.count("pg_baseline_rate"));
+  EXPECT_FALSE(pg.count("tau_c"));
+  EXPECT_FALSE(pg.count("critic.kind"));
+  const auto asace = keys(configured({"algo=asace"}));
+  EXPECT_EQ(asace.count("asace.alpha"), 1U);
+  EXPECT_FALSE(asace.count("actor.noise_std"));
+  const auto linear = keys(configured({"critic.kind=linear"}));
+  EXPECT_TRUE(linear.count("critic.tail_gain_max"));  // the linear critic bounds its tail too
+  EXPECT_FALSE(linear.count("critic.hidden_units"));
+  const auto continuous = keys(configured({"algo=pg", "actor.time_rule=continuous"}));
+  EXPECT_TRUE(continuous.count("actor.tau_a") && continuous.count("pg_baseline_rate_per_s"));
+  EXPECT_FALSE(continuous.count("actor.trace_decay") || continuous.count("pg_baseline_rate"));
+  EXPECT_TRUE(keys(configured({"critic.step_rule=fixed"})).count("critic.hidden_step"));
+  EXPECT_TRUE(keys(configured({"actor_code.kind=prefix"})).count("actor_code.inputs"));
 }
 
-// critic.bootstrap_lambda is lambda per bootstrap_dt_ref seconds: per step lambda^(dt/dt_ref),
-// so the bootstrap time constant tau_lambda = -dt/ln(lambda_step) is the same at every dt;
-// lambda = 1 stays exactly 1 (no bootstrapping) and 0 stays 0. Out-of-range values name the key.
-TEST(AgentConfig, BootstrapLambdaIsReadPerReferencePeriod) {
+// A key of an alternative the configuration did not choose is refused with the owner named.
+TEST(AgentConfig, AKeyOfAnotherAlternativeNamesItsOwner) {
+  const AgentConfig linear = configured({"critic.kind=linear"});
+  EXPECT_EQ(refusal(linear, "critic.hidden_units=3"),
+            "--set: critic.hidden_units belongs to critic.kind=cascade; this run has kind=linear");
+  const AgentConfig pg = configured({"algo=pg"});
+  EXPECT_EQ(refusal(pg, "critic.hidden_units=3"),
+            "--set: critic.hidden_units belongs to algo=cac; this run has algo=pg");
+  EXPECT_EQ(refusal(pg, "tau_c=1"), "--set: tau_c belongs to algo=cac; this run has algo=pg");
+  EXPECT_EQ(refusal(AgentConfig{}, "pg_baseline_rate=0.1"),
+            "--set: pg_baseline_rate belongs to algo=pg; this run has algo=cac");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic.hidden_step=0.1"),
+            "--set: critic.hidden_step belongs to critic.step_rule=fixed; this run has "
+            "step_rule=dt-scaled");
+  EXPECT_EQ(refusal(AgentConfig{}, "actor_code.centres=5"),
+            "--set: actor_code.centres belongs to actor_code.kind=rbf; this run has kind=none");
+  EXPECT_EQ(refusal(configured({"algo=asace"}), "actor_code.inputs=3"),
+            "--set: actor_code.inputs belongs to algo=cac, actor_code.kind=prefix; this run has "
+            "algo=asace");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic.gamma=0.9"),
+            "--set: critic.gamma: no longer a key: the critic's discount is exp(-dt/tau_c): set "
+            "agent.tau_c [s]");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic.no_such=1").substr(0, 32),
+            "--set: unknown key 'critic.no_su");
+}
+
+// The lists come from the registries: a name outside them is refused with every registered one.
+TEST(AgentConfig, UnknownChoicesListTheRegisteredOnes) {
+  EXPECT_EQ(refusal(AgentConfig{}, "algo=dqn"),
+            "algo: unknown algorithm 'dqn' (expected " + algorithm_parts().choices() + ")");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic.kind=tabular"),
+            "critic.kind: unknown critic 'tabular' (expected " + critic_parts().choices() + ")");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic_kind=tabular"),
+            "critic_kind: unknown critic 'tabular' (expected " + critic_parts().choices() + ")");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic_step_rule=magic"),
+            "critic_step_rule: unknown rule 'magic' (expected dt-scaled | fixed)");
+  EXPECT_EQ(refusal(AgentConfig{}, "critic.activation=relu"),
+            "critic.activation: activation: unknown name 'relu' (expected rational-tanh | tanh)");
   AgentConfig cfg;
-  EXPECT_EQ(cfg.critic.bootstrap_lambda, 1.0);
-  EXPECT_EQ(cfg.critic.bootstrap_dt_ref, 0.02);
-  for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
-    EXPECT_EQ(effective_critic_params(cfg, dt).bootstrap_lambda, 1.0) << dt;
+  for (const std::string& algo : algorithm_parts().names()) {
+    set_param(cfg, "algo", algo);
+    EXPECT_EQ(cfg.algo_name(), algo);
+    EXPECT_EQ(params_to_json(cfg)["algo"], algo);
   }
-  apply_setting(cfg, "critic.bootstrap_lambda=0.9");
-  const double tau_lambda = -0.02 / std::log(0.9);  // [s]
-  for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
-    const double per_step = effective_critic_params(cfg, dt).bootstrap_lambda;
-    EXPECT_NEAR(-dt / std::log(per_step), tau_lambda, 1e-12 * tau_lambda) << dt;
+}
+
+// 0.2.0's key names still read, as --set keys and in files.
+TEST(AgentConfig, OldNamesAreAliases) {
+  const AgentConfig cfg =
+      configured({"critic_kind=linear", "critic_step_rule=fixed", "critic.output_step=0.25",
+                  "actor_time_rule=continuous", "tau_a=2", "tau_n=0.1"});
+  const nlohmann::json j = params_to_json(cfg);
+  EXPECT_EQ(j["critic"]["kind"], "linear");
+  EXPECT_EQ(j["critic"]["step_rule"], "fixed");
+  EXPECT_EQ(j["critic"]["output_step"], 0.25);
+  EXPECT_EQ(j["actor"]["time_rule"], "continuous");
+  EXPECT_EQ(j["actor"]["tau_a"], 2.0);
+  EXPECT_EQ(j["actor"]["tau_n"], 0.1);
+  EXPECT_FALSE(j["critic"].contains("readout_step_ratio"));  // the fixed rule has none
+}
+
+// A file in 0.2.0's flat layout holds every key: the keys of what it did not choose had no
+// effect, and are dropped; the rest read as the tree. A file in today's tree is read strictly.
+TEST(AgentConfig, A020FileDropsTheKeysOfWhatItDidNotChoose) {
+  const nlohmann::json old = nlohmann::json::parse(R"({
+    "algo": "cac", "critic_kind": "linear", "tau_c": 0.7, "critic_step_rule": "dt-scaled",
+    "critic_step_coef": 0.02, "critic_step_dt_ref": 0.01, "critic_readout_step_ratio": 1.0,
+    "pg_baseline_rate": 0.001, "actor_time_rule": "per-step", "tau_a": 1.0, "tau_n": 0.0,
+    "pg_baseline_rate_per_s": 0.1,
+    "actor": {"hidden_units": 0, "noise_std": 0.2, "noise_correlation": 0.0, "trace_decay": 0.9,
+              "learning_rate": 2.0, "bias_input": false, "bias_value": 1.0,
+              "init_weight_range": 0.0, "activation": "tanh"},
+    "actor_code": {"kind": "none", "centres": 7, "range": 2.0, "inputs": 0},
+    "critic": {"hidden_units": 7, "gamma": 0.98, "hidden_step": 3e-6, "output_step": 1e-3,
+               "ridge": 0.0, "hidden_init_range": 1.0, "bias_input": 1.0, "readout_bias": 1.0,
+               "readout_init_first": 1.0, "activation": "tanh", "reward_units": true,
+               "terminal_tail": true, "tail_gain_max": 0.0, "readout_gain_max": 0.0,
+               "bootstrap_lambda": 1.0, "bootstrap_dt_ref": 0.02},
+    "asace": {"alpha": 1000.0, "delta": 0.9, "noise_std": 0.01, "beta": 0.5, "lambda": 0.8,
+              "gamma": 0.95}})");
+  AgentConfig cfg;
+  params_from_json(cfg, old);
+  const nlohmann::json j = params_to_json(cfg);
+  EXPECT_EQ(j["critic"]["kind"], "linear");
+  EXPECT_EQ(j["critic"]["step_coef"], 0.02);
+  EXPECT_EQ(j["critic"]["bias_input"], 1.0);
+  EXPECT_EQ(j["critic"]["reward_units"], true);
+  EXPECT_EQ(j["tau_c"], 0.7);
+  EXPECT_EQ(j["actor"]["trace_decay"], 0.9);
+  EXPECT_FALSE(j.contains("asace") || j["critic"].contains("hidden_units"));
+  // Today's tree, read back, is the same configuration; a dead key in it is refused.
+  AgentConfig back;
+  params_from_json(back, j);
+  EXPECT_EQ(params_to_json(back), j);
+  nlohmann::json dead = j;
+  dead["critic"]["hidden_units"] = 3;
+  try {
+    params_from_json(back, dead);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "config: critic.hidden_units belongs to critic.kind=cascade; this run has "
+              "kind=linear");
   }
-  EXPECT_DOUBLE_EQ(effective_critic_params(cfg, 0.02).bootstrap_lambda, 0.9);
-  apply_setting(cfg, "critic.bootstrap_lambda=0");
-  EXPECT_EQ(effective_critic_params(cfg, 0.005).bootstrap_lambda, 0.0);
-  for (const char* bad : {"critic.bootstrap_lambda=1.5", "critic.bootstrap_lambda=-0.1",
-                          "critic.bootstrap_dt_ref=0"}) {
+}
+
+TEST(AgentConfig, ValidationNamesTheKey) {
+  for (const auto& [sets, key] : std::vector<std::pair<std::vector<const char*>, std::string>>{
+           {{"tau_c=0"}, "tau_c"},
+           {{"critic.step_dt_ref=-1"}, "critic.step_dt_ref"},
+           {{"critic.readout_step_ratio=-1"}, "critic.readout_step_ratio"},
+           {{"algo=pg", "pg_baseline_rate=2"}, "pg_baseline_rate"},
+           {{"actor.trace_decay=1.5"}, "actor.trace_decay"},
+           {{"actor.learning_rate=-1"}, "actor.learning_rate"},
+           {{"critic.hidden_units=0"}, "critic.hidden_units"},
+           {{"critic.hidden_units=20000"}, "critic.hidden_units"},
+           {{"actor.time_rule=continuous", "actor.tau_a=0"}, "actor.tau_a"},
+           {{"actor.time_rule=continuous", "actor.tau_n=-1"}, "actor.tau_n"},
+           {{"algo=pg", "actor.time_rule=continuous", "pg_baseline_rate_per_s=-1"},
+            "pg_baseline_rate_per_s"},
+           {{"actor.noise_correlation=1"}, "actor.noise_correlation"},
+           {{"critic.bootstrap_lambda=1.5"}, "critic.bootstrap_lambda"},
+           {{"critic.bootstrap_dt_ref=0"}, "critic.bootstrap_dt_ref"},
+           {{"algo=asace", "asace.delta=2"}, "asace.delta"}}) {
     AgentConfig c;
-    apply_setting(c, bad);
+    std::vector<Setting> s;
+    for (const char* a : sets) s.push_back(parse_assignment(a));
+    apply_settings(c, std::move(s));
     try {
-      c.validate();
-      ADD_FAILURE() << bad << " accepted";
+      c.validate("agent.");
+      ADD_FAILURE() << key << " accepted";
     } catch (const UsageError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("agent." + key + ":", 0), 0U) << e.what();
     }
-  }
-}
-
-TEST(AgentConfig, SetKeysAndValidationNameTheKey) {
-  AgentConfig cfg;
-  apply_setting(cfg, "actor.noise_std=0.1");
-  apply_setting(cfg, "critic.hidden_units=3");
-  apply_setting(cfg, "critic_kind=linear");
-  EXPECT_EQ(cfg.actor.noise_std, 0.1);
-  EXPECT_EQ(cfg.critic.hidden_units, 3);
-  EXPECT_EQ(cfg.critic_kind, CriticKind::Linear);
-  auto message = [](const AgentConfig& c) {
-    try {
-      c.validate();
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  for (const auto& [key, value] :
-       std::vector<std::pair<std::string, std::string>>{{"tau_c", "0"},
-                                                        {"critic_step_dt_ref", "-1"},
-                                                        {"pg_baseline_rate", "2"},
-                                                        {"actor.trace_decay", "1.5"},
-                                                        {"actor.learning_rate", "-1"},
-                                                        {"critic.hidden_units", "0"},
-                                                        {"tau_a", "0"},
-                                                        {"tau_n", "-1"},
-                                                        {"pg_baseline_rate_per_s", "-1"},
-                                                        {"actor.noise_correlation", "1"}}) {
-    AgentConfig c;
-    set_param(c, key, value);
-    EXPECT_NE(message(c).find(key), std::string::npos) << key << ": " << message(c);
-    EXPECT_THROW(make_agent(c, 0.01, 2, 1, 1), UsageError);
+    EXPECT_THROW(make_agent(c, 0.01, 2, 1, 1), UsageError) << key;
   }
   const AgentConfig defaults;
   EXPECT_THROW(make_agent(defaults, 0.0, 2, 1, 1), UsageError);
   EXPECT_THROW(make_agent(defaults, 0.01, 0, 1, 1), UsageError);
 }
 
-// A closed set of choices is an enum: a bad name is refused where it is read (--set or JSON),
-// with the key, the value and the choices, in the text the CLI printed before they were typed.
-TEST(AgentConfig, UnknownChoicesAreRefusedWithTheirKeyAndChoices) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"algo=dqn", "algo: unknown algorithm 'dqn' (expected cac | pg | asace)"},
-      {"critic_kind=tabular",
-       "critic_kind: unknown critic 'tabular' (expected cascade | linear | none)"},
-      {"critic_step_rule=magic",
-       "critic_step_rule: unknown rule 'magic' (expected dt-scaled | fixed)"},
-      {"critic.activation=relu",
-       "critic.activation: activation: unknown name 'relu' (expected rational-tanh | tanh)"},
-      {"actor.activation=relu",
-       "actor.activation: activation: unknown name 'relu' (expected rational-tanh | tanh)"}};
-  for (const auto& [assignment, expected] : cases) {
+TEST(Params, BadValuesNameTheKey) {
+  const AgentConfig cfg;
+  EXPECT_NE(refusal(cfg, "actor.noise_std=abc").find("actor.noise_std"), std::string::npos);
+  EXPECT_NE(refusal(cfg, "critic.hidden_units=2.5").find("critic.hidden_units"), std::string::npos);
+  EXPECT_NE(refusal(cfg, "actor.bias_input=maybe").find("actor.bias_input"), std::string::npos);
+  EXPECT_NE(refusal(cfg, "tau_c").find("KEY=VALUE"), std::string::npos);
+}
+
+TEST(Params, JsonRoundTripOfEveryAlternative) {
+  for (const auto& sets :
+       std::vector<std::vector<const char*>>{{"actor.noise_std=0.125", "critic.ridge=0.01"},
+                                             {"algo=pg", "actor.time_rule=continuous"},
+                                             {"critic.kind=tdlambda"},
+                                             {"critic.kind=none"},
+                                             {"actor_code.kind=rbf-odd", "actor_code.centres=5"},
+                                             {"algo=asace", "asace.alpha=10"}}) {
     AgentConfig cfg;
-    try {
-      apply_setting(cfg, assignment);
-      FAIL() << assignment;
-    } catch (const UsageError& e) {
-      EXPECT_EQ(std::string(e.what()), expected);
-    }
-    const auto eq = assignment.find('=');
-    nlohmann::json j = nlohmann::json::object();
-    const std::string key = assignment.substr(0, eq);
-    const std::string value = assignment.substr(eq + 1);
-    if (const auto dot = key.find('.'); dot != std::string::npos) {
-      j[key.substr(0, dot)][key.substr(dot + 1)] = value;
-    } else {
-      j[key] = value;
-    }
-    try {
-      params_from_json(cfg, j);
-      FAIL() << j.dump();
-    } catch (const UsageError& e) {
-      EXPECT_EQ(std::string(e.what()), expected);
-    }
+    std::vector<Setting> s;
+    for (const char* a : sets) s.push_back(parse_assignment(a));
+    apply_settings(cfg, std::move(s));
+    const nlohmann::json j = params_to_json(cfg);
+    AgentConfig back;
+    params_from_json(back, nlohmann::json::parse(j.dump()));
+    EXPECT_EQ(params_to_json(back), j) << sets.front();
   }
-  AgentConfig cfg;
-  apply_setting(cfg, "critic_step_rule=fixed");
-  apply_setting(cfg, "algo=pg");
-  EXPECT_EQ(cfg.critic_step_rule, CriticStepRule::Fixed);
-  EXPECT_EQ(params_to_json(cfg)["algo"], "pg");
-}
-
-TEST(Params, SetParamReachesNestedKeys) {
-  AgentConfig cfg;
-  set_param(cfg, "critic.hidden_units", "4");
-  set_param(cfg, "actor.bias_input", "true");
-  set_param(cfg, "tau_c", "0.25");
-  set_param(cfg, "critic.activation", "tanh");
-  EXPECT_EQ(cfg.critic.hidden_units, 4);
-  EXPECT_TRUE(cfg.actor.bias_input);
-  EXPECT_EQ(cfg.tau_c, 0.25);
-  EXPECT_EQ(cfg.critic.activation, Activation::Tanh);
-}
-
-TEST(Params, BadKeysAndValuesNameTheKey) {
-  AgentConfig cfg;
-  auto message = [&](std::string_view assignment) {
-    try {
-      apply_setting(cfg, assignment);
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message("critic.no_such=1").find("critic.no_such"), std::string::npos);
-  EXPECT_NE(message("actor.noise_std=abc").find("actor.noise_std"), std::string::npos);
-  EXPECT_NE(message("critic.hidden_units=2.5").find("critic.hidden_units"), std::string::npos);
-  EXPECT_NE(message("actor.bias_input=maybe").find("actor.bias_input"), std::string::npos);
-  EXPECT_NE(message("tau_c").find("KEY=VALUE"), std::string::npos);
-}
-
-TEST(Params, JsonRoundTripOfEveryStruct) {
-  AgentConfig cfg;
-  apply_setting(cfg, "actor.noise_std=0.125");
-  apply_setting(cfg, "critic.ridge=0.01");
-  apply_setting(cfg, "algo=pg");
-  const nlohmann::json j = params_to_json(cfg);
-  EXPECT_EQ(j["actor"]["noise_std"], 0.125);
-  EXPECT_EQ(j["critic"]["ridge"], 0.01);
-  AgentConfig back;
-  params_from_json(back, nlohmann::json::parse(j.dump()));
-  EXPECT_EQ(params_to_json(back), j);
-
-  CascadeCriticParams c;
-  c.hidden_step = 3e-5;
-  CascadeCriticParams c2;
-  params_from_json(c2, params_to_json(c));
-  EXPECT_EQ(c2.hidden_step, 3e-5);
-  ActorParams a;
-  a.hidden_units = 2;
-  ActorParams a2;
-  params_from_json(a2, params_to_json(a));
-  EXPECT_EQ(a2.hidden_units, 2);
-}
-
-TEST(Params, JsonRejectsUnknownKeysAndWrongTypes) {
   AgentConfig cfg;
   EXPECT_THROW(params_from_json(cfg, nlohmann::json{{"actor", {{"typo", 1}}}}), UsageError);
   EXPECT_THROW(params_from_json(cfg, nlohmann::json{{"tau_c", "fast"}}), UsageError);
   EXPECT_THROW(params_from_json(cfg, nlohmann::json{{"critic", 3}}), UsageError);
 }
 
-TEST(Params, EveryKeyIsDocumented) {
-  AgentConfig cfg;
-  const auto keys = param_keys(cfg);
-  EXPECT_GT(keys.size(), 20U);
-  for (const auto& [key, doc] : keys) EXPECT_FALSE(doc.empty()) << key;
+TEST(Params, EveryKeyOfEveryAlternativeIsDocumented) {
+  for (const std::string& algo : algorithm_parts().names()) {
+    for (const std::string& critic : critic_parts().names()) {
+      AgentConfig cfg;
+      set_param(cfg, "algo", algo);
+      if (algo == "cac") set_param(cfg, "critic.kind", critic);
+      for (const auto& [key, doc] : param_keys(cfg)) EXPECT_FALSE(doc.empty()) << key;
+    }
+  }
 }
 
 // ---- The continuous-time parametrization (docs/learner.md §3.1) ----
 
 TEST(AgentConfig, ContinuousRuleDerivesTheActorsPerStepConstants) {
-  AgentConfig cfg;
-  EXPECT_EQ(cfg.actor_time_rule, ActorTimeRule::PerStep);
-  cfg.actor.trace_decay = 0.9;
-  cfg.actor.noise_correlation = 0.3;
-  EXPECT_EQ(params_to_json(effective_actor_params(cfg, 0.01)), params_to_json(cfg.actor));
-  EXPECT_EQ(effective_pg_baseline_rate(cfg, 0.01), cfg.pg_baseline_rate);
-  cfg.actor_time_rule = ActorTimeRule::Continuous;
-  cfg.tau_a = 0.5;
-  cfg.tau_n = 0.1;
-  cfg.pg_baseline_rate_per_s = 0.2;
-  const ActorParams a = effective_actor_params(cfg, 0.02);
+  ActorParams p;
+  EXPECT_EQ(p.time_rule, ActorTimeRule::PerStep);
+  p.trace_decay = 0.9;
+  p.noise_correlation = 0.3;
+  EXPECT_EQ(params_to_json(effective_actor_params(p, 0.01)), params_to_json(p));
+  p.time_rule = ActorTimeRule::Continuous;
+  p.tau_a = 0.5;
+  p.tau_n = 0.1;
+  const ActorParams a = effective_actor_params(p, 0.02);
+  EXPECT_EQ(a.time_rule, ActorTimeRule::PerStep);
   EXPECT_DOUBLE_EQ(a.trace_decay, std::exp(-0.04));
   EXPECT_DOUBLE_EQ(a.noise_correlation, std::exp(-0.2));
-  EXPECT_EQ(a.learning_rate, cfg.actor.learning_rate);  // per step at every dt (§3.1)
-  EXPECT_EQ(a.noise_std, cfg.actor.noise_std);          // the OU process's stationary std
-  EXPECT_NEAR(effective_pg_baseline_rate(cfg, 0.02), 1 - std::exp(-0.004), 1e-15);
-  cfg.tau_n = 0.0;
-  EXPECT_EQ(effective_actor_params(cfg, 0.02).noise_correlation, 0.0);  // white
-  EXPECT_THROW(effective_actor_params(cfg, 0.0), UsageError);
-}
-
-// The rule is a named choice (the bad values of tau_a, tau_n and pg_baseline_rate_per_s are in
-// SetKeysAndValidationNameTheKey).
-TEST(AgentConfig, ActorTimeRuleIsANamedChoice) {
-  AgentConfig cfg;
-  EXPECT_THROW(set_param(cfg, "actor_time_rule", "hourly"), UsageError);
-  set_param(cfg, "actor_time_rule", "continuous");
-  EXPECT_EQ(cfg.actor_time_rule, ActorTimeRule::Continuous);
+  EXPECT_EQ(a.learning_rate, p.learning_rate);  // per step at every dt (§3.1)
+  EXPECT_EQ(a.noise_std, p.noise_std);          // the OU process's stationary std
+  p.tau_n = 0.0;
+  EXPECT_EQ(effective_actor_params(p, 0.02).noise_correlation, 0.0);  // white
+  EXPECT_THROW(effective_actor_params(p, 0.0), UsageError);
 }
 
 // A test plant in seconds for the actor: a fixed observation z ~ N(kObsMean, kObsStd^2) per
@@ -329,17 +366,24 @@ void expect_agree(const MeanAndSe& a, const MeanAndSe& b, const std::string& wha
       << what << ": " << a.mean << " +- " << a.se << " vs " << b.mean << " +- " << b.se;
 }
 
-AgentConfig continuous_actor(Algo algo, double tau_n) {
-  AgentConfig cfg;
-  cfg.algo = algo;
-  cfg.critic_kind = CriticKind::None;  // r_int = r: the actor's rule alone
-  cfg.critic.reward_units = true;      // else r_int = (1 - gamma_c) r, a factor ~ dt/tau_c
-  cfg.actor_time_rule = ActorTimeRule::Continuous;
-  cfg.tau_a = 0.3;
-  cfg.tau_n = tau_n;
-  cfg.actor.noise_std = 0.2;
-  cfg.actor.learning_rate = 1.0;
+// r_int = r under cac without a critic (in reward units, else r_int = (1 - gamma_c) r, a
+// factor ~ dt/tau_c) and under pg without a baseline: the actor's rule alone.
+AgentConfig continuous_actor(const char* algo, double tau_n) {
+  AgentConfig cfg = configured({"actor.time_rule=continuous", "actor.tau_a=0.3",
+                                "actor.noise_std=0.2", "actor.learning_rate=1"});
+  set_param(cfg, "algo", algo);
+  if (std::string(algo) == "cac") {
+    cfg = configured(cfg, {"critic.kind=none", "critic.reward_units=true"});
+  } else {
+    set_param(cfg, "pg_baseline_rate_per_s", "0");
+  }
+  set_param(cfg, "actor.tau_n", std::to_string(tau_n));
   return cfg;
+}
+
+ActorParams& actor_of(AgentConfig& cfg) {
+  return cfg.algo.holds<CacParams>() ? cfg.algo.as<CacParams>().actor.actor
+                                     : cfg.algo.as<PgParams>().actor.actor;
 }
 
 // The expected actor weight change over one second of experience is the same at dt and dt/4
@@ -347,19 +391,19 @@ AgentConfig continuous_actor(Algo algo, double tau_n) {
 // and with the PG baseline; under the per-step rule (gamma_a fixed per step) it is not.
 TEST(TimeInvariance, ActorMeanWeightChangePerSecondDoesNotDependOnDt) {
   constexpr int kReplicates = 4000;
-  for (const Algo algo : {Algo::Cac, Algo::Pg}) {
+  for (const char* algo : {"cac", "pg"}) {
     for (const double tau_n : {0.0, 0.1}) {
       const AgentConfig cfg = continuous_actor(algo, tau_n);
-      const std::string what =
-          std::string(enum_name(algo)) + (tau_n > 0 ? ", OU noise" : ", white noise");
+      const std::string what = std::string(algo) + (tau_n > 0 ? ", OU noise" : ", white noise");
       expect_agree(mean_actor_change(cfg, kCoarseDt, kReplicates),
                    mean_actor_change(cfg, kCoarseDt / 4, kReplicates), what);
     }
   }
-  AgentConfig per_step = continuous_actor(Algo::Cac, 0.1);
-  per_step.actor_time_rule = ActorTimeRule::PerStep;
-  per_step.actor.trace_decay = std::exp(-kCoarseDt / per_step.tau_a);
-  per_step.actor.noise_correlation = std::exp(-kCoarseDt / per_step.tau_n);
+  AgentConfig per_step = continuous_actor("cac", 0.1);
+  ActorParams& a = actor_of(per_step);
+  a.time_rule = ActorTimeRule::PerStep;
+  a.trace_decay = std::exp(-kCoarseDt / a.tau_a);
+  a.noise_correlation = std::exp(-kCoarseDt / a.tau_n);
   const MeanAndSe coarse = mean_actor_change(per_step, kCoarseDt, kReplicates);
   const MeanAndSe fine = mean_actor_change(per_step, kCoarseDt / 4, kReplicates);
   EXPECT_GT(std::fabs(coarse.mean - fine.mean), kZ * std::hypot(coarse.se, fine.se))
@@ -378,9 +422,10 @@ Eigen::VectorXd critic_weights(const CascadeCritic& c) {
 }
 
 Eigen::VectorXd critic_weight_change(const AgentConfig& cfg, double dt, double x0) {
-  const CascadeCriticParams p = effective_critic_params(cfg, dt);
+  const CacParams& cac = cfg.algo.as<CacParams>();
   Rng rng(7);  // the same initial critic at every dt and in every replicate
-  CascadeCritic critic(p, 1, rng);
+  CascadeCritic critic(cac.critic.as<CascadeCriticParams>(),
+                       CriticSetup{1, std::exp(-dt / cac.tau_c), dt}, rng);
   const Eigen::VectorXd before = critic_weights(critic);
   const int steps = static_cast<int>(std::lround(kHorizon / dt));
   double r = 0.0;
@@ -396,12 +441,9 @@ Eigen::VectorXd critic_weight_change(const AgentConfig& cfg, double dt, double x
 
 TEST(TimeInvariance, CriticMeanWeightChangePerSecondDoesNotDependOnDt) {
   constexpr int kReplicates = 400;
-  AgentConfig cfg;
-  cfg.critic.hidden_units = 3;
-  cfg.critic.hidden_init_range = 1.0;
-  cfg.critic.bias_input = 1.0;
-  cfg.critic.reward_units = true;
-  cfg.critic.activation = Activation::Tanh;
+  const AgentConfig cfg =
+      configured({"critic.hidden_units=3", "critic.hidden_init_range=1", "critic.bias_input=1",
+                  "critic.reward_units=true", "critic.activation=tanh"});
   auto changes = [&](double dt) {
     std::vector<Eigen::VectorXd> out;
     for (int i = 0; i < kReplicates; ++i) {

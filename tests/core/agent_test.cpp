@@ -17,6 +17,8 @@
 #include "base/fileio.h"
 #include "base/params.h"
 #include "core/actor_critic_agent.h"
+#include "core/algos/cac.h"
+#include "core/critics/cascade_critic.h"
 #include "toy_task.h"
 
 // Counts heap allocations of this thread, to prove that Agent::act allocates nothing. Counted
@@ -153,9 +155,8 @@ TEST(Agent, SaveLoadRoundTripGivesIdenticalActionsAndValues) {
   const fs::path dir = temp_dir();
   for (const char* setting : {"critic_kind=cascade", "critic_kind=linear", "critic_kind=none",
                               "algo=pg", "actor_code.kind=rbf-odd"}) {
-    AgentConfig cfg = test::toy_agent_config();
-    cfg.actor.init_weight_range = 0.2;
-    cfg.actor.hidden_units = 2;
+    AgentConfig cfg = test::configured(test::toy_agent_config(),
+                                       {"actor.init_weight_range=0.2", "actor.hidden_units=2"});
     apply_setting(cfg, setting);
     auto a = make_agent(cfg, 0.01, 2, 1, 99);
     test::ToyTask task;
@@ -212,7 +213,7 @@ TEST(Agent, CorruptTruncatedWrongVersionAndWrongShapeFilesAreRejected) {
   j["format_version"] = 99;
   expect_rejected(file, j.dump(), "unsupported format_version 99");
   j = good;
-  j["state"]["critic"]["hidden_weights"]["rows"] = 6;
+  j["state"]["critic"]["hidden"][0]["weights"].push_back(0.0);
   expect_rejected(file, j.dump(), "wrong shape");
   j = good;
   j["obs_dim"] = 3;  // the weights no longer fit the declared observation size
@@ -230,8 +231,14 @@ TEST(Agent, CorruptTruncatedWrongVersionAndWrongShapeFilesAreRejected) {
   j["state"].erase("actor");
   expect_rejected(file, j.dump(), "missing");
   j = good;
-  j["state"]["critic"]["readout_weights"][0] = "x";
-  expect_rejected(file, j.dump(), "readout_weights");
+  j["state"]["critic"]["readout"]["weights"][0] = "x";
+  expect_rejected(file, j.dump(), "readout");
+  j = good;
+  j["config"]["critic"]["width"] = 1;  // a key no critic has
+  expect_rejected(file, j.dump(), "unknown key 'critic.width'");
+  j = good;
+  j["config"]["critic"]["kind"] = "linear";  // its state is a cascade's
+  expect_rejected(file, j.dump(), "cascade");
   try {
     load_agent(dir / "missing.json");
     FAIL();
@@ -251,18 +258,64 @@ bool contains_all(const nlohmann::json& whole, const nlohmann::json& part) {
   return true;
 }
 
-// Policies written before one agent replaced CacAgent and PgAgent (cac with the cascade, pg,
-// cac with the linear critic; the shipped cart-pole policy is older still) load, and the one
-// writer writes back every value they hold, unchanged. It may add keys that came later (power
-// traces, tail and NLMS bounds, the linear critic's weighted power).
-TEST(Agent, FilesOfTheFirstFormatVersionLoadAndRewriteUnchanged) {
+// The weights of a saved critic in either layout, in one order: the hidden units' rows, then
+// the readout (version 1 gathered them in matrices, version 2 keeps one state per unit).
+std::vector<double> critic_weights(const nlohmann::json& c) {
+  std::vector<double> w;
+  auto add = [&](const nlohmann::json& a) {
+    for (const auto& v : a) w.push_back(v.get<double>());
+  };
+  if (c.contains("hidden_weights")) {
+    add(c["hidden_weights"]["data"]);
+    add(c["readout_weights"]);
+  } else if (c.contains("hidden")) {
+    for (const auto& u : c["hidden"]) add(u["weights"]);
+    add(c["readout"]["weights"]);
+  } else if (c.contains("unit")) {
+    add(c["unit"]["weights"]);
+  } else if (c.contains("weights")) {
+    add(c["weights"]);
+  }
+  return w;
+}
+
+// Policies of format version 1 (0.2.0 and before: cac with the cascade, pg, cac with the
+// linear critic; the shipped cart-pole policy is older still) load into the same state: the
+// actor and its noise generator as written, the critic's weights in the same order, every
+// configuration value that still has a key; and the version 2 file written from it loads into
+// an agent that continues bit for bit.
+TEST(Agent, FilesOfTheFirstFormatVersionLoadIntoTheSameState) {
   const fs::path data(CAC_TEST_DATA_DIR);
+  const fs::path dir = temp_dir();
   for (const char* name : {"cartpole_policy.json", "pg_policy_v1.json", "linear_policy_v1.json"}) {
     const nlohmann::json file = nlohmann::json::parse(read_file(data / name));
+    ASSERT_EQ(file["format_version"], 1) << name;
     const auto agent = load_agent(data / name);
-    EXPECT_TRUE(contains_all(agent->to_json(), file)) << name;
+    const nlohmann::json now = agent->to_json();
     EXPECT_EQ(agent->algo(), file["algo"].get<std::string>());
+    EXPECT_EQ(now["format_version"], kAgentFormatVersion);
+    EXPECT_TRUE(contains_all(now["state"]["actor"], file["state"]["actor"])) << name;
+    EXPECT_EQ(critic_weights(now["state"].value("critic", nlohmann::json::object())),
+              critic_weights(file["state"].value("critic", nlohmann::json::object())))
+        << name;
+    const nlohmann::json& old_actor = file["config"]["actor"];
+    for (const char* key : {"noise_std", "learning_rate", "hidden_units", "activation"}) {
+      EXPECT_EQ(now["config"]["actor"][key], old_actor[key]) << name << " " << key;
+    }
+    const fs::path again = dir / name;
+    save_agent(*agent, again);
+    const auto reloaded = load_agent(again);
+    const auto original = load_agent(data / name);
+    for (int t = 0; t < 30; ++t) {
+      std::vector<double> x(static_cast<std::size_t>(original->observation_dim()), 0.01 * t);
+      double a = 0.0, b = 0.0;
+      original->act(x, t % 5 == 0 ? -0.5 : 0.0, std::span<double>(&a, 1));
+      reloaded->act(x, t % 5 == 0 ? -0.5 : 0.0, std::span<double>(&b, 1));
+      ASSERT_EQ(a, b) << name << " t = " << t;
+      ASSERT_EQ(original->value(), reloaded->value()) << name;
+    }
   }
+  fs::remove_all(dir);
 }
 
 // The same seed gives a bit-identical weight trajectory (hash of every weight after every

@@ -15,6 +15,9 @@
 
 namespace cac::core::test {
 
+// A critic on its own: `n_inputs` inputs, discount gamma, every parameter per step (no clock).
+inline CriticSetup per_step(int n_inputs, double gamma = 0.98) { return {n_inputs, gamma, 0.0}; }
+
 struct Mrp {
   static constexpr int kStates = 4;          // non-terminal states 0..3
   static constexpr int kTerminal = kStates;  // absorbing

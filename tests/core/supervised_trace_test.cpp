@@ -14,7 +14,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "base/error.h"
 #include "base/rng.h"
 
 namespace cac::core {
@@ -354,6 +356,43 @@ TEST(SupervisedTrace, ClearKeepsTheWeights) {
             0.0);
   EXPECT_EQ(unit.weights(), Eigen::VectorXd(x));
   EXPECT_TRUE(unit.finite());
+}
+
+// The unit saves its whole state and a unit that loads it continues bit for bit; a bad state is
+// refused and changes nothing; a state without traces loads as an episode start.
+TEST(SupervisedTrace, SavesAndLoadsItsOwnState) {
+  TraceRule rule;
+  rule.nlms_gain_max = 1.0;
+  SupervisedTrace a(3, rule, 0.05);
+  Rng rng(3);
+  for (int t = 0; t < 10; ++t) {
+    const Eigen::VectorXd x = random_vector(rng, 3, 1.0);
+    a.learn(t % 4 == 0 ? 1.0 : 0.0);
+    a.accumulate(a.net(x), 1.0, x, x.squaredNorm());
+  }
+  SupervisedTrace b(3, rule, 0.5);
+  b.load_state(nlohmann::json::parse(a.state_json().dump()));
+  EXPECT_EQ(b.state_json(), a.state_json());
+  for (int t = 0; t < 5; ++t) {
+    const Eigen::VectorXd x = random_vector(rng, 3, 1.0);
+    a.learn(0.5);
+    b.learn(0.5);
+    a.accumulate(a.net(x), 1.0, x, x.squaredNorm());
+    b.accumulate(b.net(x), 1.0, x, x.squaredNorm());
+    ASSERT_EQ(a.weights(), b.weights()) << t;
+  }
+  nlohmann::json bad = a.state_json();
+  bad["e1"].push_back(0.0);
+  const nlohmann::json before = b.state_json();
+  EXPECT_THROW(b.load_state(bad), UsageError);
+  EXPECT_EQ(b.state_json(), before);
+  bad = a.state_json();
+  bad["power"] = "x";
+  EXPECT_THROW(b.load_state(bad), UsageError);
+  SupervisedTrace c(3, rule, 0.05);
+  c.load_state({{"weights", a.state_json()["weights"]}});
+  EXPECT_EQ(c.weights(), a.weights());
+  EXPECT_EQ(c.trace1().norm() + c.power(), 0.0);
 }
 
 }  // namespace

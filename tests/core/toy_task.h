@@ -7,23 +7,33 @@
 #include <cmath>
 #include <cstdint>
 
+#include <initializer_list>
+#include <vector>
+
+#include "base/params.h"
 #include "base/rng.h"
 #include "core/agent.h"
 
 namespace cac::core::test {
 
+// `cfg` with the --set assignments applied as one batch (selectors first).
+inline AgentConfig configured(AgentConfig cfg, std::initializer_list<const char*> sets) {
+  std::vector<Setting> s;
+  for (const char* a : sets) s.push_back(parse_assignment(a));
+  apply_settings(cfg, std::move(s));
+  return cfg;
+}
+inline AgentConfig configured(std::initializer_list<const char*> sets) {
+  return configured(AgentConfig{}, sets);
+}
+
 // The learner configured like the cart-pole prototype (spec §5; the presets live in tasks/,
 // which core's tests must not use): core's defaults with H = 7, hidden init U(+-1), bias input
 // 1, readout 1 on h_1, value in reward units, terminal tail.
 inline AgentConfig toy_agent_config() {
-  AgentConfig cfg;
-  cfg.critic.hidden_units = 7;
-  cfg.critic.hidden_init_range = 1.0;
-  cfg.critic.bias_input = 1.0;
-  cfg.critic.readout_init_first = 1.0;
-  cfg.critic.reward_units = true;
-  cfg.critic.terminal_tail = true;
-  return cfg;
+  return configured({"critic.hidden_units=7", "critic.hidden_init_range=1", "critic.bias_input=1",
+                     "critic.readout_init_first=1", "critic.reward_units=true",
+                     "critic.terminal_tail=true"});
 }
 
 struct ToyTask {

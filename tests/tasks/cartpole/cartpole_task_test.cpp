@@ -311,9 +311,16 @@ TEST(CartPoleTask, NewParametersAreValidatedAndReadByName) {
   EXPECT_THROW(apply_setting(p, "track=sideways"), UsageError);
   for (const char* bad : {"f_max=0", "success_steps=-1", "successes_to_win=0", "max_failures=-2"}) {
     CartPoleTaskParams q;
+    apply_setting(q, "actuation=force");  // f_max is the force actuation's key
     apply_setting(q, bad);
     EXPECT_THROW(q.validate(), UsageError) << bad;
   }
+  // The actuation and the observation decide which of their keys exist.
+  CartPoleTaskParams r;
+  EXPECT_THROW(apply_setting(r, "f_max=5"), UsageError);
+  EXPECT_THROW(apply_setting(r, "rbf.x=4"), UsageError);
+  apply_settings(r, {parse_assignment("rbf.x=4"), parse_assignment("observation=rbf")});
+  EXPECT_EQ(r.rbf.x, 4);
   CartPoleTaskParams q;
   q.observation = Observation::Boxes;
   q.init_x = 2.4;  // would start outside the outer x edges

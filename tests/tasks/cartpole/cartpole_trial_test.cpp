@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../config_value.h"
 #include "base/error.h"
 #include "base/params.h"
 #include "core/agent.h"
@@ -247,7 +248,7 @@ TEST(CartPoleTrial, BadArgumentsAreUsageErrors) {
 TEST(CartPoleTrial, DivergenceNamesEpochAndStep) {
   // An absurd critic step makes the value estimate blow up within the first epochs.
   TrainConfig c = preset("cac");
-  c.agent.critic_step_coef = 1e6;
+  set_param(c, "agent.critic.step_coef", "1e6");
   try {
     run_trial(c, kDt, 1, 100);
     FAIL() << "expected a RuntimeFailure";
@@ -272,34 +273,36 @@ TEST(CartPoleTrial, PresetsAreValidAndDistinct) {
   }
   EXPECT_EQ(name_of_config.size(), names.size());
   EXPECT_THROW(preset("sarsa"), UsageError);
-  EXPECT_EQ(preset("pg").agent.algo, core::Algo::Pg);
-  EXPECT_EQ(preset("cac-nocritic").agent.critic_kind, core::CriticKind::None);
-  EXPECT_EQ(preset("cac-linear").agent.critic_kind, core::CriticKind::Linear);
-  EXPECT_FALSE(preset("cac").agent.actor.bias_input);
-  EXPECT_TRUE(preset("cac-bias").agent.actor.bias_input);
-  EXPECT_TRUE(preset("pg-bias").agent.actor.bias_input);
+  using test::value_of;
+  EXPECT_EQ(value_of(preset("pg"), "agent.algo"), "pg");
+  EXPECT_EQ(value_of(preset("cac-nocritic"), "agent.critic.kind"), "none");
+  EXPECT_EQ(value_of(preset("cac-linear"), "agent.critic.kind"), "linear");
+  EXPECT_EQ(value_of(preset("cac"), "agent.actor.bias_input"), false);
+  EXPECT_EQ(value_of(preset("cac-bias"), "agent.actor.bias_input"), true);
+  EXPECT_EQ(value_of(preset("pg-bias"), "agent.actor.bias_input"), true);
 }
 
 // The -ct presets (issue 11) use the continuous-time actor rule; cac-linear-ct differs from
 // cac-ct in the critic only; cac-nocritic-ct has no critic and its own tuned actor.
 TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
+  using test::value_of;
   for (const char* name : {"cac-ct", "pg-ct", "cac-nocritic-ct", "cac-linear-ct"}) {
-    EXPECT_EQ(preset(name).agent.actor_time_rule, core::ActorTimeRule::Continuous) << name;
+    EXPECT_EQ(value_of(preset(name), "agent.actor.time_rule"), "continuous") << name;
   }
-  EXPECT_EQ(preset("pg-ct").agent.algo, core::Algo::Pg);
-  auto with_critic = [](TrainConfig c, core::CriticKind k) {
-    c.agent.critic_kind = k;
+  EXPECT_EQ(value_of(preset("pg-ct"), "agent.algo"), "pg");
+  auto with_critic = [](TrainConfig c, const char* kind) {
+    set_param(c, "agent.critic.kind", kind);
     return params_to_json(c);
   };
-  EXPECT_EQ(preset("cac-nocritic-ct").agent.critic_kind, core::CriticKind::None);
-  EXPECT_EQ(with_critic(preset("cac-ct"), core::CriticKind::Linear),
-            params_to_json(preset("cac-linear-ct")));
+  EXPECT_EQ(value_of(preset("cac-nocritic-ct"), "agent.critic.kind"), "none");
+  EXPECT_EQ(with_critic(preset("cac-ct"), "linear"), params_to_json(preset("cac-linear-ct")));
   for (const auto& name : preset_names()) {
-    // The swing-up presets (docs/swingup.md) are continuous-time too.
+    // The swing-up presets (docs/swingup.md) are continuous-time too; asace has its own actor.
     const bool continuous = name.find("-ct") != std::string::npos || name.ends_with("-swingup") ||
                             name.ends_with("-swingup-gated") || name.ends_with("-swingup-peak");
-    EXPECT_EQ(preset(name).agent.actor_time_rule,
-              continuous ? core::ActorTimeRule::Continuous : core::ActorTimeRule::PerStep)
+    if (value_of(preset(name), "agent.algo") == "asace") continue;
+    EXPECT_EQ(value_of(preset(name), "agent.actor.time_rule"),
+              continuous ? "continuous" : "per-step")
         << name;
   }
 }
@@ -309,19 +312,22 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
 // the critic alone the quadratic upright features: the actor reads the prefix before them. No
 // other preset uses a code.
 TEST(CartPoleTrial, LocalCodePresetsGiveOnlyTheActorTheOddCode) {
+  using test::value_of;
   for (const auto& name : preset_names()) {
     const bool coded = name.find("-rbf-") != std::string::npos;
     const bool peak = name.ends_with("-peak");
-    EXPECT_EQ(preset(name).agent.actor_code.kind, coded  ? core::ActorCodeKind::RbfOdd
-                                                  : peak ? core::ActorCodeKind::Prefix
-                                                         : core::ActorCodeKind::None)
+    const auto asace = value_of(preset(name), "agent.algo") == "asace";
+    EXPECT_EQ(value_of(preset(name), "agent.actor_code.kind"), asace   ? nlohmann::json()
+                                                               : coded ? "rbf-odd"
+                                                               : peak  ? "prefix"
+                                                                       : "none")
         << name;
   }
-  EXPECT_EQ(params_to_json(preset("cac-rbf-ct").agent.critic),
-            params_to_json(preset("cac-ct").agent.critic));
-  EXPECT_EQ(preset("cac-rbf-ct").agent.critic_kind, core::CriticKind::Cascade);
-  EXPECT_EQ(preset("pg-rbf-ct").agent.algo, core::Algo::Pg);
-  EXPECT_EQ(preset("cac-nocritic-rbf-ct").agent.critic_kind, core::CriticKind::None);
+  EXPECT_EQ(value_of(preset("cac-rbf-ct"), "agent.critic"),
+            value_of(preset("cac-ct"), "agent.critic"));
+  EXPECT_EQ(value_of(preset("cac-rbf-ct"), "agent.critic.kind"), "cascade");
+  EXPECT_EQ(value_of(preset("pg-rbf-ct"), "agent.algo"), "pg");
+  EXPECT_EQ(value_of(preset("cac-nocritic-rbf-ct"), "agent.critic.kind"), "none");
 }
 
 TEST(CartPoleTrial, ConfigHasDottedKeys) {
@@ -329,7 +335,7 @@ TEST(CartPoleTrial, ConfigHasDottedKeys) {
   set_param(c, "task.a_max", "7.5");
   set_param(c, "agent.actor.noise_std", "0.03");
   EXPECT_EQ(c.task.a_max, 7.5);
-  EXPECT_EQ(c.agent.actor.noise_std, 0.03);
+  EXPECT_EQ(test::value_of(c, "agent.actor.noise_std"), 0.03);
   EXPECT_THROW(set_param(c, "task.nope", "1"), UsageError);
   TrainConfig d = preset("pg");
   params_from_json(d, params_to_json(c));

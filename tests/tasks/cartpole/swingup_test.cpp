@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "../config_value.h"
 #include "base/error.h"
 #include "base/params.h"
 #include "base/rng.h"
 #include "core/actor.h"
+#include "core/algos/cac.h"
 #include "sim/cartpole_engine.h"
 #include "tasks/cartpole/cartpole_rbf.h"
 #include "tasks/presets/preset_store.h"
@@ -258,7 +260,7 @@ TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadrati
   ASSERT_TRUE(peak.task.rbf.upright_quadratic);
   const CartPoleTask with(peak.task, kDt);
   const CartPoleTask without(gated.task, kDt);
-  EXPECT_EQ(peak.agent.actor_code.inputs, without.observation_dim());
+  EXPECT_EQ(test::value_of(peak, "agent.actor_code.inputs"), without.observation_dim());
   EXPECT_EQ(with.observation_dim(), without.observation_dim() + kUprightQuadraticFeatures);
 }
 
@@ -272,7 +274,9 @@ TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
   CartPoleTask task(cfg.task, kDt);
   const int n = task.observation_dim();
   Rng rng(1);
-  core::Actor actor(cfg.agent.actor, n, 1, rng);
+  core::Actor actor(
+      core::effective_actor_params(cfg.agent.algo.as<core::CacParams>().actor.actor, kDt), n, 1,
+      rng);
   actor.set_exploration(false);
   core::RowMatrix w = core::RowMatrix::Zero(1, n);
   const int f = n - kUprightFeatures;  // the features' order: theta, theta_dot, x, x_dot
@@ -313,8 +317,9 @@ TEST(Swingup, OldNamesAreTheirLearnerOnTheTaskAndGatedOnesRunThereOnly) {
     EXPECT_EQ(gated.task, "swingup");
     EXPECT_TRUE(gated.cfg.task.rbf.upright_linear) << alias;
     EXPECT_EQ(gated.cfg.task.observation, Observation::Rbf);
-    EXPECT_EQ(gated.cfg.agent.algo, preset(learner, "swingup").agent.algo);
-    EXPECT_EQ(gated.cfg.agent.critic_kind, preset(learner, "swingup").agent.critic_kind);
+    for (const char* key : {"agent.algo", "agent.critic.kind"}) {
+      EXPECT_EQ(test::value_of(gated.cfg, key), test::value_of(preset(learner, "swingup"), key));
+    }
     EXPECT_THROW(resolve_learner(store, alias + "-gated", "paper2014", std::nullopt), UsageError);
     gated.cfg.validate();
   }

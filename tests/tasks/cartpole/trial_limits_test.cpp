@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
+#include "base/params.h"
 
 namespace cac::tasks {
 namespace {
@@ -47,19 +48,20 @@ TEST(TrialLimits, AbsurdSizesNameTheKeyAndTheLimit) {
   cfg.task.success_s = 1e6;
   EXPECT_NE(refusal(cfg, 0.01).find("exceeds the limit of 10000000 steps"), std::string::npos);
   cfg = preset("cac");
-  cfg.agent.critic.hidden_units = 1'000'000;
+  set_param(cfg, "agent.critic.hidden_units", "1000000");
   EXPECT_EQ(refusal(cfg, 0.01),
             "agent.critic.hidden_units: 1000000 exceeds the limit of 10000 units");
   cfg = preset("cac");
-  cfg.agent.actor.hidden_units = 20000;
+  set_param(cfg, "agent.actor.hidden_units", "20000");
   EXPECT_EQ(refusal(cfg, 0.01), "agent.actor.hidden_units: 20000 exceeds the limit of 10000 units");
 }
 
 TEST(TrialLimits, DerivedParametersAreCheckedWithTheirKey) {
   TrainConfig cfg = preset("cac");
-  cfg.agent.tau_c = 1e-9;  // exp(-dt / tau_c) underflows to a discount of 0
+  set_param(cfg, "agent.tau_c", "1e-9");  // exp(-dt / tau_c) underflows to a discount of 0
   const std::string why = refusal(cfg, 0.01);
-  EXPECT_NE(why.find("agent.critic.gamma"), std::string::npos) << why;
+  EXPECT_EQ(why.rfind("agent.tau_c: the discount exp(-dt/tau_c) = 0 is not in (0, 1)", 0), 0U)
+      << why;
   EXPECT_NE(why.find("derived from dt 0.01 s"), std::string::npos) << why;
 }
 

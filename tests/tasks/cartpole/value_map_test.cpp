@@ -22,9 +22,11 @@ TEST(ValueMap, ReadsTheLearnerWithoutChangingIt) {
   ValueMapGrid g;
   g.theta_points = 9;
   g.theta_dot_points = 5;
-  const auto weights = [&] {
-    const auto c = t.agent->to_json()["state"]["critic"];
-    return c["hidden_weights"].dump() + c["readout_weights"].dump();
+  const auto weights = [&] {  // every unit's weights (traces may change: act() records them)
+    const auto c = t.agent->to_json().at("state").at("critic");
+    std::string w;
+    for (const auto& unit : c.at("hidden")) w += unit.at("weights").dump();
+    return w + c.at("readout").at("weights").dump();
   };
   const auto actor = [&] { return t.agent->to_json()["state"]["actor"]["output_weights"].dump(); };
   const std::string critic_before = weights();

@@ -11,12 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
+#include "base/params.h"
+#include "core/critics/registry.h"
 
 namespace cac::tasks {
-
-// gtest names parameterized cases by critic (found by argument-dependent lookup).
-void PrintTo(CueCritic c, std::ostream* os) { *os << enum_name(c); }
-
 namespace {
 
 constexpr int kCue1 = 14;
@@ -28,9 +26,10 @@ constexpr std::array<std::uint64_t, 3> kSeeds = {1, 2, 3};
 constexpr double kSigmas = 4.0;
 
 // The full protocol (100 nets, early 100, late 400), computed once per critic, code and seed.
-const CueResult& full_run(CueCritic critic, std::uint64_t seed, InputCode code = InputCode::Paper) {
-  static std::map<std::tuple<int, int, std::uint64_t>, CueResult> cache;
-  const auto key = std::make_tuple(static_cast<int>(critic), static_cast<int>(code), seed);
+const CueResult& full_run(const std::string& critic, std::uint64_t seed,
+                          InputCode code = InputCode::Paper) {
+  static std::map<std::tuple<std::string, int, std::uint64_t>, CueResult> cache;
+  const auto key = std::make_tuple(critic, static_cast<int>(code), seed);
   auto it = cache.find(key);
   if (it == cache.end()) {
     CueRun run;
@@ -63,10 +62,10 @@ void expect_reward_prediction(const ProbeStats& e, const ProbeStats& l) {
 
 // Each gtest case runs in its own process under ctest, so every critic's full runs (3 seeds x
 // 100 nets x 400 trials) are checked in one case to compute them once.
-class cue_signatures : public ::testing::TestWithParam<CueCritic> {};
+class cue_signatures : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(cue_signatures, HoldForEverySeed) {
-  const CueCritic critic = GetParam();
+  const std::string critic = GetParam();
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const CueResult& r = full_run(critic, seed);
@@ -79,7 +78,7 @@ TEST_P(cue_signatures, HoldForEverySeed) {
     // the predicted reward's response has shrunk since early training.
     EXPECT_TRUE(clearly_greater(l.td_at(kCue1), l.sem_at(kCue1), 0.0, 0.0)) << "late cue 1";
     expect_reward_prediction(e, l);
-    if (critic == CueCritic::TdLambda) {
+    if (critic == "tdlambda") {
       // TD(lambda) with a delay line times the expected reward: a dip where it is omitted,
       // deeper than at any other step of the trial.
       const ProbeStats& o = r.at(CuePhase::Late, TrialType::RewardOmitted);
@@ -93,11 +92,8 @@ TEST_P(cue_signatures, HoldForEverySeed) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(both_critics, cue_signatures,
-                         ::testing::Values(CueCritic::Cascade, CueCritic::TdLambda),
-                         [](const auto& param_info) {
-                           return std::string(enum_name(param_info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(both_critics, cue_signatures, ::testing::ValuesIn(figure_critics()),
+                         [](const auto& param_info) { return param_info.param; });
 
 // The cascade critic with a temporal code (docs/results.md §3, "Two-cue timing"): with the CSC
 // all four signatures hold, the omission dip included; the paper's early cue-1 > cue-2 contrast
@@ -117,7 +113,7 @@ TEST_P(timed_cascade, ShowsTheOmissionDip) {
   const TimedCase c = GetParam();
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const CueResult& r = full_run(CueCritic::Cascade, seed, c.code);
+    const CueResult& r = full_run("cascade", seed, c.code);
     const ProbeStats& e = r.at(CuePhase::Early, TrialType::Both);
     const ProbeStats& l = r.at(CuePhase::Late, TrialType::Both);
     const ProbeStats& o = r.at(CuePhase::Late, TrialType::RewardOmitted);
@@ -146,7 +142,7 @@ TEST(timed_tdlambda, ShowsTheOmissionDipOnEveryTemporalCode) {
     for (std::uint64_t seed : kSeeds) {
       SCOPED_TRACE(std::string(enum_name(code)) + " seed " + std::to_string(seed));
       const ProbeStats& o =
-          full_run(CueCritic::TdLambda, seed, code).at(CuePhase::Late, TrialType::RewardOmitted);
+          full_run("tdlambda", seed, code).at(CuePhase::Late, TrialType::RewardOmitted);
       EXPECT_TRUE(clearly_greater(0.0, 0.0, o.td_at(kReward), o.sem_at(kReward)));
     }
   }
@@ -159,8 +155,8 @@ TEST(timed_tdlambda, CscIsItsPaperCode) {
   run.late = 10;
   CueExperimentParams csc;
   csc.task.input_code = InputCode::Csc;
-  EXPECT_EQ(run_cue_net(CueExperimentParams{}, CueCritic::TdLambda, run, 2)[1][0].td,
-            run_cue_net(csc, CueCritic::TdLambda, run, 2)[1][0].td);
+  EXPECT_EQ(run_cue_net(CueExperimentParams{}, "tdlambda", run, 2)[1][0].td,
+            run_cue_net(csc, "tdlambda", run, 2)[1][0].td);
 }
 
 // Probes run on copies: the late probes are bit-identical whether or not early probes ran.
@@ -171,12 +167,12 @@ TEST(cue_protocol, ProbesDoNotChangeTheLearner) {
   for (InputCode code : {InputCode::Paper, InputCode::Csc, InputCode::Microstimulus}) {
     CueExperimentParams p;
     p.task.input_code = code;
-    for (CueCritic c : {CueCritic::Cascade, CueCritic::TdLambda}) {
+    for (const std::string& c : figure_critics()) {
       const NetProbes with = run_cue_net(p, c, run, 3, true);
       const NetProbes without = run_cue_net(p, c, run, 3, false);
       for (std::size_t k = 0; k < kProbeTypes.size(); ++k) {
-        EXPECT_EQ(with[1][k].td, without[1][k].td) << enum_name(c) << " " << enum_name(code);
-        EXPECT_EQ(with[1][k].value, without[1][k].value) << enum_name(c) << " " << enum_name(code);
+        EXPECT_EQ(with[1][k].td, without[1][k].td) << c << " " << enum_name(code);
+        EXPECT_EQ(with[1][k].value, without[1][k].value) << c << " " << enum_name(code);
       }
     }
   }
@@ -188,20 +184,56 @@ TEST(cue_protocol, NetSeedsDeriveFromSeedAndIndex) {
   run.early = 5;
   run.late = 10;
   const CueExperimentParams p;
-  EXPECT_EQ(run_cue_net(p, CueCritic::Cascade, run, 7)[1][0].td,
-            run_cue_net(p, CueCritic::Cascade, run, 7)[1][0].td);
-  EXPECT_NE(run_cue_net(p, CueCritic::Cascade, run, 7)[1][0].td,
-            run_cue_net(p, CueCritic::Cascade, run, 8)[1][0].td);
+  EXPECT_EQ(run_cue_net(p, "cascade", run, 7)[1][0].td, run_cue_net(p, "cascade", run, 7)[1][0].td);
+  EXPECT_NE(run_cue_net(p, "cascade", run, 7)[1][0].td, run_cue_net(p, "cascade", run, 8)[1][0].td);
   CueRun other = run;
   other.seed = 2;
-  EXPECT_NE(run_cue_net(p, CueCritic::Cascade, run, 7)[1][0].td,
-            run_cue_net(p, CueCritic::Cascade, other, 7)[1][0].td);
+  EXPECT_NE(run_cue_net(p, "cascade", run, 7)[1][0].td,
+            run_cue_net(p, "cascade", other, 7)[1][0].td);
   // The aggregate over 3 nets is the mean of nets 0..2.
   run.nets = 3;
-  const CueResult r = run_cue_experiment(p, CueCritic::TdLambda, run);
+  const CueResult r = run_cue_experiment(p, "tdlambda", run);
   double sum = 0.0;
-  for (int i = 0; i < 3; ++i) sum += run_cue_net(p, CueCritic::TdLambda, run, i)[1][0].td[kReward];
+  for (int i = 0; i < 3; ++i) sum += run_cue_net(p, "tdlambda", run, i)[1][0].td[kReward];
   EXPECT_NEAR(r.at(CuePhase::Late, TrialType::Both).td_at(kReward), sum / 3.0, 1e-15);
+}
+
+// Every registered critic runs the protocol (the list comes from the registry), each under its
+// own keys "<kind>.*", which exist for the critics of the run only.
+TEST(cue_protocol, AnyRegisteredCriticRuns) {
+  CueRun run;
+  run.nets = 2;
+  run.early = 2;
+  run.late = 4;
+  const std::vector<std::string> all = core::critic_parts().names();
+  const CueExperimentParams p(all);
+  for (const std::string& kind : all) {
+    const CueResult r = run_cue_experiment(p, kind, run);
+    EXPECT_EQ(r.critic, kind);
+    for (double v : r.at(CuePhase::Late, TrialType::Both).td_mean) EXPECT_TRUE(std::isfinite(v));
+  }
+  CueExperimentParams cascade({"cascade"});
+  EXPECT_THROW(apply_setting(cascade, "tdlambda.alpha=0.1"), UsageError);
+  apply_setting(cascade, "cascade.hidden_step=1e-4");
+  EXPECT_THROW(CueExperimentParams({"tabular"}), UsageError);
+  // Per step: a rule that needs a clock is refused with the section's key.
+  try {
+    CueExperimentParams q({"linear"});
+    apply_setting(q, "linear.step_rule=dt-scaled");
+    q.validate();
+    ADD_FAILURE();
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("linear.step_rule: dt-scaled needs a control period", 0),
+              0U)
+        << e.what();
+  }
+}
+
+// 0.2.0's name of the delay line's length reads as the task key it became.
+TEST(cue_protocol, TapsIsTheTasksCscLength) {
+  CueExperimentParams p;
+  apply_setting(p, "tdlambda.taps=12");
+  EXPECT_EQ(p.task.csc_taps, 12);
 }
 
 TEST(cue_protocol, AggregateGivesMeanAndStandardError) {
@@ -232,13 +264,13 @@ TEST(cue_protocol, RunValidationNamesTheFlag) {
 // the message says where: net, trial and step.
 TEST(cue_protocol, DivergenceNamesNetTrialAndStep) {
   CueExperimentParams p;
-  p.tdlambda.alpha = 1e300;  // each update multiplies the weights by about 1e300
+  apply_setting(p, "tdlambda.alpha=1e300");  // each update multiplies the weights by ~1e300
   CueRun run;
   run.nets = 1;
   run.early = 1;
   run.late = 3;
   try {
-    run_cue_experiment(p, CueCritic::TdLambda, run);
+    run_cue_experiment(p, "tdlambda", run);
     ADD_FAILURE() << "no divergence detected";
   } catch (const RuntimeFailure& e) {
     const std::string what = e.what();
@@ -246,7 +278,7 @@ TEST(cue_protocol, DivergenceNamesNetTrialAndStep) {
     EXPECT_NE(what.find(", step "), std::string::npos) << what;
     EXPECT_TRUE(what.find(": value is ") != std::string::npos ||
                 what.find(": TD signal is ") != std::string::npos ||
-                what.find(": tdlambda: weights diverged") != std::string::npos)
+                what.find(": tdlambda critic: weights diverged") != std::string::npos)
         << what;
   }
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../config_value.h"
 #include "base/error.h"
 #include "base/params.h"
 
@@ -206,7 +207,7 @@ TEST(PresetStore, ApplyKeysReadsDottedKeys) {
   TrainConfig cfg;
   apply_keys(cfg, nlohmann::json{{"agent.actor.learning_rate", 7.0}, {"task.observe_cart", true}},
              "here");
-  EXPECT_EQ(cfg.agent.actor.learning_rate, 7.0);
+  EXPECT_EQ(test::value_of(cfg, "agent.actor.learning_rate"), 7.0);
   EXPECT_TRUE(cfg.task.observe_cart);
 }
 

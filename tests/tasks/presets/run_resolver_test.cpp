@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../config_value.h"
 #include "base/error.h"
 #include "base/params.h"
 #include "tasks/cartpole/trial_limits.h"
@@ -90,7 +91,8 @@ TEST(RunResolver, TunedForKeepsTheOldMeaningOfAPair) {
   TrainConfig expected = preset("cac-ct");
   apply_keys(expected, store.task("long").set, "long");
   EXPECT_EQ(params_to_json(untuned), params_to_json(expected));
-  EXPECT_NE(tuned.agent.actor.learning_rate, untuned.agent.actor.learning_rate);
+  EXPECT_NE(test::value_of(tuned, "agent.actor.learning_rate"),
+            test::value_of(untuned, "agent.actor.learning_rate"));
   EXPECT_EQ(params_to_json(tuned.task), params_to_json(untuned.task));
 }
 
@@ -116,35 +118,54 @@ TEST(RunResolver, DefaultsAreTheTasks) {
   EXPECT_DOUBLE_EQ(b.dt, 0.02);
 }
 
-TEST(RunResolver, KeysTheRulesIgnoreAreRefusedNamingTheRule) {
+// A --set key of an alternative the run does not choose is refused, naming the alternative
+// that owns it (the tree of variants, base/params.h); within one --set batch the selectors go
+// first, so their order does not matter.
+TEST(RunResolver, KeysOfAnotherAlternativeAreRefusedNamingTheOwner) {
   RunRequest q = for_algo("cac");
-  q.sets = {"agent.critic.gamma=0.9"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("derived from agent.tau_c"), std::string::npos);
-  q.sets = {"agent.critic.hidden_step=0.1"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.critic_step_rule=dt-scaled"),
-            std::string::npos);
-  q.sets = {"agent.critic_step_rule=fixed", "agent.critic.hidden_step=0.1"};
-  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
+  const auto refusal = [&](std::vector<std::string> sets) {
+    q.sets = std::move(sets);
+    return error_of([&] { resolve_run(q); });
+  };
+  EXPECT_EQ(refusal({"agent.critic.gamma=0.9"}),
+            "--set: agent.critic.gamma: no longer a key: the critic's discount is exp(-dt/tau_c): "
+            "set agent.tau_c [s]");
+  EXPECT_EQ(refusal({"agent.critic.hidden_step=0.1"}),
+            "--set: agent.critic.hidden_step belongs to agent.critic.step_rule=fixed; this run "
+            "has step_rule=dt-scaled");
+  EXPECT_EQ(refusal({"agent.critic.hidden_step=0.1", "agent.critic_step_rule=fixed"}), "");
   q.algo = "cac-ct";
-  q.sets = {"agent.actor.trace_decay=0.9"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.actor_time_rule=continuous"),
-            std::string::npos);
+  EXPECT_EQ(refusal({"agent.actor.trace_decay=0.9"}),
+            "--set: agent.actor.trace_decay belongs to agent.actor.time_rule=per-step; this run "
+            "has time_rule=continuous");
   q.algo = "pg";
-  q.sets = {"agent.tau_c=2"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.algo=pg has no critic"),
-            std::string::npos);
+  EXPECT_EQ(refusal({"agent.tau_c=2"}),
+            "--set: agent.tau_c belongs to agent.algo=cac; this run has algo=pg");
+  q.algo = "cac-linear";
+  EXPECT_EQ(refusal({"agent.critic.hidden_units=3"}),
+            "--set: agent.critic.hidden_units belongs to agent.critic.kind=cascade; this run has "
+            "kind=linear");
   q.algo = "cac";
-  q.sets = {"agent.actor_code.inputs=2"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.actor_code.kind=prefix only"),
-            std::string::npos);
-  q.sets = {"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2",
-            "agent.actor_code.centres=5"};
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.actor_code.kind=prefix reads"),
-            std::string::npos);
-  q.sets = {"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2"};
-  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
-  q.sets = {"agent.actor_code.kind=prefix"};  // no inputs: refused naming the key
-  EXPECT_NE(error_of([&] { resolve_run(q); }).find("actor_code.inputs"), std::string::npos);
+  EXPECT_EQ(refusal({"agent.actor_code.inputs=2"}),
+            "--set: agent.actor_code.inputs belongs to agent.actor_code.kind=prefix; this run has "
+            "kind=none");
+  EXPECT_EQ(refusal({"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2",
+                     "agent.actor_code.centres=5"}),
+            "--set: agent.actor_code.centres belongs to agent.actor_code.kind=rbf; this run has "
+            "kind=prefix");
+  EXPECT_EQ(refusal({"agent.actor_code.kind=prefix", "agent.actor_code.inputs=2"}), "");
+  // no inputs: refused naming the key
+  EXPECT_NE(refusal({"agent.actor_code.kind=prefix"}).find("actor_code.inputs"), std::string::npos);
+  EXPECT_EQ(refusal({"task.f_max=5"}),
+            "--set: task.f_max belongs to task.actuation=force; this run has "
+            "actuation=acceleration");
+  EXPECT_EQ(refusal({"task.rbf.x=4"}),
+            "--set: task.rbf.x belongs to task.observation=rbf; this run has observation=scaled");
+  // A user's switch keeps what both alternatives have: --algo cac with the linear critic is
+  // cac-linear (its own keys only: it sets the kind and nothing else on paper2014).
+  q.sets = {"agent.critic.kind=linear"};
+  EXPECT_EQ(params_to_json(resolve_run(q).cfg()),
+            params_to_json(resolve_run(for_algo("cac-linear")).cfg()));
 }
 
 class ConfigFile : public ::testing::Test {
@@ -201,10 +222,11 @@ TEST_F(ConfigFile, FlagsBeatTheFileWhichBeatsThePreset) {
   q.config_file = file_.string();
   q.seed = 9;
   const ResolvedRun r = resolve_run(q);
-  EXPECT_DOUBLE_EQ(r.dt, 0.02);                   // the file's
-  EXPECT_EQ(r.seed, 9U);                          // the flag's
-  EXPECT_EQ(r.cfg().agent.actor.noise_std, 0.2);  // the file's over the preset's 0.05
-  EXPECT_EQ(r.cfg().agent.actor.learning_rate, preset("cac").agent.actor.learning_rate);
+  EXPECT_DOUBLE_EQ(r.dt, 0.02);                                      // the file's
+  EXPECT_EQ(r.seed, 9U);                                             // the flag's
+  EXPECT_EQ(test::value_of(r.cfg(), "agent.actor.noise_std"), 0.2);  // the file's, not 0.05
+  EXPECT_EQ(test::value_of(r.cfg(), "agent.actor.learning_rate"),
+            test::value_of(preset("cac"), "agent.actor.learning_rate"));
   q.algo = "pg";
   EXPECT_NE(error_of([&] { resolve_run(q); }).find("--algo pg conflicts with --config"),
             std::string::npos);

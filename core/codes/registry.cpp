@@ -1,0 +1,46 @@
+// The registered actor codes, in the order of --help and messages: one line each, naming the
+// part function its .cpp defines (so no registration depends on static initialisation).
+#include "core/codes/registry.h"
+
+#include <string>
+
+#include "base/error.h"
+#include "base/params.h"
+
+namespace cac::core {
+
+#define CAC_ACTOR_CODES(CODE) \
+  CODE(none_code_part)        \
+  CODE(rbf_code_part)         \
+  CODE(rbf_odd_code_part)     \
+  CODE(prefix_code_part)
+
+#define CAC_DECLARE(part) ActorCodePart part();
+CAC_ACTOR_CODES(CAC_DECLARE)
+#undef CAC_DECLARE
+
+const PartList<ActorCodePart>& actor_code_parts() {
+#define CAC_ENTRY(part) part(),
+  static const PartList<ActorCodePart> list("actor code", {CAC_ACTOR_CODES(CAC_ENTRY)});
+#undef CAC_ENTRY
+  return list;
+}
+
+std::unique_ptr<ActorCode> make_actor_code(const Choice& code, int obs_dim) {
+  const std::string prefix = "actor_code.";
+  code.params().validate(prefix);
+  try {
+    return actor_code_parts().of(code).make(code.params(), obs_dim);
+  } catch (const UsageError& e) {
+    throw UsageError(prefix + e.what());
+  }
+}
+
+// The paper: the actor reads the observation itself.
+ActorCodePart none_code_part() {
+  return {"none", "the actor reads the observation itself (the paper)",
+          [] { return make_params_box<NoParams>(); },
+          [](const ParamsBox&, int) -> std::unique_ptr<ActorCode> { return nullptr; }};
+}
+
+}  // namespace cac::core
