@@ -364,6 +364,12 @@ std::unique_ptr<ParamsBox> make_params_box(P p = P{}) {
   return std::make_unique<Boxed<P>>(std::move(p));
 }
 
+// Throws UsageError "<prefix><field>: <why>" unless ok: the check of a params struct's validate().
+inline void require_param(bool ok, std::string_view prefix, std::string_view field,
+                          const std::string& why) {
+  if (!ok) throw UsageError(std::string(prefix) + std::string(field) + ": " + why);
+}
+
 // A part without parameters.
 struct NoParams {
   template <class V>

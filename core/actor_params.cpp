@@ -6,44 +6,38 @@
 
 #include "base/error.h"
 #include "base/number.h"
+#include "base/params.h"
 
 namespace cac::core {
 
-namespace {
-
-void require(bool ok, std::string_view prefix, const char* field, const std::string& why) {
-  if (!ok) throw UsageError(std::string(prefix) + field + ": " + why);
-}
-
-}  // namespace
-
 void ActorParams::validate(std::string_view prefix) const {
-  require(hidden_units >= 0, prefix, "hidden_units",
-          "must be >= 0, got " + std::to_string(hidden_units));
-  require(hidden_units <= kMaxHiddenUnits, prefix, "hidden_units",
-          std::to_string(hidden_units) + " exceeds the limit of " +
-              std::to_string(kMaxHiddenUnits) + " units");
-  require(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
-          "must be finite and >= 0, got " + format_double(noise_std));
-  require(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
-          "must be finite and >= 0, got " + format_double(learning_rate));
-  require(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
-  require(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix, "init_weight_range",
-          "must be finite and >= 0, got " + format_double(init_weight_range));
+  require_param(hidden_units >= 0, prefix, "hidden_units",
+                "must be >= 0, got " + std::to_string(hidden_units));
+  require_param(hidden_units <= kMaxHiddenUnits, prefix, "hidden_units",
+                std::to_string(hidden_units) + " exceeds the limit of " +
+                    std::to_string(kMaxHiddenUnits) + " units");
+  require_param(std::isfinite(noise_std) && noise_std >= 0.0, prefix, "noise_std",
+                "must be finite and >= 0, got " + format_double(noise_std));
+  require_param(std::isfinite(learning_rate) && learning_rate >= 0.0, prefix, "learning_rate",
+                "must be finite and >= 0, got " + format_double(learning_rate));
+  require_param(std::isfinite(bias_value), prefix, "bias_value", "must be finite");
+  require_param(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix,
+                "init_weight_range",
+                "must be finite and >= 0, got " + format_double(init_weight_range));
   switch (time_rule) {
     case ActorTimeRule::PerStep:
-      require(
+      require_param(
           std::isfinite(noise_correlation) && noise_correlation >= 0.0 && noise_correlation < 1.0,
           prefix, "noise_correlation",
           "must be in [0, 1), got " + format_double(noise_correlation));
-      require(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
-              "trace_decay", "must be in [0, 1), got " + format_double(trace_decay));
+      require_param(std::isfinite(trace_decay) && trace_decay >= 0.0 && trace_decay < 1.0, prefix,
+                    "trace_decay", "must be in [0, 1), got " + format_double(trace_decay));
       break;
     case ActorTimeRule::Continuous:
-      require(std::isfinite(tau_a) && tau_a > 0.0, prefix, "tau_a",
-              "must be finite and > 0 [s], got " + format_double(tau_a));
-      require(std::isfinite(tau_n) && tau_n >= 0.0, prefix, "tau_n",
-              "must be finite and >= 0 [s], got " + format_double(tau_n));
+      require_param(std::isfinite(tau_a) && tau_a > 0.0, prefix, "tau_a",
+                    "must be finite and > 0 [s], got " + format_double(tau_a));
+      require_param(std::isfinite(tau_n) && tau_n >= 0.0, prefix, "tau_n",
+                    "must be finite and >= 0 [s], got " + format_double(tau_n));
       break;
   }
 }

@@ -1,4 +1,4 @@
-// The agent factory and the reader of the versioned save format's envelope.
+// The reader of the versioned save format's envelope (the factory is core/algos/registry.cpp).
 #include "core/agent.h"
 
 #include <limits>
@@ -8,21 +8,8 @@
 #include "base/fileio.h"
 #include "base/json_input.h"
 #include "base/params.h"
-#include "core/actor_params.h"
-#include "core/algos/registry.h"
 
 namespace cac::core {
-
-std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
-                                  std::uint64_t seed) {
-  cfg.validate();
-  check_control_period(dt);
-  if (obs_dim < 1)
-    throw UsageError("agent: observation dimension must be >= 1, got " + std::to_string(obs_dim));
-  if (action_dim < 1)
-    throw UsageError("agent: action dimension must be >= 1, got " + std::to_string(action_dim));
-  return algorithm_parts().of(cfg.algo).make(cfg, AgentShape{dt, obs_dim, action_dim, seed});
-}
 
 namespace {
 

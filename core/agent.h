@@ -54,7 +54,8 @@ struct AgentShape {
   std::uint64_t seed = 1;
 };
 
-// Throws cac::UsageError on a bad configuration, dt <= 0 or dimensions < 1.
+// The agent of cfg's algorithm (core/algos/registry.cpp). Throws cac::UsageError on a bad
+// configuration, dt <= 0 or dimensions < 1.
 std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
                                   std::uint64_t seed);
 

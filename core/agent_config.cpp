@@ -1,11 +1,8 @@
-// The agent's configuration: the default algorithm and the checks of the chosen one.
+// The agent's configuration: the checks of the chosen algorithm (its default is set where the
+// algorithms are registered, core/algos/registry.cpp).
 #include "core/agent_config.h"
 
-#include "core/algos/registry.h"
-
 namespace cac::core {
-
-AgentConfig::AgentConfig() : algo(algorithm_parts(), "cac") {}
 
 void AgentConfig::validate(std::string_view prefix) const { algo.params().validate(prefix); }
 

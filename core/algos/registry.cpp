@@ -1,6 +1,12 @@
 // The registered algorithms, in the order of --help and messages: one line each, naming the
-// part function its .cpp defines (so no registration depends on static initialisation).
+// part function its .cpp defines (so no registration depends on static initialisation); and
+// what is built from them: the default configuration and the agent factory.
 #include "core/algos/registry.h"
+
+#include <string>
+
+#include "base/error.h"
+#include "core/actor_params.h"
 
 namespace cac::core {
 
@@ -9,15 +15,25 @@ namespace cac::core {
   ALGO(pg_algorithm_part)    \
   ALGO(asace_algorithm_part)
 
-#define CAC_DECLARE(part) AlgorithmPart part();
-CAC_ALGORITHMS(CAC_DECLARE)
-#undef CAC_DECLARE
+CAC_DECLARE_PARTS(AlgorithmPart, CAC_ALGORITHMS)
 
 const PartList<AlgorithmPart>& algorithm_parts() {
-#define CAC_ENTRY(part) part(),
-  static const PartList<AlgorithmPart> list("algorithm", {CAC_ALGORITHMS(CAC_ENTRY)});
-#undef CAC_ENTRY
+  static const PartList<AlgorithmPart> list =
+      CAC_PART_LIST(AlgorithmPart, "algorithm", CAC_ALGORITHMS);
   return list;
+}
+
+AgentConfig::AgentConfig() : algo(algorithm_parts(), "cac") {}
+
+std::unique_ptr<Agent> make_agent(const AgentConfig& cfg, double dt, int obs_dim, int action_dim,
+                                  std::uint64_t seed) {
+  cfg.validate();
+  check_control_period(dt);
+  if (obs_dim < 1)
+    throw UsageError("agent: observation dimension must be >= 1, got " + std::to_string(obs_dim));
+  if (action_dim < 1)
+    throw UsageError("agent: action dimension must be >= 1, got " + std::to_string(action_dim));
+  return algorithm_parts().of(cfg.algo).make(cfg, AgentShape{dt, obs_dim, action_dim, seed});
 }
 
 }  // namespace cac::core

@@ -15,14 +15,11 @@ namespace cac::core {
   CODE(rbf_odd_code_part)     \
   CODE(prefix_code_part)
 
-#define CAC_DECLARE(part) ActorCodePart part();
-CAC_ACTOR_CODES(CAC_DECLARE)
-#undef CAC_DECLARE
+CAC_DECLARE_PARTS(ActorCodePart, CAC_ACTOR_CODES)
 
 const PartList<ActorCodePart>& actor_code_parts() {
-#define CAC_ENTRY(part) part(),
-  static const PartList<ActorCodePart> list("actor code", {CAC_ACTOR_CODES(CAC_ENTRY)});
-#undef CAC_ENTRY
+  static const PartList<ActorCodePart> list =
+      CAC_PART_LIST(ActorCodePart, "actor code", CAC_ACTOR_CODES);
   return list;
 }
 

@@ -9,15 +9,11 @@
 #include "base/error.h"
 #include "base/number.h"
 #include "base/params.h"
-#include "core/critics/registry.h"
+#include "core/critics/part.h"
 
 namespace cac::core {
 
 namespace {
-
-void require(bool ok, std::string_view prefix, const char* field, const std::string& why) {
-  if (!ok) throw UsageError(std::string(prefix) + field + ": " + why);
-}
 
 bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 
@@ -50,21 +46,21 @@ RowMatrix unit_rows(const std::vector<SupervisedTrace>& units, Field field) {
 }  // namespace
 
 void CascadeCriticParams::validate(std::string_view prefix) const {
-  require(hidden_units >= 1, prefix, "hidden_units",
-          "must be >= 1, got " + std::to_string(hidden_units));
-  require(hidden_units <= kMaxHiddenUnits, prefix, "hidden_units",
-          std::to_string(hidden_units) + " exceeds the limit of " +
-              std::to_string(kMaxHiddenUnits) + " units");
-  require(finite_nonneg(hidden_init_range), prefix, "hidden_init_range",
-          "must be finite and >= 0, got " + format_double(hidden_init_range));
-  require(std::isfinite(readout_bias), prefix, "readout_bias", "must be finite");
-  require(std::isfinite(readout_init_first), prefix, "readout_init_first", "must be finite");
+  require_param(hidden_units >= 1, prefix, "hidden_units",
+                "must be >= 1, got " + std::to_string(hidden_units));
+  require_param(hidden_units <= kMaxHiddenUnits, prefix, "hidden_units",
+                std::to_string(hidden_units) + " exceeds the limit of " +
+                    std::to_string(kMaxHiddenUnits) + " units");
+  require_param(finite_nonneg(hidden_init_range), prefix, "hidden_init_range",
+                "must be finite and >= 0, got " + format_double(hidden_init_range));
+  require_param(std::isfinite(readout_bias), prefix, "readout_bias", "must be finite");
+  require_param(std::isfinite(readout_init_first), prefix, "readout_init_first", "must be finite");
   trace.validate(prefix);
   if (trace.step_rule == StepRule::Fixed) {
-    require(finite_nonneg(hidden_step), prefix, "hidden_step",
-            "must be finite and >= 0, got " + format_double(hidden_step));
-    require(finite_nonneg(output_step), prefix, "output_step",
-            "must be finite and >= 0, got " + format_double(output_step));
+    require_param(finite_nonneg(hidden_step), prefix, "hidden_step",
+                  "must be finite and >= 0, got " + format_double(hidden_step));
+    require_param(finite_nonneg(output_step), prefix, "output_step",
+                  "must be finite and >= 0, got " + format_double(output_step));
     check_ridge(trace.ridge, hidden_step, output_step, prefix);
   }
 }
@@ -324,13 +320,10 @@ void CascadeCritic::from_json(const nlohmann::json& in) {
 }
 
 CriticPart cascade_critic_part() {
-  return {"cascade",
-          "the paper's neural cascade: H sibling nonlinear units and a linear readout, each "
-          "trained by supervised eligibility traces (paper III-A/B)",
-          [] { return make_params_box<CascadeCriticParams>(); },
-          [](const ParamsBox& p, const CriticSetup& setup, Rng& rng) -> std::unique_ptr<Critic> {
-            return std::make_unique<CascadeCritic>(p.as<CascadeCriticParams>(), setup, rng);
-          }};
+  return critic_part<CascadeCritic, CascadeCriticParams>(
+      "cascade",
+      "the paper's neural cascade: H sibling nonlinear units and a linear readout, each "
+      "trained by supervised eligibility traces (paper III-A/B)");
 }
 
 }  // namespace cac::core

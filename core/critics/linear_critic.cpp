@@ -7,7 +7,7 @@
 #include "base/error.h"
 #include "base/number.h"
 #include "base/params.h"
-#include "core/critics/registry.h"
+#include "core/critics/part.h"
 #include "core/json_eigen.h"
 
 namespace cac::core {
@@ -130,12 +130,8 @@ void LinearCritic::from_json(const nlohmann::json& j) {
 }
 
 CriticPart linear_critic_part() {
-  return {"linear",
-          "one linear unit on the inputs, trained by the supervised-trace rule (ablation)",
-          [] { return make_params_box<LinearCriticParams>(); },
-          [](const ParamsBox& p, const CriticSetup& setup, Rng&) -> std::unique_ptr<Critic> {
-            return std::make_unique<LinearCritic>(p.as<LinearCriticParams>(), setup);
-          }};
+  return critic_part<LinearCritic, LinearCriticParams>(
+      "linear", "one linear unit on the inputs, trained by the supervised-trace rule (ablation)");
 }
 
 }  // namespace cac::core

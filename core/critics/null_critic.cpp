@@ -7,7 +7,7 @@
 
 #include "base/params.h"
 #include "core/critic.h"
-#include "core/critics/registry.h"
+#include "core/critics/part.h"
 
 namespace cac::core {
 
@@ -48,11 +48,8 @@ class NullCritic final : public Critic {
 }  // namespace
 
 CriticPart null_critic_part() {
-  return {"none", "no critic: V = 0, the actor learns from the reward itself (ablation)",
-          [] { return make_params_box<NullCriticParams>(); },
-          [](const ParamsBox& p, const CriticSetup& setup, Rng&) -> std::unique_ptr<Critic> {
-            return std::make_unique<NullCritic>(p.as<NullCriticParams>(), setup);
-          }};
+  return critic_part<NullCritic, NullCriticParams>(
+      "none", "no critic: V = 0, the actor learns from the reward itself (ablation)");
 }
 
 }  // namespace cac::core

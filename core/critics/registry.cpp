@@ -10,14 +10,10 @@ namespace cac::core {
   CRITIC(null_critic_part)    \
   CRITIC(td_lambda_critic_part)
 
-#define CAC_DECLARE(part) CriticPart part();
-CAC_CRITICS(CAC_DECLARE)
-#undef CAC_DECLARE
+CAC_DECLARE_PARTS(CriticPart, CAC_CRITICS)
 
 const PartList<CriticPart>& critic_parts() {
-#define CAC_ENTRY(part) part(),
-  static const PartList<CriticPart> list("critic", {CAC_CRITICS(CAC_ENTRY)});
-#undef CAC_ENTRY
+  static const PartList<CriticPart> list = CAC_PART_LIST(CriticPart, "critic", CAC_CRITICS);
   return list;
 }
 

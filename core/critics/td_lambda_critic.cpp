@@ -7,7 +7,7 @@
 #include "base/error.h"
 #include "base/number.h"
 #include "base/params.h"
-#include "core/critics/registry.h"
+#include "core/critics/part.h"
 #include "core/json_eigen.h"
 
 namespace cac::core {
@@ -109,13 +109,10 @@ void TdLambdaCritic::from_json(const nlohmann::json& j) {
 }
 
 CriticPart td_lambda_critic_part() {
-  return {"tdlambda",
-          "linear TD(lambda) with accumulating traces (Sutton 1988); on a delay-line code the "
-          "two-cue task's baseline (Pan et al. 2005)",
-          [] { return make_params_box<TdLambdaParams>(); },
-          [](const ParamsBox& p, const CriticSetup& setup, Rng&) -> std::unique_ptr<Critic> {
-            return std::make_unique<TdLambdaCritic>(p.as<TdLambdaParams>(), setup);
-          }};
+  return critic_part<TdLambdaCritic, TdLambdaParams>(
+      "tdlambda",
+      "linear TD(lambda) with accumulating traces (Sutton 1988); on a delay-line code the "
+      "two-cue task's baseline (Pan et al. 2005)");
 }
 
 }  // namespace cac::core

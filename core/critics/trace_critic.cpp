@@ -7,43 +7,42 @@
 
 #include "base/error.h"
 #include "base/number.h"
+#include "base/params.h"
 
 namespace cac::core {
 
 namespace {
-
-void require(bool ok, std::string_view prefix, const char* field, const std::string& why) {
-  if (!ok) throw UsageError(std::string(prefix) + field + ": " + why);
-}
 
 bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
 void check_ridge(double ridge, double hidden_step, double readout_step, std::string_view prefix) {
-  require(ridge * hidden_step < 1.0 && ridge * readout_step < 1.0, prefix, "ridge",
-          "ridge * step must be < 1 (the decay factor 1 - eps*lambda must stay positive)");
+  require_param(ridge * hidden_step < 1.0 && ridge * readout_step < 1.0, prefix, "ridge",
+                "ridge * step must be < 1 (the decay factor 1 - eps*lambda must stay positive)");
 }
 
 void TraceCriticParams::validate(std::string_view prefix) const {
-  require(finite_nonneg(ridge), prefix, "ridge",
-          "must be finite and >= 0, got " + format_double(ridge));
-  require(std::isfinite(bias_input), prefix, "bias_input", "must be finite");
-  require(finite_nonneg(tail_gain_max), prefix, "tail_gain_max",
-          "must be finite and >= 0 (0 = unbounded), got " + format_double(tail_gain_max));
-  require(finite_nonneg(readout_gain_max), prefix, "readout_gain_max",
-          "must be finite and >= 0 (0 = off), got " + format_double(readout_gain_max));
-  require(std::isfinite(bootstrap_lambda) && bootstrap_lambda >= 0.0 && bootstrap_lambda <= 1.0,
-          prefix, "bootstrap_lambda", "must be in [0, 1], got " + format_double(bootstrap_lambda));
-  require(std::isfinite(bootstrap_dt_ref) && bootstrap_dt_ref > 0.0, prefix, "bootstrap_dt_ref",
-          "must be finite and > 0 [s], got " + format_double(bootstrap_dt_ref));
+  require_param(finite_nonneg(ridge), prefix, "ridge",
+                "must be finite and >= 0, got " + format_double(ridge));
+  require_param(std::isfinite(bias_input), prefix, "bias_input", "must be finite");
+  require_param(finite_nonneg(tail_gain_max), prefix, "tail_gain_max",
+                "must be finite and >= 0 (0 = unbounded), got " + format_double(tail_gain_max));
+  require_param(finite_nonneg(readout_gain_max), prefix, "readout_gain_max",
+                "must be finite and >= 0 (0 = off), got " + format_double(readout_gain_max));
+  require_param(
+      std::isfinite(bootstrap_lambda) && bootstrap_lambda >= 0.0 && bootstrap_lambda <= 1.0, prefix,
+      "bootstrap_lambda", "must be in [0, 1], got " + format_double(bootstrap_lambda));
+  require_param(std::isfinite(bootstrap_dt_ref) && bootstrap_dt_ref > 0.0, prefix,
+                "bootstrap_dt_ref",
+                "must be finite and > 0 [s], got " + format_double(bootstrap_dt_ref));
   if (step_rule == StepRule::DtScaled) {
-    require(finite_nonneg(step_coef), prefix, "step_coef",
-            "must be finite and >= 0, got " + format_double(step_coef));
-    require(std::isfinite(step_dt_ref) && step_dt_ref > 0.0, prefix, "step_dt_ref",
-            "must be finite and > 0 [s], got " + format_double(step_dt_ref));
-    require(finite_nonneg(readout_step_ratio), prefix, "readout_step_ratio",
-            "must be finite and >= 0, got " + format_double(readout_step_ratio));
+    require_param(finite_nonneg(step_coef), prefix, "step_coef",
+                  "must be finite and >= 0, got " + format_double(step_coef));
+    require_param(std::isfinite(step_dt_ref) && step_dt_ref > 0.0, prefix, "step_dt_ref",
+                  "must be finite and > 0 [s], got " + format_double(step_dt_ref));
+    require_param(finite_nonneg(readout_step_ratio), prefix, "readout_step_ratio",
+                  "must be finite and >= 0, got " + format_double(readout_step_ratio));
   }
 }
 

@@ -132,10 +132,8 @@ void bind_env(py::module_& m) {
       .def_property_readonly("dt", [](const EnvCore& e) { return e.task().dt(); })
       .def_property_readonly("observation_dim",
                              [](const EnvCore& e) { return e.task().observation_dim(); })
-      .def_property_readonly("boxes",
-                             [](const EnvCore& e) {
-                               return e.task().params().observation == tasks::Observation::Boxes;
-                             })
+      .def_property_readonly(
+          "boxes", [](const EnvCore& e) { return e.task().params().observation.name() == "boxes"; })
       .def_property_readonly("state",
                              [](const EnvCore& e) { return state_tuple(e.task().state()); })
       .def_property_readonly("start_state",

@@ -1,7 +1,12 @@
 # cac_cartpole: the cart-pole balancing protocol (the paper's §IV-A and the other tasks' rules
 # it can express): CartPoleTask, the trial loop, the boxes and Gaussian-grid input codes, the
 # value map, and the limits a trial accepts.
+# The registered observation codes, one .cpp each (observations/registry.cpp lists them), are
+# picked up by the glob (CONFIGURE_DEPENDS: no edit here for a new one).
+file(GLOB cac_cartpole_observations CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/observations/*.cpp)
 add_library(cac_cartpole
+  ${cac_cartpole_observations}
   cartpole_task.cpp
   cartpole_trial.cpp
   cartpole_boxes.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 
@@ -95,6 +96,16 @@ core::RbfCode cartpole_rbf_code(const RbfGrid& g, double fail_x) {
   for (int k = 0; k < g.theta; ++k) theta.centers.push_back(k * theta.width);
   return core::RbfCode({line("x", g.x, fail_x), line("x_dot", g.x_dot, g.x_dot_max),
                         std::move(theta), line("theta_dot", g.theta_dot, g.theta_dot_max)});
+}
+
+void RbfObservationParams::validate(std::string_view /*prefix*/) const { validate_rbf_grid(rbf); }
+
+const RbfGrid& rbf_grid(const CartPoleTaskParams& task) {
+  return task.observation.as<RbfObservationParams>().rbf;
+}
+
+RbfGrid& rbf_grid(CartPoleTaskParams& task) {
+  return task.observation.as<RbfObservationParams>().rbf;
 }
 
 }  // namespace cac::tasks

@@ -6,10 +6,70 @@
 #include <array>
 #include <span>
 
+#include <string_view>
+
 #include "core/rbf_code.h"
-#include "tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
+
+struct CartPoleTaskParams;
+
+// Grid of the rbf observation: centre counts per axis and the velocity ranges they span. The x
+// centres span +-fail_x, the theta centres the full circle; widths are the centre spacing.
+struct RbfGrid {
+  int x = 3;
+  int x_dot = 3;
+  int theta = 12;
+  int theta_dot = 7;
+  double x_dot_max = 3.0;      // [m/s] outer x_dot centres at +-this
+  double theta_dot_max = 8.0;  // [rad/s] outer theta_dot centres (a full swing peaks at 7.7)
+  // The upright linear features (docs/swingup.md): with upright_linear the code gains four
+  // inputs g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), theta
+  // wrapped, g = ((1 + cos theta)/2)^gate_power a fixed bump around upright (1 there, 0
+  // hanging), so that one linear unit can express a balance controller near the top alone.
+  bool upright_linear = false;
+  double gate_power = 16.0;              // [1] g = exp(-gate_power theta^2 / 4) near upright
+  double upright_theta_scale = 0.2;      // [rad] theta_s
+  double upright_theta_dot_scale = 2.0;  // [rad/s] theta_dot_s
+  // The upright quadratic features (docs/swingup.md, issue 24): with upright_quadratic the code
+  // gains g(theta) (1, q_i q_j for i <= j) over the same scaled state q = (theta/theta_s,
+  // theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), after the linear ones: with them a linear
+  // read-out can form a peak at upright (g - q^T Q q), which the odd linear features cannot.
+  bool upright_quadratic = false;
+
+  template <class V>
+  void visit(V& v) {
+    v("x", x, "centres on x over +-fail_x [count >= 2]");
+    v("x_dot", x_dot, "centres on x_dot over +-x_dot_max [count >= 2]");
+    v("theta", theta, "centres on the theta circle [count >= 3]");
+    v("theta_dot", theta_dot, "centres on theta_dot over +-theta_dot_max [count >= 2]");
+    v("x_dot_max", x_dot_max, "outer x_dot centres [m/s]");
+    v("theta_dot_max", theta_dot_max, "outer theta_dot centres [rad/s]");
+    v("upright_linear", upright_linear,
+      "append g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max)");
+    v("gate_power", gate_power, "k of the upright gate g = ((1 + cos theta)/2)^k [> 0]");
+    v("upright_theta_scale", upright_theta_scale, "theta_s of the upright features [rad]");
+    v("upright_theta_dot_scale", upright_theta_dot_scale,
+      "theta_dot_s of the upright features [rad/s]");
+    v("upright_quadratic", upright_quadratic,
+      "append g(theta) (1, q_i q_j for i <= j), q the scaled state of upright_linear");
+  }
+};
+
+// The observation code rbf's parameters (tasks/cartpole/observations/rbf.cpp): keys rbf.*.
+struct RbfObservationParams {
+  RbfGrid rbf;
+
+  void validate(std::string_view prefix) const;
+  template <class V>
+  void visit(V& v) {
+    v.nested("rbf", rbf);
+  }
+};
+
+// The grid of a task that observes rbf; std::logic_error for another observation (a bug).
+const RbfGrid& rbf_grid(const CartPoleTaskParams& task);
+RbfGrid& rbf_grid(CartPoleTaskParams& task);
 
 // Centres evenly spaced: x over +-fail_x [m], x_dot over +-grid.x_dot_max [m/s], theta at
 // k 2 pi / grid.theta from 0 (upright is a centre) [rad], theta_dot over +-grid.theta_dot_max

@@ -11,8 +11,6 @@
 #include "base/error.h"
 #include "base/number.h"
 #include "sim/cartpole_engine.h"
-#include "tasks/cartpole/cartpole_boxes.h"
-#include "tasks/cartpole/cartpole_rbf.h"
 
 namespace cac::tasks {
 
@@ -20,7 +18,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr int kTrigObservationDim = 5;  // x, x_dot, sin theta, cos theta, theta_dot
 // Relative slack when converting success_s / dt to a step count, so that 10 / 0.01 (which is
 // 1000.0000000000001 or 999.9999999999999 in floating point) counts as exactly 1000 steps.
 constexpr double kStepCountSlack = 1e-9;
@@ -64,10 +61,6 @@ void CartPoleTaskParams::validate() const {
   require(success_steps >= 0, "success_steps", "an integer >= 0", success_steps);
   require(successes_to_win >= 1, "successes_to_win", "an integer >= 1", successes_to_win);
   require(max_failures >= 0, "max_failures", "an integer >= 0", max_failures);
-  // The box code's outer x edges are +-fail_x around the origin: a start outside them would
-  // begin in no box. (The theta edges stay inside fail_theta_deg by construction.)
-  require(observation == Observation::Scaled || init_x < fail_x, "init_x",
-          "below fail_x with observation boxes", init_x);
   require(std::isfinite(reward_fail), "reward_fail", "finite", reward_fail);
   require(std::isfinite(reward_step), "reward_step", "finite", reward_step);
   require_positive("theta_scale", theta_scale);
@@ -75,14 +68,17 @@ void CartPoleTaskParams::validate() const {
   require_positive("x_scale", x_scale);
   require_positive("x_dot_scale", x_dot_scale);
   require_non_negative("obs_noise_std", obs_noise_std);
-  validate_rbf_grid(rbf);
+  observation.params().validate("task.");
+  (void)make_observation(*this);  // the code's own checks of the task
 }
 
-int CartPoleTaskParams::observation_dim() const {
-  if (observation == Observation::Boxes) return kCartPoleBoxes;
-  if (observation == Observation::Trig) return kTrigObservationDim;
-  if (observation == Observation::Rbf) return rbf_code_dim(rbf);
-  return observe_cart ? 4 : 2;
+int CartPoleTaskParams::observation_dim() const { return make_observation(*this)->dim(); }
+
+void require_start_inside_track(const CartPoleTaskParams& p) {
+  // A code's outer x edges are +-fail_x around the origin: a start outside them would begin
+  // outside the code. (The theta edges stay inside fail_theta_deg by construction.)
+  require(p.init_x < p.fail_x, "init_x",
+          "below fail_x with observation " + std::string(p.observation.name()), p.init_x);
 }
 
 long long success_steps_for(double success_s, double dt) {
@@ -108,14 +104,8 @@ CartPoleTask::CartPoleTask(const CartPoleTaskParams& params, double dt)
   // The states of the last hold_steps_ steps span hold_s: 1000 at dt = 0.01 and hold_s = 10.
   hold_steps_ = success_steps_for(params_.hold_s, dt_) - 1;
   engine_ = sim::make_engine(params_.engine, params_.integrator, params_.physics);
-  obs_.assign(static_cast<std::size_t>(params_.observation_dim()), 0.0);
-  if (params_.observation == Observation::Boxes) {
-    boxes_ =
-        std::make_unique<core::BoxCode>(cartpole_box_code(params_.fail_x, params_.fail_theta_deg));
-  }
-  if (params_.observation == Observation::Rbf) {
-    rbf_ = std::make_unique<core::RbfCode>(cartpole_rbf_code(params_.rbf, params_.fail_x));
-  }
+  code_ = make_observation(params_);
+  obs_.assign(static_cast<std::size_t>(code_->dim()), 0.0);
 }
 
 CartPoleTask::~CartPoleTask() = default;
@@ -177,72 +167,8 @@ double CartPoleTask::pole_angle(const sim::CartPoleState& s) const {
   return params_.free_joint ? wrap_angle(s.theta) : s.theta;
 }
 
-// The state with the same scaled-unit noise as the scaled observation, in SI units.
-std::array<double, 4> CartPoleTask::noisy_state(const sim::CartPoleState& s) {
-  const auto& p = params_;
-  std::array<double, 4> v{s.x - track_origin(), s.x_dot, pole_angle(s), s.theta_dot};
-  if (p.obs_noise_std > 0.0) {
-    const std::array<double, 4> scale{p.x_scale, p.x_dot_scale, p.theta_scale, p.theta_dot_scale};
-    for (std::size_t k = 0; k < v.size(); ++k) v[k] += scale[k] * p.obs_noise_std * rng_.normal();
-  }
-  return v;
-}
-
-void CartPoleTask::observe_boxes(const sim::CartPoleState& s) {
-  boxes_->encode(noisy_state(s), obs_);
-}
-
-void CartPoleTask::observe_rbf(const sim::CartPoleState& s) {
-  const auto v = noisy_state(s);
-  const std::span<double> out(obs_);
-  const auto grid_units = static_cast<std::size_t>(rbf_->units());
-  rbf_->encode(v, out.first(grid_units));
-  std::size_t next = grid_units;
-  if (params_.rbf.upright_linear) {
-    upright_features(params_.rbf, params_.fail_x, v, out.subspan(next, kUprightFeatures));
-    next += kUprightFeatures;
-  }
-  if (params_.rbf.upright_quadratic) {
-    upright_quadratic_features(params_.rbf, params_.fail_x, v,
-                               out.subspan(next, kUprightQuadraticFeatures));
-  }
-}
-
-// (x, x_dot, sin theta, cos theta, theta_dot), scaled; the noise is added to the angle.
-void CartPoleTask::observe_trig(const sim::CartPoleState& s) {
-  const auto& p = params_;
-  const auto v = noisy_state(s);
-  obs_[0] = v[0] / p.x_scale;
-  obs_[1] = v[1] / p.x_dot_scale;
-  obs_[2] = std::sin(v[2]);
-  obs_[3] = std::cos(v[2]);
-  obs_[4] = v[3] / p.theta_dot_scale;
-}
-
 void CartPoleTask::observe(const sim::CartPoleState& s) {
-  const auto& p = params_;
-  if (boxes_) {
-    observe_boxes(s);
-    return;
-  }
-  if (rbf_) {
-    observe_rbf(s);
-    return;
-  }
-  if (p.observation == Observation::Trig) {
-    observe_trig(s);
-    return;
-  }
-  std::size_t i = 0;
-  if (p.observe_cart) {
-    obs_[i++] = (s.x - track_origin()) / p.x_scale;
-    obs_[i++] = s.x_dot / p.x_dot_scale;
-  }
-  obs_[i++] = s.theta / p.theta_scale;
-  obs_[i++] = s.theta_dot / p.theta_dot_scale;
-  if (p.obs_noise_std > 0.0) {
-    for (double& o : obs_) o += p.obs_noise_std * rng_.normal();
-  }
+  code_->observe(ObservationInput{s, track_origin(), pole_angle(s), rng_}, obs_);
 }
 
 double CartPoleTask::step_reward(const sim::CartPoleState& s) const {

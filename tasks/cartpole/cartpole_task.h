@@ -12,11 +12,12 @@
 #include <vector>
 
 #include "base/enum_names.h"
+#include "base/params_box.h"
 #include "base/rng.h"
-#include "core/box_code.h"
-#include "core/rbf_code.h"
 #include "sim/cartpole_engine.h"
 #include "sim/cartpole_types.h"
+#include "tasks/cartpole/observation.h"
+#include "tasks/cartpole/observations/registry.h"
 
 namespace cac::tasks {
 
@@ -30,20 +31,6 @@ constexpr auto enum_names(Track) {
 }
 constexpr std::string_view enum_noun(Track) { return "track"; }
 
-// What the agent observes.
-enum class Observation {
-  Scaled,  // (theta, theta_dot) [and (x, x_dot)] divided by their scales, plus noise
-  Boxes,   // the one-hot code of the 162 boxes of 1983 (tasks/cartpole/cartpole_boxes.h)
-  Trig,    // (x, x_dot, sin theta, cos theta, theta_dot), x and the velocities scaled, plus noise
-  Rbf,     // a normalized Gaussian grid over (x, x_dot, wrapped theta, theta_dot) (cartpole_rbf.h),
-           // optionally with the gated upright linear features
-};
-constexpr auto enum_names(Observation) {
-  return std::array{EnumName{Observation::Scaled, "scaled"}, EnumName{Observation::Boxes, "boxes"},
-                    EnumName{Observation::Trig, "trig"}, EnumName{Observation::Rbf, "rbf"}};
-}
-constexpr std::string_view enum_noun(Observation) { return "observation"; }
-
 // The reward of a step that does not fail.
 enum class RewardKind {
   Constant,  // reward_step
@@ -54,48 +41,6 @@ constexpr auto enum_names(RewardKind) {
                     EnumName{RewardKind::CosTheta, "cos-theta"}};
 }
 constexpr std::string_view enum_noun(RewardKind) { return "reward"; }
-
-// Grid of the rbf observation: centre counts per axis and the velocity ranges they span. The x
-// centres span +-fail_x, the theta centres the full circle; widths are the centre spacing.
-struct RbfGrid {
-  int x = 3;
-  int x_dot = 3;
-  int theta = 12;
-  int theta_dot = 7;
-  double x_dot_max = 3.0;      // [m/s] outer x_dot centres at +-this
-  double theta_dot_max = 8.0;  // [rad/s] outer theta_dot centres (a full swing peaks at 7.7)
-  // The upright linear features (docs/swingup.md): with upright_linear the code gains four
-  // inputs g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), theta
-  // wrapped, g = ((1 + cos theta)/2)^gate_power a fixed bump around upright (1 there, 0
-  // hanging), so that one linear unit can express a balance controller near the top alone.
-  bool upright_linear = false;
-  double gate_power = 16.0;              // [1] g = exp(-gate_power theta^2 / 4) near upright
-  double upright_theta_scale = 0.2;      // [rad] theta_s
-  double upright_theta_dot_scale = 2.0;  // [rad/s] theta_dot_s
-  // The upright quadratic features (docs/swingup.md, issue 24): with upright_quadratic the code
-  // gains g(theta) (1, q_i q_j for i <= j) over the same scaled state q = (theta/theta_s,
-  // theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), after the linear ones: with them a linear
-  // read-out can form a peak at upright (g - q^T Q q), which the odd linear features cannot.
-  bool upright_quadratic = false;
-
-  template <class V>
-  void visit(V& v) {
-    v("x", x, "centres on x over +-fail_x [count >= 2]");
-    v("x_dot", x_dot, "centres on x_dot over +-x_dot_max [count >= 2]");
-    v("theta", theta, "centres on the theta circle [count >= 3]");
-    v("theta_dot", theta_dot, "centres on theta_dot over +-theta_dot_max [count >= 2]");
-    v("x_dot_max", x_dot_max, "outer x_dot centres [m/s]");
-    v("theta_dot_max", theta_dot_max, "outer theta_dot centres [rad/s]");
-    v("upright_linear", upright_linear,
-      "append g(theta) (theta/theta_s, theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max)");
-    v("gate_power", gate_power, "k of the upright gate g = ((1 + cos theta)/2)^k [> 0]");
-    v("upright_theta_scale", upright_theta_scale, "theta_s of the upright features [rad]");
-    v("upright_theta_dot_scale", upright_theta_dot_scale,
-      "theta_dot_s of the upright features [rad/s]");
-    v("upright_quadratic", upright_quadratic,
-      "append g(theta) (1, q_i q_j for i <= j), q the scaled state of upright_linear");
-  }
-};
 
 // Everything that defines the task, with units. Defaults are the paper's protocol (§IV-A) and
 // the prototype's observation scaling (spec §5). validate() throws UsageError naming a field.
@@ -148,20 +93,20 @@ struct CartPoleTaskParams {
   // Observation: (theta, theta_dot) divided by these scales (prototype: 0.3 rad, 1.5 rad/s),
   // optionally preceded by the cart's (x - x_start, x_dot), plus Gaussian noise in scaled units
   // ("a small amount of noise ... to ensure POMDP conditions", paper §IV-A).
-  // With observation = boxes the agent sees the one-hot box of the (noisy) state instead, the
-  // cart always included (obs_noise_std then applies to each of the four scaled variables).
-  Observation observation = Observation::Scaled;
+  // Another registered code (tasks/cartpole/observations/: boxes, trig, rbf) shows the agent
+  // something else of the (noisy) state, the cart always included (obs_noise_std then applies
+  // to each of the four scaled variables).
+  Choice observation{observation_parts(), "scaled"};
   bool observe_cart = false;
   double theta_scale = 0.3;      // [rad]
   double theta_dot_scale = 1.5;  // [rad/s]
   double x_scale = 2.4;          // [m]
   double x_dot_scale = 1.0;      // [m/s]
   double obs_noise_std = 0.01;   // [scaled units]
-  RbfGrid rbf;                   // observation = rbf
 
+  // Throws UsageError naming the first bad key (the observation code's checks included).
   void validate() const;
-  // Observation length: 2, or 4 with observe_cart; the box count with observation = boxes; 5
-  // with trig; the grid's unit count with rbf.
+  // Observation length: the chosen code's (2, or 4 with observe_cart, for scaled).
   int observation_dim() const;
 
   template <class V>
@@ -243,13 +188,8 @@ class CartPoleTask {
 
  private:
   void observe(const sim::CartPoleState& s);
-  void observe_boxes(const sim::CartPoleState& s);
-  void observe_rbf(const sim::CartPoleState& s);
-  void observe_trig(const sim::CartPoleState& s);
   double pole_angle(const sim::CartPoleState& s) const;   // wrapped into [-pi, pi] if free_joint
   double step_reward(const sim::CartPoleState& s) const;  // of a step that did not fail
-  // (x - origin, x_dot, wrapped theta, theta_dot) in SI units plus noise of scaled std.
-  std::array<double, 4> noisy_state(const sim::CartPoleState& s);
 
   CartPoleTaskParams params_;
   double dt_;
@@ -265,9 +205,12 @@ class CartPoleTask {
   long long steps_ = 0;
   bool done_ = true;
   std::vector<double> obs_;
-  std::unique_ptr<core::BoxCode> boxes_;  // with observation = boxes
-  std::unique_ptr<core::RbfCode> rbf_;    // with observation = rbf
+  std::unique_ptr<ObservationCode> code_;  // of params_.observation
 };
+
+// Throws UsageError "task.init_x must be below fail_x with observation NAME, got X": a code
+// over the whole track (boxes, trig, rbf) must start every epoch inside its outer edges.
+void require_start_inside_track(const CartPoleTaskParams& p);
 
 // theta wrapped into [-pi, pi] [rad].
 double wrap_angle(double theta);
@@ -325,16 +268,13 @@ void CartPoleTaskParams::visit(V& v) {
   v("reward_fail", reward_fail, "reward of the failing step");
   v("reward_step", reward_step, "reward of every other step, reward constant");
   v("reward", reward, "reward of a step: constant (reward_step) | cos-theta (cos(theta) dt)");
-  v.rule("observation", observation,
-         "what the agent observes: scaled | boxes (the 162 boxes of 1983) | trig | rbf (Gaussian "
-         "grid, keys rbf.*)");
+  v.choice_inline("observation", observation, "what the agent observes");
   v("observe_cart", observe_cart, "also observe (x - x_origin, x_dot)");
   v("theta_scale", theta_scale, "observation theta / theta_scale [rad]");
   v("theta_dot_scale", theta_dot_scale, "observation theta_dot / theta_dot_scale [rad/s]");
   v("x_scale", x_scale, "observation (x - x_start) / x_scale [m]");
   v("x_dot_scale", x_dot_scale, "observation x_dot / x_dot_scale [m/s]");
   v("obs_noise_std", obs_noise_std, "Gaussian input noise std [scaled observation units]");
-  if (observation == Observation::Rbf) v.nested("rbf", rbf);
 }
 
 }  // namespace cac::tasks

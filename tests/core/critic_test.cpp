@@ -81,8 +81,8 @@ TEST_P(EveryCritic, RefusesNoInputsAndADiscountOutsideTheOpenUnitInterval) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryCritic, ::testing::ValuesIn(critic_parts().names()),
-                         [](const auto& info) {
-                           std::string s = info.param;
+                         [](const auto& param_info) {
+                           std::string s = param_info.param;
                            for (char& ch : s)
                              ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
                            return s;

@@ -71,7 +71,9 @@ TEST(CriticSignal, DtScaledCriticSteps) {
       EXPECT_DOUBLE_EQ(s.gamma_c(), gamma);
       const double eps = 1e-2 * (1 - gamma) * (dt / 0.01);
       const nlohmann::json c = s.critic().constants();
-      if (c.contains("hidden_step")) EXPECT_DOUBLE_EQ(c["hidden_step"].get<double>(), eps);
+      if (c.contains("hidden_step")) {
+        EXPECT_DOUBLE_EQ(c["hidden_step"].get<double>(), eps);
+      }
       EXPECT_DOUBLE_EQ(c["output_step"].get<double>(), 0.25 * eps) << kind;
     }
   }

@@ -12,6 +12,7 @@
 
 #include "base/error.h"
 #include "base/params.h"
+#include "tasks/cartpole/cartpole_rbf.h"
 
 namespace cac::tasks {
 namespace {
@@ -290,7 +291,7 @@ TEST(CartPoleTask, SuccessStepsOverrideTheSuccessTime) {
 
 TEST(CartPoleTask, BoxObservationIsOneHotOfTheStateFromTheTrackOrigin) {
   CartPoleTaskParams p = noiseless();
-  p.observation = Observation::Boxes;
+  set_param(p, "observation", "boxes");
   p.fail_theta_deg = 12.0;
   CartPoleTask task(p, kDt);
   ASSERT_EQ(task.observation_dim(), 162);
@@ -307,7 +308,7 @@ TEST(CartPoleTask, NewParametersAreValidatedAndReadByName) {
   apply_setting(p, "observation=boxes");
   EXPECT_EQ(p.actuation, sim::Actuation::Force);
   EXPECT_EQ(p.track, Track::Absolute);
-  EXPECT_EQ(p.observation, Observation::Boxes);
+  EXPECT_EQ(p.observation.name(), "boxes");
   EXPECT_THROW(apply_setting(p, "track=sideways"), UsageError);
   for (const char* bad : {"f_max=0", "success_steps=-1", "successes_to_win=0", "max_failures=-2"}) {
     CartPoleTaskParams q;
@@ -320,11 +321,23 @@ TEST(CartPoleTask, NewParametersAreValidatedAndReadByName) {
   EXPECT_THROW(apply_setting(r, "f_max=5"), UsageError);
   EXPECT_THROW(apply_setting(r, "rbf.x=4"), UsageError);
   apply_settings(r, {parse_assignment("rbf.x=4"), parse_assignment("observation=rbf")});
-  EXPECT_EQ(r.rbf.x, 4);
-  CartPoleTaskParams q;
-  q.observation = Observation::Boxes;
-  q.init_x = 2.4;  // would start outside the outer x edges
-  EXPECT_THROW(q.validate(), UsageError);
+  EXPECT_EQ(rbf_grid(r).x, 4);
+  for (const char* code : {"boxes", "trig", "rbf"}) {
+    CartPoleTaskParams q;
+    set_param(q, "observation", code);
+    q.init_x = 2.4;  // would start outside the outer x edges
+    EXPECT_THROW(q.validate(), UsageError) << code;
+  }
+  // Every registered code observes the task, with the dimension it says.
+  for (const std::string& code : observation_parts().names()) {
+    CartPoleTaskParams q;
+    q.init_x = 0.1;
+    set_param(q, "observation", code);
+    CartPoleTask task(q, kDt);
+    const auto obs = task.reset(3);
+    EXPECT_EQ(static_cast<int>(obs.size()), q.observation_dim()) << code;
+    for (double v : obs) EXPECT_TRUE(std::isfinite(v)) << code;
+  }
 }
 
 // A snapshot taken mid-epoch, restored into a second task after the first ran on, replays the

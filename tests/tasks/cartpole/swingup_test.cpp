@@ -98,7 +98,7 @@ TEST(Swingup, FullPushEndsAtTheTrackWithThePenalty) {
 // A spinning pole never fails on its angle, and the observation sees the wrapped angle.
 TEST(Swingup, FreeJointSpinsAndTheObservationWraps) {
   CartPoleTaskParams p = swingup();
-  p.observation = Observation::Trig;
+  set_param(p, "observation", "trig");
   CartPoleTask task(p, kDt);
   task.reset_to({0.0, 0.0, 0.0, 12.0});
   for (int i = 0; i < 300; ++i) {
@@ -217,7 +217,7 @@ TEST(Swingup, AHandControllerSwingsUpAndHolds) {
 TEST(Swingup, GatedObservationIsTheGridCodeThenTheUprightFeatures) {
   const TrainConfig gated = preset("cac-swingup-gated");
   CartPoleTaskParams plain = gated.task;
-  plain.rbf.upright_linear = false;
+  rbf_grid(plain).upright_linear = false;
   CartPoleTask a(gated.task, kDt);
   CartPoleTask b(plain, kDt);
   const sim::CartPoleState s{0.3, -0.2, 0.2 + 2 * kPi, 1.5};
@@ -226,8 +226,8 @@ TEST(Swingup, GatedObservationIsTheGridCodeThenTheUprightFeatures) {
   ASSERT_EQ(oa.size(), ob.size() + kUprightFeatures);
   for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
   std::array<double, kUprightFeatures> f{};
-  upright_features(gated.task.rbf, gated.task.fail_x, std::array{s.x, s.x_dot, 0.2, s.theta_dot},
-                   f);
+  upright_features(rbf_grid(gated.task), gated.task.fail_x,
+                   std::array{s.x, s.x_dot, 0.2, s.theta_dot}, f);
   for (int k = 0; k < kUprightFeatures; ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
 }
 
@@ -236,7 +236,7 @@ TEST(Swingup, GatedObservationIsTheGridCodeThenTheUprightFeatures) {
 TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
   const TrainConfig gated = preset("cac-swingup-gated");
   CartPoleTaskParams quad = gated.task;
-  quad.rbf.upright_quadratic = true;
+  rbf_grid(quad).upright_quadratic = true;
   CartPoleTask a(quad, kDt);
   CartPoleTask b(gated.task, kDt);
   const sim::CartPoleState s{0.3, -0.2, -0.15 - 2 * kPi, 1.5};
@@ -245,8 +245,8 @@ TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
   ASSERT_EQ(oa.size(), ob.size() + kUprightQuadraticFeatures);
   for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
   std::array<double, kUprightQuadraticFeatures> f{};
-  upright_quadratic_features(quad.rbf, quad.fail_x, std::array{s.x, s.x_dot, -0.15, s.theta_dot},
-                             f);
+  upright_quadratic_features(rbf_grid(quad), quad.fail_x,
+                             std::array{s.x, s.x_dot, -0.15, s.theta_dot}, f);
   for (int k = 0; k < kUprightQuadraticFeatures; ++k) {
     EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
   }
@@ -257,7 +257,7 @@ TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
 TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadraticOnes) {
   const TrainConfig peak = preset("cac-boot-swingup-peak");
   const TrainConfig gated = preset("cac-swingup-gated");
-  ASSERT_TRUE(peak.task.rbf.upright_quadratic);
+  ASSERT_TRUE(rbf_grid(peak.task).upright_quadratic);
   const CartPoleTask with(peak.task, kDt);
   const CartPoleTask without(gated.task, kDt);
   EXPECT_EQ(test::value_of(peak, "agent.actor_code.inputs"), without.observation_dim());
@@ -270,7 +270,7 @@ TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadrati
 // starts and holds it for the whole 20 s episode: a successful episode.
 TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
   const TrainConfig cfg = preset("cac-swingup-gated");
-  const RbfGrid& g = cfg.task.rbf;
+  const RbfGrid& g = rbf_grid(cfg.task);
   CartPoleTask task(cfg.task, kDt);
   const int n = task.observation_dim();
   Rng rng(1);
@@ -315,8 +315,8 @@ TEST(Swingup, OldNamesAreTheirLearnerOnTheTaskAndGatedOnesRunThereOnly) {
     EXPECT_EQ(params_to_json(preset(alias)), params_to_json(preset(learner, "swingup"))) << alias;
     const LearnerRun gated = resolve_learner(store, alias + "-gated", std::nullopt, std::nullopt);
     EXPECT_EQ(gated.task, "swingup");
-    EXPECT_TRUE(gated.cfg.task.rbf.upright_linear) << alias;
-    EXPECT_EQ(gated.cfg.task.observation, Observation::Rbf);
+    EXPECT_TRUE(rbf_grid(gated.cfg.task).upright_linear) << alias;
+    EXPECT_EQ(gated.cfg.task.observation.name(), "rbf");
     for (const char* key : {"agent.algo", "agent.critic.kind"}) {
       EXPECT_EQ(test::value_of(gated.cfg, key), test::value_of(preset(learner, "swingup"), key));
     }
