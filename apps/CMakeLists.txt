@@ -3,7 +3,8 @@ file(GLOB CAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_
 if(NOT CAC_WITH_RENDER)
   list(FILTER CAC_COMMAND_SOURCES EXCLUDE REGEX "cmd_render\\.cpp$")
 endif()
-add_executable(cac main.cpp cli_util.cpp gnuplot.cpp plot_scripts.cpp ${CAC_COMMAND_SOURCES})
+add_executable(cac main.cpp cli_util.cpp gnuplot.cpp plot_scripts.cpp task_help.cpp
+               ${CAC_COMMAND_SOURCES})
 target_compile_definitions(cac PRIVATE CAC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cac PRIVATE cac_tasks cac_sim cac_core cac_base CLI11::CLI11 Threads::Threads cac_warnings)
 if(CAC_WITH_RENDER)

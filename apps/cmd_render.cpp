@@ -17,6 +17,7 @@
 
 #include "apps/cli_util.h"
 #include "apps/commands.h"
+#include "apps/task_help.h"
 #include "base/error.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
@@ -367,9 +368,10 @@ void setup_render(CLI::App& app) {
   cmd->add_option("--config", args->config,
                   "Training config.json whose \"task\" the policy is rolled out on "
                   "(default: config.json beside the policy)");
-  cmd->add_option("--task", args->task,
-                  "Task of the roll-out: paper2014 | bsa1983 | swingup | long (`cac presets` "
-                  "lists them; default: the config's task_preset, else paper2014)");
+  describe_on_help(cmd->add_option("--task", args->task), "Task of the roll-out", [] {
+    return "Task of the roll-out: " + task_choices() +
+           " (default: the config's task_preset, else " + std::string(tasks::kDefaultTask) + ")";
+  });
   cmd->add_option("--seed", args->seed, "Seed of the policy roll-out")
       ->type_name("INT")
       ->capture_default_str();

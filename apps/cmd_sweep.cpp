@@ -21,11 +21,13 @@
 #include "apps/cli_util.h"
 #include "apps/commands.h"
 #include "apps/plot_scripts.h"
+#include "apps/task_help.h"
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/json_input.h"
+#include "base/number.h"
 #include "base/params.h"
 #include "tasks/cartpole/cartpole_trial.h"
 #include "tasks/cartpole/trial_limits.h"
@@ -98,7 +100,9 @@ std::vector<tasks::LearnerRun> make_learners(const std::vector<std::string>& alg
     // One --set for every algorithm must not turn them all into the same learner: rows
     // labelled "cac" would then come from another algorithm.
     if (l.cfg.agent.algo_name() != learner) {
-      throw UsageError("--set: agent.algo cannot be changed in a sweep (it comes from --algos)");
+      throw UsageError("--set: " + std::string(tasks::kAgentKey) + "." +
+                       std::string(core::AgentConfig::kAlgoKey) +
+                       " cannot be changed in a sweep (it comes from --algos)");
     }
     l.cfg.validate();
     learners.push_back(std::move(l));
@@ -437,15 +441,26 @@ void setup_sweep(CLI::App& app) {
                   "Comma-separated learner presets: names (`cac presets` lists them) or preset "
                   "files NAME.json")
       ->capture_default_str();
-  cmd->add_option("--task", args->task,
-                  "Task: paper2014 | bsa1983 | swingup | long (default: the algorithms' own, "
-                  "paper2014 unless an old alias names another), applied after each "
-                  "algorithm's preset and before --set");
+  describe_on_help(cmd->add_option("--task", args->task), "Task", [] {
+    return "Task: " + task_choices() + " (default: the algorithms' own, " +
+           std::string(tasks::kDefaultTask) +
+           " unless an old alias names another), applied after each algorithm's preset and "
+           "before --set";
+  });
   cmd->add_option("--tuned-for", args->tuned_for,
                   "Use each preset's values tuned for this task (default: --task's own)");
-  cmd->add_option("--dts", args->dts,
-                  "Comma-separated time steps [s] (default: the task's, "
-                  "0.04,0.02,0.01,0.005,0.0025 for paper2014, 0.02 for bsa1983)");
+  describe_on_help(cmd->add_option("--dts", args->dts),
+                   "Comma-separated time steps [s] (default: the task's)", [] {
+                     return "Comma-separated time steps [s] (default: the task's; " +
+                            per_task([](const tasks::TaskDef& t) {
+                              std::string dts;
+                              for (const double dt : t.default_dts) {
+                                dts += (dts.empty() ? "" : ",") + format_double(dt);
+                              }
+                              return dts;
+                            }) +
+                            ")";
+                   });
   cmd->add_option("--trials", args->trials, "Trials per algorithm and time step")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Root seed of every trial seed")->capture_default_str();

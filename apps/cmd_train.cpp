@@ -19,6 +19,7 @@
 #include "apps/commands.h"
 #include "apps/gnuplot.h"
 #include "apps/plot_scripts.h"
+#include "apps/task_help.h"
 #include "base/csv.h"
 #include "base/enum_names.h"
 #include "base/error.h"
@@ -249,28 +250,34 @@ void setup_train(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   auto* sub = app.add_subcommand(
       "train", "Train one agent on the cart-pole (one trial of the paper's §IV-A)");
-  args->algo_opt = sub->add_option(
-      "--algo", args->algo,
-      "learner preset: a name (`cac presets` lists them) or a preset file NAME.json (default: "
-      "the task's, cac-rbf-ct for paper2014, else cac)");
-  args->task_opt = sub->add_option("--task", args->task,
-                                   "task: paper2014 | bsa1983 | swingup | long (`cac presets` "
-                                   "lists them; default paper2014, or the one an old alias "
-                                   "names), applied before --config and --set");
+  args->algo_opt = sub->add_option("--algo", args->algo);
+  describe_on_help(args->algo_opt,
+                   "learner preset: a name or a preset file NAME.json (default: the task's)", [] {
+                     return "learner preset: a name (`cac presets` lists them) or a preset file "
+                            "NAME.json (default: the task's; " +
+                            per_task([](const tasks::TaskDef& t) { return t.default_algo; }) + ")";
+                   });
+  args->task_opt = sub->add_option("--task", args->task);
+  describe_on_help(args->task_opt, "task (default " + std::string(tasks::kDefaultTask) + ")", [] {
+    return "task: " + task_choices() + " (default " + std::string(tasks::kDefaultTask) +
+           ", or the one an old alias names), applied before --config and --set";
+  });
   args->tuned_for_opt =
       sub->add_option("--tuned-for", args->tuned_for,
                       "use the preset's values tuned for this task (default: --task's own; e.g. "
                       "cac-ct's paper2014 values on --task long)");
-  args->dt_opt = sub->add_option("--dt", args->dt_text,
-                                 "control step [s] (default: the task's, 0.01 for paper2014 and "
-                                 "0.02 for bsa1983)");
+  args->dt_opt = sub->add_option("--dt", args->dt_text);
+  describe_on_help(args->dt_opt, "control step [s] (default: the task's)", [] {
+    return "control step [s] (default: the task's; " +
+           per_task([](const tasks::TaskDef& t) { return format_double(t.default_dt); }) + ")";
+  });
   args->seed_opt = sub->add_option("--seed", args->seed_text, "trial seed (default 1)");
   args->max_epochs_opt = sub->add_option("--max-epochs", args->max_epochs_text,
                                          "reject the trial after this many epochs (default 40000)");
   sub->add_option("--config", args->config_file,
                   "JSON configuration (e.g. a run's config.json); flags override it");
   sub->add_option("--set", args->sets,
-                  "override one parameter, KEY=VALUE (e.g. agent.actor.noise_std=0.05)");
+                  "override one parameter, KEY=VALUE, repeatable (--list-params lists the keys)");
   sub->add_option("--out", args->out, "output directory (default out/train)");
   sub->add_flag("--quiet", args->quiet, "no progress or summary output");
   sub->add_flag("--overwrite", args->overwrite,

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "apps/task_help.h"
 #include "base/error.h"
 #include "base/excerpt.h"
 #include "base/interrupt.h"
@@ -61,8 +62,10 @@ int run(int argc, char** argv) {
     for (auto& entry : registry) entry.setup(app);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    cac::app::describe_for_help();
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    cac::app::describe_for_help();
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);

@@ -11,6 +11,8 @@
 namespace cac::core {
 
 struct AgentConfig {
+  static constexpr std::string_view kAlgoKey = "algo";  // the selector's key
+
   AgentConfig();  // cac with its defaults
 
   Choice algo;  // of core/algos/registry.h
@@ -21,7 +23,7 @@ struct AgentConfig {
 
   template <class V>
   void visit(V& v) {
-    v.choice_inline("algo", algo, "learning algorithm");
+    v.choice_inline(kAlgoKey, algo, "learning algorithm");
   }
 };
 

@@ -4,7 +4,8 @@ import numpy as np
 
 from cac import _cac
 
-CRITICS = ("cascade", "tdlambda")
+# The critics of the paper's figure (`critic="both"`); any registered one runs (_cac.critics()).
+CRITICS = tuple(_cac.figure_critics())
 
 
 def train(task=None, algo=None, dt=None, seed=1, max_epochs=None, tuned_for=None, **params):
@@ -26,10 +27,11 @@ class TwoCue:
     def __init__(self, critic="both", nets=100, early=100, late=400, seed=1, **params):
         if critic == "both":
             self.critics = list(CRITICS)
-        elif critic in CRITICS:
+        elif critic in _cac.critics():
             self.critics = [critic]
         else:
-            raise ValueError(f"--critic: unknown critic '{critic}' (cascade|tdlambda|both)")
+            known = "|".join(_cac.critics())
+            raise ValueError(f"--critic: unknown critic '{critic}' ({known}|both)")
         self.nets, self.early, self.late, self.seed = nets, early, late, seed
         self.params = params
 

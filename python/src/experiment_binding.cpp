@@ -6,10 +6,12 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "base/enum_names.h"
 #include "base/error.h"
 #include "base/params.h"
+#include "core/critics/registry.h"
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
@@ -155,6 +157,12 @@ void bind_experiments(py::module_& m) {
         py::arg("dt") = py::none(), py::arg("seed") = 1, py::arg("max_epochs") = py::none(),
         py::arg("tuned_for") = py::none(),
         "One training trial, as `cac train` (keys of --set as keyword arguments)");
+  m.def(
+      "critics", [] { return core::critic_parts().names(); },
+      "The registered critics' names (any of them runs the two-cue experiment)");
+  m.def(
+      "figure_critics", [] { return tasks::figure_critics(); },
+      "The critics of the paper's Figure 3 (`cac cues --critic both`)");
   m.def("two_cue", &two_cue, py::arg("critic") = "cascade", py::arg("nets") = 100,
         py::arg("early") = 100, py::arg("late") = 400, py::arg("seed") = 1,
         "One critic of the two-cue experiment, as `cac cues` (td.csv's columns)");

@@ -22,8 +22,6 @@ namespace fs = std::filesystem;
 
 // `extends` chains longer than this are a cycle or a mistake.
 constexpr int kMaxExtendsDepth = 16;
-// The shipped tasks in the order of --help and messages: the paper's first.
-constexpr std::array<std::string_view, 4> kTaskOrder{"paper2014", "bsa1983", "swingup", "long"};
 
 constexpr std::array<std::string_view, 7> kLearnerKeys{"name",  "summary", "extends",   "set",
                                                        "tasks", "alias",   "provenance"};
@@ -190,15 +188,13 @@ const std::vector<std::string>* own_section_keys(const LearnerPreset& p, std::st
   return it == p.own_tasks.end() ? &kNone : &it->second;
 }
 
+// Tasks in the order of --help and messages: the default one first, then by name (a new task
+// file needs no edit here).
 std::vector<std::string> LearnerPreset::task_names() const {
   std::vector<std::string> names;
-  for (const auto t : kTaskOrder) {
-    if (supports(t)) names.emplace_back(t);
-  }
+  if (supports(kDefaultTask)) names.emplace_back(kDefaultTask);
   for (auto it = tasks.begin(); it != tasks.end(); ++it) {
-    if (std::find(kTaskOrder.begin(), kTaskOrder.end(), it.key()) == kTaskOrder.end()) {
-      names.push_back(it.key());
-    }
+    if (it.key() != kDefaultTask) names.push_back(it.key());
   }
   return names;
 }
@@ -263,13 +259,9 @@ const TaskDef& PresetStore::task(std::string_view name) const {
 
 std::vector<std::string> PresetStore::task_names() const {
   std::vector<std::string> names;
-  for (const auto t : kTaskOrder) {
-    if (tasks_.contains(t)) names.emplace_back(t);
-  }
+  if (tasks_.contains(kDefaultTask)) names.emplace_back(kDefaultTask);
   for (const auto& [name, t] : tasks_) {
-    if (std::find(kTaskOrder.begin(), kTaskOrder.end(), name) == kTaskOrder.end()) {
-      names.push_back(name);
-    }
+    if (name != kDefaultTask) names.push_back(name);
   }
   return names;
 }

@@ -50,7 +50,7 @@ struct LearnerPreset {
   std::map<std::string, std::vector<std::string>, std::less<>> own_tasks;
 
   bool is_alias() const { return !alias_preset.empty(); }
-  // The tasks it runs on, in the store's task order.
+  // The tasks it runs on, in the store's order (kDefaultTask first, then by name).
   std::vector<std::string> task_names() const;
   // Those whose section (or, for the task of its own provenance, the preset) records a tuning.
   std::vector<std::string> tuned_tasks() const;
@@ -69,7 +69,7 @@ class PresetStore {
   const std::filesystem::path& dir() const { return dir_; }
   // Throws UsageError "--task: unknown task 'T' (paper2014 | ...)".
   const TaskDef& task(std::string_view name) const;
-  std::vector<std::string> task_names() const;  // in the order of kTaskOrder, then by name
+  std::vector<std::string> task_names() const;  // kDefaultTask first, then by name
   std::string task_list(std::string_view separator) const;
   // Every shipped learner and alias name, sorted.
   std::vector<std::string> learner_names() const;

@@ -13,7 +13,8 @@ namespace cac::test {
 
 template <class P>
 nlohmann::json value_of(const P& cfg, std::string_view key) {
-  std::string path = "/" + std::string(key);
+  std::string path(1, '/');  // (not "/" + key: GCC 12 warns -Wrestrict on that)
+  path += key;
   for (char& c : path) c = c == '.' ? '/' : c;
   const nlohmann::json j = params_to_json(cfg);
   const nlohmann::json::json_pointer ptr(path);

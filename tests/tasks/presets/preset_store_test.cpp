@@ -80,7 +80,18 @@ TEST(PresetStore, ShippedPresetsKeepEveryOldName) {
   for (const auto& n : kOldNames) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   }
-  EXPECT_EQ(store.task_list("|"), "paper2014|bsa1983|swingup|long");
+  // The tasks are the files of presets/tasks/, the default one first, then by name.
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(store.dir() / "tasks")) {
+    if (e.path().extension() == ".json") files.push_back(e.path().stem().string());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> listed = store.task_names();
+  ASSERT_FALSE(listed.empty());
+  EXPECT_EQ(listed.front(), kDefaultTask);
+  EXPECT_TRUE(std::is_sorted(listed.begin() + 1, listed.end()));
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, files);
   EXPECT_EQ(store.task("paper2014").default_algo, "cac-rbf-ct");
   EXPECT_DOUBLE_EQ(store.task("paper2014").default_dt, 0.01);
   EXPECT_DOUBLE_EQ(store.task("bsa1983").default_dt, 0.02);
@@ -199,7 +210,7 @@ TEST(PresetStore, AnUnknownNamePointsToTheList) {
     FAIL();
   } catch (const UsageError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "--task: unknown task 'moon' (paper2014 | bsa1983 | swingup | long)");
+              "--task: unknown task 'moon' (" + PresetStore::shipped().task_list(" | ") + ")");
   }
 }
 

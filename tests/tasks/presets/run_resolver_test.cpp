@@ -99,9 +99,14 @@ TEST(RunResolver, TunedForKeepsTheOldMeaningOfAPair) {
 TEST(RunResolver, APresetIsRefusedOnATaskItDoesNotRunOn) {
   const std::string why = error_of(
       [] { resolve_learner(PresetStore::shipped(), "cac-rbf-ct", "swingup", std::nullopt); });
-  EXPECT_EQ(why,
-            "--algo: preset cac-rbf-ct runs on tasks paper2014, bsa1983, long, not on swingup "
-            "(cac presets cac-rbf-ct)");
+  // The tasks it runs on, in the store's order (its file's own list, without swingup).
+  std::string own;
+  for (const auto& t : PresetStore::shipped().learner("cac-rbf-ct", "--algo").task_names()) {
+    own += (own.empty() ? "" : ", ") + t;
+  }
+  EXPECT_EQ(own.find("swingup"), std::string::npos);
+  EXPECT_EQ(why, "--algo: preset cac-rbf-ct runs on tasks " + own +
+                     ", not on swingup (cac presets cac-rbf-ct)");
 }
 
 TEST(RunResolver, DefaultsAreTheTasks) {
