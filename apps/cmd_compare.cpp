@@ -13,8 +13,11 @@
 #include "apps/commands.h"
 #include "base/error.h"
 #include "base/excerpt.h"
-#include "base/fileio.h"
+#include "base/output.h"
 #include "tasks/sweep/sweep_files.h"
+#include "base/fileio.h"
+#include "tasks/sweep/sweep_journal.h"
+#include "tasks/sweep/sweep_report.h"
 #include "tasks/sweep/sweep_resume.h"
 
 namespace cac::app {
@@ -22,8 +25,9 @@ namespace {
 
 struct CompareArgs {
   std::vector<std::string> dirs;
-  std::string baseline;  // a label; empty: the first folder's first algorithm
-  std::string csv;       // comparison.csv written here if given
+  std::string baseline;    // a label; empty: the first folder's first algorithm
+  std::string csv;         // comparison.csv written here if given
+  bool overwrite = false;  // --csv may replace an existing file
 };
 
 // What may differ between compared folders: the algorithms (and so their configurations) and
@@ -40,9 +44,32 @@ std::string dir_label(std::string dir) {
   return dir;
 }
 
+// A folder named twice would be compared with itself: its cells labelled DIR:algo twice over.
+void refuse_repeats(const std::vector<std::string>& dirs) {
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(dirs[i], dirs[j], ec) && !ec) {
+        throw UsageError("compare: " + dir_label(dirs[j]) + " is " +
+                         (dir_label(dirs[i]) == dir_label(dirs[j])
+                              ? "given twice"
+                              : "the same folder as " + dir_label(dirs[i])));
+      }
+    }
+  }
+}
+
 void run_compare(const CompareArgs& args) {
+  refuse_repeats(args.dirs);
   std::vector<tasks::StoredSweep> sweeps;
-  for (const auto& dir : args.dirs) sweeps.push_back(tasks::read_sweep_dir(dir));
+  for (const auto& dir : args.dirs) {
+    sweeps.push_back(tasks::read_sweep_dir(dir));
+    if (const int n = sweeps.back().journal_rows; n > 0) {
+      std::cerr << "cac: warning: " << dir_label(dir) << "/" << tasks::kTrialsJournal << " holds "
+                << n << " finished trial" << (n == 1 ? "" : "s")
+                << " that trials.csv lacks (its sweep was stopped or is running): included\n";
+    }
+  }
   const nlohmann::json reference = comparable_plan(sweeps.front().plan);
   for (std::size_t i = 1; i < sweeps.size(); ++i) {
     if (const auto d = tasks::first_difference(reference, comparable_plan(sweeps[i].plan))) {
@@ -65,14 +92,19 @@ void run_compare(const CompareArgs& args) {
     }
   }
   const std::string baseline = chosen_baseline(cells, args.baseline);
+  // Every input is read: --csv must name none of them (nor, without --overwrite, any file).
+  if (!args.csv.empty()) output_target("--csv", args.csv, args.overwrite);
   const int cap = sweeps.front().plan.max_epochs;
-  std::cout << "Sweeps:";
-  for (const auto& d : args.dirs) std::cout << " " << dir_label(d);
-  std::cout << "\n\n" << tasks::format_intervals_markdown(cells, cap) << "\n";
+  // Labels and folder names come from the inputs: printed with their control bytes escaped.
+  std::string text = "Sweeps:";
+  for (const auto& d : args.dirs) text += " " + dir_label(d);
+  text += "\n\n" + tasks::format_intervals_markdown(cells, cap) + "\n";
   const std::string table = tasks::format_comparison_markdown(cells, baseline, cap);
-  std::cout << (table.empty() ? "No cell to compare with " + baseline + ".\n" : table);
+  text += table.empty() ? "No cell to compare with " + baseline + ".\n" : table;
+  std::cout << terminal_text(text);
   if (!args.csv.empty()) {
-    write_file_atomic(args.csv, tasks::format_comparison_csv(cells, baseline, cap));
+    write_output("--csv", args.csv, tasks::format_comparison_csv(cells, baseline, cap),
+                 args.overwrite);
   }
 }
 
@@ -80,7 +112,8 @@ void setup_compare(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "compare", "Comparison table (intervals, median ratios, Fisher tests) across sweep folders");
   cmd->footer(
-      "Reads DIR/sweep.json and DIR/trials.csv of each folder (finished trials only) and prints "
+      "Reads DIR/sweep.json and DIR/trials.csv of each folder (finished trials only, with those "
+      "of DIR/trials.journal.csv that trials.csv lacks when its sweep was stopped) and prints "
       "the tables of summary.md over all of them: per algorithm and dt the successes with a "
       "Wilson interval, median and p90 epochs and seconds over all trials with bootstrap "
       "intervals (seeded as in the folder's own summary), then per dt each algorithm against "
@@ -92,7 +125,10 @@ void setup_compare(CLI::App& app) {
   cmd->add_option("--baseline", args->baseline,
                   "Reference label (an algorithm, or DIR:algo; default: the first folder's "
                   "first algorithm)");
-  cmd->add_option("--csv", args->csv, "Also write the comparison as CSV to this file");
+  cmd->add_option("--csv", args->csv,
+                  "Also write the comparison as CSV to this file (or a stream: /dev/stdout)");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an existing --csv file (refused otherwise)");
   cmd->callback([args]() { run_compare(*args); });
 }
 

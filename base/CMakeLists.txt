@@ -9,6 +9,7 @@ add_library(cac_base
   interrupt.cpp
   json_input.cpp
   number.cpp
+  output.cpp
   params.cpp
   params_box.cpp
   subprocess.cpp

@@ -32,6 +32,8 @@ class TwoCue:
         else:
             known = "|".join(_cac.critics())
             raise ValueError(f"--critic: unknown critic '{critic}' ({known}|both)")
+        # Refused now, as `cac cues` refuses them before it starts, not in run().
+        _cac.check_two_cue(self.critics[0], nets, early, late, seed, **params)
         self.nets, self.early, self.late, self.seed = nets, early, late, seed
         self.params = params
 

@@ -1,6 +1,6 @@
 # cac_cartpole: the cart-pole balancing protocol (the paper's §IV-A and the other tasks' rules
 # it can express): CartPoleTask, the trial loop, the boxes and Gaussian-grid input codes, the
-# value map, and the limits a trial accepts.
+# value map, the limits a trial accepts, and the roll-out of a trained policy.
 # The registered observation codes, one .cpp each (observations/registry.cpp lists them), are
 # picked up by the glob (CONFIGURE_DEPENDS: no edit here for a new one).
 file(GLOB cac_cartpole_observations CONFIGURE_DEPENDS
@@ -12,6 +12,7 @@ add_library(cac_cartpole
   cartpole_boxes.cpp
   cartpole_rbf.cpp
   value_map.cpp
+  policy_rollout.cpp
   trial_limits.cpp
 )
 target_include_directories(cac_cartpole PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,0 +1,76 @@
+// The analytic vector env's environments held as arrays (a structure of arrays): a step advances
+// every cart-pole in one pass of sim::step_analytic, then applies the task's rules (failure,
+// time-out, reward, scaled observation with its noise) in one loop, with no call per
+// environment. Each environment is what an EnvCore over the same task would be, bit for bit
+// (tests/python test_vector.py); configurations this does not cover (see supports) step one
+// EnvCore per environment instead.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "base/rng.h"
+#include "tasks/cartpole/cartpole_task.h"
+
+namespace cac::python {
+
+// Where a step writes environment i's results: obs row i (observation_dim values), rewards[i],
+// terminated[i], truncated[i].
+struct StepOutputs {
+  double* obs;
+  double* rewards;
+  bool* terminated;
+  bool* truncated;
+};
+
+class AnalyticBatch {
+ public:
+  // The analytic engine with the scaled observation (any integrator, actuation, substeps,
+  // friction, track, reward, noise, free joint).
+  static bool supports(const tasks::CartPoleTaskParams& p);
+
+  // n environments of the task (validated as CartPoleTask validates it; throws UsageError).
+  AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt);
+
+  std::size_t size() const { return ended_.size(); }
+  int observation_dim() const { return dim_; }
+  int episode(std::size_t i) const { return episode_[i]; }
+
+  // EnvCore::reset(seed, nullopt) of environment i: a seed restarts its episode count from that
+  // root; none starts its next episode. Writes its first observation to obs.
+  void reset(std::size_t i, std::optional<std::uint64_t> seed, double* obs);
+
+  // One step of environments [begin, end), actions[i] finite (checked by the caller), with
+  // Gymnasium's next-step autoreset: an environment whose episode ended at the previous step
+  // restarts instead (its action ignored, reward 0, neither flag). Throws RuntimeFailure for a
+  // state that stops being finite (as CartPoleTask::step); the batch then needs a reset.
+  // Environments of disjoint ranges may step on different threads.
+  void step(std::size_t begin, std::size_t end, const double* actions, const StepOutputs& out);
+
+ private:
+  void observe(std::size_t i, double* obs);
+  void add_noise(std::size_t i, double* obs);  // CartPoleTask's input noise, in index order
+  double origin(std::size_t i) const;
+
+  tasks::CartPoleTaskParams params_;
+  double dt_;
+  double physics_h_;
+  long long success_steps_;
+  double fail_theta_rad_;
+  double input_max_;  // [N] or [m/s^2] at action +-1
+  int dim_;
+  // Per environment: the cart-pole's state, its epoch's start x, its input, and as doubles for
+  // the vector pass the step count, how the last step ended (0 running, 1 failed, 2 timed out)
+  // and whether this step restarts it; then EnvCore's episode protocol (root seed, episodes
+  // since it).
+  std::vector<double> x_, x_dot_, theta_, theta_dot_, start_x_, input_;
+  std::vector<double> steps_, ended_, restart_;
+  std::vector<Rng> rng_;
+  std::vector<std::uint64_t> root_;
+  std::vector<int> episode_;
+  std::vector<unsigned char> seeded_;
+};
+
+}  // namespace cac::python
