@@ -11,9 +11,11 @@ add_library(cac_core
   box_code.cpp
   rbf_code.cpp
   cascade_critic.cpp
+  coded_critic.cpp
   critic.cpp
   json_eigen.cpp
   linear_critic.cpp
+  mix_signal.cpp
   supervised_trace.cpp
   td_lambda.cpp
 )

@@ -7,14 +7,18 @@
 #include "base/error.h"
 #include "base/params.h"
 #include "base/rng.h"
+#include "core/coded_critic.h"
 #include "core/json_eigen.h"
+#include "core/mix_signal.h"
 
 namespace cac::core {
 
 CriticSignal::CriticSignal(const AgentConfig& cfg, double dt, int obs_dim, std::uint64_t seed)
     : params_(effective_critic_params(cfg, dt)) {
   Rng critic_rng(derive_seed(seed, {hash_tag("critic")}));
-  critic_ = make_critic(cfg.critic_kind, params_, obs_dim, critic_rng);
+  critic_ = cfg.critic_kind == CriticKind::Coded
+                ? make_coded_critic(cfg.critic_code, params_, obs_dim, critic_rng)
+                : make_critic(cfg.critic_kind, params_, obs_dim, critic_rng);
 }
 
 void CriticSignal::begin_episode() {
@@ -92,6 +96,7 @@ std::unique_ptr<ActorSignal> make_actor_signal(const AgentConfig& cfg, double dt
                                                std::uint64_t seed) {
   switch (cfg.algo) {
     case Algo::Cac:
+      if (cfg.signal_mix.enabled()) return std::make_unique<MixSignal>(cfg, dt, obs_dim, seed);
       return std::make_unique<CriticSignal>(cfg, dt, obs_dim, seed);
     case Algo::Pg:
       return std::make_unique<BaselineSignal>(effective_pg_baseline_rate(cfg, dt));

@@ -42,6 +42,8 @@ void AgentConfig::validate() const {
   actor.validate("actor.");
   actor_code.validate("actor_code.");
   critic.validate("critic.");
+  critic_code.validate("critic_code.");
+  signal_mix.validate("signal_mix.");
   asace.validate("asace.");
 }
 

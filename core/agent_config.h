@@ -10,7 +10,9 @@
 #include "core/actor_code.h"
 #include "core/ase_ace_params.h"
 #include "core/cascade_critic.h"
+#include "core/coded_critic.h"
 #include "core/critic.h"
+#include "core/signal_mix_params.h"
 
 namespace cac::core {
 
@@ -79,7 +81,9 @@ struct AgentConfig {
   // gamma ignored (derived from tau_c), bootstrap_lambda read per bootstrap_dt_ref seconds
   // (effective_critic_params); the task's presets set the rest (e.g. the cart-pole's).
   CascadeCriticParams critic;
-  AseAceParams asace;  // of the asace agent only
+  CodedCriticParams critic_code;  // critic_kind = coded only: the critic's own input code
+  SignalMixParams signal_mix;     // algo = cac: r - b and a slow critic mixed into r_int
+  AseAceParams asace;             // of the asace agent only
 
   // Throws cac::UsageError naming the first bad key ("actor.noise_std", "tau_c", ...).
   void validate() const;
@@ -89,7 +93,8 @@ struct AgentConfig {
     v("algo", algo,
       "learning algorithm: cac (actor-critic) | pg (direct policy gradient) | asace (ASE/ACE, "
       "1983)");
-    v("critic_kind", critic_kind, "critic of the cac agent: cascade | linear | none (V = 0)");
+    v("critic_kind", critic_kind,
+      "critic of the cac agent: cascade | linear | none (V = 0) | coded (critic_code.*)");
     v("tau_c", tau_c, "critic trace time constant, gamma_c = exp(-dt/tau_c) [s]");
     v("critic_step_rule", critic_step_rule,
       "dt-scaled: critic steps = critic_step_coef*(1-gamma_c)*dt/critic_step_dt_ref; "
@@ -112,6 +117,8 @@ struct AgentConfig {
     v.nested("actor", actor);
     v.nested("actor_code", actor_code);
     v.nested("critic", critic);
+    v.nested("critic_code", critic_code);
+    v.nested("signal_mix", signal_mix);
     v.nested("asace", asace);
   }
 };

@@ -45,8 +45,10 @@ std::unique_ptr<Critic> make_critic(CriticKind kind, const CascadeCriticParams& 
       return std::make_unique<LinearCritic>(params, n_inputs);
     case CriticKind::None:
       return std::make_unique<NullCritic>(n_inputs);
+    case CriticKind::Coded:
+      break;  // needs its code's params: make_coded_critic (core/coded_critic.h)
   }
-  throw RuntimeFailure("critic: unknown kind");  // unreachable: the switch is complete
+  throw RuntimeFailure("critic: kind " + std::string(enum_name(kind)) + " is not made here");
 }
 
 }  // namespace cac::core

@@ -21,10 +21,12 @@ enum class CriticKind {
   Cascade,  // the neural cascade (core/cascade_critic.h)
   Linear,   // one linear unit on the inputs (core/linear_critic.h)
   None,     // V == 0 (NullCritic)
+  Coded,    // an inner critic on a Gaussian grid code of its own (core/coded_critic.h)
 };
 constexpr auto enum_names(CriticKind) {
   return std::array{EnumName{CriticKind::Cascade, "cascade"},
-                    EnumName{CriticKind::Linear, "linear"}, EnumName{CriticKind::None, "none"}};
+                    EnumName{CriticKind::Linear, "linear"}, EnumName{CriticKind::None, "none"},
+                    EnumName{CriticKind::Coded, "coded"}};
 }
 constexpr std::string_view enum_noun(CriticKind) { return "critic"; }
 

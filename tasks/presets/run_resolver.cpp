@@ -148,6 +148,9 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
       a.critic_step_rule == core::CriticStepRule::Fixed) {
     return "agent.critic_step_rule=fixed uses agent.critic.hidden_step and output_step";
   }
+  if (has_prefix(key, "agent.critic_code.") && a.critic_kind != core::CriticKind::Coded) {
+    return "used by agent.critic_kind=coded only";
+  }
   if (a.critic_kind == core::CriticKind::Linear &&
       (key == "agent.critic.hidden_units" || key == "agent.critic.hidden_step" ||
        key == "agent.critic.hidden_init_range" || key == "agent.critic.readout_bias" ||
@@ -166,8 +169,16 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
     return "used by agent.actor_time_rule=continuous only (per-step: agent.actor.trace_decay, "
            "noise_correlation, pg_baseline_rate)";
   }
-  if (has_prefix(key, "agent.pg_baseline_rate") && a.algo != core::Algo::Pg) {
-    return "used by agent.algo=pg only";
+  if (has_prefix(key, "agent.pg_baseline_rate") && a.algo != core::Algo::Pg &&
+      a.signal_mix.baseline_weight == 0.0) {
+    return "used by agent.algo=pg and agent.signal_mix.baseline_weight > 0 only";
+  }
+  if (has_prefix(key, "agent.signal_mix.") && !has_critic) {
+    return "mixes a critic's TD error: used with agent.algo=cac and a critic only";
+  }
+  if ((key == "agent.signal_mix.slow_tau_c" || key == "agent.signal_mix.slow_lambda") &&
+      a.signal_mix.slow_weight == 0.0) {
+    return "used when agent.signal_mix.slow_weight > 0 only";
   }
   if ((key == "agent.actor_code.centres" || key == "agent.actor_code.range") &&
       a.actor_code.kind == core::ActorCodeKind::None) {

@@ -131,7 +131,7 @@ TEST(AgentConfig, UnknownChoicesAreRefusedWithTheirKeyAndChoices) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"algo=dqn", "algo: unknown algorithm 'dqn' (expected cac | pg | asace)"},
       {"critic_kind=tabular",
-       "critic_kind: unknown critic 'tabular' (expected cascade | linear | none)"},
+       "critic_kind: unknown critic 'tabular' (expected cascade | linear | none | coded)"},
       {"critic_step_rule=magic",
        "critic_step_rule: unknown rule 'magic' (expected dt-scaled | fixed)"},
       {"critic.activation=relu",

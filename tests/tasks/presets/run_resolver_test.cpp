@@ -145,6 +145,11 @@ TEST(RunResolver, KeysTheRulesIgnoreAreRefusedNamingTheRule) {
   EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
   q.sets = {"agent.actor_code.kind=prefix"};  // no inputs: refused naming the key
   EXPECT_NE(error_of([&] { resolve_run(q); }).find("actor_code.inputs"), std::string::npos);
+  q.sets = {"agent.critic_code.centres=5"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.critic_kind=coded only"),
+            std::string::npos);
+  q.sets = {"agent.critic_kind=coded", "agent.critic_code.centres=5"};
+  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
 }
 
 class ConfigFile : public ::testing::Test {
