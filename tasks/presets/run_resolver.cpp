@@ -173,8 +173,8 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
       a.signal_mix.baseline_weight == 0.0) {
     return "used by agent.algo=pg and agent.signal_mix.baseline_weight > 0 only";
   }
-  if (has_prefix(key, "agent.signal_mix.") && !has_critic) {
-    return "mixes a critic's TD error: used with agent.algo=cac and a critic only";
+  if (has_prefix(key, "agent.signal_mix.") && a.algo != core::Algo::Cac) {
+    return "mixes the TD error of agent.algo=cac (with critic_kind=none the TD error is r)";
   }
   if ((key == "agent.signal_mix.slow_tau_c" || key == "agent.signal_mix.slow_lambda") &&
       a.signal_mix.slow_weight == 0.0) {

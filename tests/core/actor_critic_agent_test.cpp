@@ -36,10 +36,21 @@ struct StepRecord {
 // for any critic; the critic is frozen here (steps 0) as in the paper's argument. The actor
 // keeps learning during the episode: g(k) is computed from the weights used at step k.
 // Tolerance 1e-10 relative: the two sides differ only by the order of ~100 additions.
-void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
+//
+// With unequal decays (the actor's trace time constant `actor_tau_ratio` times the critic's,
+// gamma_a != gamma_c) the V terms no longer telescope away: the same sum gives
+//   Delta w / eps_a = sum_k g(k) [G_a(k) - V(k) + sum_{t=k+1..T-1} gamma_a^(t-1-k) (gamma_c -
+//                     gamma_a) V(t) + gamma_a^(T-1-k) gamma_c V(T)],
+// G_a the return discounted by gamma_a: REINFORCE with baseline V on the reward
+// r(t) + (gamma_c - gamma_a) V(t). With tau_c < tau_a and V < 0 that added reward is > 0 on
+// every step alive: the critic shapes the return by its own V (docs/results.md §5, "A critic
+// that pays?").
+void check_identity(bool reward_units, int max_steps, bool expect_terminal,
+                    double actor_tau_ratio = 1.0) {
   AgentConfig cfg = test::toy_agent_config();
   cfg.tau_c = -test::ToyTask::kDt / std::log(0.95);
-  cfg.actor.trace_decay = std::exp(-test::ToyTask::kDt / cfg.tau_c);  // == gamma_c bit for bit
+  // == gamma_c bit for bit at ratio 1
+  cfg.actor.trace_decay = std::exp(-test::ToyTask::kDt / (cfg.tau_c * actor_tau_ratio));
   cfg.actor.init_weight_range = 0.5;
   cfg.actor.noise_std = 0.2;
   cfg.actor.learning_rate = 0.3;
@@ -50,7 +61,10 @@ void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
   cfg.critic.readout_init_first = 0.7;
   ActorCriticAgent agent(cfg, test::ToyTask::kDt, 2, 1, 1234);
   const double gamma = critic_signal(agent).gamma_c();
-  ASSERT_EQ(gamma, cfg.actor.trace_decay);
+  const double gamma_a = cfg.actor.trace_decay;
+  if (actor_tau_ratio == 1.0) {
+    ASSERT_EQ(gamma, gamma_a);
+  }
   test::ToyTask task;
   task.max_steps = max_steps;
   Rng rng(3);
@@ -83,10 +97,13 @@ void check_identity(bool reward_units, int max_steps, bool expect_terminal) {
   Eigen::VectorXd reinforce = Eigen::VectorXd::Zero(w0.cols());
   for (int k = 0; k < T; ++k) {
     double ret = 0.0;
-    for (int t = T; t >= k + 1; --t) ret = r[static_cast<std::size_t>(t)] + gamma * ret;
+    for (int t = T; t >= k + 1; --t) ret = r[static_cast<std::size_t>(t)] + gamma_a * ret;
     if (!reward_units) ret *= 1.0 - gamma;
+    double shaping = 0.0;  // sum_{t=k+1..T-1} gamma_a^(t-1-k) (gamma_c - gamma_a) V(t)
+    for (int t = T - 1; t >= k + 1; --t)
+      shaping = (gamma - gamma_a) * rec[static_cast<std::size_t>(t)].v + gamma_a * shaping;
     const auto& s = rec[static_cast<std::size_t>(k)];
-    reinforce += s.g * (ret - s.v + std::pow(gamma, T - k) * v_final);
+    reinforce += s.g * (ret - s.v + shaping + std::pow(gamma_a, T - 1 - k) * gamma * v_final);
   }
   reinforce *= cfg.actor.learning_rate;
   const Eigen::VectorXd update = (agent.actor().output_weights() - w0).row(0).transpose();
@@ -100,6 +117,12 @@ TEST(ActorCriticAgent, KimuraKobayashiIdentityTerminatedEpisode) {
 TEST(ActorCriticAgent, KimuraKobayashiIdentityTruncatedEpisode) { check_identity(true, 20, false); }
 TEST(ActorCriticAgent, KimuraKobayashiIdentityNormalizedUnits) {
   check_identity(false, 100000, true);
+}
+// Unequal decays: the actor's trace three times and a third as long as the critic's.
+TEST(ActorCriticAgent, WithUnequalDecaysTheTdErrorAddsTheRewardGammaDifferenceTimesV) {
+  check_identity(true, 100000, true, 3.0);
+  check_identity(true, 20, false, 1.0 / 3.0);
+  check_identity(false, 100000, true, 3.0);
 }
 
 // r_int(t) = r(t) + gamma_c V(t) - V(t-1) at every step, 0 at t = 0, V(T) = 0 at a terminal,

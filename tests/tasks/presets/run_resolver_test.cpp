@@ -150,6 +150,21 @@ TEST(RunResolver, KeysTheRulesIgnoreAreRefusedNamingTheRule) {
             std::string::npos);
   q.sets = {"agent.critic_kind=coded", "agent.critic_code.centres=5"};
   EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
+  // The mixed signal: its keys need algo cac; the slow critic's, a slow weight; the baseline's
+  // rate is used by cac once the mix has a baseline weight.
+  q.sets = {"agent.signal_mix.slow_tau_c=3"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("signal_mix.slow_weight > 0 only"),
+            std::string::npos);
+  q.sets = {"agent.pg_baseline_rate=0.01"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("agent.algo=pg and agent.signal_mix"),
+            std::string::npos);
+  q.sets = {"agent.signal_mix.baseline_weight=0.5", "agent.pg_baseline_rate=0.01",
+            "agent.critic_kind=none"};
+  EXPECT_EQ(error_of([&] { resolve_run(q); }), "");
+  q.algo = "pg";
+  q.sets = {"agent.signal_mix.baseline_weight=0.5"};
+  EXPECT_NE(error_of([&] { resolve_run(q); }).find("mixes the TD error of agent.algo=cac"),
+            std::string::npos);
 }
 
 class ConfigFile : public ::testing::Test {
