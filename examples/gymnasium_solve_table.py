@@ -2,7 +2,9 @@
 """The solve table of docs/python.md: learners on Gymnasium's CartPole-v1 through
 gymnasium.make, on seeds never tuned on, each run stopped when solved (Gymnasium's threshold:
 mean length >= 475 over 100 consecutive episodes) or after --episodes. Prints a Markdown table:
-per learner, the runs solved, and the episodes and steps to the threshold (median, min - max).
+per learner, the runs solved (with a Wilson 95% interval), and the episodes and steps to the
+threshold: the median over all runs, a run not solved counting as beyond the budget (printed
+">EPISODES"; the suite's convention, docs/results.md), and the min - max of the solved runs.
 Every preset runs untuned (the same zero tuning budget for all).
 
     PYTHONPATH=build/python:DIR_WITH_GYMNASIUM /usr/bin/python3 examples/gymnasium_solve_table.py \\
@@ -43,10 +45,26 @@ def seeds_of(text):
     return list(range(int(lo), int(hi or lo) + 1))
 
 
-def summary(values):
-    if not values:
-        return "—"
-    return f"{int(np.median(values))} ({min(values)} – {max(values)})"
+def number(v):
+    """v without a trailing .0 (448.5 stays 448.5, 110.0 is 110)."""
+    return f"{v:.1f}".rstrip("0").rstrip(".")
+
+
+def summary(values, beyond):
+    """Median over all runs (None = not solved: beyond the budget; an infinite median prints
+    `beyond`), then min - max of the solved."""
+    solved = [v for v in values if v is not None]
+    med = float(np.median([v if v is not None else np.inf for v in values]))
+    text = number(med) if np.isfinite(med) else beyond
+    return f"{text} ({min(solved)} – {max(solved)})" if solved else text
+
+
+def wilson(k, n, z=1.959963984540054):
+    """Wilson 95% interval of k successes in n runs."""
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return f"[{max(0.0, centre - half):.2f}, {min(1.0, centre + half):.2f}]"
 
 
 def main():
@@ -58,23 +76,24 @@ def main():
     seeds = seeds_of(a.seeds)
     rows = []
     for algo in a.algos.split(","):
-        solved_ep, solved_steps, per_seed = [], [], []
+        run_ep, run_steps, per_seed = [], [], []
         t0 = time.process_time()
         for seed in seeds:
             ep, steps, ran = run(algo, seed, a.episodes)
             per_seed.append(f"{seed}:{ep if ep else 'no'}")
-            if ep:
-                solved_ep.append(ep)
-                solved_steps.append(steps)
+            run_ep.append(ep)
+            run_steps.append(steps if ep else None)
             print(f"# {algo} seed {seed}: " + (f"solved at episode {ep}, {steps} steps" if ep
                   else f"not solved in {ran} episodes ({steps} steps)"), flush=True)
-        rows.append((algo, len(solved_ep), len(seeds), summary(solved_ep), summary(solved_steps),
-                     time.process_time() - t0, " ".join(per_seed)))
-    print(f"\n| learner (untuned preset) | solved within {a.episodes} episodes | episodes to "
-          "threshold, median (min – max) | steps to threshold | CPU [s] |")
+        n_solved = sum(ep is not None for ep in run_ep)
+        rows.append((algo, n_solved, len(seeds), summary(run_ep, f">{a.episodes}"),
+                     summary(run_steps, "not reached"), time.process_time() - t0, " ".join(per_seed)))
+    print(f"\n| learner (untuned preset) | solved within {a.episodes} episodes [Wilson 95%] | "
+          "episodes to threshold: median over all runs (min – max of the solved) | steps to "
+          "threshold | CPU [s] |")
     print("|---|---|---|---|---|")
     for algo, n, total, eps, steps, cpu, _ in rows:
-        print(f"| `{algo}` | {n}/{total} | {eps} | {steps} | {cpu:.0f} |")
+        print(f"| `{algo}` | {n}/{total} {wilson(n, total)} | {eps} | {steps} | {cpu:.0f} |")
     print()
     for algo, *_, per in rows:
         print(f"{algo}: {per}")
