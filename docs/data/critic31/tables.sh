@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The tables of issue 31's critic study (docs/results.md §5, "A critic that pays?") from the
+# gathered per-trial files here, with the sweep's statistics (`cac summarize`): the screen on
+# the tuning seed 32 (cap 3,000; a setting grown to 60 trials counts all 60) and the
+# confirmation on seed 3201 (cap 10,000). Usage: [CAC=build/apps/cac] docs/data/critic31/tables.sh
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+CAC=${CAC:-build/apps/cac}
+CAC=$(cd "$(dirname "$CAC")" && pwd)/$(basename "$CAC")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+split() {  # split GATHERED.csv: one trials.csv per setting in $tmp/NAME/, args LABEL=FILE
+  local src=$1 name=$2
+  mkdir -p "$tmp/$name"
+  awk -F, -v dir="$tmp/$name" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
+    { s = $1; sub(/^[^,]*,/, ""); f = dir "/" s ".csv"
+      if (!(f in seen)) { print header > f; seen[f] = 1 } print >> f }' "$src"
+  for f in "$tmp/$name"/*.csv; do printf '%s=%s\n' "$(basename "$f" .csv)" "$f"; done
+}
+echo "## Screen: --task long, dt 0.01, root seed 32, cap 3000 (baseline ref-pg)"
+mapfile -t screen < <(split "$here/screen-trials.csv" screen)
+"$CAC" summarize "${screen[@]}" --max-epochs 3000 --seed 32 --baseline ref-pg | sed '1d'
+echo
+echo "## Confirmation: --task long, dt 0.01, root seed 3201 (never tuned on), cap 10000"
+mapfile -t conf < <(split "$here/confirm-trials.csv" confirm)
+"$CAC" summarize "${conf[@]}" --max-epochs 10000 --seed 3201 --baseline coded-mix | sed '1d'
+echo
+echo "Against boot2s (cac-boot-ct-2s, the bootstrapped cascade before issue 31):"
+"$CAC" summarize "${conf[@]}" --max-epochs 10000 --seed 3201 --baseline boot2s | sed '1d' |
+  awk '/^\| dt/ { on = 1 } on'
