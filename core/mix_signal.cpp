@@ -46,7 +46,13 @@ MixSignal::MixSignal(const AgentConfig& cfg, double dt, int obs_dim, std::uint64
     : p_(cfg.signal_mix),
       fast_(cfg, dt, obs_dim, seed),
       baseline_(effective_pg_baseline_rate(cfg, dt)) {
-  if (p_.slow_weight > 0.0) slow_.emplace(slow_config(cfg), dt, obs_dim, slow_seed(seed));
+  if (p_.slow_weight <= 0.0) return;
+  try {
+    slow_.emplace(slow_config(cfg), dt, obs_dim, slow_seed(seed));
+  } catch (const UsageError& e) {  // name the keys that made the slow critic's params
+    throw UsageError(std::string("signal_mix.slow_tau_c/slow_lambda: the slow critic's ") +
+                     e.what());
+  }
 }
 
 double MixSignal::mix(double fast, double slow, double baseline) const {

@@ -146,6 +146,16 @@ TEST(MixSignal, RefusesBadWeightsByName) {
   p = {};
   p.slow_tau_c = 0.0;
   refused(p, "signal_mix.slow_tau_c: must be finite and > 0");
+  // A horizon so short that gamma underflows to 0 at this dt: refused naming the mix's keys.
+  AgentConfig cfg = mixed(0.0, 0.5);
+  cfg.signal_mix.slow_tau_c = 1e-300;
+  try {
+    MixSignal s(cfg, 0.01, 2, 1);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("signal_mix.slow_tau_c/slow_lambda: ", 0), 0u)
+        << e.what();
+  }
 }
 
 }  // namespace
