@@ -62,6 +62,18 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
           prefix, "bootstrap_lambda", "must be in [0, 1], got " + format_double(bootstrap_lambda));
   require(std::isfinite(bootstrap_dt_ref) && bootstrap_dt_ref > 0.0, prefix, "bootstrap_dt_ref",
           "must be finite and > 0 [s], got " + format_double(bootstrap_dt_ref));
+  require(finite_nonneg(synapse_gain_max), prefix, "synapse_gain_max",
+          "must be finite and >= 0 (0 = off), got " + format_double(synapse_gain_max));
+  require(std::isfinite(bootstrap_unit_ratio) && bootstrap_unit_ratio > 0.0, prefix,
+          "bootstrap_unit_ratio",
+          "must be finite and > 0 (1 = one lambda for every unit), got " +
+              format_double(bootstrap_unit_ratio));
+}
+
+double CascadeCriticParams::unit_lambda(int k) const {
+  if (bootstrap_unit_ratio == 1.0 || hidden_units < 2) return bootstrap_lambda;
+  const double f = static_cast<double>(k) / static_cast<double>(hidden_units - 1);
+  return std::pow(bootstrap_lambda, std::pow(bootstrap_unit_ratio, f));
 }
 
 TraceRule CascadeCriticParams::trace_rule(double nlms_gain_max, TailRounding rounding) const {
@@ -71,6 +83,7 @@ TraceRule CascadeCriticParams::trace_rule(double nlms_gain_max, TailRounding rou
   r.terminal_tail = terminal_tail;
   r.tail_gain_max = tail_gain_max;
   r.nlms_gain_max = nlms_gain_max;
+  r.synapse_gain_max = synapse_gain_max;
   r.tail_rounding = rounding;
   r.bootstrap_lambda = bootstrap_lambda;
   return r;
@@ -86,9 +99,10 @@ CascadeCritic::CascadeCritic(const CascadeCriticParams& p, int n_inputs, Rng& rn
                p_.trace_rule(p_.readout_gain_max, TailRounding::StepTimesRatio), p_.output_step) {
   const int hu = p_.hidden_units;
   const int nb = n_inputs + 1;
-  const TraceRule hidden_rule = p_.trace_rule(0.0, TailRounding::StepTimesRatio);
+  TraceRule hidden_rule = p_.trace_rule(0.0, TailRounding::StepTimesRatio);
   hidden_.reserve(static_cast<std::size_t>(hu));
   for (int k = 0; k < hu; ++k) {
+    hidden_rule.bootstrap_lambda = p_.unit_lambda(k);
     SupervisedTrace unit(nb, hidden_rule, eps_h_);
     for (int i = 0; i < nb; ++i)
       unit.weights()[i] = rng.uniform(-p_.hidden_init_range, p_.hidden_init_range);
@@ -110,11 +124,11 @@ void CascadeCritic::learn(double reward, double bootstrap) {
   // siblings' current outputs (those of the last forward pass): the cascade-correlation step.
   // Bootstrapped, every unit's target is z = (target + a V(t)) / (1 + a) with the readout's
   // V(t) broadcast like the reward, and unit k's residual is z - sum_{j<k} h_j; the unit's
-  // rule carries the factor 1 + a (1 + a = 1 exactly when lambda = 1).
-  const double a = readout_.bootstrap_weight();
+  // rule carries the factor 1 + a (1 + a = 1 exactly when lambda = 1). With a lambda per unit
+  // (bootstrap_unit_ratio) unit k's a is its own: its target z_k mixes V(t) at its own weight.
   double predecessors = 0.0;
   for (std::size_t k = 0; k < hidden_.size(); ++k) {
-    const double rho = target - (1.0 + a) * predecessors;
+    const double rho = target - (1.0 + hidden_[k].bootstrap_weight()) * predecessors;
     predecessors += h_[static_cast<Eigen::Index>(k)];
     hidden_[k].learn(rho, bootstrap);
   }
@@ -233,7 +247,7 @@ void CascadeCritic::set_readout_weights(const Eigen::VectorXd& w) {
 }
 
 nlohmann::json CascadeCritic::to_json() const {
-  return {
+  nlohmann::json j = {
       {"kind", std::string(enum_name(kind()))},
       {"n_inputs", input_dim()},
       {"hidden_units", p_.hidden_units},
@@ -250,6 +264,12 @@ nlohmann::json CascadeCritic::to_json() const {
         {"readout_power", readout_.power()},
         {"readout_weighted_power", readout_.weighted_power()}}},
       {"last", {{"inputs", vector_to_json(xb_)}, {"hidden", vector_to_json(h_)}, {"value", v_}}}};
+  if (p_.synapse_gain_max > 0.0) {  // only then: the files of every other critic stay as they were
+    j["traces"]["hidden_synapse_power"] = matrix_to_json(unit_rows(
+        hidden_, [](const SupervisedTrace& u) -> const auto& { return u.synapse_power(); }));
+    j["traces"]["readout_synapse_power"] = vector_to_json(readout_.synapse_power());
+  }
+  return j;
 }
 
 void CascadeCritic::from_json(const nlohmann::json& j) {
@@ -267,6 +287,10 @@ void CascadeCritic::from_json(const nlohmann::json& j) {
   Eigen::VectorXd ph = Eigen::VectorXd::Zero(hu);
   double po = 0.0;
   double pwo = 0.0;
+  // Per-synapse powers (synapse_gain_max > 0 only; a file without them resumes with P_i = 0).
+  const bool per_synapse = p_.synapse_gain_max > 0.0;
+  RowMatrix sph = RowMatrix::Zero(per_synapse ? hu : 0, input_dim() + 1);
+  Eigen::VectorXd spo = Eigen::VectorXd::Zero(per_synapse ? w.size() : 0);
   if (j.contains("traces")) {  // optional: without them the critic resumes at an episode start
     const auto& t = j["traces"];
     matrix_from_json(t, "hidden_e1", e1h);
@@ -279,6 +303,12 @@ void CascadeCritic::from_json(const nlohmann::json& j) {
     if (t.contains("readout_power")) po = number_from_json(t, "readout_power");
     pwo = po;
     if (t.contains("readout_weighted_power")) pwo = number_from_json(t, "readout_weighted_power");
+    if (p_.synapse_gain_max > 0.0 && t.contains("hidden_synapse_power")) {
+      matrix_from_json(t, "hidden_synapse_power", sph);
+      vector_from_json(t, "readout_synapse_power", spo);
+      if ((sph.array() < 0.0).any() || (spo.array() < 0.0).any())
+        throw UsageError("field 'hidden_synapse_power'/'readout_synapse_power' holds a power < 0");
+    }
   }
   Eigen::VectorXd xb = xb_;
   Eigen::VectorXd h = Eigen::VectorXd::Zero(h_.size());
@@ -296,9 +326,11 @@ void CascadeCritic::from_json(const nlohmann::json& j) {
     auto& unit = hidden_[static_cast<std::size_t>(k)];
     unit.weights() = u.row(k).transpose();
     unit.set_state(e1h.row(k).transpose(), e2h.row(k).transpose(), ph[k], ph[k]);
+    if (per_synapse) unit.set_synapse_power(sph.row(k).transpose());
   }
   readout_.weights() = w;
   readout_.set_state(e1o, e2o, po, pwo);
+  if (per_synapse) readout_.set_synapse_power(spo);
   xb_ = xb;
   h_ = h;
   hb_.head(h_.size()) = h_;

@@ -49,6 +49,12 @@ struct CascadeCriticParams {
   // relative to its error) becomes kappa / (1 + kappa / readout_gain_max) < readout_gain_max.
   // A per-sample weight that depends on the past only: same fixed point.
   double readout_gain_max = 0.0;
+  // Per-synapse NLMS of every unit (issue 31, candidate (ii); docs/learner.md §2). 0 = off.
+  // > 0: synapse i's samples enter its traces weighted by 1 / (1 + eps P_i / ((1-gamma)
+  // synapse_gain_max)), P_i = sum_j beta^(t-j) (dy(j)/dtheta_i)^2 its own trace-weighted input
+  // power: each synapse's in-flight gain eps P_i / (1-gamma) stays below synapse_gain_max, so a
+  // large step is safe where inputs are dense and kept where they are rare.
+  double synapse_gain_max = 0.0;
   // Bootstrapping of every unit's target (docs/learner.md §1.1), one group: bootstrap_*.
   // bootstrap_lambda in [0, 1]: 1 = the Monte-Carlo-like rule of §1 (the reference
   // behaviour, bit for bit); < 1: each target mixes the reward with the discounted next
@@ -58,12 +64,20 @@ struct CascadeCriticParams {
   // bootstrap time constant tau_lambda = -bootstrap_dt_ref/ln(lambda) at every dt.
   double bootstrap_lambda = 1.0;
   double bootstrap_dt_ref = 0.02;  // [s] the control period at which agents read the lambda
+  // Lambda per hidden unit (issue 31, candidate (v)): unit k of H (k = 0..H-1) bootstraps with
+  // lambda_k = bootstrap_lambda^(ratio^(k/(H-1))), its bootstrap rate -ln(lambda_k) (1/tau_lambda)
+  // ratio^(k/(H-1)) times the first unit's; the readout keeps bootstrap_lambda. 1 = one lambda
+  // for all (the default, bit for bit). Per step or per bootstrap_dt_ref alike: the power
+  // commutes with lambda^(dt/bootstrap_dt_ref).
+  double bootstrap_unit_ratio = 1.0;
 
   // Throws cac::UsageError naming the first bad field as prefix + name.
   void validate(std::string_view prefix = "") const;
   // The supervised-trace rule of these params: gamma, ridge and the tail; NLMS bound and
   // tail rounding as given (only readouts are NLMS-weighted).
   TraceRule trace_rule(double nlms_gain_max, TailRounding rounding) const;
+  // bootstrap_lambda of hidden unit k of hidden_units (bootstrap_unit_ratio), per step as given.
+  double unit_lambda(int k) const;
 
   template <class V>
   void visit(V& v) {
@@ -91,6 +105,12 @@ struct CascadeCriticParams {
       "per bootstrap_dt_ref seconds, lambda^(dt/bootstrap_dt_ref) per step [1]");
     v("bootstrap_dt_ref", bootstrap_dt_ref,
       "agents: the control period at which bootstrap_lambda is given [s]");
+    v("synapse_gain_max", synapse_gain_max,
+      "per-synapse NLMS of every unit: bound on each synapse's in-flight gain "
+      "eps*P_i/(1-gamma) (P_i: its trace-weighted input power); 0 = off [1]");
+    v("bootstrap_unit_ratio", bootstrap_unit_ratio,
+      "lambda per cascade unit: unit k's bootstrap rate -ln(lambda) is ratio^(k/(H-1)) times "
+      "the first's (lambda_k = bootstrap_lambda^(ratio^(k/(H-1)))); 1 = one lambda [1, > 0]");
   }
 };
 

@@ -70,16 +70,19 @@ void LinearCritic::set_weights(const Eigen::VectorXd& w) {
 }
 
 nlohmann::json LinearCritic::to_json() const {
-  return {{"kind", std::string(enum_name(kind()))},
-          {"n_inputs", input_dim()},
-          {"output_step", unit_.step()},
-          {"weights", vector_to_json(unit_.weights())},
-          {"traces",
-           {{"e1", vector_to_json(unit_.trace1())},
-            {"e2", vector_to_json(unit_.trace2())},
-            {"power", unit_.power()},
-            {"weighted_power", unit_.weighted_power()}}},
-          {"last", {{"inputs", vector_to_json(xb_)}, {"value", v_}}}};
+  nlohmann::json j = {{"kind", std::string(enum_name(kind()))},
+                      {"n_inputs", input_dim()},
+                      {"output_step", unit_.step()},
+                      {"weights", vector_to_json(unit_.weights())},
+                      {"traces",
+                       {{"e1", vector_to_json(unit_.trace1())},
+                        {"e2", vector_to_json(unit_.trace2())},
+                        {"power", unit_.power()},
+                        {"weighted_power", unit_.weighted_power()}}},
+                      {"last", {{"inputs", vector_to_json(xb_)}, {"value", v_}}}};
+  if (p_.synapse_gain_max > 0.0)  // only then: every other critic's files stay as they were
+    j["traces"]["synapse_power"] = vector_to_json(unit_.synapse_power());
+  return j;
 }
 
 void LinearCritic::from_json(const nlohmann::json& j) {
@@ -90,6 +93,7 @@ void LinearCritic::from_json(const nlohmann::json& j) {
   Eigen::VectorXd e2 = e1;
   double power = 0.0;
   double weighted = 0.0;
+  Eigen::VectorXd syn = Eigen::VectorXd::Zero(p_.synapse_gain_max > 0.0 ? w.size() : 0);
   if (j.contains("traces")) {
     const auto& t = j["traces"];
     vector_from_json(t, "e1", e1);
@@ -97,6 +101,9 @@ void LinearCritic::from_json(const nlohmann::json& j) {
     if (t.contains("power")) power = number_from_json(t, "power");
     // Files from before the linear critic had NLMS weighting: weighted power = power.
     weighted = t.contains("weighted_power") ? number_from_json(t, "weighted_power") : power;
+    if (p_.synapse_gain_max > 0.0 && t.contains("synapse_power"))
+      vector_from_json(t, "synapse_power", syn);
+    if ((syn.array() < 0.0).any()) throw UsageError("field 'synapse_power' holds a power < 0");
   }
   Eigen::VectorXd xb = xb_;
   double v = 0.0;
@@ -107,6 +114,7 @@ void LinearCritic::from_json(const nlohmann::json& j) {
   if (j.contains("output_step")) set_step_sizes(0.0, number_from_json(j, "output_step"));
   unit_.weights() = w;
   unit_.set_state(e1, e2, power, weighted);
+  unit_.set_synapse_power(syn);
   xb_ = xb;
   v_ = v;
 }

@@ -13,7 +13,31 @@ SupervisedTrace::SupervisedTrace(int inputs, const TraceRule& rule, double step)
       eps_(step),
       theta_(Eigen::VectorXd::Zero(inputs)),
       e1_(Eigen::VectorXd::Zero(inputs)),
-      e2_(Eigen::VectorXd::Zero(inputs)) {}
+      e2_(Eigen::VectorXd::Zero(inputs)),
+      synapse_power_(Eigen::VectorXd::Zero(rule.synapse_gain_max > 0.0 ? inputs : 0)) {}
+
+void SupervisedTrace::accumulate_per_synapse(double y, double slope, const Eigen::VectorXd& x,
+                                             double omega) {
+  // Each synapse's weight depends on its own past (and this sample's input) only, as the
+  // unit's NLMS weight does: a realizable fixed point is unchanged.
+  const double g = beta_;
+  const double c = eps_ / ((1.0 - rule_.gamma) * rule_.synapse_gain_max);
+  double weighted = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double d = slope * x[i];  // dy/dtheta_i
+    synapse_power_[i] = g * synapse_power_[i] + d * d;
+    const double w = omega / (1.0 + c * synapse_power_[i]);
+    e1_[i] = g * e1_[i] + (w * d) * y;
+    e2_[i] = g * e2_[i] + w * d;
+    weighted += w * d * d;
+  }
+  weighted_power_ = g * weighted_power_ + weighted;
+}
+
+void SupervisedTrace::set_synapse_power(const Eigen::VectorXd& p) {
+  if (synapse_power_.size() == 0) return;
+  synapse_power_ = p;
+}
 
 void SupervisedTrace::apply_tail() {
   // Absorbing zero-reward tail: after a terminal step the rewards are 0 forever and so is the
@@ -46,11 +70,12 @@ void SupervisedTrace::clear() {
   e2_.setZero();
   power_ = 0.0;
   weighted_power_ = 0.0;
+  synapse_power_.setZero();
 }
 
 bool SupervisedTrace::finite() const {
   return theta_.allFinite() && e1_.allFinite() && e2_.allFinite() && std::isfinite(power_) &&
-         std::isfinite(weighted_power_);
+         std::isfinite(weighted_power_) && synapse_power_.allFinite();
 }
 
 void SupervisedTrace::set_state(const Eigen::VectorXd& e1, const Eigen::VectorXd& e2, double power,

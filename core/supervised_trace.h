@@ -23,6 +23,11 @@ struct TraceRule {
   bool terminal_tail = true;   // apply the absorbing zero-reward tail at terminal steps
   double tail_gain_max = 0.0;  // bound on the tail's gain eps*gamma/(1-gamma)*P; 0 = unbounded
   double nlms_gain_max = 0.0;  // bound on the in-flight gain eps*P/(1-gamma); 0 = no NLMS
+  // Per-synapse NLMS (issue 31, candidate (ii)): bound on each synapse's in-flight gain
+  // eps*P_i/(1-gamma), P_i = sum beta^(t-j) (dy(j)/dtheta_i)^2 its own trace-weighted input
+  // power; 0 = off. The synapses that carry the most input in the trace window learn the
+  // slowest, the rarely driven ones at the full step.
+  double synapse_gain_max = 0.0;
   TailRounding tail_rounding = TailRounding::StepTimesRatio;
   // Bootstrapping (docs/learner.md §1.1), per step in [0, 1]; 1 = the Monte-Carlo-like rule.
   // < 1: the traces decay by beta = gamma*lambda and each target mixes the reward with a
@@ -52,7 +57,9 @@ class SupervisedTrace {
   // After the forward pass of step t, with output y and gradient dy/dtheta = slope * x
   // (x_norm2 = |x|^2): e1 <- gamma e1 + omega y dy/dtheta, e2 <- gamma e2 + omega dy/dtheta,
   // P <- gamma P + |dy/dtheta|^2, Pw <- gamma Pw + omega |dy/dtheta|^2. omega = 1 without NLMS,
-  // else 1 / (1 + eps P / ((1-gamma) nlms_gain_max)) with P including this sample.
+  // else 1 / (1 + eps P / ((1-gamma) nlms_gain_max)) with P including this sample. With
+  // synapse_gain_max > 0 synapse i's entries are weighted by omega omega_i as well, omega_i =
+  // 1 / (1 + eps P_i / ((1-gamma) synapse_gain_max)), P_i its own power including this sample.
   void accumulate(double y, double slope, const Eigen::VectorXd& x, double x_norm2);
   // Terminal tail: theta -= eps gamma/(1-gamma) tail_scale() e1 (nothing without terminal_tail).
   // The traces are kept; clear() them afterwards.
@@ -73,6 +80,10 @@ class SupervisedTrace {
   const Eigen::VectorXd& trace2() const { return e2_; }
   double power() const { return power_; }                    // sum gamma^(t-i) |dy_i/dtheta|^2
   double weighted_power() const { return weighted_power_; }  // the same, weighted by omega_i
+  // Each synapse's power sum_j beta^(t-j) (dy(j)/dtheta_i)^2 (empty without synapse_gain_max).
+  const Eigen::VectorXd& synapse_power() const { return synapse_power_; }
+  // Sets it (size inputs(), or ignored when empty and synapse_gain_max is off).
+  void set_synapse_power(const Eigen::VectorXd& p);
   Eigen::VectorXd& weights() { return theta_; }
   // Sets the traces and powers (sizes must match; the caller checks shapes).
   void set_state(const Eigen::VectorXd& e1, const Eigen::VectorXd& e2, double power,
@@ -88,6 +99,10 @@ class SupervisedTrace {
   Eigen::VectorXd e2_;  // sum gamma^(t-i) omega_i dy(i)/dtheta
   double power_ = 0.0;
   double weighted_power_ = 0.0;
+  Eigen::VectorXd synapse_power_;  // per synapse; sized only with synapse_gain_max > 0
+
+  // accumulate() with per-synapse weights (out of line: off the default path).
+  void accumulate_per_synapse(double y, double slope, const Eigen::VectorXd& x, double omega);
 };
 
 // learn() and accumulate() run for every unit at every step: forced inline (GCC declined on its
@@ -110,6 +125,14 @@ class SupervisedTrace {
   const double g = beta_;
   const double sample_power = slope * slope * x_norm2;
   power_ = g * power_ + sample_power;
+  if (rule_.synapse_gain_max > 0.0) {
+    accumulate_per_synapse(
+        y, slope, x,
+        rule_.nlms_gain_max > 0.0
+            ? 1.0 / (1.0 + eps_ * power_ / ((1.0 - rule_.gamma) * rule_.nlms_gain_max))
+            : 1.0);
+    return;
+  }
   if (rule_.nlms_gain_max > 0.0) {
     // NLMS weight of this sample from the power up to and including it: it depends on the
     // past only, so the fixed point is unchanged.

@@ -155,7 +155,7 @@ std::optional<std::string> inert_reason(const TrainConfig& cfg, std::string_view
       (key == "agent.critic.hidden_units" || key == "agent.critic.hidden_step" ||
        key == "agent.critic.hidden_init_range" || key == "agent.critic.readout_bias" ||
        key == "agent.critic.readout_init_first" || key == "agent.critic.activation" ||
-       key == "agent.critic.tail_gain_max")) {
+       key == "agent.critic.tail_gain_max" || key == "agent.critic.bootstrap_unit_ratio")) {
     return "agent.critic_kind=linear has no hidden units";
   }
   if ((key == "agent.actor.trace_decay" || key == "agent.actor.noise_correlation" ||

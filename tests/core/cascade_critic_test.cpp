@@ -461,5 +461,111 @@ TEST(CascadeCritic, WrongInputSizeIsRejected) {
   EXPECT_THROW(c.step(x, 0.0), RuntimeFailure);
 }
 
+// Lambda per unit (issue 31, candidate (v)): hidden unit k of H bootstraps with lambda_k =
+// lambda^(ratio^(k/(H-1))), so its trace decays by gamma lambda_k and its target mixes V(t) at
+// a_k = gamma (1 - lambda_k) / (1 - gamma); the readout keeps lambda. Ratio 1 is one lambda for
+// every unit, bit for bit. The per-step lambda of an agent, lambda_ref^(dt/dt_ref), gives the
+// same unit lambdas as converting each unit's (the power commutes).
+TEST(CascadeCritic, LambdaPerUnitSpreadsTheBootstrapRates) {
+  CascadeCriticParams p;
+  p.hidden_units = 5;
+  p.gamma = 0.9;
+  p.bootstrap_lambda = 0.8;
+  for (double ratio : {1.0, 10.0, 0.1}) {
+    p.bootstrap_unit_ratio = ratio;
+    Rng rng(3);
+    CascadeCritic c(p, 2, rng);
+    EXPECT_EQ(c.readout().trace_decay(), p.gamma * p.bootstrap_lambda);
+    for (int k = 0; k < p.hidden_units; ++k) {
+      const double lk = std::pow(0.8, std::pow(ratio, k / 4.0));
+      EXPECT_NEAR(c.hidden_unit(k).trace_decay(), p.gamma * lk, 1e-15) << ratio << " " << k;
+      EXPECT_NEAR(c.hidden_unit(k).bootstrap_weight(), p.gamma * (1.0 - lk) / (1.0 - p.gamma),
+                  1e-13)
+          << ratio << " " << k;
+      if (ratio == 1.0) {
+        EXPECT_EQ(c.hidden_unit(k).trace_decay(), c.readout().trace_decay());
+        EXPECT_EQ(c.hidden_unit(k).bootstrap_weight(), c.readout().bootstrap_weight());
+      }
+    }
+    // The last unit's bootstrap rate is ratio times the first's.
+    EXPECT_NEAR(std::log(p.unit_lambda(4)) / std::log(p.unit_lambda(0)), ratio, 1e-12);
+    const double e = 0.5;  // dt / dt_ref
+    CascadeCriticParams q = p;
+    q.bootstrap_lambda = std::pow(p.bootstrap_lambda, e);
+    for (int k = 0; k < p.hidden_units; ++k)
+      EXPECT_NEAR(q.unit_lambda(k), std::pow(p.unit_lambda(k), e), 1e-14) << k;
+  }
+  p.bootstrap_unit_ratio = 0.0;
+  EXPECT_THROW(p.validate("critic."), UsageError);
+}
+
+// A lambda per unit and per-synapse NLMS keep the cascade's fixed point on one-hot inputs: the
+// DP value (each unit's target is a lambda_k-return of the readout's V, whose expectation at
+// V = DP value is the DP value, and the per-synapse weights depend on the past only).
+TEST(CascadeCritic, LambdaPerUnitAndPerSynapseNlmsKeepTheDpFixedPoint) {
+  const test::Mrp mrp;
+  struct Case {
+    double lambda, ratio, synapse;
+  };
+  for (const Case c :
+       {Case{0.5, 10.0, 0.0}, Case{0.5, 0.1, 0.0}, Case{1.0, 1.0, 1.0}, Case{0.5, 10.0, 1.0}}) {
+    CascadeCriticParams p;
+    p.gamma = 0.8;
+    p.hidden_units = 7;
+    p.hidden_init_range = 1.0;
+    p.bias_input = 0.0;
+    p.readout_bias = 0.0;
+    p.activation = Activation::Tanh;
+    p.bootstrap_lambda = c.lambda;
+    p.bootstrap_unit_ratio = c.ratio;
+    p.synapse_gain_max = c.synapse;
+    const double eps_h = 0.01;
+    const double eps_o = 0.05;
+    p.hidden_step = eps_h;
+    p.output_step = eps_o;
+    Rng rng(5);
+    CascadeCritic critic(p, test::Mrp::kStates, rng);
+    const auto v = test::train_on_mrp(
+        critic, mrp, 40000, 2000.0, [&](double f) { critic.set_step_sizes(eps_h * f, eps_o * f); },
+        rng);
+    const Eigen::Vector4d expected = mrp.normalized_return(p.gamma);
+    EXPECT_LT((v - expected).cwiseAbs().maxCoeff(), 0.015)
+        << "lambda " << c.lambda << " ratio " << c.ratio << " synapse " << c.synapse << ": got "
+        << v.transpose() << " expected " << expected.transpose();
+  }
+}
+
+// With per-synapse NLMS the saved traces hold every unit's synapse powers, so a restored critic
+// continues bit for bit; a negative power is refused naming the field; without it the file has
+// no such field (every other critic's files are unchanged).
+TEST(CascadeCritic, PerSynapsePowersRoundTrip) {
+  CascadeCriticParams p;
+  p.hidden_step = 0.5;
+  p.output_step = 0.5;
+  p.hidden_init_range = 0.5;
+  p.synapse_gain_max = 0.5;
+  Rng rng(2);
+  CascadeCritic a(p, 3, rng);
+  const double x[3] = {0.3, -0.1, 0.8};
+  for (int t = 0; t < 5; ++t) a.step(x, t * 0.1);
+  EXPECT_GT(a.readout().synapse_power().norm(), 0.0);
+  Rng other(99);
+  CascadeCritic b(p, 3, other);
+  b.from_json(nlohmann::json::parse(a.to_json().dump()));
+  for (int t = 0; t < 5; ++t) EXPECT_EQ(a.step(x, 0.2), b.step(x, 0.2));
+  nlohmann::json bad = a.to_json();
+  bad["traces"]["readout_synapse_power"][0] = -1.0;
+  try {
+    b.from_json(bad);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("synapse_power"), std::string::npos) << e.what();
+  }
+  p.synapse_gain_max = 0.0;
+  Rng rng2(2);
+  CascadeCritic plain(p, 3, rng2);
+  EXPECT_FALSE(plain.to_json()["traces"].contains("readout_synapse_power"));
+}
+
 }  // namespace
 }  // namespace cac::core

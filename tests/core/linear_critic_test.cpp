@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -52,13 +53,16 @@ TEST(LinearCritic, TracesEqualGradientOfDiscountedSquaredError) {
 // as the cascade test; reward-unit values are 1/(1-gamma) = 5x larger, tolerance scaled.
 TEST(LinearCritic, ConvergesToDynamicProgrammingReturnOnEpisodicMrp) {
   const test::Mrp mrp;
-  for (const auto& [reward_units, nlms] :
-       std::vector<std::pair<bool, double>>{{false, 0.0}, {true, 0.0}, {false, 1.0}}) {
+  // {reward_units, readout_gain_max, synapse_gain_max}: each NLMS weights samples by their past
+  // only, so the (tabular) fixed point stays.
+  for (const auto& [reward_units, nlms, synapse] : std::vector<std::tuple<bool, double, double>>{
+           {false, 0.0, 0.0}, {true, 0.0, 0.0}, {false, 1.0, 0.0}, {false, 0.0, 1.0}}) {
     CascadeCriticParams p;
     p.gamma = 0.8;
     p.bias_input = 0.0;  // purely tabular
     p.reward_units = reward_units;
     p.readout_gain_max = nlms;  // a per-sample weight from the past only: same fixed point
+    p.synapse_gain_max = synapse;
     const double eps = reward_units ? 0.01 : 0.05;
     p.output_step = eps;
     LinearCritic c(p, test::Mrp::kStates);
@@ -154,6 +158,18 @@ TEST(LinearCritic, JsonRoundTrip) {
   LinearCritic d(p, 2);
   d.from_json(old);
   EXPECT_EQ(d.unit().weighted_power(), a.power());
+  EXPECT_FALSE(old["traces"].contains("synapse_power"));
+  // Per-synapse NLMS: its powers are saved and restored; a negative one is refused.
+  p.synapse_gain_max = 0.5;
+  LinearCritic s1(p, 2);
+  for (int t = 0; t < 4; ++t) s1.step(x, 1.0);
+  LinearCritic s2(p, 2);
+  s2.from_json(nlohmann::json::parse(s1.to_json().dump()));
+  EXPECT_EQ(s1.step(x, 0.5), s2.step(x, 0.5));
+  EXPECT_EQ(s1.unit().synapse_power(), s2.unit().synapse_power());
+  nlohmann::json neg = s1.to_json();
+  neg["traces"]["synapse_power"][1] = -0.5;
+  EXPECT_THROW(s2.from_json(neg), UsageError);
 }
 
 }  // namespace

@@ -356,5 +356,113 @@ TEST(SupervisedTrace, ClearKeepsTheWeights) {
   EXPECT_TRUE(unit.finite());
 }
 
+// Per-synapse NLMS (issue 31, candidate (ii)), frozen unit: synapse i's samples enter its traces
+// weighted by omega * omega_i, omega_i = 1 / (1 + eps P_i / ((1-gamma) max)) with P_i its own
+// power including the sample, so e1 - r e2 is the gradient of the per-synapse weighted
+// discounted squared error; the powers are as without it, the weighted power the sum of the
+// weighted samples. Checked with and without the unit's NLMS on top.
+TEST(SupervisedTrace, PerSynapseWeightsAreEachSynapsesOwnNlmsWeight) {
+  for (double nlms : {0.0, 0.5}) {
+    TraceRule rule;
+    rule.gamma = 0.9;
+    rule.nlms_gain_max = nlms;
+    rule.synapse_gain_max = 0.3;
+    const int n = 4;
+    const double eps = 0.05;
+    SupervisedTrace unit(n, rule, eps);
+    Rng rng(17);
+    unit.weights() = random_vector(rng, n, 0.8);
+    const double r = -0.21;
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd syn = Eigen::VectorXd::Zero(n);
+    double power = 0.0;
+    double weighted = 0.0;
+    for (int t = 0; t < 30; ++t) {
+      Eigen::VectorXd x = random_vector(rng, n, 1.0);
+      x[t % n] = 0.0;  // a synapse without input this step keeps its power and traces decaying
+      const double y = std::tanh(unit.net(x));
+      const double slope = 1.0 - y * y;
+      unit.accumulate(y, slope, x, x.squaredNorm());
+      power = rule.gamma * power + slope * slope * x.squaredNorm();
+      const double omega =
+          nlms > 0.0 ? 1.0 / (1.0 + eps * power / ((1.0 - rule.gamma) * nlms)) : 1.0;
+      double sample = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double d = slope * x[i];
+        syn[i] = rule.gamma * syn[i] + d * d;
+        const double w =
+            omega / (1.0 + eps * syn[i] / ((1.0 - rule.gamma) * rule.synapse_gain_max));
+        grad[i] = rule.gamma * grad[i] + w * (y - r) * d;
+        sample += w * d * d;
+      }
+      weighted = rule.gamma * weighted + sample;
+    }
+    EXPECT_LE((unit.trace1() - r * unit.trace2() - grad).norm(), 1e-12 * grad.norm()) << nlms;
+    EXPECT_LE((unit.synapse_power() - syn).norm(), 1e-12 * syn.norm());
+    EXPECT_NEAR(unit.power(), power, 1e-12 * power);
+    EXPECT_NEAR(unit.weighted_power(), weighted, 1e-12 * weighted);
+    EXPECT_LT(unit.weighted_power(), unit.power());
+    unit.clear();
+    EXPECT_EQ(unit.synapse_power().norm(), 0.0);
+  }
+  // Off (the default): no per-synapse state at all, the rule as before.
+  SupervisedTrace plain(3, TraceRule{}, 0.1);
+  EXPECT_EQ(plain.synapse_power().size(), 0);
+}
+
+// Per-synapse NLMS bounds each synapse's in-flight gain eps P_i^w / (1-gamma) below the bound
+// for any step, P_i^w its weighted power (with a constant input x and slope 1, e2_i x_i): at the
+// steady state kappa_i = kappa0_i / (1 + kappa0_i / max), kappa0_i = eps x_i^2 / (1-gamma)^2. A
+// synapse with 100 times less input keeps nearly its full step where a dense one is cut.
+TEST(SupervisedTrace, PerSynapseNlmsBoundsEverySynapsesInFlightGain) {
+  for (double eps : {1e-5, 1e-3, 1e-1, 10.0, 1e3}) {
+    TraceRule rule;
+    rule.gamma = 0.98;
+    rule.synapse_gain_max = 1.0;
+    SupervisedTrace unit(3, rule, eps);
+    const Eigen::Vector3d x(1.0, -0.01, 0.3);
+    for (int t = 0; t < 3000; ++t) unit.accumulate(0.0, 1.0, x, x.squaredNorm());
+    for (int i = 0; i < 3; ++i) {
+      const double kappa0 = eps * x[i] * x[i] / ((1.0 - rule.gamma) * (1.0 - rule.gamma));
+      const double kappa = eps / (1.0 - rule.gamma) * unit.trace2()[i] * x[i];
+      EXPECT_LT(kappa, rule.synapse_gain_max) << "eps " << eps << " synapse " << i;
+      EXPECT_NEAR(kappa, kappa0 / (1.0 + kappa0 / rule.synapse_gain_max), 1e-6 * kappa)
+          << "eps " << eps << " synapse " << i;
+    }
+  }
+}
+
+// With one synapse its power is the unit's, so per-synapse NLMS at bound M is the unit's NLMS at
+// bound M (a closed form of the rule: omega_1 = omega), bootstrapped or not.
+TEST(SupervisedTrace, PerSynapseNlmsOfOneSynapseIsTheUnitsNlms) {
+  for (double lambda : {1.0, 0.6}) {
+    TraceRule a;
+    a.gamma = 0.95;
+    a.bootstrap_lambda = lambda;
+    a.synapse_gain_max = 0.4;
+    TraceRule b = a;
+    b.synapse_gain_max = 0.0;
+    b.nlms_gain_max = 0.4;
+    SupervisedTrace per_synapse(1, a, 0.2);
+    SupervisedTrace per_unit(1, b, 0.2);
+    Rng rng(23);
+    for (int t = 0; t < 50; ++t) {
+      const Eigen::VectorXd x = random_vector(rng, 1, 2.0);
+      const double y = 0.3 * std::sin(t);
+      const double slope = 0.5 + 0.4 * std::cos(t);
+      per_synapse.accumulate(y, slope, x, x.squaredNorm());
+      per_unit.accumulate(y, slope, x, x.squaredNorm());
+    }
+    EXPECT_NEAR(per_synapse.trace1()[0], per_unit.trace1()[0],
+                1e-14 * std::abs(per_unit.trace1()[0]));
+    EXPECT_NEAR(per_synapse.trace2()[0], per_unit.trace2()[0],
+                1e-14 * std::abs(per_unit.trace2()[0]));
+    EXPECT_NEAR(per_synapse.weighted_power(), per_unit.weighted_power(),
+                1e-14 * per_unit.weighted_power());
+    EXPECT_NEAR(per_synapse.synapse_power()[0], per_synapse.power(), 1e-14 * per_synapse.power());
+    EXPECT_LT(per_unit.weighted_power(), per_unit.power());  // the bound binds: a real test
+  }
+}
+
 }  // namespace
 }  // namespace cac::core
