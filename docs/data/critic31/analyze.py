@@ -42,6 +42,10 @@ def main():
     for label in labels:
         tr = [v for k, v in trials.items() if k[0] == label]
         solved = sum(t[-1]["outcome"] == "success" for t in tr)
+        diverged = sum(t[-1]["outcome"] == "diverged" for t in tr)
+        n = len(tr)
+        # a diverged run's last row holds the error, not weights: its epochs before it count
+        tr = [t for t in ([r for r in t if r["outcome"] != "diverged"] for t in tr) if t]
 
         def window(lo, hi, key, fail_only=False):
             return med([float(r[key]) for t in tr for r in t if lo <= int(r["epoch"]) <= hi
@@ -53,7 +57,8 @@ def main():
         for c in (5, 10, 25, 50, 100):
             along.append(med([sum(a * b for a, b in zip(D, map(float, t[min(c, len(t)) - 1]["w"]
                                                               .split(";")))) for t in tr]))
-        print(f"| {label} | {solved}/{len(tr)} | " + " / ".join(f"{v:+.2f}" for v in deltas) +
+        runs = f"{solved}/{n}" + (f" ({diverged} diverged)" if diverged else "")
+        print(f"| {label} | {runs} | " + " / ".join(f"{v:+.2f}" for v in deltas) +
               " | " + " / ".join(f"{v:.3f}" for v in spread) + " | " +
               ", ".join(f"{v:+.2f}" for v in along) + " |")
     print()

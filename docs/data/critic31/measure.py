@@ -48,6 +48,15 @@ LEARNERS = {
     # its critic-off twin: r - 0.5 b (the critic's keys are refused without a critic)
     "i+iv-g30-m0.5-off": ("cac-boot-ct-2s", {"signal_mix.baseline_weight": 0.5,
                                              "critic_kind": "none"}),
+    # phase 2 (settings-phase2.txt): per-synapse NLMS (ii) and a lambda per unit (v)
+    "ii-syn0.2-c0.1": ("cac-boot-ct-2s", {"critic.synapse_gain_max": 0.2,
+                                          "critic_step_coef": 0.1}),
+    "ii-syn1-c0.03": ("cac-boot-ct-2s", {"critic.synapse_gain_max": 1.0,
+                                         "critic_step_coef": 0.03}),
+    "ii+pick-syn0.2": ("cac-boot-ct-2s", {**CODED, "critic_code.step_gain": 30.0,
+                                          "signal_mix.baseline_weight": 0.5,
+                                          "critic.synapse_gain_max": 0.2}),
+    "v-r10": ("cac-boot-ct-2s", {"critic.bootstrap_unit_ratio": 10.0}),
 }
 
 
@@ -82,14 +91,19 @@ def run(label, seed, max_epochs, ep_writer, grid_writer, tmp):
         obs, _ = env.reset(seed=seed if epoch == 1 else None)
         reward = 0.0
         vals = []
-        while True:
-            action = agent.act(obs, reward)
-            vals.append(agent.value())
-            obs, reward, terminated, truncated, _ = env.step(action)
-            if terminated or truncated:
-                agent.end_episode(obs, reward, terminated)
-                last = agent.intrinsic_reward()
-                break
+        try:
+            while True:
+                action = agent.act(obs, reward)
+                vals.append(agent.value())
+                obs, reward, terminated, truncated, _ = env.step(action)
+                if terminated or truncated:
+                    agent.end_episode(obs, reward, terminated)
+                    last = agent.intrinsic_reward()
+                    break
+        except RuntimeError as e:  # the learner's own divergence check: recorded, the run ends
+            ep_writer.writerow([label, seed, epoch, len(vals), "diverged", "", "",
+                                f"{vals[0]:.5g}" if vals else "", "", "", "", str(e)])
+            return -epoch
         w_new = actor_weights(agent)
         mean_v = sum(vals) / len(vals)
         std_v = math.sqrt(sum((v - mean_v) ** 2 for v in vals) / len(vals))
@@ -122,7 +136,8 @@ def main():
         for label in labels:
             for seed in range(lo, hi + 1):
                 done = run(label, seed, max_epochs, ep, gr, tmp)
-                print(label, seed, done if done else f">{max_epochs}", flush=True)
+                print(label, seed, f"diverged at {-done}" if done and done < 0 else
+                      done if done else f">{max_epochs}", flush=True)
 
 
 if __name__ == "__main__":

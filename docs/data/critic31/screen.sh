@@ -4,7 +4,7 @@
 # epochs, each setting a resumable sweep in $OUT/LABEL on top of cac-boot-ct-2s (the bootstrapped
 # cascade at tau_c 2 s, lambda 0.9; the actor of cac-ct-long: eps_a 1, s 0.1, tau_n 0.1 s,
 # tau_a 1 s). Labels and their --set lists are in settings.txt ("LABEL KEY=VALUE ...").
-# Usage: CAC=build/apps/cac OUT=/tmp/c31 docs/data/critic31/screen.sh [LABEL ...]
+# Usage: CAC=build/apps/cac OUT=/tmp/c31 [SETTINGS=FILE] docs/data/critic31/screen.sh [LABEL ...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 CAC=${CAC:-build/apps/cac}
@@ -13,6 +13,7 @@ N=${N:-20}
 SEED=${SEED:-32}
 CAP=${CAP:-3000}
 ALGO=${ALGO:-cac-boot-ct-2s}
+SETTINGS=${SETTINGS:-$here/settings.txt}
 mkdir -p "$OUT"
 want=("$@")
 while read -r label sets; do
@@ -33,4 +34,4 @@ while read -r label sets; do
       --max-epochs "$CAP" --threads 2 --quiet --out "$dir" "${args[@]}"
   fi
   echo "$label $(( $(date +%s) - start )) s $(uptime | sed 's/.*load average: //')" >> "$OUT/walls.txt"
-done < "$here/settings.txt"
+done < "$SETTINGS"

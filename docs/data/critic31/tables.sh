@@ -28,3 +28,23 @@ echo
 echo "Against boot2s (cac-boot-ct-2s, the bootstrapped cascade before issue 31):"
 "$CAC" summarize "${conf[@]}" --max-epochs 10000 --seed 3201 --baseline boot2s | sed '1d' |
   awk '/^\| dt/ { on = 1 } on'
+if [ -f "$here/phase2-screen-trials.csv" ]; then
+  echo
+  echo "## Phase 2 screen: (ii) per-synapse NLMS and (v) a lambda per unit, --task long, dt 0.01,"
+  echo "## root seed 32, cap 3000 (the references: the first 20 trials of phase 1's rows)"
+  mapfile -t p2 < <(split "$here/phase2-screen-trials.csv" phase2)
+  "$CAC" summarize "${p2[@]}" --max-epochs 3000 --seed 32 --baseline ref-pg | sed '1d'
+fi
+if [ -f "$here/dts-trials.csv" ]; then
+  for dt in 0.02 0.005; do
+    echo
+    echo "## Item 2: --task long, dt $dt, root seed 3221 (never tuned on), cap 10000"
+    awk -F, -v dt="$dt" 'NR == 1 || $3 == dt' "$here/dts-trials.csv" > "$tmp/dts-$dt.csv"
+    mapfile -t dts < <(split "$tmp/dts-$dt.csv" "dts-$dt")
+    "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline coded-mix | sed '1d'
+    echo
+    echo "Against boot2s (cac-boot-ct-2s):"
+    "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline boot2s | sed '1d' |
+      awk '/^\| dt/ { on = 1 } on'
+  done
+fi
