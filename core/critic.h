@@ -28,6 +28,9 @@ struct CriticSetup {
   int n_inputs = 1;
   double gamma = 0.98;  // [per step] discount of the TD error and of the traces, in (0, 1)
   double dt = 0.0;      // [s] control period; 0: no clock, every parameter is per step
+  // The trace critics' step sizes times this (the coded critic's inner one reads a code of
+  // small |x|^2, which needs larger steps) [1].
+  double step_gain = 1.0;
 };
 
 // A reward predictor. Protocol per episode: step() for every observation x(0..T-1) (r(0) = 0),

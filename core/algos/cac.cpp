@@ -13,6 +13,7 @@
 #include "base/rng.h"
 #include "core/actor_critic_agent.h"
 #include "core/algos/registry.h"
+#include "core/algos/signal_mix.h"
 #include "core/critics/registry.h"
 #include "core/json_eigen.h"
 
@@ -46,6 +47,7 @@ void CacParams::validate(std::string_view prefix) const {
                      format_double(tau_c));
   }
   critic.params().validate(std::string(prefix) + "critic.");
+  mix.validate(std::string(prefix) + "signal_mix.", actor.actor.time_rule);
 }
 
 CriticSignal::CriticSignal(const CacParams& p, double dt, int obs_dim, std::uint64_t seed) {
@@ -116,8 +118,13 @@ AlgorithmPart cac_algorithm_part() {
           [] { return make_params_box<CacParams>(); },
           [](const AgentConfig& cfg, const AgentShape& s) -> std::unique_ptr<Agent> {
             const CacParams& p = cfg.algo.as<CacParams>();
-            return std::make_unique<ActorCriticAgent>(
-                cfg, p.actor, std::make_unique<CriticSignal>(p, s.dt, s.obs_dim, s.seed), s);
+            std::unique_ptr<ActorSignal> signal;
+            if (p.mix.enabled()) {
+              signal = std::make_unique<MixSignal>(p, s.dt, s.obs_dim, s.seed);
+            } else {
+              signal = std::make_unique<CriticSignal>(p, s.dt, s.obs_dim, s.seed);
+            }
+            return std::make_unique<ActorCriticAgent>(cfg, p.actor, std::move(signal), s);
           }};
 }
 

@@ -11,6 +11,7 @@
 #include "base/params_box.h"
 #include "core/actor_setup.h"
 #include "core/actor_signal.h"
+#include "core/algos/signal_mix_params.h"
 #include "core/critic.h"
 
 namespace cac::core {
@@ -19,8 +20,9 @@ struct CacParams {
   CacParams();  // the cascade critic
 
   ActorSetup actor;
-  double tau_c = 0.5;  // [s] critic time constant: gamma_c = exp(-dt/tau_c)
-  Choice critic;       // of core/critics/registry.h
+  double tau_c = 0.5;   // [s] critic time constant: gamma_c = exp(-dt/tau_c)
+  Choice critic;        // of core/critics/registry.h
+  SignalMixParams mix;  // r - b and a slow critic mixed into the TD error (off by default)
 
   // Throws cac::UsageError naming prefix + the first bad key.
   void validate(std::string_view prefix = "") const;
@@ -32,10 +34,17 @@ struct CacParams {
     v.alias("critic_step_coef", "critic.step_coef");
     v.alias("critic_step_dt_ref", "critic.step_dt_ref");
     v.alias("critic_readout_step_ratio", "critic.readout_step_ratio");
+    v.alias("critic_code.inner", "critic.inner");  // the coded critic's first names (issue 31)
+    v.alias("critic_code.layout", "critic.layout");
+    v.alias("critic_code.centres", "critic.centres");
+    v.alias("critic_code.range", "critic.range");
+    v.alias("critic_code.step_gain", "critic.step_gain");
     v.retired("critic.gamma", "the critic's discount is exp(-dt/tau_c): set agent.tau_c [s]");
     actor.visit(v);
     v("tau_c", tau_c, "critic time constant, gamma_c = exp(-dt/tau_c) [s]");
     v.choice("critic", critic, "the critic whose TD error drives the actor");
+    SignalMixKeys mix_keys{mix, actor.actor.time_rule};
+    v.nested("signal_mix", mix_keys);
   }
 };
 

@@ -15,29 +15,30 @@
 
 namespace cac::core {
 
-void PgParams::validate(std::string_view prefix) const {
-  actor.validate(prefix);
-  const std::string p(prefix);
-  if (actor.actor.time_rule == ActorTimeRule::PerStep) {
-    if (!std::isfinite(baseline_rate) || baseline_rate < 0.0 || baseline_rate > 1.0) {
-      throw UsageError(p + "pg_baseline_rate: must be in [0, 1], got " +
-                       format_double(baseline_rate));
-    }
-  } else if (!std::isfinite(baseline_rate_per_s) || baseline_rate_per_s < 0.0) {
-    throw UsageError(p + "pg_baseline_rate_per_s: must be finite and >= 0 [1/s], got " +
-                     format_double(baseline_rate_per_s));
+void check_baseline_rate(ActorTimeRule rule, double per_step, double per_s, std::string_view prefix,
+                         std::string_view step_key, std::string_view per_s_key) {
+  if (rule == ActorTimeRule::PerStep) {
+    require_param(std::isfinite(per_step) && per_step >= 0.0 && per_step <= 1.0, prefix, step_key,
+                  "must be in [0, 1], got " + format_double(per_step));
+  } else {
+    require_param(std::isfinite(per_s) && per_s >= 0.0, prefix, per_s_key,
+                  "must be finite and >= 0 [1/s], got " + format_double(per_s));
   }
 }
 
-double PgParams::rate_per_step(double dt) const {
+double baseline_rate_at(ActorTimeRule rule, double per_step, double per_s, double dt) {
   check_control_period(dt);
-  switch (actor.actor.time_rule) {
-    case ActorTimeRule::PerStep:
-      return baseline_rate;
-    case ActorTimeRule::Continuous:
-      return -std::expm1(-dt * baseline_rate_per_s);
-  }
-  return baseline_rate;
+  return rule == ActorTimeRule::Continuous ? -std::expm1(-dt * per_s) : per_step;
+}
+
+void PgParams::validate(std::string_view prefix) const {
+  actor.validate(prefix);
+  check_baseline_rate(actor.actor.time_rule, baseline_rate, baseline_rate_per_s, prefix,
+                      "pg_baseline_rate", "pg_baseline_rate_per_s");
+}
+
+double PgParams::rate_per_step(double dt) const {
+  return baseline_rate_at(actor.actor.time_rule, baseline_rate, baseline_rate_per_s, dt);
 }
 
 double BaselineSignal::step(std::span<const double> /*obs*/, double reward, bool first) {

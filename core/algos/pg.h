@@ -35,6 +35,14 @@ struct PgParams {
   }
 };
 
+// The EWMA baseline's beta per step at dt [s]: per_step under the per-step actor rule, else
+// 1 - exp(-dt*per_s).
+double baseline_rate_at(ActorTimeRule rule, double per_step, double per_s, double dt);
+// Throws cac::UsageError "<prefix><step_key>: ..." (per-step rule) or "<prefix><per_s_key>: ..."
+// for a rate outside its range.
+void check_baseline_rate(ActorTimeRule rule, double per_step, double per_s, std::string_view prefix,
+                         std::string_view step_key, std::string_view per_s_key);
+
 // r_int = r - b with b before it sees r (so it never contains the current reward), then
 // b <- b + beta (r - b). Carried across episodes; beta = 0 leaves b = 0, r_int = r.
 class BaselineSignal final : public ActorSignal {

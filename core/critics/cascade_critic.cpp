@@ -55,6 +55,10 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
                 "must be finite and >= 0, got " + format_double(hidden_init_range));
   require_param(std::isfinite(readout_bias), prefix, "readout_bias", "must be finite");
   require_param(std::isfinite(readout_init_first), prefix, "readout_init_first", "must be finite");
+  require_param(std::isfinite(bootstrap_unit_ratio) && bootstrap_unit_ratio > 0.0, prefix,
+                "bootstrap_unit_ratio",
+                "must be finite and > 0 (1 = one lambda for every unit), got " +
+                    format_double(bootstrap_unit_ratio));
   trace.validate(prefix);
   if (trace.step_rule == StepRule::Fixed) {
     require_param(finite_nonneg(hidden_step), prefix, "hidden_step",
@@ -63,6 +67,12 @@ void CascadeCriticParams::validate(std::string_view prefix) const {
                   "must be finite and >= 0, got " + format_double(output_step));
     check_ridge(trace.ridge, hidden_step, output_step, prefix);
   }
+}
+
+double CascadeCriticParams::unit_lambda(double lambda, int k) const {
+  if (bootstrap_unit_ratio == 1.0 || hidden_units < 2) return lambda;
+  const double f = static_cast<double>(k) / static_cast<double>(hidden_units - 1);
+  return std::pow(lambda, std::pow(bootstrap_unit_ratio, f));
 }
 
 CascadeCritic::CascadeCritic(const CascadeCriticParams& p, const CriticSetup& setup, Rng& rng)
@@ -77,9 +87,10 @@ CascadeCritic::CascadeCritic(const CascadeCriticParams& p, const CriticSetup& se
   const int hu = p_.hidden_units;
   const int n_inputs = setup.n_inputs;
   const int nb = n_inputs + 1;
-  const TraceRule hidden_rule = c_.rule(p_.trace, 0.0, TailRounding::StepTimesRatio);
+  TraceRule hidden_rule = c_.rule(p_.trace, 0.0, TailRounding::StepTimesRatio);
   hidden_.reserve(static_cast<std::size_t>(hu));
   for (int k = 0; k < hu; ++k) {
+    hidden_rule.bootstrap_lambda = p_.unit_lambda(c_.bootstrap_lambda, k);
     SupervisedTrace unit(nb, hidden_rule, eps_h_);
     for (int i = 0; i < nb; ++i)
       unit.weights()[i] = rng.uniform(-p_.hidden_init_range, p_.hidden_init_range);
@@ -101,11 +112,11 @@ void CascadeCritic::learn(double reward, double bootstrap) {
   // siblings' current outputs (those of the last forward pass): the cascade-correlation step.
   // Bootstrapped, every unit's target is z = (target + a V(t)) / (1 + a) with the readout's
   // V(t) broadcast like the reward, and unit k's residual is z - sum_{j<k} h_j; the unit's
-  // rule carries the factor 1 + a (1 + a = 1 exactly when lambda = 1).
-  const double a = readout_.bootstrap_weight();
+  // rule carries the factor 1 + a (1 + a = 1 exactly when lambda = 1). With a lambda per unit
+  // (bootstrap_unit_ratio) unit k's a is its own: its target z_k mixes V(t) at its own weight.
   double predecessors = 0.0;
   for (std::size_t k = 0; k < hidden_.size(); ++k) {
-    const double rho = target - (1.0 + a) * predecessors;
+    const double rho = target - (1.0 + hidden_[k].bootstrap_weight()) * predecessors;
     predecessors += h_[static_cast<Eigen::Index>(k)];
     hidden_[k].learn(rho, bootstrap);
   }

@@ -20,10 +20,16 @@ struct CascadeCriticParams {
   Activation activation = Activation::RationalTanh;
   double hidden_step = 3e-6;  // epsilon of the hidden units [per step], fixed rule
   double output_step = 1e-3;  // epsilon of the readout [per step], fixed rule
-  TraceCriticParams trace;    // the keys every trace critic has
+  // Lambda per hidden unit (issue 31, candidate (v)): unit k of H (k = 0..H-1) bootstraps with
+  // lambda_k = lambda^(ratio^(k/(H-1))), its bootstrap rate -ln(lambda_k) ratio^(k/(H-1)) times
+  // the first unit's; the readout keeps lambda. 1 = one lambda for all (bit for bit).
+  double bootstrap_unit_ratio = 1.0;
+  TraceCriticParams trace;  // the keys every trace critic has
 
   // Throws cac::UsageError naming the first bad field as prefix + name.
   void validate(std::string_view prefix = "") const;
+  // The lambda of hidden unit k for the per-step lambda `lambda` (bootstrap_unit_ratio).
+  double unit_lambda(double lambda, int k) const;
 
   template <class V>
   void visit(V& v) {
@@ -33,6 +39,9 @@ struct CascadeCriticParams {
     v("readout_init_first", readout_init_first, "initial readout weight on h_1, others 0 [1]");
     v("activation", activation, "hidden activation: rational-tanh | tanh");
     trace.visit(v);
+    v("bootstrap_unit_ratio", bootstrap_unit_ratio,
+      "lambda per cascade unit: unit k's bootstrap rate -ln(lambda) is ratio^(k/(H-1)) times "
+      "the first's (lambda_k = bootstrap_lambda^(ratio^(k/(H-1)))); 1 = one lambda [1, > 0]");
     if (trace.step_rule == StepRule::Fixed) {
       v("hidden_step", hidden_step, "step size of the hidden units [per step]");
       v("output_step", output_step, "step size of the linear readout [per step]");

@@ -6,6 +6,7 @@ namespace cac::core {
 
 #define CAC_CRITICS(CRITIC)   \
   CRITIC(cascade_critic_part) \
+  CRITIC(coded_critic_part)   \
   CRITIC(linear_critic_part)  \
   CRITIC(null_critic_part)    \
   CRITIC(td_lambda_critic_part)

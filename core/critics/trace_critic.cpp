@@ -30,6 +30,8 @@ void TraceCriticParams::validate(std::string_view prefix) const {
                 "must be finite and >= 0 (0 = unbounded), got " + format_double(tail_gain_max));
   require_param(finite_nonneg(readout_gain_max), prefix, "readout_gain_max",
                 "must be finite and >= 0 (0 = off), got " + format_double(readout_gain_max));
+  require_param(finite_nonneg(synapse_gain_max), prefix, "synapse_gain_max",
+                "must be finite and >= 0 (0 = off), got " + format_double(synapse_gain_max));
   require_param(
       std::isfinite(bootstrap_lambda) && bootstrap_lambda >= 0.0 && bootstrap_lambda <= 1.0, prefix,
       "bootstrap_lambda", "must be in [0, 1], got " + format_double(bootstrap_lambda));
@@ -54,6 +56,7 @@ TraceRule TraceConstants::rule(const TraceCriticParams& p, double nlms_gain_max,
   r.terminal_tail = p.terminal_tail;
   r.tail_gain_max = p.tail_gain_max;
   r.nlms_gain_max = nlms_gain_max;
+  r.synapse_gain_max = p.synapse_gain_max;
   r.tail_rounding = rounding;
   r.bootstrap_lambda = bootstrap_lambda;
   return r;
@@ -84,6 +87,8 @@ TraceConstants trace_constants(const TraceCriticParams& p, const CriticSetup& se
       c.readout_step = fixed_readout;
       break;
   }
+  c.hidden_step *= setup.step_gain;  // (x * 1.0 == x: no gain changes nothing)
+  c.readout_step *= setup.step_gain;
   c.target_scale = p.reward_units ? 1.0 / (1.0 - c.gamma) : 1.0;
   check_ridge(p.ridge, c.hidden_step, c.readout_step, "");
   return c;

@@ -41,6 +41,11 @@ struct TraceCriticParams {
   // so its in-flight gain kappa = eps_o P / (1-gamma) becomes kappa / (1 + kappa /
   // readout_gain_max) < readout_gain_max. It depends on the past only: same fixed point.
   double readout_gain_max = 0.0;
+  // Per-synapse NLMS of every unit (issue 31, candidate (ii); docs/learner.md §2). 0 = off.
+  // > 0: synapse i's samples enter its traces weighted by 1 / (1 + eps P_i / ((1-gamma)
+  // synapse_gain_max)), P_i its own trace-weighted input power: each synapse's in-flight gain
+  // eps P_i / (1-gamma) stays below synapse_gain_max.
+  double synapse_gain_max = 0.0;
   // Bootstrapping of every unit's target (docs/learner.md §1.1). bootstrap_lambda in [0, 1]:
   // 1 = the Monte-Carlo-like rule of §1 (the reference behaviour, bit for bit); < 1: each
   // target mixes the reward with the discounted next prediction, the TD(lambda) fixed point.
@@ -74,6 +79,9 @@ struct TraceCriticParams {
     v("readout_gain_max", readout_gain_max,
       "NLMS normalization of the readout: bound on its in-flight gain eps_o*P/(1-gamma); "
       "0 = off [1]");
+    v("synapse_gain_max", synapse_gain_max,
+      "per-synapse NLMS of every unit: bound on each synapse's in-flight gain "
+      "eps*P_i/(1-gamma) (P_i: its trace-weighted input power); 0 = off [1]");
     v("bootstrap_lambda", bootstrap_lambda,
       "bootstrapped target: lambda in [0,1], 1 = Monte-Carlo-like (no bootstrapping); agents: "
       "per bootstrap_dt_ref seconds, lambda^(dt/bootstrap_dt_ref) per step [1]");

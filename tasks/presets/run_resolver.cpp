@@ -62,13 +62,30 @@ std::string algo_key() {
   return std::string(kAgentKey) + "." + std::string(core::AgentConfig::kAlgoKey);
 }
 
+void refuse_other_learner(std::string_view algo, const ChosenLearner& chosen,
+                          const std::string& setting) {
+  if (algo == chosen.algo) return;
+  throw UsageError(setting + " " + excerpt(algo) + " conflicts with " + chosen.by + " (a " +
+                   chosen.algo +
+                   " learner): the run would be labelled with the other; drop one "
+                   "of them");
+}
+
 void check_learner_kept(const TrainConfig& cfg, const ChosenLearner& chosen,
                         const std::string& setting) {
-  const std::string_view algo = cfg.agent.algo_name();
-  if (algo == chosen.algo) return;
-  throw UsageError(setting + " " + std::string(algo) + " conflicts with " + chosen.by + " (a " +
-                   chosen.algo + " learner): the run would be labelled with the other; drop one "
-                   "of them");
+  refuse_other_learner(cfg.agent.algo_name(), chosen, setting);
+}
+
+// A file's agent tree that names another learner is refused before its keys are read: they are
+// that learner's, and would be refused one by one as keys of an unchosen alternative.
+void check_file_learner(const nlohmann::json& params, const ChosenLearner& chosen,
+                        const std::string& where) {
+  const auto agent = params.find(kAgentKey);
+  if (agent == params.end() || !agent->is_object()) return;
+  const auto key = agent->find(core::AgentConfig::kAlgoKey);
+  if (key == agent->end()) return;
+  const std::string setting = where + ": key " + algo_key();
+  refuse_other_learner(json_to<std::string>(*key, setting), chosen, setting);
 }
 
 }  // namespace
@@ -133,8 +150,7 @@ void check_config_learner(const nlohmann::json& config, const std::string& where
   const std::string algo = json_to<std::string>(*key, where + ": key " + algo_key());
   if (algo == agent_algo) return;
   throw UsageError(where + ": key " + algo_key() + " " + excerpt(algo) + " conflicts with " +
-                   agent_where + " (a " + std::string(agent_algo) +
-                   " learner); drop one of them");
+                   agent_where + " (a " + std::string(agent_algo) + " learner); drop one of them");
 }
 
 nlohmann::json ResolvedRun::config_json(std::string_view version) const {
@@ -228,6 +244,7 @@ ResolvedRun resolve_run(const RunRequest& q, const PresetStore& store) {
   if (file) {
     nlohmann::json params = *file;
     for (const auto k : kRunKeys) params.erase(std::string(k));
+    check_file_learner(params, chosen, where);
     try {
       params_from_json(r.learner.cfg, params);
     } catch (const UsageError& e) {

@@ -173,6 +173,26 @@ TEST(RunResolver, KeysOfAnotherAlternativeAreRefusedNamingTheOwner) {
             params_to_json(resolve_run(for_algo("cac-linear")).cfg()));
 }
 
+// Issue 31's parts as registered parts: the coded critic's keys (by their first names too)
+// exist once it is chosen, the mixed signal's under the cac algorithm only.
+TEST(RunResolver, TheCodedCriticAndTheMixTakeTheirOwnKeys) {
+  RunRequest q = for_algo("cac-boot-ct-2s");
+  const auto refusal = [&](std::vector<std::string> sets) {
+    q.sets = std::move(sets);
+    return error_of([&] { resolve_run(q); });
+  };
+  EXPECT_NE(refusal({"agent.critic_code.centres=5"}).find("belongs to agent.critic.kind=coded"),
+            std::string::npos);
+  EXPECT_EQ(refusal({"agent.critic_code.centres=5", "agent.critic_kind=coded"}), "");
+  EXPECT_EQ(refusal({"agent.critic.kind=coded", "agent.critic.inner=cascade",
+                     "agent.critic.hidden_units=3", "agent.critic.step_gain=2"}),
+            "");
+  EXPECT_EQ(refusal({"agent.signal_mix.baseline_weight=0.5", "agent.critic_kind=none"}), "");
+  q.algo = "pg-ct";
+  EXPECT_NE(refusal({"agent.signal_mix.baseline_weight=0.5"}).find("belongs to agent.algo=cac"),
+            std::string::npos);
+}
+
 class ConfigFile : public ::testing::Test {
  protected:
   void SetUp() override {
