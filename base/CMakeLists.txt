@@ -10,6 +10,8 @@ add_library(cac_base
   json_input.cpp
   number.cpp
   output.cpp
+  params.cpp
+  params_box.cpp
   subprocess.cpp
   suggest.cpp
 )

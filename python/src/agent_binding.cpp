@@ -111,7 +111,7 @@ AgentHandle make(const py::object& algo_arg, int obs_dim, int action_dim, const 
   if (!task_arg.is_none()) q.task = task_arg.cast<std::string>();
   if (!algo_arg.is_none()) q.algo = algo_arg.cast<std::string>();
   q.dt = read_real(dt, "dt");
-  q.sets = kwargs_as_sets(params, "agent.");
+  q.sets = kwargs_as_sets(params, std::string(tasks::kAgentKey) + ".");
   const tasks::ResolvedRun run = tasks::resolve_run(q);
   const auto s = read_seed(seed);
   if (!s) throw UsageError("seed: the agent needs an integer seed >= 0");

@@ -7,10 +7,12 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "base/enum_names.h"
 #include "base/error.h"
 #include "base/params.h"
+#include "core/critics/registry.h"
 #include "python/src/bindings.h"
 #include "python/src/env_core.h"
 #include "python/src/numpy_io.h"
@@ -110,7 +112,6 @@ py::dict train(const py::object& task_arg, const py::object& algo_arg, const py:
 // What `cac cues` would run for these arguments, checked as it checks them (the counts are
 // Python integers of any size, refused as out of range rather than wrapped).
 struct CueSetup {
-  tasks::CueCritic critic;
   tasks::CueRun run;
   tasks::CueExperimentParams params;
 };
@@ -118,7 +119,8 @@ CueSetup cue_setup(const std::string& critic_name, const py::object& nets, const
                    const py::object& late, const py::object& seed_arg, const py::kwargs& params) {
   // The range `cac cues` parses a count in; CueRun::validate has the limits.
   constexpr long long kIntMax = std::numeric_limits<int>::max();
-  CueSetup c{parse_enum<tasks::CueCritic>("--critic", critic_name), {}, {}};
+  // An unknown critic first, as `cac cues` names it.
+  CueSetup c{{}, tasks::CueExperimentParams({critic_name})};
   c.run.nets = static_cast<int>(read_int(nets, "--nets", 0, kIntMax));
   c.run.early = static_cast<int>(read_int(early, "--early", 0, kIntMax));
   c.run.late = static_cast<int>(read_int(late, "--late", 0, kIntMax));
@@ -136,13 +138,12 @@ CueSetup cue_setup(const std::string& critic_name, const py::object& nets, const
 py::dict two_cue(const std::string& critic_name, const py::object& nets, const py::object& early,
                  const py::object& late, const py::object& seed_arg, const py::kwargs& params) {
   const CueSetup c = cue_setup(critic_name, nets, early, late, seed_arg, params);
-  const tasks::CueCritic critic = c.critic;
   const tasks::CueRun& run = c.run;
   const tasks::CueExperimentParams& p = c.params;
   tasks::CueResult r;
   {
     const py::gil_scoped_release release;
-    r = tasks::run_cue_experiment(p, critic, run);
+    r = tasks::run_cue_experiment(p, critic_name, run);
   }
   py::list phase, probe;
   std::vector<int> step;
@@ -178,6 +179,12 @@ void bind_experiments(py::module_& m) {
         py::arg("dt") = py::none(), py::arg("seed") = 1, py::arg("max_epochs") = py::none(),
         py::arg("tuned_for") = py::none(),
         "One training trial, as `cac train` (keys of --set as keyword arguments)");
+  m.def(
+      "critics", [] { return core::critic_parts().names(); },
+      "The registered critics' names (any of them runs the two-cue experiment)");
+  m.def(
+      "figure_critics", [] { return tasks::figure_critics(); },
+      "The critics of the paper's Figure 3 (`cac cues --critic both`)");
   m.def("two_cue", &two_cue, py::arg("critic") = "cascade", py::arg("nets") = 100,
         py::arg("early") = 100, py::arg("late") = 400, py::arg("seed") = 1,
         "One critic of the two-cue experiment, as `cac cues` (td.csv's columns)");

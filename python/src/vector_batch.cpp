@@ -24,7 +24,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 }  // namespace
 
 bool AnalyticBatch::supports(const tasks::CartPoleTaskParams& p) {
-  return p.engine == sim::Engine::Analytic && p.observation == tasks::Observation::Scaled;
+  return p.engine == sim::Engine::Analytic && p.observation.name() == "scaled";
 }
 
 AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& params, double dt,

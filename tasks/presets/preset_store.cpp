@@ -23,8 +23,6 @@ namespace fs = std::filesystem;
 // Presets one resolution follows at most, through `extends` and `alias` alike: a longer chain is
 // a mistake (a cycle is refused as such before).
 constexpr std::size_t kMaxPresetDepth = 16;
-// The shipped tasks in the order of --help and messages: the paper's first.
-constexpr std::array<std::string_view, 4> kTaskOrder{"paper2014", "bsa1983", "swingup", "long"};
 
 // The name a message gives a preset file: its file name inside the store, else its path.
 std::string shown(const fs::path& file, const fs::path& store_dir) {
@@ -51,33 +49,37 @@ bool is_preset_file(std::string_view name) {
   return name.size() > kExt.size() && name.substr(name.size() - kExt.size()) == kExt;
 }
 
-void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where) {
+void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where,
+                const std::vector<std::string>* own) {
+  std::vector<Setting> settings;
   for (auto it = set.begin(); it != set.end(); ++it) {
-    // The dotted key as the nested object of a config file, so that one reader checks both.
-    nlohmann::json nested = *it;
-    std::string key = it.key();
-    for (auto dot = key.rfind('.'); dot != std::string::npos; dot = key.rfind('.')) {
-      nested = nlohmann::json{{key.substr(dot + 1), std::move(nested)}};
-      key.resize(dot);
+    const bool inherited = own && std::find(own->begin(), own->end(), it.key()) == own->end();
+    // A dotted key holding an object is read as the nested object of a config file.
+    const nlohmann::json one = {{it.key(), *it}};
+    for (Setting& s : settings_from_json(cfg, one, inherited ? Trust::Lenient : Trust::Strict)) {
+      settings.push_back(std::move(s));
     }
-    nested = nlohmann::json{{key, std::move(nested)}};
-    try {
-      params_from_json(cfg, nested);
-    } catch (const UsageError& e) {
-      throw UsageError(std::string(where) + ": " + e.what());
-    }
+  }
+  try {
+    apply_settings(cfg, std::move(settings));
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(where) + ": " + e.what());
   }
 }
 
+const std::vector<std::string>* own_section_keys(const LearnerPreset& p, std::string_view task) {
+  const auto it = p.own_tasks.find(task);
+  static const std::vector<std::string> kNone;
+  return it == p.own_tasks.end() ? &kNone : &it->second;
+}
+
+// Tasks in the order of --help and messages: the default one first, then by name (a new task
+// file needs no edit here).
 std::vector<std::string> LearnerPreset::task_names() const {
   std::vector<std::string> names;
-  for (const auto t : kTaskOrder) {
-    if (supports(t)) names.emplace_back(t);
-  }
+  if (supports(kDefaultTask)) names.emplace_back(kDefaultTask);
   for (auto it = tasks.begin(); it != tasks.end(); ++it) {
-    if (std::find(kTaskOrder.begin(), kTaskOrder.end(), it.key()) == kTaskOrder.end()) {
-      names.push_back(it.key());
-    }
+    if (it.key() != kDefaultTask) names.push_back(it.key());
   }
   return names;
 }
@@ -153,13 +155,9 @@ const TaskDef& PresetStore::task(std::string_view name, std::string_view where) 
 
 std::vector<std::string> PresetStore::task_names() const {
   std::vector<std::string> names;
-  for (const auto t : kTaskOrder) {
-    if (tasks_.contains(t)) names.emplace_back(t);
-  }
+  if (tasks_.contains(kDefaultTask)) names.emplace_back(kDefaultTask);
   for (const auto& [name, t] : tasks_) {
-    if (std::find(kTaskOrder.begin(), kTaskOrder.end(), name) == kTaskOrder.end()) {
-      names.push_back(name);
-    }
+    if (name != kDefaultTask) names.push_back(name);
   }
   return names;
 }
@@ -278,17 +276,28 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   p.tasks = body["tasks"];
   p.provenance = object_key(raw_json, "provenance", where);
   p.chain.insert(p.chain.begin(), p.name);
+  for (auto it = patch["set"].begin(); it != patch["set"].end(); ++it)
+    p.own_set.push_back(it.key());
+  for (auto it = patch["tasks"].begin(); it != patch["tasks"].end(); ++it) {
+    if (!it->is_object()) continue;
+    std::vector<std::string>& own = p.own_tasks[it.key()];
+    const nlohmann::json& sec = object_key(*it, "set", where);
+    for (auto k = sec.begin(); k != sec.end(); ++k) own.push_back(k.key());
+  }
   for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) {
     task(it.key(), where + ": tasks." + excerpt(it.key()));
   }
   if (p.tasks.empty()) throw UsageError(where + ": runs on no task (key tasks)");
-  // The keys are checked now, on a throwaway configuration, so that a bad file is refused
-  // whatever task a run picks.
+  // The keys are checked now, on throwaway configurations resolved as a run on each task
+  // would be, so that a bad file is refused whatever task a run picks.
   TrainConfig probe;
-  apply_keys(probe, p.set, where + ": set");
+  apply_keys(probe, p.set, where + ": set", &p.own_set);
   for (auto it = p.tasks.begin(); it != p.tasks.end(); ++it) {
-    apply_keys(probe, it->value("set", nlohmann::json::object()),
-               where + ": tasks." + it.key() + ".set");
+    TrainConfig on_task = probe;
+    const TaskDef& def = task(it.key());
+    apply_keys(on_task, def.set, def.file.string() + ": set");
+    apply_keys(on_task, it->value("set", nlohmann::json::object()),
+               where + ": tasks." + it.key() + ".set", own_section_keys(p, it.key()));
   }
   return p;
 }

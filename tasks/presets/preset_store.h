@@ -53,9 +53,14 @@ struct LearnerPreset {
   nlohmann::json tasks = nlohmann::json::object();  // task -> {"set": {...}, "provenance": {...}}
   nlohmann::json provenance = nlohmann::json::object();
   std::vector<std::string> chain;  // this preset, then what it extends, and so on
+  // The keys this file sets itself (of `set`, and per task of its section's set); the others
+  // are inherited through `extends`: a key of an alternative the preset does not choose is
+  // refused among its own and dropped among the inherited ones (it had no effect there).
+  std::vector<std::string> own_set;
+  std::map<std::string, std::vector<std::string>, std::less<>> own_tasks;
 
   bool is_alias() const { return !alias_preset.empty(); }
-  // The tasks it runs on, in the store's task order.
+  // The tasks it runs on, in the store's order (kDefaultTask first, then by name).
   std::vector<std::string> task_names() const;
   // Those whose section (or, for the task of its own provenance, the preset) records a tuning.
   std::vector<std::string> tuned_tasks() const;
@@ -76,7 +81,7 @@ class PresetStore {
   // Throws UsageError "WHERE: unknown task 'T' (paper2014 | ...)"; `where` names the flag or
   // the file and key the name came from.
   const TaskDef& task(std::string_view name, std::string_view where = "--task") const;
-  std::vector<std::string> task_names() const;  // in the order of kTaskOrder, then by name
+  std::vector<std::string> task_names() const;  // kDefaultTask first, then by name
   std::string task_list(std::string_view separator) const;
   // Every shipped learner and alias name, sorted.
   std::vector<std::string> learner_names() const;
@@ -109,8 +114,13 @@ class PresetStore {
 // True for a preset given as a file (a name ending in .json) rather than a shipped name.
 bool is_preset_file(std::string_view name);
 
-// Applies dotted keys with JSON values ({"agent.actor.learning_rate": 2}) to cfg, in order.
-// Throws UsageError "WHERE: ..." naming the key for an unknown key or a wrong value.
-void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where);
+// Applies dotted keys with JSON values ({"agent.actor.learning_rate": 2}) to cfg, the
+// selectors first (base/params.h). A key of an alternative cfg does not choose is refused, or
+// dropped if `own` is given and does not list it (an inherited key). Throws UsageError
+// "WHERE: ..." naming the key for an unknown key or a wrong value.
+void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where,
+                const std::vector<std::string>* own = nullptr);
+// The keys of a preset's section for `task` that the preset sets itself.
+const std::vector<std::string>* own_section_keys(const LearnerPreset& p, std::string_view task);
 
 }  // namespace cac::tasks
