@@ -358,7 +358,9 @@ void setup_sweep(CLI::App& app) {
                             per_task([](const tasks::TaskDef& t) {
                               std::string dts;
                               for (const double dt : t.default_dts) {
-                                dts += (dts.empty() ? "" : ",") + format_double(dt);
+                                // Two appends: GCC 12 flags `"" + string&&` (-Wrestrict).
+                                if (!dts.empty()) dts += ',';
+                                dts += format_double(dt);
                               }
                               return dts;
                             }) +
