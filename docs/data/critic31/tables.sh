@@ -36,10 +36,11 @@ if [ -f "$here/phase2-screen-trials.csv" ]; then
   "$CAC" summarize "${p2[@]}" --max-epochs 3000 --seed 32 --baseline ref-pg | sed '1d'
 fi
 if [ -f "$here/dts-trials.csv" ]; then
-  for dt in 0.02 0.005; do
+  # the first 100 trials per learner and dt (the planned confirmation; trial < 100)
+  for dt in 0.02 0.005 0.0025; do
     echo
-    echo "## Item 2: --task long, dt $dt, root seed 3221 (never tuned on), cap 10000"
-    awk -F, -v dt="$dt" 'NR == 1 || $3 == dt' "$here/dts-trials.csv" > "$tmp/dts-$dt.csv"
+    echo "## Item 2: --task long, dt $dt, root seed 3221 (never tuned on), cap 10000, trials 0-99"
+    awk -F, -v dt="$dt" 'NR == 1 || ($3 == dt && $4 < 100)' "$here/dts-trials.csv" > "$tmp/dts-$dt.csv"
     mapfile -t dts < <(split "$tmp/dts-$dt.csv" "dts-$dt")
     "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline coded-mix | sed '1d'
     echo
@@ -47,4 +48,10 @@ if [ -f "$here/dts-trials.csv" ]; then
     "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline boot2s | sed '1d' |
       awk '/^\| dt/ { on = 1 } on'
   done
+  echo
+  echo "## Item 2, dt 0.005 grown to 200 trials (coded-mix, pg, coded-mix-off; trials 0-199)"
+  awk -F, 'NR == 1 || ($3 == 0.005 && ($1 == "coded-mix" || $1 == "pg" || $1 == "coded-mix-off"))' \
+    "$here/dts-trials.csv" > "$tmp/dts-200.csv"
+  mapfile -t dts < <(split "$tmp/dts-200.csv" dts-200)
+  "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline coded-mix | sed '1d'
 fi
