@@ -55,3 +55,9 @@ if [ -f "$here/dts-trials.csv" ]; then
   mapfile -t dts < <(split "$tmp/dts-200.csv" dts-200)
   "$CAC" summarize "${dts[@]}" --max-epochs 10000 --seed 3221 --baseline coded-mix | sed '1d'
 fi
+if [ -f "$here/dt0.005-seed3231-trials.csv" ]; then
+  echo
+  echo "## Item 2, dt 0.005 on a second fresh root seed, 3231 (pre-registered: docs/tuning.md), 200 trials"
+  mapfile -t s31 < <(split "$here/dt0.005-seed3231-trials.csv" s3231)
+  "$CAC" summarize "${s31[@]}" --max-epochs 10000 --seed 3231 --baseline coded-mix | sed '1d'
+fi
