@@ -89,6 +89,12 @@ bool check_stored_plan(const std::filesystem::path& json_path, const SweepPlan& 
   // More trials per cell may be asked for: seeds do not depend on --trials, so the finished
   // trials are the first ones of the larger sweep. Everything else must match.
   fill_added_keys(stored, requested);
+  // The program's version is not part of the plan: a version that changes what a run gives
+  // does so through the configurations compared below (CHANGELOG's [results]), so a sweep of
+  // an older version is resumed by a newer one; sweep.json keeps the version it was begun by.
+  if (stored.contains("version") && requested.contains("version")) {
+    stored["version"] = requested["version"];
+  }
   bool more_trials = false;
   // Read checked: 2^64 - 1 read as long long would wrap to -1, "fewer" trials than asked for.
   if (stored.contains("trials") && stored["trials"].is_number_integer() &&

@@ -90,6 +90,26 @@ TEST_F(SweepDir, OpenLoadsFinishedTrialsAndGrowsTheStoredPlan) {
   EXPECT_EQ(nlohmann::json::parse(read_file(dir("d") / kSweepJson)).at("trials"), 5);
 }
 
+// A sweep begun by another version of the program is resumed: the version is not part of the
+// plan (what a run gives is decided by the configurations, which are compared), and its
+// finished trials are kept.
+TEST_F(SweepDir, AnotherProgramVersionResumesTheSweep) {
+  SweepPlan p = small_plan();
+  p.version = "0.2.0";
+  fs::create_directories(dir("d"));
+  open_sweep(p, dir("d"), false);
+  SweepResults done(p.tasks());
+  const auto tasks = make_tasks(p);
+  done[2] = fake_trial(tasks[2]);
+  write_file_atomic(dir("d") / kTrialsCsv, format_trials_csv(p, done));
+  p.version = "0.3.0";
+  const SweepResults resumed = open_sweep(p, dir("d"), true);
+  ASSERT_TRUE(resumed[2].has_value());
+  EXPECT_EQ(resumed[2]->epochs, done[2]->epochs);
+  p.max_epochs = 61;  // anything else that differs is still refused
+  EXPECT_THROW(open_sweep(p, dir("d"), true), UsageError);
+}
+
 // The stored trial count is read checked: 2^64 - 1 read as long long wrapped to -1, "fewer
 // trials than requested", and the resume grew the plan over a sweep.json it could not read.
 TEST_F(SweepDir, OpenRefusesAStoredTrialCountOutOfRange) {
