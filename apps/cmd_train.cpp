@@ -145,7 +145,7 @@ std::string curve_title(const RunSpec& r, const tasks::TrialResult& t) {
 
 // Every --set key with its effective value and its documentation, one per line.
 void print_params(const RunSpec& r) {
-  tasks::TrainConfig cfg = r.cfg();
+  const tasks::TrainConfig& cfg = r.cfg();
   const nlohmann::json values = params_to_json(cfg);
   for (const auto& [key, doc] : param_keys(cfg)) {
     std::string path = "/" + key;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <string_view>
 
 #include "apps/commands.h"
 #include "apps/task_help.h"
@@ -42,9 +44,19 @@ std::string one_line(std::string s) {
   return cac::excerpt_middle(s, kMaxMessageChars);
 }
 
+// One line on stderr in one write: ranks of an MPI sweep (or any processes sharing the stream)
+// that fail together then print whole lines, never a line interleaved with another's.
+void say(std::string_view prefix, std::string_view message) {
+  std::string whole(prefix);
+  whole += message;
+  whole += '\n';
+  std::cerr.write(whole.data(), static_cast<std::streamsize>(whole.size()));
+  std::cerr.flush();
+}
+
 // SIGINT or SIGTERM stopped the command: one line, exit 128 + the signal.
 int report_interrupt(const cac::Interrupted& e) {
-  std::cerr << "cac: " << e.what() << "; finished results are written\n";
+  say("cac: ", std::string(e.what()) + "; finished results are written");
   return e.exit_code();
 }
 
@@ -71,10 +83,10 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "cac: error: " << one_line(e.what()) << "\n";
+    say("cac: error: ", one_line(e.what()));
     return 2;
   } catch (const cac::UsageError& e) {
-    std::cerr << "cac: error: " << one_line(e.what()) << "\n";
+    say("cac: error: ", one_line(e.what()));
     return 2;
   } catch (const cac::Interrupted& e) {
     return report_interrupt(e);
@@ -83,10 +95,10 @@ int run(int argc, char** argv) {
     // interrupt, and its half output is already removed.
     if (const int sig = cac::interrupt_signal(); sig != 0)
       return report_interrupt(cac::Interrupted(sig));
-    std::cerr << "cac: failure: " << one_line(e.what()) << "\n";
+    say("cac: failure: ", one_line(e.what()));
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "cac: failure: " << one_line(e.what()) << "\n";
+    say("cac: failure: ", one_line(e.what()));
     return 1;
   }
   return cac::app::exit_code();
