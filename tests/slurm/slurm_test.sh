@@ -30,38 +30,43 @@ id munge >/dev/null 2>&1 || skip "no munge user (the munge package creates it)"
 
 # The scratch cluster. Ports from the pid, so that two runs (two build folders) do not meet.
 rm -rf "$dir"
-mkdir -p "$dir"/{key,sock,state,spool,log,out} || fail "cannot create $dir"
-chmod 755 "$dir" "$dir/sock"
-chown munge:munge "$dir/key" "$dir/sock"
-chmod 700 "$dir/key"
+mkdir -p "$dir"/{state,spool,log,out} || fail "cannot create $dir"
+# munged runs as the munge user, who must reach its key and socket: in a folder of their own
+# under /tmp, since the build folder may lie below one only root can enter (a mktemp -d clone).
+mdir=$(mktemp -d /tmp/cac_slurm_munge.XXXXXX) || fail "cannot create a munge folder in /tmp"
+mkdir -p "$mdir"/{key,sock}
+chmod 755 "$mdir" "$mdir/sock"
+chown munge:munge "$mdir/key" "$mdir/sock"
+chmod 700 "$mdir/key"
 host=$(hostname)
 port=$(( 20000 + ($$ % 20000) ))
 conf=$dir/slurm.conf
 cleanup() {
   [ -n "${SLURM_CONF:-}" ] && scancel --full -u root >/dev/null 2>&1
-  for p in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/key/munged.pid"; do
+  for p in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$mdir/key/munged.pid"; do
     [ -s "$p" ] && kill "$(cat "$p")" 2>/dev/null
   done
   sleep 1
-  for p in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/key/munged.pid"; do
+  for p in "$dir/slurmd.pid" "$dir/slurmctld.pid" "$mdir/key/munged.pid"; do
     [ -s "$p" ] && kill -9 "$(cat "$p")" 2>/dev/null
   done
+  [ -n "${mdir:-}" ] && rm -rf "$mdir"
   return 0
 }
 trap cleanup EXIT
 
-runuser -u munge -- mungekey --create --keyfile="$dir/key/munge.key" >/dev/null 2>&1 ||
+runuser -u munge -- mungekey --create --keyfile="$mdir/key/munge.key" >/dev/null 2>&1 ||
   skip "mungekey could not create a key"
-runuser -u munge -- munged --socket="$dir/sock/munge.socket" --key-file="$dir/key/munge.key" \
-  --pid-file="$dir/key/munged.pid" --log-file="$dir/key/munged.log" \
-  --seed-file="$dir/key/munged.seed" || skip "munged did not start ($dir/key/munged.log)"
+runuser -u munge -- munged --socket="$mdir/sock/munge.socket" --key-file="$mdir/key/munge.key" \
+  --pid-file="$mdir/key/munged.pid" --log-file="$mdir/key/munged.log" \
+  --seed-file="$mdir/key/munged.seed" || skip "munged did not start ($mdir/key/munged.log)"
 cat > "$conf" <<EOF
 ClusterName=cactest
 SlurmctldHost=$host
 SlurmctldPort=$port
 SlurmdPort=$(( port + 1 ))
 AuthType=auth/munge
-AuthInfo=socket=$dir/sock/munge.socket
+AuthInfo=socket=$mdir/sock/munge.socket
 CredType=cred/munge
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
