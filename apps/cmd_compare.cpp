@@ -60,6 +60,11 @@ void refuse_repeats(const std::vector<std::string>& dirs) {
 }
 
 void run_compare(const CompareArgs& args) {
+  if (args.dirs.empty()) {
+    throw UsageError(
+        "compare: give one or more sweep folders (cac sweep --out DIR), e.g. "
+        "cac compare runs/a runs/b");
+  }
   refuse_repeats(args.dirs);
   std::vector<tasks::StoredSweep> sweeps;
   for (const auto& dir : args.dirs) {
@@ -121,7 +126,8 @@ void setup_compare(CLI::App& app) {
       "program version; an algorithm present in several folders is labelled DIR:algo. See "
       "docs/sweep.md.");
   auto args = std::make_shared<CompareArgs>();
-  cmd->add_option("dirs", args->dirs, "Sweep folders (cac sweep --out)")->required();
+  // Not ->required(): CLI11's "dirs is required" names no command; run_compare says what to give.
+  cmd->add_option("dirs", args->dirs, "Sweep folders (cac sweep --out), one or more");
   cmd->add_option("--baseline", args->baseline,
                   "Reference label (an algorithm, or DIR:algo; default: the first folder's "
                   "first algorithm)");

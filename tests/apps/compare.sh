@@ -34,6 +34,7 @@ expect=$(dirname "$0")/expect_exit.sh
 bash "$expect" 2 "different sweeps: 'max_epochs' is 60 against 50" -- \
   "$bin" compare "$work/cac" "$work/other"
 bash "$expect" 2 "nowhere/sweep.json" -- "$bin" compare "$work/cac" "$work/nowhere"
+bash "$expect" 2 "^cac: error: compare: give one or more sweep folders" -- "$bin" compare
 bash "$expect" 2 "--baseline: 'sarsa' is not one of" -- "$bin" compare "$work/cac" --baseline sarsa
 echo '{"algos": 3}' >"$work/bad.json"; mkdir -p "$work/bad"; mv "$work/bad.json" "$work/bad/sweep.json"
 bash "$expect" 2 "bad/sweep.json: not a sweep configuration" -- "$bin" compare "$work/bad"
