@@ -279,4 +279,16 @@ void Progress::finish() {
   printed_ = false;
 }
 
+LoadedPolicy load_policy(const tasks::PolicyTaskRequest& request) {
+  LoadedPolicy out;
+  try {
+    out.agent = core::load_agent(request.policy);
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--policy: ") + e.what());
+  }
+  out.task = tasks::resolve_policy_task(
+      request, {std::string(out.agent->algo()), out.agent->observation_dim()});
+  return out;
+}
+
 }  // namespace cac::app

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +16,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/agent.h"
+#include "tasks/presets/policy_task.h"
 #include "tasks/sweep/sweep_lock.h"
 #include "tasks/sweep/sweep_report.h"
 
@@ -118,5 +121,14 @@ class Progress {
   Clock::time_point next_record_;
   bool printed_ = false;
 };
+
+// A saved agent and the task it is rolled out on (`cac render --policy`, `cac evaluate`).
+struct LoadedPolicy {
+  std::unique_ptr<core::Agent> agent;
+  tasks::PolicyTask task;
+};
+// core::load_agent(request.policy), then tasks::resolve_policy_task; throws UsageError
+// "--policy: FILE: ..." for a file that is not a saved agent, and as resolve_policy_task does.
+LoadedPolicy load_policy(const tasks::PolicyTaskRequest& request);
 
 }  // namespace cac::app

@@ -40,14 +40,9 @@ void run_evaluate(const EvaluateArgs& a) {
                      ", got " + std::to_string(episodes));
   }
   const std::uint64_t seed = parse_seed("--seed", a.seed);
-  std::unique_ptr<core::Agent> agent;
-  try {
-    agent = core::load_agent(a.policy);
-  } catch (const UsageError& e) {
-    throw UsageError(std::string("--policy: ") + e.what());
-  }
-  const tasks::PolicyTask pt = tasks::resolve_policy_task(
-      {a.policy, a.config, a.task}, {std::string(agent->algo()), agent->observation_dim()});
+  LoadedPolicy loaded = load_policy({a.policy, a.config, a.task});
+  const std::unique_ptr<core::Agent>& agent = loaded.agent;
+  const tasks::PolicyTask& pt = loaded.task;
   install_interrupt_handlers();
   const tasks::PolicyEvaluation ev = tasks::evaluate_policy(
       *agent, pt.task, pt.dt, static_cast<int>(episodes), seed, [] { throw_if_interrupted(); });

@@ -214,14 +214,9 @@ void run(const RenderArgs& a) {
     throw UsageError("render: give exactly one of --policy FILE or --trajectory FILE.csv");
   }
   if (!a.policy.empty()) {
-    std::unique_ptr<core::Agent> agent;
-    try {
-      agent = core::load_agent(a.policy);
-    } catch (const UsageError& e) {
-      throw UsageError(std::string("--policy: ") + e.what());
-    }
-    const tasks::PolicyTask pt = tasks::resolve_policy_task(
-        {a.policy, a.config, a.task}, {std::string(agent->algo()), agent->observation_dim()});
+    LoadedPolicy loaded = load_policy({a.policy, a.config, a.task});
+    const std::unique_ptr<core::Agent>& agent = loaded.agent;
+    const tasks::PolicyTask& pt = loaded.task;
     // The roll-out keeps every step's sample: bounded like the frames.
     if (plan.episode.seconds / pt.dt > static_cast<double>(tasks::kMaxRolloutSteps)) {
       throw UsageError("--seconds: " + format_double(plan.episode.seconds) +

@@ -220,7 +220,7 @@ long long address_space_bytes() {
 // Under an address-space limit, building worlds until memory runs out ends in std::bad_alloc
 // (Bullet's allocator returns null by default and Bullet then writes through it: SIGSEGV). In a
 // forked child, since the limit is the process's; exit 0 = bad_alloc caught.
-void build_until_bad_alloc(const BulletOptions& o) {
+[[maybe_unused]] void build_until_bad_alloc(const BulletOptions& o) {  // unused under ASan
   constexpr long long kHeadroom = 64LL << 20U;  // [bytes] beyond what the process holds
   const rlimit limit{static_cast<rlim_t>(address_space_bytes() + kHeadroom),
                      static_cast<rlim_t>(address_space_bytes() + kHeadroom)};
