@@ -66,7 +66,7 @@ if(CAC_WITH_PYTHON)
 endif()
 # docs/sweep.md's sbatch script under a one-node Slurm started for the test (tests/slurm/): the
 # time limit's exit 143 with the finished trials kept, the resume, the threaded run's trials.
-# About 3 minutes (the sweep is sized to outlast the one-minute limit), plus about 15 s to
+# About 4 minutes (the sweep is sized to outlast the one-minute limit), plus about 15 s to
 # install slurm-wlm and munge where missing; skipped (77) where they cannot be installed or the
 # daemons cannot run (not root). Not under the sanitizers: Open MPI's leaks (docs/sweep.md).
 if(CAC_WITH_MPI AND NOT CAC_SANITIZE)
