@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,7 +94,7 @@ std::string owner_message(std::string_view shown, const Owner& owner);
 
 // Up to two selector changes away from `params` (BFS): the first configuration that has `key`.
 template <class P>
-std::optional<Owner> find_owner(const P& params, std::string_view key) {
+std::optional<Owner> find_owner_searched(const P& params, std::string_view key) {
   struct State {
     P cfg;
     Owner path;
@@ -130,6 +131,33 @@ std::optional<Owner> find_owner(const P& params, std::string_view key) {
   return std::nullopt;
 }
 
+// find_owner_searched, remembered per thread: which keys exist depends only on the selectors'
+// values, so the answer for a key is the same wherever those values are (a preset store asks
+// it for every inherited key of every preset).
+// `keys` is list_keys(params).
+template <class P>
+std::optional<Owner> find_owner(const P& params, std::string_view key,
+                                const std::vector<KeyInfo>& keys) {
+  std::string where;
+  for (const KeyInfo& k : keys) {
+    if (k.role != KeyRole::Selector) continue;
+    where.append(k.key).append("=").append(k.value).push_back('\n');
+  }
+  where.append(key);
+  thread_local std::map<std::string, std::optional<Owner>, std::less<>> known;
+  if (const auto it = known.find(where); it != known.end()) return it->second;
+  constexpr std::size_t kMaxKnown = 4096;
+  if (known.size() >= kMaxKnown) known.clear();
+  std::optional<Owner> owner = find_owner_searched(params, key);
+  known.emplace(std::move(where), owner);
+  return owner;
+}
+
+template <class P>
+std::optional<Owner> find_owner(const P& params, std::string_view key) {
+  return find_owner(params, key, list_keys(params));
+}
+
 // The key an alias stands for (itself if none), and whether it was one.
 std::string canonical_key(const std::vector<KeyInfo>& keys, const std::string& key, bool* alias);
 
@@ -150,7 +178,7 @@ void resolve_auto_trust(const P& params, std::vector<Setting>& settings) {
     const KeyInfo* k = find_key(keys, s.key);
     if (k) {
       legacy = k->role == KeyRole::Alias || k->role == KeyRole::Retired;
-    } else if (const auto o = find_owner(params, s.key)) {
+    } else if (const auto o = find_owner(params, s.key, keys)) {
       legacy = o->info.role == KeyRole::Alias || o->info.role == KeyRole::Retired;
     }
   }
@@ -172,6 +200,7 @@ inline SetRequest request_of(const Setting& s, const std::string& key) {
 template <class P>
 void apply_settings(P& params, std::vector<Setting> settings) {
   using namespace params_detail;
+  if (settings.empty()) return;
   resolve_auto_trust(params, settings);
   std::vector<bool> done(settings.size(), false);
   std::vector<std::string> key(settings.size());
@@ -210,7 +239,7 @@ void apply_settings(P& params, std::vector<Setting> settings) {
       }
       continue;
     }
-    if (const auto owner = find_owner(params, key[i])) {
+    if (const auto owner = find_owner(params, key[i], keys)) {
       if (s.trust == Trust::Strict) throw UsageError(s.where + ": " + owner_message(s.key, *owner));
       continue;
     }
@@ -287,6 +316,20 @@ std::vector<Setting> settings_from_json(const P& params, const nlohmann::json& j
   return out;
 }
 
+// The same for an object whose members each carry their own Trust: trust_of(member name).
+template <class P, class TrustOf>
+std::vector<Setting> settings_from_json_each(const P& params, const nlohmann::json& j,
+                                             TrustOf trust_of,
+                                             const std::string& where = "config") {
+  std::vector<Setting> out;
+  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const nlohmann::json one = {{it.key(), *it}};
+    params_detail::flatten_json(one, "", keys, trust_of(it.key()), where, out);
+  }
+  return out;
+}
+
 // Reads fields from JSON; missing keys keep their current values, unknown keys (with the
 // nearest known ones) and wrong types or out-of-range numbers throw UsageError naming the key.
 // Trust::Auto reads a 0.2.0 file (one that spells an old key name) leniently.
@@ -308,7 +351,7 @@ bool legacy_layout(const P& params, const nlohmann::json& j) {
 template <class P>
 std::vector<std::pair<std::string, std::string>> param_keys(const P& params) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (KeyInfo& k : params_detail::list_keys(params)) {
+  for (KeyInfo& k : params_detail::list_keys(params, /*docs=*/true)) {
     if (k.role == KeyRole::Field || k.role == KeyRole::Selector)
       out.emplace_back(std::move(k.key), std::move(k.doc));
   }
@@ -333,8 +376,8 @@ class Boxed final : public ParamsBox {
     params_detail::ToJson t{&out};
     const_cast<P&>(value_).visit(t);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   }
-  void list(const std::string& prefix, std::vector<KeyInfo>& out) const override {
-    params_detail::KeyLister l{&out, prefix};
+  void list(const std::string& prefix, std::vector<KeyInfo>& out, bool docs) const override {
+    params_detail::KeyLister l{&out, prefix, docs};
     const_cast<P&>(value_).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   }
   void validate(std::string_view prefix) const override { value_.validate(prefix); }

@@ -53,7 +53,8 @@ class ParamsBox {
   // Sets r.key if this box has it; false if not. Throws UsageError for a bad value.
   virtual bool set(const SetRequest& r, const std::string& prefix) = 0;
   virtual void to_json(nlohmann::json& out) const = 0;  // merged into the object `out`
-  virtual void list(const std::string& prefix, std::vector<KeyInfo>& out) const = 0;
+  // Appends its keys; `docs` fills the docs of fields and selectors (base/params_visit.h).
+  virtual void list(const std::string& prefix, std::vector<KeyInfo>& out, bool docs) const = 0;
   // Throws UsageError naming prefix + the first bad key.
   virtual void validate(std::string_view prefix) const = 0;
   // Takes the values of the keys `from` has too (a choice switching alternatives).

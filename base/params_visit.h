@@ -170,38 +170,48 @@ struct ToJson {
 // "doc (a | b | c)" for a selector.
 std::string selector_doc(std::string_view doc, const std::vector<std::string>& choices);
 
+// Lists the keys; a field's and a selector's doc only with `docs` (for --help and param_keys):
+// the readers, which list a tree many times, need only the keys, aliases and retired keys.
 struct KeyLister {
   std::vector<KeyInfo>* out;
   std::string prefix;
+  bool docs = false;
+  std::string doc_of(std::string_view doc) const { return docs ? std::string(doc) : std::string(); }
+  std::string selector_doc_of(std::string_view doc, const std::vector<std::string>& choices) const {
+    return docs ? selector_doc(doc, choices) : std::string();
+  }
   template <class T>
   void operator()(std::string_view name, T&, std::string_view doc) {
-    out->push_back({prefix + std::string(name), std::string(doc), KeyRole::Field, {}, {}});
+    out->push_back({prefix + std::string(name), doc_of(doc), KeyRole::Field, {}, {}});
   }
   template <class E>
   void rule(std::string_view name, E& field, std::string_view doc) {
     std::vector<std::string> choices;
     for (const auto& n : enum_names(E{})) choices.emplace_back(n.name);
-    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
-                    choices, std::string(enum_name(field))});
+    std::string d = selector_doc_of(doc, choices);
+    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector,
+                    std::move(choices), std::string(enum_name(field))});
   }
   template <class Q>
   void nested(std::string_view name, Q& q) {
-    KeyLister inner{out, prefix + std::string(name) + "."};
+    KeyLister inner{out, prefix + std::string(name) + ".", docs};
     q.visit(inner);
   }
-  void box(ParamsBox& b) { b.list(prefix, *out); }
+  void box(ParamsBox& b) { b.list(prefix, *out, docs); }
   void choice(std::string_view name, Choice& c, std::string_view doc) {
     const std::string inner = prefix + std::string(name) + ".";
-    const std::vector<std::string> choices = c.space().names();
-    out->push_back({inner + "kind", selector_doc(doc, choices), KeyRole::Selector, choices,
-                    std::string(c.name())});
-    c.params().list(inner, *out);
+    std::vector<std::string> choices = c.space().names();
+    std::string d = selector_doc_of(doc, choices);
+    out->push_back(
+        {inner + "kind", std::move(d), KeyRole::Selector, std::move(choices), std::string(c.name())});
+    c.params().list(inner, *out, docs);
   }
   void choice_inline(std::string_view name, Choice& c, std::string_view doc) {
-    const std::vector<std::string> choices = c.space().names();
-    out->push_back({prefix + std::string(name), selector_doc(doc, choices), KeyRole::Selector,
-                    choices, std::string(c.name())});
-    c.params().list(prefix, *out);
+    std::vector<std::string> choices = c.space().names();
+    std::string d = selector_doc_of(doc, choices);
+    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector,
+                    std::move(choices), std::string(c.name())});
+    c.params().list(prefix, *out, docs);
   }
   void alias(std::string_view old_key, std::string_view new_key) {
     out->push_back(
@@ -212,10 +222,11 @@ struct KeyLister {
   }
 };
 
+// Every key of params; `docs` fills the docs of fields and selectors too.
 template <class P>
-std::vector<KeyInfo> list_keys(const P& params) {
+std::vector<KeyInfo> list_keys(const P& params, bool docs = false) {
   std::vector<KeyInfo> out;
-  KeyLister l{&out, ""};
+  KeyLister l{&out, "", docs};
   const_cast<P&>(params).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   return out;
 }

@@ -51,15 +51,11 @@ bool is_preset_file(std::string_view name) {
 
 void apply_keys(TrainConfig& cfg, const nlohmann::json& set, std::string_view where,
                 const std::vector<std::string>* own) {
-  std::vector<Setting> settings;
-  for (auto it = set.begin(); it != set.end(); ++it) {
-    const bool inherited = own && std::find(own->begin(), own->end(), it.key()) == own->end();
-    // A dotted key holding an object is read as the nested object of a config file.
-    const nlohmann::json one = {{it.key(), *it}};
-    for (Setting& s : settings_from_json(cfg, one, inherited ? Trust::Lenient : Trust::Strict)) {
-      settings.push_back(std::move(s));
-    }
-  }
+  // A dotted key holding an object is read as the nested object of a config file.
+  std::vector<Setting> settings = settings_from_json_each(cfg, set, [&](const std::string& key) {
+    const bool inherited = own && std::find(own->begin(), own->end(), key) == own->end();
+    return inherited ? Trust::Lenient : Trust::Strict;
+  });
   try {
     apply_settings(cfg, std::move(settings));
   } catch (const UsageError& e) {
