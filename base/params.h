@@ -36,7 +36,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,6 +51,7 @@
 #include "base/excerpt.h"
 #include "base/json_input.h"
 #include "base/params_box.h"
+#include "base/params_owner.h"
 #include "base/params_visit.h"
 #include "base/suggest.h"
 
@@ -76,87 +76,6 @@ struct Setting {
 };
 
 namespace params_detail {
-
-// The entry for `key`, or nullptr.
-const KeyInfo* find_key(const std::vector<KeyInfo>& keys, std::string_view key);
-// The keys a user may give (fields and selectors), for "did you mean".
-std::vector<std::string> settable_keys(const std::vector<KeyInfo>& keys);
-
-// Where a key that this configuration lacks lives: the selector values (outermost first)
-// under which it exists, and what it is there.
-struct Owner {
-  std::vector<std::pair<std::string, std::string>> path;  // (selector, value) to switch
-  std::string current;                                    // the first selector's value now
-  KeyInfo info;
-};
-// "KEY belongs to SEL=VALUE; this run has kind=CURRENT" (or why a retired key is gone).
-std::string owner_message(std::string_view shown, const Owner& owner);
-
-// Up to two selector changes away from `params` (BFS): the first configuration that has `key`.
-template <class P>
-std::optional<Owner> find_owner_searched(const P& params, std::string_view key) {
-  struct State {
-    P cfg;
-    Owner path;
-  };
-  std::vector<State> level;
-  level.push_back({params, {}});
-  constexpr int kMaxChanges = 2;
-  for (int depth = 0; depth < kMaxChanges; ++depth) {
-    std::vector<State> next;
-    for (const State& s : level) {
-      for (const KeyInfo& sel : list_keys(s.cfg)) {
-        if (sel.role != KeyRole::Selector) continue;
-        bool switched = false;  // a selector is switched once on a path
-        for (const auto& step : s.path.path) switched = switched || step.first == sel.key;
-        if (switched) continue;
-        for (const std::string& value : sel.choices) {
-          if (value == sel.value) continue;
-          State t = s;
-          const SetRequest r{sel.key, sel.key, value, nullptr};
-          if (!set_key(t.cfg, r)) continue;
-          t.path.path.emplace_back(sel.key, value);
-          if (t.path.path.size() == 1) t.path.current = sel.value;
-          const std::vector<KeyInfo> keys = list_keys(t.cfg);
-          if (const KeyInfo* k = find_key(keys, key)) {
-            t.path.info = *k;
-            return t.path;
-          }
-          next.push_back(std::move(t));
-        }
-      }
-    }
-    level = std::move(next);
-  }
-  return std::nullopt;
-}
-
-// find_owner_searched, remembered per thread: which keys exist depends only on the selectors'
-// values, so the answer for a key is the same wherever those values are (a preset store asks
-// it for every inherited key of every preset).
-// `keys` is list_keys(params).
-template <class P>
-std::optional<Owner> find_owner(const P& params, std::string_view key,
-                                const std::vector<KeyInfo>& keys) {
-  std::string where;
-  for (const KeyInfo& k : keys) {
-    if (k.role != KeyRole::Selector) continue;
-    where.append(k.key).append("=").append(k.value).push_back('\n');
-  }
-  where.append(key);
-  thread_local std::map<std::string, std::optional<Owner>, std::less<>> known;
-  if (const auto it = known.find(where); it != known.end()) return it->second;
-  constexpr std::size_t kMaxKnown = 4096;
-  if (known.size() >= kMaxKnown) known.clear();
-  std::optional<Owner> owner = find_owner_searched(params, key);
-  known.emplace(std::move(where), owner);
-  return owner;
-}
-
-template <class P>
-std::optional<Owner> find_owner(const P& params, std::string_view key) {
-  return find_owner(params, key, list_keys(params));
-}
 
 // The key an alias stands for (itself if none), and whether it was one.
 std::string canonical_key(const std::vector<KeyInfo>& keys, const std::string& key, bool* alias);

@@ -11,6 +11,7 @@ add_library(cac_render
   overlay.cpp
   png_io.cpp
   renderer.cpp
+  scene_layout.cpp
   trajectory_csv.cpp
   video.cpp
 )

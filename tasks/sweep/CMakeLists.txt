@@ -24,7 +24,7 @@ target_link_libraries(cac_sweep PUBLIC cac_base cac_cartpole PRIVATE Threads::Th
 # loaded only under mpirun or srun from ../lib/cac/ beside the binary (mpi_load.h), so `cac`
 # runs where Open MPI is not installed. The plugin is the only code that includes mpi.h.
 if(CAC_WITH_MPI)
-  add_library(cac_sweep_mpi sweep_mpi.cpp mpi_load.cpp)
+  add_library(cac_sweep_mpi sweep_mpi.cpp sweep_mpi_serve.cpp sweep_mpi_wire.cpp mpi_load.cpp)
   target_link_libraries(cac_sweep_mpi PUBLIC cac_sweep PRIVATE ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
   add_library(cac_mpi MODULE mpi_plugin.cpp)
   target_include_directories(cac_mpi PRIVATE ${PROJECT_SOURCE_DIR})
