@@ -37,6 +37,12 @@ endforeach()
 
 # CLI smoke and bad-input tests, run against the built binary.
 set(CAC_BIN $<TARGET_FILE:cac>)
+# The default learner of the default task, as its file says: tests that run `cac train` without
+# --algo expect it from there rather than pin a name (a task's default may move to a new preset).
+set(cac_paper_task ${PROJECT_SOURCE_DIR}/presets/tasks/paper2014.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${cac_paper_task})
+file(READ ${cac_paper_task} cac_paper_task_json)
+string(JSON CAC_DEFAULT_ALGO GET "${cac_paper_task_json}" default_algo)
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cmake)
 foreach(f ${cli_tests})
   include(${f})

@@ -1,6 +1,7 @@
 """cac.train against `cac train`, and the CAC agent in a plain Python loop over CartPoleEnv."""
 
 import json
+import os
 
 import numpy as np
 
@@ -38,7 +39,7 @@ def test_train_gives_the_epochs_of_cac_train(tmp_path, run_cac):
 
 def test_defaults_are_the_clis(tmp_path, run_cac):
     """No algo, task, dt or epoch limit: the CLI's defaults, through the same resolver (the
-    task's learner, cac-rbf-ct on paper2014; its dt; here a short run on the swing-up too)."""
+    task's learner, paper2014.json's default_algo; its dt; here a short run on bsa1983 too)."""
     for task_args, kwargs in (((), {}), (("--task", "bsa1983"), {"task": "bsa1983"})):
         out = tmp_path / ("default" + "".join(task_args))
         run_cac("train", *task_args, "--seed", 3, "--max-epochs", 40, "--quiet", "--out", out)
@@ -50,7 +51,10 @@ def test_defaults_are_the_clis(tmp_path, run_cac):
         assert (ours["epochs"], ours["steps"]) == (cli["epochs"], cli["steps"])
         lines = (out / "epochs.csv").read_text().strip().splitlines()[1:]
         np.testing.assert_array_equal(ours["log"]["steps"], [int(s.split(",")[1]) for s in lines])
-    assert cac.train(seed=3, max_epochs=1)["algo"] == "cac-rbf-ct"
+    # The default learner is the task file's default_algo, whichever preset that names.
+    with open(os.path.join(cac._cac.data_dir(), "presets", "tasks", "paper2014.json")) as f:
+        default_algo = json.load(f)["default_algo"]
+    assert cac.train(seed=3, max_epochs=1)["algo"] == default_algo
 
 
 def greedy_balances(agent, seed):

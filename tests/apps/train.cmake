@@ -122,21 +122,23 @@ exit 0
 ]=])
 add_test(NAME cli.train.swingup COMMAND bash ${TRAIN_DIR}/check_swingup.sh ${CAC_BIN} ${TRAIN_DIR})
 
-# Without --algo, `cac train` runs the task's default algorithm: cac-rbf-ct on paper2014 (the
-# preset without the slow mode), cac on bsa1983; a config.json records it and reproduces the run.
+# Without --algo, `cac train` runs the task's default algorithm: paper2014.json's default_algo
+# (CAC_DEFAULT_ALGO, read from the file), cac on bsa1983; a config.json records it and
+# reproduces the run.
 file(WRITE ${TRAIN_DIR}/check_default.sh [=[
 set -u
-bin=$1; dir=$2
+bin=$1; dir=$2; def=$3
 rm -rf "$dir/d" "$dir/d2" "$dir/d3"
 "$bin" train --max-epochs 2 --out "$dir/d" --quiet || { echo "train failed"; exit 1; }
-grep -q '"algo": "cac-rbf-ct"' "$dir/d/config.json" || { echo "default is not cac-rbf-ct"; exit 1; }
+grep -qF "\"algo\": \"$def\"" "$dir/d/config.json" || { echo "default is not $def"; exit 1; }
 "$bin" train --config "$dir/d/config.json" --out "$dir/d2" --quiet || { echo "rerun failed"; exit 1; }
 cmp -s "$dir/d/epochs.csv" "$dir/d2/epochs.csv" || { echo "config.json does not reproduce"; exit 1; }
 "$bin" train --task bsa1983 --max-epochs 2 --out "$dir/d3" --quiet || { echo "bsa1983 failed"; exit 1; }
 grep -q '"algo": "cac"' "$dir/d3/config.json" || { echo "bsa1983's default is not cac"; exit 1; }
 exit 0
 ]=])
-add_test(NAME cli.train.default_algo COMMAND bash ${TRAIN_DIR}/check_default.sh ${CAC_BIN} ${TRAIN_DIR})
+add_test(NAME cli.train.default_algo
+         COMMAND bash ${TRAIN_DIR}/check_default.sh ${CAC_BIN} ${TRAIN_DIR} ${CAC_DEFAULT_ALGO})
 
 # A learner that diverges is a runtime failure (exit 1) naming the epoch and step.
 add_test(NAME cli.train.diverged

@@ -33,7 +33,7 @@ set(rows
   "set_tiny_negative ~ 2 ~ noise_std: must be finite and >= 0, got -1e-07$ ~ ${UNT_TRAIN} --set agent.actor.noise_std=-1e-7"
   "set_309_digits ~ 2 ~ noise_std: must be finite and >= 0, got -1e\\+308$ ~ ${UNT_TRAIN} --set agent.actor.noise_std=-1${zeros}"
   # What ran is what is recorded.
-  "learner_set ~ 2 ~ --set agent.algo asace conflicts with the default learner cac-rbf-ct of task paper2014 \\(a cac learner\\) ~ ${UNT_TRAIN} --set agent.algo=asace"
+  "learner_set ~ 2 ~ --set agent.algo asace conflicts with the default learner ${CAC_DEFAULT_ALGO} of task paper2014 \\(a cac learner\\) ~ ${UNT_TRAIN} --set agent.algo=asace"
   "learner_set_algo ~ 2 ~ --set agent.algo cac conflicts with --algo pg \\(a pg learner\\) ~ ${UNT_TRAIN} --algo pg --set agent.algo=cac"
   "learner_config_tree ~ 2 ~ config_agent_asace.json: key agent.algo asace conflicts with --config .*: key algo cac ~ ${UNT_TRAIN} --config @D@/config_agent_asace.json"
   "learner_config_algo ~ 2 ~ config_pg_over_cac.json: key agent.algo cac conflicts with --config .*: key algo pg ~ ${UNT_TRAIN} --config @D@/config_pg_over_cac.json"

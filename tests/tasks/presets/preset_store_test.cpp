@@ -92,7 +92,13 @@ TEST(PresetStore, ShippedPresetsKeepEveryOldName) {
   EXPECT_TRUE(std::is_sorted(listed.begin() + 1, listed.end()));
   std::sort(listed.begin(), listed.end());
   EXPECT_EQ(listed, files);
-  EXPECT_EQ(store.task("paper2014").default_algo, "cac-rbf-ct");
+  // Each task's default learner is its file's default_algo, a shipped learner name.
+  for (const auto& t : files) {
+    std::ifstream in(store.dir() / "tasks" / (t + ".json"));
+    const std::string algo = nlohmann::json::parse(in).at("default_algo").get<std::string>();
+    EXPECT_EQ(store.task(t).default_algo, algo) << t;
+    EXPECT_NE(std::find(names.begin(), names.end(), algo), names.end()) << t;
+  }
   EXPECT_DOUBLE_EQ(store.task("paper2014").default_dt, 0.01);
   EXPECT_DOUBLE_EQ(store.task("bsa1983").default_dt, 0.02);
   // The paper's task is the defaults of CartPoleTaskParams: its file sets nothing.

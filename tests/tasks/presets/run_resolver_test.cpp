@@ -111,7 +111,7 @@ TEST(RunResolver, APresetIsRefusedOnATaskItDoesNotRunOn) {
 
 TEST(RunResolver, DefaultsAreTheTasks) {
   const ResolvedRun r = resolve_run(RunRequest{});
-  EXPECT_EQ(r.algo(), "cac-rbf-ct");
+  EXPECT_EQ(r.algo(), PresetStore::shipped().task("paper2014").default_algo);
   EXPECT_EQ(r.learner.task, "paper2014");
   EXPECT_DOUBLE_EQ(r.dt, 0.01);
   EXPECT_EQ(r.seed, 1U);
@@ -267,14 +267,16 @@ TEST_F(ConfigFile, AnOutOfRangeIntegerIsRefusedWithTheKey) {
 }
 
 // Every way a learner is chosen agrees, or the run is refused with one line naming both: a
-// --set or a file's agent tree that trained asace under the label cac-rbf-ct mislabelled it.
+// --set or a file's agent tree that trained asace under the default learner's label mislabelled
+// it.
 TEST_F(ConfigFile, ALearnerOtherThanThePresetsIsRefusedNamingBoth) {
   RunRequest q;
   q.sets = {"agent.algo=asace"};
   EXPECT_EQ(error_of([&] { resolve_run(q); }),
-            "--set agent.algo asace conflicts with the default learner cac-rbf-ct of task "
-            "paper2014 (a cac learner): the run would be labelled with the other; drop one of "
-            "them");
+            "--set agent.algo asace conflicts with the default learner " +
+                PresetStore::shipped().task("paper2014").default_algo +
+                " of task paper2014 (a cac learner): the run would be labelled with the other; "
+                "drop one of them");
   q = for_algo("pg");
   q.sets = {"agent.algo=cac"};
   EXPECT_EQ(error_of([&] { resolve_run(q); }).find("--set agent.algo cac conflicts with --algo pg"),
