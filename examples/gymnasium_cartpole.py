@@ -25,7 +25,7 @@ CARTPOLE_V1_DT = 0.02  # [s] Gymnasium's CartPole tau
 SOLVED_MEAN = 475.0  # Gymnasium's reward threshold of CartPole-v1 (its spec says so)
 SOLVED_WINDOW = 100  # consecutive episodes of that mean
 REPORT_EVERY = 50
-DEFAULT_LEARNER = "cac-rbf-ct"  # `cac train`'s default learner
+DEFAULT_LEARNER = "cac-rbf-ct"  # CartPole-v1's default learner (presets/gym/CartPole-v1.json)
 
 
 def run_learner(env, agent, episodes, seed):

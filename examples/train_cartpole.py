@@ -14,7 +14,6 @@ import sys
 import cac
 
 
-DEFAULT_LEARNER = "cac-rbf-ct"  # `cac train`'s default learner
 BAR_WIDTH = 40  # characters of the text curve's longest bar
 ROWS = 20  # lines of the text curve at most
 
@@ -68,14 +67,15 @@ def print_curve(balanced, success_s):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--algo", default=DEFAULT_LEARNER)
+    ap.add_argument("--algo", help="a learner preset; default `cac train`'s (the task's learner)")
     ap.add_argument("--dt", type=float, default=0.01)
     ap.add_argument("--max-epochs", type=int, default=2000)
     ap.add_argument("--out", default="out/python")
     a = ap.parse_args()
     balanced, solved, agent = train(a.algo, a.seed, a.max_epochs, a.dt)
     word = f"solved after {len(balanced)} epochs" if solved else f"not solved in {len(balanced)}"
-    print(f"{a.algo} dt={a.dt} seed={a.seed}: {word}; best {max(balanced):.2f} s")
+    label = a.algo or "the default learner"
+    print(f"{label} dt={a.dt} seed={a.seed}: {word}; best {max(balanced):.2f} s")
     print_curve(balanced, cac.CartPoleEnv(dt=a.dt).success_steps * a.dt)
     os.makedirs(a.out, exist_ok=True)
     policy = os.path.join(a.out, "policy.json")
@@ -85,7 +85,7 @@ def main():
         f.write("epoch,balanced_s\n")
         f.writelines(f"{i},{b:.10g}\n" for i, b in enumerate(balanced, start=1))
     print(f"saved {os.path.abspath(curve)} and {os.path.abspath(policy)}")
-    plot(balanced, os.path.join(a.out, "learning_curve.png"), f"{a.algo}, dt = {a.dt} s: {word}")
+    plot(balanced, os.path.join(a.out, "learning_curve.png"), f"{label}, dt = {a.dt} s: {word}")
     return 0 if solved else 1
 
 

@@ -11,11 +11,11 @@ CRITICS = tuple(_cac.figure_critics())
 def train(task=None, algo=None, dt=None, seed=1, max_epochs=None, tuned_for=None, **params):
     """One training trial, as ``cac train --task --algo --dt --seed --max-epochs --tuned-for
     --set``, resolved by the same code: the same epochs for the same arguments, and None means
-    the flag's default (the task's learner, cac-rbf-ct on paper2014; paper2014, or the task an old
-    alias names; the task's dt; 40,000 epochs). params are full ``--set`` keys (``task.a_max``,
-    ``agent.actor.noise_std``; as keywords ``task__a_max=5.0``). Returns a dict: success,
-    epochs_to_success (None if stuck), epochs, steps, wall_s, log (epochs.csv's columns as
-    arrays) and agent (the trained cac.Agent)."""
+    the flag's default (the task's learner, cac-rbf-boot-ct on paper2014; paper2014, or the task
+    an old alias names; the task's dt; 40,000 epochs). params are full ``--set`` keys
+    (``task.a_max``, ``agent.actor.noise_std``; as keywords ``task__a_max=5.0``). Returns a
+    dict: success, epochs_to_success (None if stuck), epochs, steps, wall_s, log (epochs.csv's
+    columns as arrays) and agent (the trained cac.Agent)."""
     return _cac.train(task, algo, dt, seed, max_epochs, tuned_for, **params)
 
 
