@@ -189,8 +189,8 @@ struct KeyLister {
     std::vector<std::string> choices;
     for (const auto& n : enum_names(E{})) choices.emplace_back(n.name);
     std::string d = selector_doc_of(doc, choices);
-    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector,
-                    std::move(choices), std::string(enum_name(field))});
+    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector, std::move(choices),
+                    std::string(enum_name(field))});
   }
   template <class Q>
   void nested(std::string_view name, Q& q) {
@@ -202,15 +202,15 @@ struct KeyLister {
     const std::string inner = prefix + std::string(name) + ".";
     std::vector<std::string> choices = c.space().names();
     std::string d = selector_doc_of(doc, choices);
-    out->push_back(
-        {inner + "kind", std::move(d), KeyRole::Selector, std::move(choices), std::string(c.name())});
+    out->push_back({inner + "kind", std::move(d), KeyRole::Selector, std::move(choices),
+                    std::string(c.name())});
     c.params().list(inner, *out, docs);
   }
   void choice_inline(std::string_view name, Choice& c, std::string_view doc) {
     std::vector<std::string> choices = c.space().names();
     std::string d = selector_doc_of(doc, choices);
-    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector,
-                    std::move(choices), std::string(c.name())});
+    out->push_back({prefix + std::string(name), std::move(d), KeyRole::Selector, std::move(choices),
+                    std::string(c.name())});
     c.params().list(prefix, *out, docs);
   }
   void alias(std::string_view old_key, std::string_view new_key) {
