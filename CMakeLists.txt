@@ -56,6 +56,25 @@ if(CAC_WITH_RENDER)
 endif()
 
 include(GNUInstallDirs)
+# The include root of the build tree, laid out as the installed one: build/include/cac/<module>
+# is a link to the module's folder, so the tree includes its headers as a consumer does,
+# "cac/core/agent.h", without moving a folder. The source root is on no include path: an
+# include without cac/ does not compile. Every library puts this root on its public path.
+set(CAC_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${CAC_INCLUDE_DIR}/cac)
+foreach(module base core sim tasks render apps)
+  set(link ${CAC_INCLUDE_DIR}/cac/${module})
+  if(IS_SYMLINK ${link})
+    file(READ_SYMLINK ${link} target)
+    if(target STREQUAL ${PROJECT_SOURCE_DIR}/${module})
+      continue()
+    endif()
+    file(REMOVE ${link})
+  elseif(EXISTS ${link})
+    message(FATAL_ERROR "${link} exists and is not the link to ${PROJECT_SOURCE_DIR}/${module}")
+  endif()
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${link} SYMBOLIC)
+endforeach()
 # Every install rule belongs to the `cac` package unless it names another component (the MPI
 # plugin is the `mpi` one: the cac-mpi package, cmake/install.cmake).
 set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME cac)

@@ -1,5 +1,5 @@
 // Strict number parsing for flags, the settings precedence, and progress on stderr.
-#include "apps/cli_util.h"
+#include "cac/apps/cli_util.h"
 
 #include <unistd.h>
 
@@ -9,11 +9,11 @@
 #include <iostream>
 #include <limits>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/number.h"
-#include "base/output.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/number.h"
+#include "cac/base/output.h"
 
 namespace cac::app {
 

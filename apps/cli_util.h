@@ -16,10 +16,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/agent.h"
-#include "tasks/presets/policy_task.h"
-#include "tasks/sweep/sweep_lock.h"
-#include "tasks/sweep/sweep_report.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/presets/policy_task.h"
+#include "cac/tasks/sweep/sweep_lock.h"
+#include "cac/tasks/sweep/sweep_report.h"
 
 namespace cac::app {
 

@@ -10,20 +10,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "apps/gnuplot.h"
-#include "apps/plot_scripts.h"
-#include "base/csv.h"
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/interrupt.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/critics/registry.h"
-#include "tasks/cues/two_cue_experiment.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/apps/gnuplot.h"
+#include "cac/apps/plot_scripts.h"
+#include "cac/base/csv.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/interrupt.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
 
 namespace cac::app {
 

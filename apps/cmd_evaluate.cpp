@@ -9,15 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "base/error.h"
-#include "base/interrupt.h"
-#include "base/rng.h"
-#include "core/agent.h"
-#include "tasks/cartpole/policy_rollout.h"
-#include "tasks/presets/policy_task.h"
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/base/error.h"
+#include "cac/base/interrupt.h"
+#include "cac/base/rng.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/policy_rollout.h"
+#include "cac/tasks/presets/policy_task.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 namespace cac::app {
 namespace {

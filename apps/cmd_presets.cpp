@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "base/params.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/apps/commands.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace cac::app {
 

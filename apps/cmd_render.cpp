@@ -12,21 +12,21 @@
 #include <string_view>
 #include <vector>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "apps/task_help.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/interrupt.h"
-#include "base/number.h"
-#include "base/output.h"
-#include "core/agent.h"
-#include "render/episode.h"
-#include "render/trajectory_csv.h"
-#include "sim/cartpole_types.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/policy_rollout.h"
-#include "tasks/presets/policy_task.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/apps/task_help.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/interrupt.h"
+#include "cac/base/number.h"
+#include "cac/base/output.h"
+#include "cac/core/agent.h"
+#include "cac/render/episode.h"
+#include "cac/render/trajectory_csv.h"
+#include "cac/sim/cartpole_types.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/policy_rollout.h"
+#include "cac/tasks/presets/policy_task.h"
 
 namespace cac::app {
 

@@ -9,13 +9,13 @@
 #include <string_view>
 #include <vector>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/number.h"
-#include "sim/cartpole_engine.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/number.h"
+#include "cac/sim/cartpole_engine.h"
 
 namespace cac::app {
 namespace {

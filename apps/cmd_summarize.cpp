@@ -10,18 +10,18 @@
 #include <string>
 #include <vector>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/output.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_journal.h"
-#include "tasks/sweep/sweep_plan.h"
-#include "tasks/sweep/sweep_report.h"
-#include "tasks/sweep/sweep_request.h"
-#include "tasks/sweep/sweep_summarize.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/output.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_journal.h"
+#include "cac/tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_request.h"
+#include "cac/tasks/sweep/sweep_summarize.h"
 
 namespace cac::app {
 namespace {

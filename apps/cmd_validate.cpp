@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "apps/cli_util.h"
-#include "apps/commands.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "sim/validation.h"
+#include "cac/apps/cli_util.h"
+#include "cac/apps/commands.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/sim/validation.h"
 
 namespace cac::app {
 namespace {

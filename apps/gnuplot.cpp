@@ -1,17 +1,17 @@
 // Runs gnuplot as a child process (base/subprocess.h) on a script fed to its stdin, with the PNG
 // it draws to its stdout checked whole and only then written into place.
-#include "apps/gnuplot.h"
+#include "cac/apps/gnuplot.h"
 
 #include <algorithm>
 #include <array>
 #include <string_view>
 #include <vector>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/interrupt.h"
-#include "base/subprocess.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/interrupt.h"
+#include "cac/base/subprocess.h"
 
 namespace cac::app {
 

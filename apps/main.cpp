@@ -8,11 +8,11 @@
 #include <string>
 #include <string_view>
 
-#include "apps/commands.h"
-#include "apps/task_help.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/interrupt.h"
+#include "cac/apps/commands.h"
+#include "cac/apps/task_help.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/interrupt.h"
 
 namespace cac::app {
 

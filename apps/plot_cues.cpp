@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/plot_scripts.h"
-#include "base/enum_names.h"
-#include "base/number.h"
+#include "cac/apps/plot_scripts.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/number.h"
 
 namespace cac::app {
 

@@ -1,7 +1,7 @@
 // The gnuplot scripts of train and sweep: the training learning curve and value map; Figure 2,
 // one datablock per algorithm (dodged dt, median, p10, p90) drawn as error-bar lines above a
 // strip of success counts, or for one dt a dot-and-interval chart. (Figure 3: plot_cues.cpp.)
-#include "apps/plot_scripts.h"
+#include "cac/apps/plot_scripts.h"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +11,10 @@
 #include <sstream>
 #include <vector>
 
-#include "apps/gnuplot.h"
-#include "base/number.h"
-#include "tasks/sweep/sweep_report.h"
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/apps/gnuplot.h"
+#include "cac/base/number.h"
+#include "cac/tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 namespace cac::app {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "tasks/cues/two_cue_experiment.h"
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::app {
 

@@ -1,10 +1,10 @@
 // Help texts from the preset folder, filled when help is printed.
-#include "apps/task_help.h"
+#include "cac/apps/task_help.h"
 
 #include <utility>
 #include <vector>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::app {
 

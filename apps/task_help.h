@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "tasks/presets/preset_store.h"
+#include "cac/tasks/presets/preset_store.h"
 
 namespace cac::app {
 

@@ -15,8 +15,8 @@ add_library(cac_base
   subprocess.cpp
   suggest.cpp
 )
-target_include_directories(cac_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cac>)
+target_include_directories(cac_base PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # data_dir.cpp's fallback when no installed share/cac is found: the tree this build came from.
 set_source_files_properties(data_dir.cpp PROPERTIES
                             COMPILE_DEFINITIONS CAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,10 +1,10 @@
 // CsvTable (see csv.h).
-#include "base/csv.h"
+#include "cac/base/csv.h"
 
 #include <stdexcept>
 #include <utility>
 
-#include "base/number.h"
+#include "cac/base/number.h"
 
 namespace cac {
 

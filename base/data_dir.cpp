@@ -1,6 +1,6 @@
 // The run-time data folder: found from the path of the loaded image (dladdr), so an install
 // into any prefix works without configuration, with the source tree as the build tree's answer.
-#include "base/data_dir.h"
+#include "cac/base/data_dir.h"
 
 #include <dlfcn.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <system_error>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 #ifndef CAC_SOURCE_DIR
 #error "CAC_SOURCE_DIR must name the source tree (base/CMakeLists.txt defines it)"

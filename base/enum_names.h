@@ -24,7 +24,7 @@
 #include <string_view>
 #include <type_traits>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac {
 

@@ -1,5 +1,5 @@
 // Escaping and shortening of quoted input text (see excerpt.h).
-#include "base/excerpt.h"
+#include "cac/base/excerpt.h"
 
 #include <array>
 #include <vector>

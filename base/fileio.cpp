@@ -1,5 +1,5 @@
 // Atomic whole-file writes and whole-file reads with errors that name the file.
-#include "base/fileio.h"
+#include "cac/base/fileio.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,9 +12,9 @@
 #include <system_error>
 #include <vector>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/output.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/output.h"
 
 namespace cac {
 

@@ -1,5 +1,5 @@
 // The recording signal handler and its polls (see interrupt.h).
-#include "base/interrupt.h"
+#include "cac/base/interrupt.h"
 
 #include <atomic>
 #include <csignal>

@@ -1,16 +1,16 @@
 // Strict JSON parsing of input files (see json_input.h): nlohmann's parser with a callback that
 // tracks the keys of every open object and the nesting depth; and the checked conversion of
 // the values read from them.
-#include "base/json_input.h"
+#include "cac/base/json_input.h"
 
 #include <cmath>
 #include <set>
 #include <vector>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/number.h"
 
 namespace cac {
 

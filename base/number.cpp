@@ -1,10 +1,10 @@
 // Strict number parsing and shortest round-trip formatting (see number.h).
-#include "base/number.h"
+#include "cac/base/number.h"
 
 #include <cstdio>
 
-#include "base/error.h"
-#include "base/excerpt.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
 
 namespace cac {
 

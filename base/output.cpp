@@ -1,5 +1,5 @@
 // The output rule, the run's inputs and the temporary names (see output.h).
-#include "base/output.h"
+#include "cac/base/output.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -15,9 +15,9 @@
 #include <mutex>
 #include <system_error>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
 
 namespace cac {
 

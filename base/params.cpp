@@ -1,5 +1,5 @@
 // The parts of base/params.h that need no params type: key lists, messages, JSON flattening.
-#include "base/params.h"
+#include "cac/base/params.h"
 
 namespace cac {
 

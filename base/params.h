@@ -47,13 +47,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "base/params_box.h"
-#include "base/params_visit.h"
-#include "base/suggest.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params_box.h"
+#include "cac/base/params_visit.h"
+#include "cac/base/suggest.h"
 
 namespace cac {
 

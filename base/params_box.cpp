@@ -1,10 +1,10 @@
 // The choice of one registered part and its parameters: switching keeps the shared keys.
-#include "base/params_box.h"
+#include "cac/base/params_box.h"
 
 #include <stdexcept>
 
-#include "base/error.h"
-#include "base/excerpt.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
 
 namespace cac {
 

@@ -13,11 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "base/params_box.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params_box.h"
 
 namespace cac {
 

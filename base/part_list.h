@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "base/params_box.h"
+#include "cac/base/params_box.h"
 
 namespace cac {
 

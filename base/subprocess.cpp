@@ -1,5 +1,5 @@
 // Subprocess and friends (see subprocess.h).
-#include "base/subprocess.h"
+#include "cac/base/subprocess.h"
 
 #include <fcntl.h>
 #include <spawn.h>

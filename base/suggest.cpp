@@ -1,5 +1,5 @@
 // Nearest names by edit distance, on the whole dotted name and on its last segment.
-#include "base/suggest.h"
+#include "cac/base/suggest.h"
 
 #include <algorithm>
 #include <numeric>

@@ -5,12 +5,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include "base/params.h"
-#include "core/agent.h"
-#include "core/algos/cac.h"
-#include "core/critics/cascade_critic.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
+#include "cac/core/algos/cac.h"
+#include "cac/core/critics/cascade_critic.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // the unit of work `cac cues` repeats 100 times per critic, for each input code (task.input_code).
 #include <benchmark/benchmark.h>
 
-#include "tasks/cues/two_cue_experiment.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
 
 namespace {
 

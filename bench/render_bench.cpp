@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <vector>
 
-#include "render/episode.h"
-#include "render/png_io.h"
-#include "render/renderer.h"
-#include "render/video.h"
-#include "tests/render/temp_dir.h"
+#include "../tests/render/temp_dir.h"
+#include "cac/render/episode.h"
+#include "cac/render/png_io.h"
+#include "cac/render/renderer.h"
+#include "cac/render/video.h"
 
 namespace {
 

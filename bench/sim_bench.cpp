@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "sim/analytic_cartpole.h"
-#include "sim/bullet_cartpole.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 namespace {
 

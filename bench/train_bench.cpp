@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/agent.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace {
 

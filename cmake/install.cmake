@@ -26,8 +26,9 @@ if(CAC_WITH_MPI)
 endif()
 install(TARGETS ${cac_exported} EXPORT cacTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac)
-# Headers keep their module folder: #include "core/agent.h" as inside the tree.
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Headers keep their module folder under cac/: #include <cac/core/agent.h>, as the tree includes
+# them through build/include/cac/ (CMakeLists.txt).
 foreach(module base core sim tasks)
   install(DIRECTORY ${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cac FILES_MATCHING
           PATTERN "*.h")

@@ -19,5 +19,5 @@ add_library(cac_core
   tapped_delay_line.cpp
   ${cac_core_parts}
 )
-target_include_directories(cac_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_core PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_core PUBLIC cac_base Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:cac_warnings>)

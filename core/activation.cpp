@@ -1,5 +1,5 @@
 // Activation functions: the reference code's clipped rational tanh and std::tanh.
-#include "core/activation.h"
+#include "cac/core/activation.h"
 
 #include <cmath>
 #include <string>

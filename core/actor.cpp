@@ -1,11 +1,11 @@
 // RL-neuron actor: node perturbation with eligibility traces (REINFORCE for Gaussian units).
-#include "core/actor.h"
+#include "cac/core/actor.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 

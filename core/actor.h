@@ -9,10 +9,10 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "base/rng.h"
-#include "core/activation.h"
-#include "core/actor_params.h"
-#include "core/json_eigen.h"
+#include "cac/base/rng.h"
+#include "cac/core/activation.h"
+#include "cac/core/actor_params.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

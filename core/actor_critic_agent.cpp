@@ -1,16 +1,16 @@
 // The actor-critic agent: the step order of spec §4, the episode protocol, and the one writer
 // and reader of the save format's "state".
-#include "core/actor_critic_agent.h"
+#include "cac/core/actor_critic_agent.h"
 
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/codes/registry.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/codes/registry.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

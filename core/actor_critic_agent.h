@@ -8,11 +8,11 @@
 #include <memory>
 #include <vector>
 
-#include "core/actor.h"
-#include "core/actor_code.h"
-#include "core/actor_setup.h"
-#include "core/actor_signal.h"
-#include "core/agent.h"
+#include "cac/core/actor.h"
+#include "cac/core/actor_code.h"
+#include "cac/core/actor_setup.h"
+#include "cac/core/actor_signal.h"
+#include "cac/core/agent.h"
 
 namespace cac::core {
 

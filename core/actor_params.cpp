@@ -1,12 +1,12 @@
 // The actor's parameters: their checks and the per-step constants at a control period.
-#include "core/actor_params.h"
+#include "cac/core/actor_params.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
 
 namespace cac::core {
 

@@ -5,9 +5,9 @@
 #include <array>
 #include <string_view>
 
-#include "base/enum_names.h"
-#include "core/activation.h"
-#include "core/limits.h"
+#include "cac/base/enum_names.h"
+#include "cac/core/activation.h"
+#include "cac/core/limits.h"
 
 namespace cac::core {
 

@@ -1,9 +1,9 @@
 // The configured actor: defaults and checks.
-#include "core/actor_setup.h"
+#include "cac/core/actor_setup.h"
 
 #include <string>
 
-#include "core/codes/registry.h"
+#include "cac/core/codes/registry.h"
 
 namespace cac::core {
 

@@ -5,8 +5,8 @@
 
 #include <string_view>
 
-#include "base/params_box.h"
-#include "core/actor_params.h"
+#include "cac/base/params_box.h"
+#include "cac/core/actor_params.h"
 
 namespace cac::core {
 

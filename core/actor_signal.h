@@ -9,7 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/agent.h"
+#include "cac/core/agent.h"
 
 namespace cac::core {
 

@@ -1,13 +1,13 @@
 // The reader of the versioned save format's envelope (the factory is core/algos/registry.cpp).
-#include "core/agent.h"
+#include "cac/core/agent.h"
 
 #include <limits>
 #include <string>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/json_input.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
 
 namespace cac::core {
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/agent_config.h"
+#include "cac/core/agent_config.h"
 
 namespace cac::core {
 

@@ -1,6 +1,6 @@
 // The agent's configuration: the checks of the chosen algorithm (its default is set where the
 // algorithms are registered, core/algos/registry.cpp).
-#include "core/agent_config.h"
+#include "cac/core/agent_config.h"
 
 namespace cac::core {
 

@@ -6,7 +6,7 @@
 
 #include <string_view>
 
-#include "base/params_box.h"
+#include "cac/base/params_box.h"
 
 namespace cac::core {
 

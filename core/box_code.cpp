@@ -1,11 +1,11 @@
 // The box code: interval search per axis and the mixed-radix box number.
-#include "core/box_code.h"
+#include "cac/core/box_code.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 

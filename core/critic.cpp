@@ -1,13 +1,13 @@
 // What every critic shares: its shape and discount checks and the kind of its saved state.
-#include "core/critic.h"
+#include "cac/core/critic.h"
 
 #include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::core {
 

@@ -1,8 +1,8 @@
 // Eigen <-> JSON with strict shape and type checks for learner save/load.
-#include "core/json_eigen.h"
+#include "cac/core/json_eigen.h"
 
-#include "base/error.h"
-#include "base/json_input.h"
+#include "cac/base/error.h"
+#include "cac/base/json_input.h"
 
 namespace cac::core {
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "base/rng.h"
+#include "cac/base/rng.h"
 
 namespace cac::core {
 

@@ -1,12 +1,12 @@
 // The normalized Gaussian grid code: per-axis normalized Gaussians and their outer product.
-#include "core/rbf_code.h"
+#include "cac/core/rbf_code.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 

@@ -1,13 +1,13 @@
 // The supervised-trace rule of one unit (docs/learner.md §1). The order of every floating-point
 // operation is part of the contract: results are compared bit for bit across refactors.
-#include "core/supervised_trace.h"
+#include "cac/core/supervised_trace.h"
 
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

@@ -1,9 +1,9 @@
 // The tapped delay line: one active binary feature per line, moving one tap per step.
-#include "core/tapped_delay_line.h"
+#include "cac/core/tapped_delay_line.h"
 
 #include <string>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 

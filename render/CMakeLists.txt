@@ -14,7 +14,7 @@ add_library(cac_render
   trajectory_csv.cpp
   video.cpp
 )
-target_include_directories(cac_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_render PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_render PUBLIC cac_sim cac_base PRIVATE PkgConfig::OSMESA PNG::PNG $<BUILD_INTERFACE:cac_warnings>)
 # Compiled into each binary that links cac_render (an archive member nobody references would
 # be dropped by the linker, and LSan finds its hook only in the executable's symbols).

@@ -1,5 +1,5 @@
 // Exponential easing of the camera towards the cart, with a clamp that keeps the cart in view.
-#include "render/camera.h"
+#include "cac/render/camera.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Screen boxes of bodies and their greedy merge (render/edge_boxes.h).
-#include "render/edge_boxes.h"
+#include "cac/render/edge_boxes.h"
 
 #include <algorithm>
 #include <array>

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "render/math3d.h"
+#include "cac/render/math3d.h"
 
 namespace cac::render {
 

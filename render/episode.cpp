@@ -1,6 +1,6 @@
 // The episode: validate, resample to the frame clock, follow with the camera, keep the V
 // history for the trace, render each frame into the FramePipeline, then the CSV.
-#include "render/episode.h"
+#include "cac/render/episode.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,11 +8,11 @@
 #include <deque>
 #include <utility>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "render/camera.h"
-#include "render/frame_sampling.h"
-#include "render/trajectory_csv.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/render/camera.h"
+#include "cac/render/frame_sampling.h"
+#include "cac/render/trajectory_csv.h"
 
 namespace cac::render {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_info.h"
-#include "render/frame_pipeline.h"
-#include "render/renderer.h"
-#include "render/video.h"
-#include "sim/cartpole_types.h"
+#include "cac/render/frame_info.h"
+#include "cac/render/frame_pipeline.h"
+#include "cac/render/renderer.h"
+#include "cac/render/video.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::render {
 

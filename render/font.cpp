@@ -1,6 +1,6 @@
 // The overlay font table and its text layout. Glyphs were drawn by hand on a 5x7 grid in the
 // style of character LCDs; each row's five low bits are its pixels, leftmost first.
-#include "render/font.h"
+#include "cac/render/font.h"
 
 #include <cctype>
 

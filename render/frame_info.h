@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/cartpole_types.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::render {
 

@@ -1,6 +1,6 @@
 // The frame pipeline: each frame is shared (not copied) by the PNG and video queues. A consumer
 // that fails abandons its queue, so the renderer never blocks on a stage that stopped reading.
-#include "render/frame_pipeline.h"
+#include "cac/render/frame_pipeline.h"
 
 #include <condition_variable>
 #include <cstdio>
@@ -8,9 +8,9 @@
 #include <exception>
 #include <mutex>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "render/png_io.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/render/png_io.h"
 
 namespace cac::render {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <thread>
 
-#include "render/image.h"
-#include "render/video.h"
+#include "cac/render/image.h"
+#include "cac/render/video.h"
 
 namespace cac::render {
 

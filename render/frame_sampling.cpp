@@ -1,12 +1,12 @@
 // Resampling of a trajectory onto the video's frame clock.
-#include "render/frame_sampling.h"
+#include "cac/render/frame_sampling.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::render {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "render/frame_info.h"
+#include "cac/render/frame_info.h"
 
 namespace cac::render {
 

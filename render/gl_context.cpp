@@ -1,8 +1,8 @@
 // OSMesa context creation and the GL object wrappers; the checks here turn silent GL
 // misconfiguration (NULL renderer, failed shader) into one clear RuntimeFailure.
-#include "render/gl_context.h"
+#include "cac/render/gl_context.h"
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::render::gl {
 

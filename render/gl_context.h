@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "render/gl.h"
+#include "cac/render/gl.h"
 
 namespace cac::render::gl {
 

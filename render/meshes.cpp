@@ -1,11 +1,11 @@
 // CPU-side triangle lists of the cube, cylinder and ground meshes (render/meshes.h).
-#include "render/meshes.h"
+#include "cac/render/meshes.h"
 
 #include <cmath>
 #include <numbers>
 #include <utility>
 
-#include "render/math3d.h"
+#include "cac/render/math3d.h"
 
 namespace cac::render {
 

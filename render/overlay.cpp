@@ -1,7 +1,7 @@
 // Overlay layout: a readout panel top-left, an optional caption top-right, a V trace with its
 // scale bottom-left and an action bar with the action's unit bottom-right. Numbers use fixed
 // formats so frames of the same episode are byte-identical.
-#include "render/overlay.h"
+#include "cac/render/overlay.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "render/font.h"
-#include "render/frame_info.h"
-#include "render/renderer.h"
+#include "cac/render/font.h"
+#include "cac/render/frame_info.h"
+#include "cac/render/renderer.h"
 
 namespace cac::render {
 

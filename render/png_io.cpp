@@ -1,6 +1,6 @@
 // libpng glue. libpng reports errors by longjmp, so every function that calls setjmp keeps
 // only trivially destructible locals in its frame; C++ containers live in the caller.
-#include "render/png_io.h"
+#include "cac/render/png_io.h"
 
 #include <png.h>
 
@@ -8,8 +8,8 @@
 #include <cstring>
 #include <new>
 
-#include "base/error.h"
-#include "base/fileio.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
 
 namespace cac::render {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/image.h"
+#include "cac/render/image.h"
 
 namespace cac::render {
 

@@ -1,6 +1,6 @@
 // The cart-pole scene in GL 3.3 core: sky gradient, gridded ground, rail with failure marks,
 // cart with wheels, pole, planar shadows, then the overlay; read back as top-down RGB.
-#include "render/renderer.h"
+#include "cac/render/renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,14 +9,14 @@
 #include <utility>
 #include <vector>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "render/edge_boxes.h"
-#include "render/gl_context.h"
-#include "render/math3d.h"
-#include "render/meshes.h"
-#include "render/overlay.h"
-#include "render/shaders.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/render/edge_boxes.h"
+#include "cac/render/gl_context.h"
+#include "cac/render/math3d.h"
+#include "cac/render/meshes.h"
+#include "cac/render/overlay.h"
+#include "cac/render/shaders.h"
 
 namespace cac::render {
 

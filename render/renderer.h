@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_info.h"
-#include "render/image.h"
-#include "sim/cartpole_types.h"
+#include "cac/render/frame_info.h"
+#include "cac/render/image.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::render {
 

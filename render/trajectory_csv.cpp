@@ -1,16 +1,16 @@
 // Strict CSV parsing of trajectories (every cell must be a finite number) and the episode
 // writer (CsvTable). Hand-rolled reading: the format is a flat numeric table without quoting.
-#include "render/trajectory_csv.h"
+#include "cac/render/trajectory_csv.h"
 
 #include <array>
 #include <optional>
 #include <string_view>
 
-#include "base/csv.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/number.h"
+#include "cac/base/csv.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/number.h"
 
 namespace cac::render {
 

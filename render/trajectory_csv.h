@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_info.h"
+#include "cac/render/frame_info.h"
 
 namespace cac::render {
 

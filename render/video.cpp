@@ -1,7 +1,7 @@
 // ffmpeg as a child process (base/subprocess.h): the argument lists of the two input paths
 // share one output half, and one finish step turns the child's exit into a rename or into a
 // one-line error with the temp file removed.
-#include "render/video.h"
+#include "cac/render/video.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,9 +9,9 @@
 #include <fstream>
 #include <vector>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/output.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/output.h"
 
 namespace cac::render {
 

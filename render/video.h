@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "base/subprocess.h"
-#include "render/image.h"
+#include "cac/base/subprocess.h"
+#include "cac/render/image.h"
 
 namespace cac::render {
 

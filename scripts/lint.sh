@@ -91,8 +91,13 @@ tidy_pass() {
     bash -c 'log=$LOGS/$(echo "${1#'"$root"'/}" | tr / _).log
              clang-tidy-14 -p "$BUILD" --quiet --extra-arg=-Wno-error "$1" >"$log" 2>&1 ||
                echo "exit $?" >>"$log"' tidy
-  # A header included by many files reports each finding once per file: keep one.
-  findings=$(cat "$logs"/*.log | grep -E "^$root/[^ ]+:[0-9]+:[0-9]+: (warning|error): " |
+  # A header included by many files reports each finding once per file: keep one. Headers are
+  # included through the build's links include/cac/<module> -> <module>/ (CMakeLists.txt):
+  # a finding there is named by its file in the tree.
+  local links
+  links=$(cd "$build" && pwd)/include/cac/
+  findings=$(cat "$logs"/*.log | sed "s|^$links|$root/|" |
+    grep -E "^$root/[^ ]+:[0-9]+:[0-9]+: (warning|error): " |
     grep -v "^$root/$build/" | sort -u || true)
   local broken
   broken=$(grep -l '^exit ' "$logs"/*.log || true)

@@ -6,5 +6,5 @@ add_library(cac_sim
   cartpole_types.cpp
   validation.cpp
 )
-target_include_directories(cac_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_sim PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_sim PUBLIC cac_base PRIVATE PkgConfig::BULLET $<BUILD_INTERFACE:cac_warnings>)

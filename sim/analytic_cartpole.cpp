@@ -1,5 +1,5 @@
 // Exact cart-pole dynamics and their explicit Euler, semi-implicit Euler and RK4 integration.
-#include "sim/analytic_cartpole.h"
+#include "cac/sim/analytic_cartpole.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Bullet Featherstone cart-pole: builds the multibody world and steps it under force or
 // prescribed-acceleration actuation. The only translation unit of the project with Bullet.
-#include "sim/bullet_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -17,8 +17,8 @@
 #include <new>
 #include <string>
 
-#include "base/error.h"
-#include "sim/analytic_cartpole.h"
+#include "cac/base/error.h"
+#include "cac/sim/analytic_cartpole.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "sim must be built against Bullet's float64 build (pkg-config bullet-float64)"

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "sim/cartpole_engine.h"
-#include "sim/cartpole_types.h"
+#include "cac/sim/cartpole_engine.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::sim {
 

@@ -1,13 +1,13 @@
 // The engine, integrator and actuation messages, and the engine factory.
-#include "sim/cartpole_engine.h"
+#include "cac/sim/cartpole_engine.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "base/error.h"
-#include "sim/analytic_cartpole.h"
-#include "sim/bullet_cartpole.h"
+#include "cac/base/error.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 namespace cac::sim {
 

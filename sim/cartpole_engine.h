@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "base/enum_names.h"
-#include "sim/cartpole_types.h"
+#include "cac/base/enum_names.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::sim {
 

@@ -1,11 +1,11 @@
 // Validation of the cart-pole's physical parameters.
-#include "sim/cartpole_types.h"
+#include "cac/sim/cartpole_types.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::sim {
 

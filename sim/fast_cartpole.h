@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "sim/analytic_cartpole.h"
-#include "sim/cartpole_types.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::sim::fast {
 

@@ -1,6 +1,6 @@
 // The validation cases: Bullet against the exact equations (same integrator, convergence order,
 // RK4 mode), energy and momentum invariants, prescribed-acceleration dynamics, pendulum period.
-#include "sim/validation.h"
+#include "cac/sim/validation.h"
 
 #include <algorithm>
 #include <array>
@@ -9,9 +9,9 @@
 #include <numbers>
 #include <vector>
 
-#include "base/rng.h"
-#include "sim/analytic_cartpole.h"
-#include "sim/bullet_cartpole.h"
+#include "cac/base/rng.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 namespace cac::sim {
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The layers and the only edges allowed between them, checked two ways: every #include "M/..."
-# in module X must name an allowed M, and each module's CMake target must link exactly its
-# allowed cac_* modules. Also: Bullet headers only in sim/, GL headers only in render/, mpi.h
-# only in the MPI plugin.
+# The layers and the only edges allowed between them, checked two ways: every
+# #include "cac/M/..." in module X must name an allowed M, and each module's CMake target must
+# link exactly its allowed cac_* modules. Also: Bullet headers only in sim/, GL headers only in
+# render/, mpi.h only in the MPI plugin; and one spelling of a project include, "cac/M/...",
+# as installed (a module's own header too; the Python module's and the tests' private helpers
+# by their path from the including file, never upwards out of python/).
 set -u
 root=${1:-.}
 cd "$root" || exit 2
@@ -26,13 +28,12 @@ for m in "${!allowed[@]}"; do
   ok=" $m ${allowed[$m]} "
   while IFS= read -r line; do
     file=${line%%:*}
-    dep=$(sed -E 's@.*#include *"([a-z_]+)/.*@\1@' <<<"$line")
-    [ -d "$dep" ] || continue  # not a module (a system or third-party header)
+    dep=$(sed -E 's@.*#include *"cac/([a-z_]+)/.*@\1@' <<<"$line")
     case "$ok" in *" $dep "*) ;; *)
       echo "layering: $file includes $dep/, but $m may use only: ${allowed[$m]:-nothing}"
       status=1 ;;
     esac
-  done < <(srcs "$m" | xargs grep -HE '^#include *"[a-z_]+/' 2>/dev/null)
+  done < <(srcs "$m" | xargs grep -HE '^#include *"cac/' 2>/dev/null)
 
   # The CMake link line must list the same cac_* modules (cac_warnings is not a module).
   cml="$m/CMakeLists.txt"
@@ -69,14 +70,13 @@ for sub in "${!sub_allowed[@]}"; do
   while IFS= read -r line; do
     file=${line%%:*}
     # tasks/X/... names the sub-library X; any other module by its first folder.
-    dep=$(sed -E 's@.*#include *"tasks/([a-z_]+)/.*@tasks/\1@; s@.*#include *"([a-z_]+)/.*@\1@' <<<"$line")
+    dep=$(sed -E 's@.*#include *"cac/tasks/([a-z_]+)/.*@tasks/\1@; s@.*#include *"cac/([a-z_]+)/.*@\1@' <<<"$line")
     case "$dep" in tasks/*) dep=${dep#tasks/} ;; esac
-    [ -d "$dep" ] || [ -d "tasks/$dep" ] || continue
     case "$ok" in *" $dep "*) ;; *)
       echo "layering: $file includes $dep, but tasks/$sub may use only: ${sub_allowed[$sub]}"
       status=1 ;;
     esac
-  done < <(srcs "$d" | xargs grep -HE '^#include *"[a-z_]+/' 2>/dev/null)
+  done < <(srcs "$d" | xargs grep -HE '^#include *"cac/' 2>/dev/null)
   linked=$(tr '\n' ' ' <"$d/CMakeLists.txt" | grep -oE "target_link_libraries\(cac_$sub [^)]*\)" |
     grep -oE 'cac_[a-z]+' | grep -vE "^cac_($sub|warnings)$" | sed 's/^cac_//' | sort -u | tr '\n' ' ')
   want=$(tr ' ' '\n' <<<"${sub_allowed[$sub]}" | sed '/^$/d' | sort -u | tr '\n' ' ')
@@ -85,6 +85,31 @@ for sub in "${!sub_allowed[@]}"; do
     status=1
   fi
 done
+
+# The one spelling. The modules: every quoted include is "cac/M/..." of an existing folder M
+# (no "core/agent.h", no "agent.h" beside it, no "../"); python/ and tests/ may also name a
+# helper by its path from the including file (python/ never with "../"); nowhere the old
+# "M/..." of a module, nor <cac/...> (the angle form is the consumers': tests/install/consumer/).
+spelled=$(
+  srcs base core sim tasks render apps | xargs grep -HnE '^ *# *include *"' 2>/dev/null |
+    grep -vE ':# *include *"cac/(base|core|sim|tasks|render|apps)/[^"]+"'
+  srcs python | xargs grep -HnE '^ *# *include *"\.\./' 2>/dev/null
+  { srcs base core sim tasks render apps python tests bench examples
+    find docs -maxdepth 1 -name '*.md'; echo README.md; } |
+    xargs grep -HnE '^ *# *include *["<](base|core|sim|tasks|render|apps|tests|python)/' 2>/dev/null
+  srcs base core sim tasks render apps python tests bench | grep -v '^tests/install/consumer/' |
+    xargs grep -HnE '^ *# *include *<cac/' 2>/dev/null
+)
+if [ -n "$spelled" ]; then
+  echo "$spelled" | sed 's/^/layering: spell a project include "cac\/M\/...": /'
+  status=1
+fi
+# Every "cac/M/..." names a module folder and a file in it.
+while IFS= read -r line; do
+  file=${line%%:*}
+  name=$(sed -E 's@.*#include *"cac/([^"]+)".*@\1@' <<<"$line")
+  [ -f "$name" ] || { echo "layering: $file includes cac/$name, which is not a file of the tree"; status=1; }
+done < <(srcs base core sim tasks render apps python tests bench | xargs grep -HE '^#include *"cac/' 2>/dev/null)
 
 bullet=$(srcs base core tasks render apps python tests bench | xargs grep -lE '#include *[<"](bt[A-Z]|Bullet|LinearMath|BulletDynamics)' 2>/dev/null | grep -v '^tests/sim/' | grep -v '^bench/sim_' || true)
 if [ -n "$bullet" ]; then echo "Bullet headers outside sim/: $bullet"; status=1; fi

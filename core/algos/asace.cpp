@@ -1,14 +1,14 @@
 // The ASE/ACE agent: the step order of the 1983 paper, the episode protocol, its state in the
 // one save format (core/agent.h), and the registration.
-#include "core/algos/asace.h"
+#include "cac/core/algos/asace.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/algos/registry.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/algos/registry.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

@@ -12,10 +12,10 @@
 
 #include <Eigen/Core>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/rng.h"
-#include "core/agent.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/rng.h"
+#include "cac/core/agent.h"
 
 namespace cac::core {
 

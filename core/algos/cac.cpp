@@ -1,21 +1,21 @@
 // The algorithm cac: its parameters, the critic's TD error as the actor's signal, and the
 // registration.
-#include "core/algos/cac.h"
+#include "cac/core/algos/cac.h"
 
 #include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/actor_critic_agent.h"
-#include "core/algos/registry.h"
-#include "core/algos/signal_mix.h"
-#include "core/critics/registry.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/actor_critic_agent.h"
+#include "cac/core/algos/registry.h"
+#include "cac/core/algos/signal_mix.h"
+#include "cac/core/critics/registry.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

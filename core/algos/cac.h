@@ -8,11 +8,11 @@
 #include <span>
 #include <string_view>
 
-#include "base/params_box.h"
-#include "core/actor_setup.h"
-#include "core/actor_signal.h"
-#include "core/algos/signal_mix_params.h"
-#include "core/critic.h"
+#include "cac/base/params_box.h"
+#include "cac/core/actor_setup.h"
+#include "cac/core/actor_signal.h"
+#include "cac/core/algos/signal_mix_params.h"
+#include "cac/core/critic.h"
 
 namespace cac::core {
 

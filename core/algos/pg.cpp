@@ -1,17 +1,17 @@
 // The algorithm pg: its parameters, the baseline signal and the registration.
-#include "core/algos/pg.h"
+#include "cac/core/algos/pg.h"
 
 #include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/actor_critic_agent.h"
-#include "core/algos/registry.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/actor_critic_agent.h"
+#include "cac/core/algos/registry.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

@@ -5,8 +5,8 @@
 #include <span>
 #include <string_view>
 
-#include "core/actor_setup.h"
-#include "core/actor_signal.h"
+#include "cac/core/actor_setup.h"
+#include "cac/core/actor_signal.h"
 
 namespace cac::core {
 

@@ -1,12 +1,12 @@
 // The registered algorithms, in the order of --help and messages: one line each, naming the
 // part function its .cpp defines (so no registration depends on static initialisation); and
 // what is built from them: the default configuration and the agent factory.
-#include "core/algos/registry.h"
+#include "cac/core/algos/registry.h"
 
 #include <string>
 
-#include "base/error.h"
-#include "core/actor_params.h"
+#include "cac/base/error.h"
+#include "cac/core/actor_params.h"
 
 namespace cac::core {
 

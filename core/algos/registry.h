@@ -6,8 +6,8 @@
 #include <memory>
 #include <string_view>
 
-#include "base/part_list.h"
-#include "core/agent.h"
+#include "cac/base/part_list.h"
+#include "cac/core/agent.h"
 
 namespace cac::core {
 

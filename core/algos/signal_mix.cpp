@@ -1,15 +1,15 @@
 // The mixed actor signal: two critics' TD errors and r - b, weighted.
-#include "core/algos/signal_mix.h"
+#include "cac/core/algos/signal_mix.h"
 
 #include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "base/rng.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
 
 namespace cac::core {
 

@@ -12,8 +12,8 @@
 #include <span>
 #include <string_view>
 
-#include "core/algos/cac.h"
-#include "core/algos/pg.h"
+#include "cac/core/algos/cac.h"
+#include "cac/core/algos/pg.h"
 
 namespace cac::core {
 

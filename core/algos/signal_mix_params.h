@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-#include "core/actor_params.h"
+#include "cac/core/actor_params.h"
 
 namespace cac::core {
 

@@ -1,14 +1,14 @@
 // The actor's Gaussian grid code and its odd part (registered as rbf and rbf-odd).
-#include "core/codes/grid_code.h"
+#include "cac/core/codes/grid_code.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/codes/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/codes/registry.h"
 
 namespace cac::core {
 

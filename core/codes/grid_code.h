@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/actor_code.h"
-#include "core/rbf_code.h"
+#include "cac/core/actor_code.h"
+#include "cac/core/rbf_code.h"
 
 namespace cac::core {
 

@@ -1,13 +1,13 @@
 // The actor code prefix: the leading observation values, checked finite.
-#include "core/codes/prefix_code.h"
+#include "cac/core/codes/prefix_code.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/codes/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/codes/registry.h"
 
 namespace cac::core {
 

@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-#include "core/actor_code.h"
+#include "cac/core/actor_code.h"
 
 namespace cac::core {
 

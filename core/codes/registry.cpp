@@ -1,11 +1,11 @@
 // The registered actor codes, in the order of --help and messages: one line each, naming the
 // part function its .cpp defines (so no registration depends on static initialisation).
-#include "core/codes/registry.h"
+#include "cac/core/codes/registry.h"
 
 #include <string>
 
-#include "base/error.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
 
 namespace cac::core {
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string_view>
 
-#include "base/part_list.h"
-#include "core/actor_code.h"
+#include "cac/base/part_list.h"
+#include "cac/core/actor_code.h"
 
 namespace cac::core {
 

@@ -1,15 +1,15 @@
 // Neural cascade critic: supervised eligibility traces per unit, cascade residual targets for
 // the hidden units, exact zero-reward tail at terminal steps. See docs/learner.md §1-2.
-#include "core/critics/cascade_critic.h"
+#include "cac/core/critics/cascade_critic.h"
 
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/critics/part.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/part.h"
 
 namespace cac::core {
 

@@ -10,12 +10,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "base/rng.h"
-#include "core/activation.h"
-#include "core/critic.h"
-#include "core/critics/cascade_params.h"
-#include "core/json_eigen.h"
-#include "core/supervised_trace.h"
+#include "cac/base/rng.h"
+#include "cac/core/activation.h"
+#include "cac/core/critic.h"
+#include "cac/core/critics/cascade_params.h"
+#include "cac/core/json_eigen.h"
+#include "cac/core/supervised_trace.h"
 
 namespace cac::core {
 

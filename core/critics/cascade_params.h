@@ -4,9 +4,9 @@
 
 #include <string_view>
 
-#include "core/activation.h"
-#include "core/critics/trace_critic.h"
-#include "core/limits.h"
+#include "cac/core/activation.h"
+#include "cac/core/critics/trace_critic.h"
+#include "cac/core/limits.h"
 
 namespace cac::core {
 

@@ -1,5 +1,5 @@
 // The coded critic: a fixed Gaussian grid code of the observation read by an inner critic.
-#include "core/critics/coded_critic.h"
+#include "cac/core/critics/coded_critic.h"
 
 #include <cmath>
 #include <string>
@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/critics/part.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/part.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

@@ -12,11 +12,11 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "base/enum_names.h"
-#include "base/params_box.h"
-#include "base/rng.h"
-#include "core/critic.h"
-#include "core/rbf_code.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/params_box.h"
+#include "cac/base/rng.h"
+#include "cac/core/critic.h"
+#include "cac/core/rbf_code.h"
 
 namespace cac::core {
 

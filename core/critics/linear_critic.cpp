@@ -1,14 +1,14 @@
 // Linear critic: y = w . [x, b], one supervised-trace unit with gradient [x, b].
-#include "core/critics/linear_critic.h"
+#include "cac/core/critics/linear_critic.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/critics/part.h"
-#include "core/json_eigen.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/part.h"
+#include "cac/core/json_eigen.h"
 
 namespace cac::core {
 

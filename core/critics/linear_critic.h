@@ -10,9 +10,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "core/critic.h"
-#include "core/critics/trace_critic.h"
-#include "core/supervised_trace.h"
+#include "cac/core/critic.h"
+#include "cac/core/critics/trace_critic.h"
+#include "cac/core/supervised_trace.h"
 
 namespace cac::core {
 

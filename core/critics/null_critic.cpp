@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/params.h"
-#include "core/critic.h"
-#include "core/critics/part.h"
+#include "cac/base/params.h"
+#include "cac/core/critic.h"
+#include "cac/core/critics/part.h"
 
 namespace cac::core {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <type_traits>
 
-#include "base/params.h"
-#include "core/critics/registry.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::core {
 

@@ -1,6 +1,6 @@
 // The registered critics, in the order of --help and messages: one line each, naming the part
 // function its .cpp defines (so no registration depends on static initialisation).
-#include "core/critics/registry.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::core {
 

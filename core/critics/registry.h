@@ -4,9 +4,9 @@
 #include <memory>
 #include <string_view>
 
-#include "base/part_list.h"
-#include "base/rng.h"
-#include "core/critic.h"
+#include "cac/base/part_list.h"
+#include "cac/base/rng.h"
+#include "cac/core/critic.h"
 
 namespace cac::core {
 

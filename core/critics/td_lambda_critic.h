@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "core/critic.h"
+#include "cac/core/critic.h"
 
 namespace cac::core {
 

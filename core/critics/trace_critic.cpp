@@ -1,13 +1,13 @@
 // The shared keys of the supervised-trace critics: checks, and the per-step constants at a
 // control period (the dt-scaled steps, lambda per step).
-#include "core/critics/trace_critic.h"
+#include "cac/core/critics/trace_critic.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
 
 namespace cac::core {
 

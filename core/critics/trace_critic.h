@@ -7,9 +7,9 @@
 #include <array>
 #include <string_view>
 
-#include "base/enum_names.h"
-#include "core/critic.h"
-#include "core/supervised_trace.h"
+#include "cac/base/enum_names.h"
+#include "cac/core/critic.h"
+#include "cac/core/supervised_trace.h"
 
 namespace cac::core {
 

@@ -9,16 +9,16 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "core/agent.h"
-#include "python/src/bindings.h"
-#include "python/src/numpy_io.h"
-#include "python/src/settings.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "bindings.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
+#include "numpy_io.h"
+#include "settings.h"
 
 namespace cac::python {
 

@@ -5,7 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "core/agent.h"
+#include "cac/core/agent.h"
 
 namespace cac::python {
 

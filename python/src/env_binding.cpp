@@ -10,14 +10,14 @@
 #include <pybind11/stl.h>
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "python/src/bindings.h"
-#include "python/src/env_core.h"
-#include "python/src/numpy_io.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/preset_store.h"
+#include "bindings.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "env_core.h"
+#include "numpy_io.h"
 
 namespace cac::python {
 

@@ -1,18 +1,18 @@
 // The Gymnasium episode protocol over tasks::CartPoleTask (see env_core.h).
-#include "python/src/env_core.h"
+#include "env_core.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "python/src/numpy_io.h"
-#include "python/src/settings.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/preset_store.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "numpy_io.h"
+#include "settings.h"
 
 namespace cac::python {
 

@@ -10,8 +10,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "sim/cartpole_types.h"
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/sim/cartpole_types.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::python {
 

@@ -9,17 +9,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "core/critics/registry.h"
-#include "python/src/bindings.h"
-#include "python/src/env_core.h"
-#include "python/src/numpy_io.h"
-#include "python/src/settings.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/cues/two_cue_experiment.h"
-#include "tasks/presets/run_resolver.h"
+#include "bindings.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
+#include "cac/tasks/presets/run_resolver.h"
+#include "env_core.h"
+#include "numpy_io.h"
+#include "settings.h"
 
 namespace cac::python {
 

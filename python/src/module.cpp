@@ -3,9 +3,9 @@
 // -> RuntimeError), so Python sees the CLI's one-line messages.
 #include <pybind11/pybind11.h>
 
-#include "base/data_dir.h"
-#include "base/error.h"
-#include "python/src/bindings.h"
+#include "bindings.h"
+#include "cac/base/data_dir.h"
+#include "cac/base/error.h"
 
 namespace py = pybind11;
 

@@ -1,14 +1,14 @@
 // Numbers between Python and C++ (see numpy_io.h).
-#include "python/src/numpy_io.h"
+#include "numpy_io.h"
 
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/number.h"
 
 namespace cac::python {
 

@@ -11,11 +11,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "core/rbf_code.h"
-#include "python/src/bindings.h"
-#include "python/src/numpy_io.h"
+#include "bindings.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/core/rbf_code.h"
+#include "numpy_io.h"
 
 namespace cac::python {
 

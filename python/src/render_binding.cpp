@@ -11,16 +11,16 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "base/error.h"
-#include "python/src/bindings.h"
-#include "python/src/env_core.h"
-#include "python/src/numpy_io.h"
+#include "bindings.h"
+#include "cac/base/error.h"
+#include "env_core.h"
+#include "numpy_io.h"
 
 #if CAC_WITH_RENDER
-#include "render/camera.h"
-#include "render/frame_info.h"
-#include "render/image.h"
-#include "render/renderer.h"
+#include "cac/render/camera.h"
+#include "cac/render/frame_info.h"
+#include "cac/render/image.h"
+#include "cac/render/renderer.h"
 #endif
 
 namespace cac::python {

@@ -1,10 +1,10 @@
 // Python values to `--set` text (see settings.h).
-#include "python/src/settings.h"
+#include "settings.h"
 
 #include <Python.h>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::python {
 

@@ -29,4 +29,4 @@ std::vector<std::string> kwargs_as_sets(const pybind11::kwargs& kwargs, std::str
 
 }  // namespace cac::python
 
-#include "python/src/settings_impl.h"
+#include "settings_impl.h"

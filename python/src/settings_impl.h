@@ -1,7 +1,7 @@
 // The template half of settings.h.
 #pragma once
 
-#include "base/params.h"
+#include "cac/base/params.h"
 
 namespace cac::python {
 

@@ -1,7 +1,7 @@
 // The analytic environments as arrays (see vector_batch.h). Every rule here is
 // tasks::CartPoleTask's for observation = scaled, in the same arithmetic and the same order of
 // random draws; test_vector.py compares the two bit for bit over many configurations.
-#include "python/src/vector_batch.h"
+#include "vector_batch.h"
 
 #include <algorithm>
 #include <bit>
@@ -11,10 +11,10 @@
 #include <numbers>
 #include <string>
 
-#include "base/error.h"
-#include "python/src/numpy_io.h"
-#include "sim/analytic_cartpole.h"
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/base/error.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "numpy_io.h"
 
 namespace cac::python {
 

@@ -13,9 +13,9 @@
 #include <span>
 #include <vector>
 
-#include "base/rng.h"
-#include "python/src/vector_fast.h"
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/base/rng.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "vector_fast.h"
 
 namespace cac::python {
 

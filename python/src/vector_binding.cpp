@@ -18,14 +18,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "python/src/bindings.h"
-#include "python/src/env_core.h"
-#include "python/src/numpy_io.h"
-#include "python/src/vector_batch.h"
-#include "python/src/vector_fast.h"
-#include "python/src/vector_pool.h"
+#include "bindings.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "env_core.h"
+#include "numpy_io.h"
+#include "vector_batch.h"
+#include "vector_fast.h"
+#include "vector_pool.h"
 
 namespace cac::python {
 

@@ -2,9 +2,9 @@
 // Compiled with -ffp-contract=off and nothing else of vector_fast.cpp's: Rng's inline functions
 // must be inlined here (with other floating-point options GCC would call them instead), and no
 // multiply-add of uniform() may be fused, so every kernel gives the scalar generator's bits.
-#include "python/src/vector_fast.h"
+#include "vector_fast.h"
 
-#include "base/rng.h"
+#include "cac/base/rng.h"
 
 namespace cac::python {
 

@@ -6,7 +6,7 @@
 // would not vectorize (no code here reads the floating-point exception flags; no value
 // changes). The restarts' draws are in vector_draws.cpp, compiled without it: the generator's
 // inline functions are compiled with the default and would not be inlined into code without.
-#include "python/src/vector_fast.h"
+#include "vector_fast.h"
 
 #include <algorithm>
 #include <bit>

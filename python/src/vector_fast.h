@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "python/src/vector_simd.h"
-#include "sim/fast_cartpole.h"
+#include "cac/sim/fast_cartpole.h"
+#include "vector_simd.h"
 
 namespace cac::python {
 

@@ -1,11 +1,11 @@
 // The vector env's worker threads (see vector_pool.h).
-#include "python/src/vector_pool.h"
+#include "vector_pool.h"
 
 #include <algorithm>
 #include <string>
 #include <system_error>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::python {
 

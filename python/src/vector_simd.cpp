@@ -1,5 +1,5 @@
 // The SIMD kernels' names and the run-time check of what this CPU runs (see vector_simd.h).
-#include "python/src/vector_simd.h"
+#include "vector_simd.h"
 
 namespace cac::python {
 

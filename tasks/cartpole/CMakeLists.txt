@@ -15,5 +15,5 @@ add_library(cac_cartpole
   policy_rollout.cpp
   trial_limits.cpp
 )
-target_include_directories(cac_cartpole PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_cartpole PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_cartpole PUBLIC cac_base cac_core cac_sim PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)

@@ -1,5 +1,5 @@
 // The 1983 box edges in SI units.
-#include "tasks/cartpole/cartpole_boxes.h"
+#include "cac/tasks/cartpole/cartpole_boxes.h"
 
 #include <limits>
 #include <numbers>

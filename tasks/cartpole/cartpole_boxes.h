@@ -2,7 +2,7 @@
 // boxes over (x, x_dot, theta, theta_dot), with x fastest in the box number as in their program.
 #pragma once
 
-#include "core/box_code.h"
+#include "cac/core/box_code.h"
 
 namespace cac::tasks {
 

@@ -1,6 +1,6 @@
 // The cart-pole's Gaussian grid (evenly spaced centres, widths equal to the spacing) and the
 // gated upright linear features.
-#include "tasks/cartpole/cartpole_rbf.h"
+#include "cac/tasks/cartpole/cartpole_rbf.h"
 
 #include <cmath>
 #include <numbers>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "base/error.h"
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/base/error.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 

@@ -8,7 +8,7 @@
 
 #include <string_view>
 
-#include "core/rbf_code.h"
+#include "cac/core/rbf_code.h"
 
 namespace cac::tasks {
 

@@ -1,6 +1,6 @@
 // The cart-pole balancing environment: start distribution, observation, actuation,
 // failure / success rules of the paper's §IV-A (and of 1983) on top of a sim::CartPoleEngine.
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "sim/cartpole_engine.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/sim/cartpole_engine.h"
 
 namespace cac::tasks {
 

@@ -11,13 +11,13 @@
 #include <string_view>
 #include <vector>
 
-#include "base/enum_names.h"
-#include "base/params_box.h"
-#include "base/rng.h"
-#include "sim/cartpole_engine.h"
-#include "sim/cartpole_types.h"
-#include "tasks/cartpole/observation.h"
-#include "tasks/cartpole/observations/registry.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/params_box.h"
+#include "cac/base/rng.h"
+#include "cac/sim/cartpole_engine.h"
+#include "cac/sim/cartpole_types.h"
+#include "cac/tasks/cartpole/observation.h"
+#include "cac/tasks/cartpole/observations/registry.h"
 
 namespace cac::tasks {
 

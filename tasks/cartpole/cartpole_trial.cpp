@@ -1,7 +1,7 @@
 // The trial protocol: epochs of one agent on the cart-pole until successes_to_win consecutive
 // successes (paper: three) or max_failures failures,
 // with divergence detection. The named presets live in cartpole_presets.cpp.
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 #include <algorithm>
 #include <array>
@@ -10,9 +10,9 @@
 #include <span>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "base/rng.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/base/rng.h"
 
 namespace cac::tasks {
 

@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/agent.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/trial_outcome.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/trial_outcome.h"
 
 namespace cac::tasks {
 

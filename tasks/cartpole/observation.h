@@ -6,8 +6,8 @@
 #include <array>
 #include <span>
 
-#include "base/rng.h"
-#include "sim/cartpole_types.h"
+#include "cac/base/rng.h"
+#include "cac/sim/cartpole_types.h"
 
 namespace cac::tasks {
 

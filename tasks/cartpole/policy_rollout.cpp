@@ -1,12 +1,12 @@
 // The policy roll-out of `cac render --policy` (see policy_rollout.h).
-#include "tasks/cartpole/policy_rollout.h"
+#include "cac/tasks/cartpole/policy_rollout.h"
 
 #include <algorithm>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 

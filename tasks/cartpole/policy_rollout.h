@@ -6,10 +6,10 @@
 #include <functional>
 #include <vector>
 
-#include "core/agent.h"
-#include "sim/cartpole_types.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/core/agent.h"
+#include "cac/sim/cartpole_types.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 

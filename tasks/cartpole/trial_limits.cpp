@@ -1,13 +1,13 @@
 // Up-front checks of a trial's settings against the limits of trial_limits.h.
-#include "tasks/cartpole/trial_limits.h"
+#include "cac/tasks/cartpole/trial_limits.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "core/agent.h"
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 

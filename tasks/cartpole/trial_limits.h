@@ -5,8 +5,8 @@
 
 #include <string_view>
 
-#include "core/limits.h"
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/core/limits.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <string_view>
 
-#include "base/enum_names.h"
+#include "cac/base/enum_names.h"
 
 namespace cac::tasks {
 

@@ -1,11 +1,11 @@
 // The value map: one noise-free first step per grid point.
-#include "tasks/cartpole/value_map.h"
+#include "cac/tasks/cartpole/value_map.h"
 
 #include <array>
 #include <cmath>
 #include <numbers>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks {
 

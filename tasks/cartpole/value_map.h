@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "core/agent.h"
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 

@@ -6,5 +6,5 @@ add_library(cac_cues
   two_cue.cpp
   two_cue_experiment.cpp
 )
-target_include_directories(cac_cues PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_cues PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_cues PUBLIC cac_base cac_core PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)

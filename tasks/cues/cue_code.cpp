@@ -1,11 +1,11 @@
 // Microstimulus features of one stimulus (Ludvig, Sutton & Kehoe 2008).
-#include "tasks/cues/cue_code.h"
+#include "cac/tasks/cues/cue_code.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::tasks {
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-#include "base/enum_names.h"
+#include "cac/base/enum_names.h"
 
 namespace cac::tasks {
 

@@ -1,5 +1,5 @@
 // Input codes of the two-cue stream: the paper's channels, a tapped delay line, or microstimuli.
-#include "tasks/cues/cue_encoder.h"
+#include "cac/tasks/cues/cue_encoder.h"
 
 #include <algorithm>
 

@@ -8,9 +8,9 @@
 #include <span>
 #include <vector>
 
-#include "core/tapped_delay_line.h"
-#include "tasks/cues/cue_code.h"
-#include "tasks/cues/two_cue.h"
+#include "cac/core/tapped_delay_line.h"
+#include "cac/tasks/cues/cue_code.h"
+#include "cac/tasks/cues/two_cue.h"
 
 namespace cac::tasks {
 

@@ -1,11 +1,11 @@
 // Two-cue conditioning timeline: the event table, trial sampling and the decaying stimulus stream.
-#include "tasks/cues/two_cue.h"
+#include "cac/tasks/cues/two_cue.h"
 
 #include <cmath>
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
 
 namespace cac::tasks {
 

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "base/enum_names.h"
-#include "base/rng.h"
-#include "tasks/cues/cue_code.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/rng.h"
+#include "cac/tasks/cues/cue_code.h"
 
 namespace cac::tasks {
 

@@ -1,5 +1,5 @@
 // Figure 3 protocol: per-net training on the two-cue stream, probes on copies, per-step averages.
-#include "tasks/cues/two_cue_experiment.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
 
 #include <chrono>
 #include <cmath>
@@ -9,15 +9,15 @@
 #include <string>
 #include <utility>
 
-#include "base/error.h"
-#include "base/interrupt.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/critic.h"
-#include "core/critics/cascade_params.h"
-#include "core/critics/registry.h"
-#include "core/critics/td_lambda_critic.h"
+#include "cac/base/error.h"
+#include "cac/base/interrupt.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/critic.h"
+#include "cac/core/critics/cascade_params.h"
+#include "cac/core/critics/registry.h"
+#include "cac/core/critics/td_lambda_critic.h"
 
 namespace cac::tasks {
 

@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "base/enum_names.h"
-#include "base/params_box.h"
-#include "tasks/cues/cue_encoder.h"
-#include "tasks/cues/two_cue.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/params_box.h"
+#include "cac/tasks/cues/cue_encoder.h"
+#include "cac/tasks/cues/two_cue.h"
 
 namespace cac::tasks {
 

@@ -8,5 +8,5 @@ add_library(cac_presets
   policy_task.cpp
   sweep_learners.cpp
 )
-target_include_directories(cac_presets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_presets PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_presets PUBLIC cac_base cac_cartpole PRIVATE $<BUILD_INTERFACE:cac_warnings>)

@@ -1,19 +1,19 @@
 // The roll-out task of a saved policy (see policy_task.h).
-#include "tasks/presets/policy_task.h"
+#include "cac/tasks/presets/policy_task.h"
 
 #include <optional>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/json_input.h"
-#include "base/params.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace cac::tasks {
 

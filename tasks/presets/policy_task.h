@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 

@@ -1,17 +1,17 @@
 // One preset or task file read and checked on its own: its keys, their types and values (see
 // preset_files.h); the store resolves them together.
-#include "tasks/presets/preset_files.h"
+#include "cac/tasks/presets/preset_files.h"
 
 #include <algorithm>
 #include <array>
 #include <string>
 #include <system_error>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/preset_store.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/preset_store.h"
 
 namespace cac::tasks {
 

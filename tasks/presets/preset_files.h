@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/presets/preset_store.h"
+#include "cac/tasks/presets/preset_store.h"
 
 namespace cac::tasks {
 

@@ -1,18 +1,18 @@
 // The store of preset files: names and tasks, the resolution of `extends` (a JSON merge patch)
 // and `alias` with its bound and cycle check, and the dotted keys.
-#include "tasks/presets/preset_store.h"
+#include "cac/tasks/presets/preset_store.h"
 
 #include <algorithm>
 #include <array>
 #include <memory>
 #include <mutex>
 
-#include "base/data_dir.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "base/params.h"
-#include "tasks/presets/preset_files.h"
+#include "cac/base/data_dir.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
+#include "cac/tasks/presets/preset_files.h"
 
 namespace cac::tasks {
 

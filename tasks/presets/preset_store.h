@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 

@@ -1,16 +1,16 @@
 // The run resolver: learner preset x task, then a config file and --set, then the checks.
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 #include <algorithm>
 #include <array>
 #include <limits>
 
-#include "base/enum_names.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/json_input.h"
-#include "base/params.h"
-#include "tasks/cartpole/trial_limits.h"
+#include "cac/base/enum_names.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/trial_limits.h"
 
 namespace cac::tasks {
 

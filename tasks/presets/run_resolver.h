@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/preset_store.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/preset_store.h"
 
 namespace cac::tasks {
 

@@ -1,8 +1,8 @@
 // The learners and the default task of a sweep (see sweep_learners.h).
-#include "tasks/presets/sweep_learners.h"
+#include "cac/tasks/presets/sweep_learners.h"
 
-#include "base/error.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
 
 namespace cac::tasks {
 

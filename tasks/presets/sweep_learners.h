@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace cac::tasks {
 

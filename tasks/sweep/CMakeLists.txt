@@ -16,7 +16,7 @@ add_library(cac_sweep
   sweep_stats.cpp
   sweep_summarize.cpp
 )
-target_include_directories(cac_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(cac_sweep PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)
 target_link_libraries(cac_sweep PUBLIC cac_base cac_cartpole PRIVATE Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
 
 # The sweep over MPI ranks, a target of its own so that the build without MPI is unchanged. It
@@ -27,7 +27,7 @@ if(CAC_WITH_MPI)
   add_library(cac_sweep_mpi sweep_mpi.cpp mpi_load.cpp)
   target_link_libraries(cac_sweep_mpi PUBLIC cac_sweep PRIVATE ${CMAKE_DL_LIBS} Threads::Threads $<BUILD_INTERFACE:cac_warnings>)
   add_library(cac_mpi MODULE mpi_plugin.cpp)
-  target_include_directories(cac_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(cac_mpi PRIVATE ${CAC_INCLUDE_DIR})
   target_link_libraries(cac_mpi PRIVATE MPI::MPI_CXX cac_warnings)
   # Only the entry point is exported. In the build tree the plugin sits where the installed one
   # does relative to the binary (build/apps/cac -> build/lib/cac/, bin/cac -> lib/cac/).

@@ -1,12 +1,12 @@
 // Loads libcac_mpi.so from beside the running binary and checks its table's version.
-#include "tasks/sweep/mpi_load.h"
+#include "cac/tasks/sweep/mpi_load.h"
 
 #include <dlfcn.h>
 
 #include <string>
 #include <system_error>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks::mpi {
 

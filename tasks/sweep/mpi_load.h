@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "tasks/sweep/mpi_transport.h"
+#include "cac/tasks/sweep/mpi_transport.h"
 
 namespace cac::tasks::mpi {
 

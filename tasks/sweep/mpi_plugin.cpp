@@ -2,7 +2,7 @@
 // includes mpi.h and links the MPI library; `cac` loads it only under mpirun or srun.
 #include <mpi.h>
 
-#include "tasks/sweep/mpi_transport.h"
+#include "cac/tasks/sweep/mpi_transport.h"
 
 namespace {
 

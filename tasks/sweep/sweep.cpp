@@ -1,7 +1,7 @@
 // The sweep's work queue: the pending trials in schedule order, taken by worker threads (or by a
 // transport for other processes), each finished trial appended to the journal at once, and a
 // clock thread that rewrites the readable files now and then and keeps the progress line alive.
-#include "tasks/sweep/sweep.h"
+#include "cac/tasks/sweep/sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,14 +12,14 @@
 #include <string>
 #include <thread>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/interrupt.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_journal.h"
-#include "tasks/sweep/sweep_lock.h"
-#include "tasks/sweep/sweep_report.h"
-#include "tasks/sweep/sweep_resume.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/interrupt.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_journal.h"
+#include "cac/tasks/sweep/sweep_lock.h"
+#include "cac/tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_resume.h"
 
 namespace cac::tasks {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

@@ -1,6 +1,6 @@
 // trials.csv written through CsvTable, and read back strictly: every cell parsed, every row
 // checked for consistency (and against the plan where there is one), the file and line named.
-#include "tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_files.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "base/csv.h"
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/number.h"
-#include "tasks/sweep/sweep_seeds.h"
+#include "cac/base/csv.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/number.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
 
 namespace cac::tasks {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

@@ -1,6 +1,6 @@
 // DIR/trials.journal.csv: read back line by line against the plan, and appended to with one
 // write(2) per finished trial (see sweep_journal.h).
-#include "tasks/sweep/sweep_journal.h"
+#include "cac/tasks/sweep/sweep_journal.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,11 +11,11 @@
 #include <tuple>
 #include <utility>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/fileio.h"
-#include "base/number.h"
-#include "tasks/sweep/sweep_files.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/fileio.h"
+#include "cac/base/number.h"
+#include "cac/tasks/sweep/sweep_files.h"
 
 namespace cac::tasks {
 

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

@@ -1,5 +1,5 @@
 // The directory's flock, who holds it, and the cleanup of stale temporary files.
-#include "tasks/sweep/sweep_lock.h"
+#include "cac/tasks/sweep/sweep_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,9 +11,9 @@
 #include <cstring>
 #include <string>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/output.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/output.h"
 
 namespace cac::tasks {
 

@@ -3,7 +3,7 @@
 // trials; the other ranks run them and send their records back in batches.
 // Messages: to a serving thread, an array of canonical indices (or kStop alone); back to rank 0,
 // on one tag from every rank, a byte buffer: a header, packed records, then an error's text.
-#include "tasks/sweep/sweep_mpi.h"
+#include "cac/tasks/sweep/sweep_mpi.h"
 
 #include <algorithm>
 #include <array>
@@ -19,9 +19,9 @@
 #include <thread>
 #include <vector>
 
-#include "base/error.h"
-#include "base/interrupt.h"
-#include "tasks/sweep/mpi_load.h"
+#include "cac/base/error.h"
+#include "cac/base/interrupt.h"
+#include "cac/tasks/sweep/mpi_load.h"
 
 namespace cac::tasks::mpi {
 

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "tasks/sweep/mpi_transport.h"
-#include "tasks/sweep/sweep.h"
+#include "cac/tasks/sweep/mpi_transport.h"
+#include "cac/tasks/sweep/sweep.h"
 
 namespace cac::tasks::mpi {
 

@@ -1,5 +1,5 @@
 // The sweep plan's checks and JSON form, and its units of work in canonical and schedule order.
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <numeric>
 #include <set>
 
-#include "base/error.h"
-#include "base/json_input.h"
-#include "base/number.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/sweep/sweep_seeds.h"
+#include "cac/base/error.h"
+#include "cac/base/json_input.h"
+#include "cac/base/number.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
 
 namespace cac::tasks {
 

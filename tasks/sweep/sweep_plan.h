@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/cartpole/trial_outcome.h"
+#include "cac/tasks/cartpole/trial_outcome.h"
 
 namespace cac::tasks {
 

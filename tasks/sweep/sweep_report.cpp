@@ -1,6 +1,6 @@
 // summary.csv, summary.md and comparison.csv written through CsvTable, and the interval and
 // comparison tables over labelled cells (a sweep's, or several folders' for `cac compare`).
-#include "tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "base/csv.h"
-#include "base/number.h"
-#include "tasks/sweep/sweep_seeds.h"
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/base/csv.h"
+#include "cac/base/number.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 namespace cac::tasks {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "tasks/sweep/sweep_plan.h"
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 namespace cac::tasks {
 

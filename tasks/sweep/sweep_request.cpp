@@ -1,11 +1,11 @@
 // The plan of a sweep from its flags, the stored sweep.json and the defaults (see
 // sweep_request.h).
-#include "tasks/sweep/sweep_request.h"
+#include "cac/tasks/sweep/sweep_request.h"
 
 #include <limits>
 
-#include "base/json_input.h"
-#include "tasks/sweep/sweep_files.h"
+#include "cac/base/json_input.h"
+#include "cac/tasks/sweep/sweep_files.h"
 
 namespace cac::tasks {
 

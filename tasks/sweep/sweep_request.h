@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

@@ -1,16 +1,16 @@
 // The resume check of a sweep directory: existing files, the stored plan against the requested
 // one, and the finished trials read back from trials.csv and the journal.
-#include "tasks/sweep/sweep_resume.h"
+#include "cac/tasks/sweep/sweep_resume.h"
 
 #include <limits>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/json_input.h"
-#include "base/params.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_journal.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/json_input.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_journal.h"
 
 namespace cac::tasks {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

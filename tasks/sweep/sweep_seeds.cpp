@@ -1,9 +1,9 @@
 // Trial seeds of the sweep: derive_seed over a sweep-only domain tag.
-#include "tasks/sweep/sweep_seeds.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
 
 #include <bit>
 
-#include "base/rng.h"
+#include "cac/base/rng.h"
 
 namespace cac::tasks {
 

@@ -1,6 +1,6 @@
 // Type-7 quantiles, the per-cell summary of a sweep, and its intervals: Wilson, bootstrap
 // (drawn through order statistics), Fisher exact, the median ratio.
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 #include <algorithm>
 #include <bit>
@@ -9,7 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "base/rng.h"
+#include "cac/base/rng.h"
 
 namespace cac::tasks {
 

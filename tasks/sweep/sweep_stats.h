@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 namespace cac::tasks {
 

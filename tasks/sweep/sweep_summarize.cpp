@@ -1,6 +1,6 @@
 // Pools stored trials.csv rows into labelled cells and computes their statistics with the same
 // code as a sweep's summary (cell_stats), re-censoring at the given cap.
-#include "tasks/sweep/sweep_summarize.h"
+#include "cac/tasks/sweep/sweep_summarize.h"
 
 #include <algorithm>
 #include <set>
@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "base/error.h"
-#include "base/excerpt.h"
-#include "base/number.h"
+#include "cac/base/error.h"
+#include "cac/base/excerpt.h"
+#include "cac/base/number.h"
 
 namespace cac::tasks {
 

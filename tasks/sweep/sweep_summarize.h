@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_report.h"
 
 namespace cac::tasks {
 

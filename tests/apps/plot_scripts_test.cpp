@@ -2,8 +2,8 @@
 // reaches a gnuplot script only as data, whatever its bytes. A hostile corpus goes into every
 // script; the script's code must be that of a harmless text, and gnuplot itself must draw it
 // without running anything.
-#include "apps/plot_scripts.h"
-#include "apps/gnuplot.h"
+#include "cac/apps/plot_scripts.h"
+#include "cac/apps/gnuplot.h"
 
 #include <unistd.h>
 
@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include "base/subprocess.h"
-#include "tests/apps/gnuplot_lexer.h"
+#include "cac/base/subprocess.h"
+#include "gnuplot_lexer.h"
 
 namespace cac::app {
 namespace {

@@ -1,5 +1,5 @@
 // Tests of base/csv.h: header and rows, number formatting, refused cells and row shapes.
-#include "base/csv.h"
+#include "cac/base/csv.h"
 
 #include <stdexcept>
 

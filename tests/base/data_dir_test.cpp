@@ -1,6 +1,6 @@
 // Tests of base/data_dir.h: the installed layouts (binary, Python module) on scratch prefixes,
 // the source-tree fallback, the error naming both places, and the build tree's answer.
-#include "base/data_dir.h"
+#include "cac/base/data_dir.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac {
 namespace {

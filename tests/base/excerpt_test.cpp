@@ -1,6 +1,6 @@
 // Tests of base/excerpt.h: quoted input is printable ASCII and bounded in length; a path keeps its
 // end; terminal text keeps lines and UTF-8 but no control byte.
-#include "base/excerpt.h"
+#include "cac/base/excerpt.h"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // Tests of base/json_input.h: valid JSON reads as nlohmann's parser reads it; duplicate keys,
 // deep nesting and broken text are refused with a printable one-line reason; json_to converts
 // only what fits, refusing the rest with the file and key named.
-#include "base/json_input.h"
+#include "cac/base/json_input.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac {
 namespace {

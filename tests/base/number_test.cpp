@@ -1,5 +1,5 @@
 // Tests of base/number.h: strict parsing and shortest round-trip formatting.
-#include "base/number.h"
+#include "cac/base/number.h"
 
 #include <cstdint>
 #include <limits>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of base/output.h: the one output rule of a path a flag names (never an input, an existing
 // file only with --overwrite, a device or FIFO as a stream, a link written through), and the
 // suite's temporary names.
-#include "base/output.h"
+#include "cac/base/output.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -19,8 +19,8 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/fileio.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
 
 namespace cac {
 namespace {

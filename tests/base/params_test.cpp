@@ -1,11 +1,11 @@
 // Tests of base/params.h on a local params struct: every field type, enums by name, nested
 // keys, the errors that name the key, the nearest keys suggested for an unknown one, and
 // range-checked numbers from config files.
-#include "base/params.h"
+#include "cac/base/params.h"
 
 #include <string>
 
-#include "base/part_list.h"
+#include "cac/base/part_list.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of base/subprocess.h on the shell utilities every Debian machine has.
-#include "base/subprocess.h"
+#include "cac/base/subprocess.h"
 
 #include <string>
 

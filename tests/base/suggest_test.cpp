@@ -1,6 +1,6 @@
 // Tests of base/suggest.h: the edit distance's closed forms, and which known names a typo, a
 // missing parent, a wrong parent or a truncated name finds.
-#include "base/suggest.h"
+#include "cac/base/suggest.h"
 
 #include <string>
 #include <vector>

@@ -1,12 +1,12 @@
 // Tests of the activation functions: reference values, saturation, true derivative.
-#include "core/activation.h"
+#include "cac/core/activation.h"
 
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

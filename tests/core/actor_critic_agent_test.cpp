@@ -1,17 +1,17 @@
 // Tests of the actor-critic agent: the Kimura-Kobayashi identity (actor-critic update ==
 // REINFORCE with baseline V), the coupling signal at every step of the protocol, the same
 // actor whatever drives it, and a smoke test on the toy balancing task.
-#include "core/actor_critic_agent.h"
+#include "cac/core/actor_critic_agent.h"
 
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "base/params.h"
-#include "core/algos/cac.h"
-#include "core/algos/pg.h"
-#include "core/codes/registry.h"
+#include "cac/base/params.h"
+#include "cac/core/algos/cac.h"
+#include "cac/core/algos/pg.h"
+#include "cac/core/codes/registry.h"
 #include "toy_task.h"
 
 namespace cac::core {

@@ -1,6 +1,6 @@
 // Tests of the RL-neuron actor: unbiased node-perturbation gradient, trace and update formulas,
 // exploration switch, clipping, save/restore, validation.
-#include "core/actor.h"
+#include "cac/core/actor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the agent's configuration as a tree of variants: defaults, the keys each algorithm,
 // critic, code and rule owns, the messages that name the owner of a key a run did not choose,
 // 0.2.0's names, validation, JSON round trips, and the continuous-time rule's invariance.
-#include "core/agent_config.h"
+#include "cac/core/agent_config.h"
 
 #include <cmath>
 #include <functional>
@@ -12,14 +12,14 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/agent.h"
-#include "core/algos/cac.h"
-#include "core/algos/pg.h"
-#include "core/algos/registry.h"
-#include "core/critics/cascade_critic.h"
-#include "core/critics/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
+#include "cac/core/algos/cac.h"
+#include "cac/core/algos/pg.h"
+#include "cac/core/algos/registry.h"
+#include "cac/core/critics/cascade_critic.h"
+#include "cac/core/critics/registry.h"
 #include "toy_task.h"
 
 namespace cac::core {

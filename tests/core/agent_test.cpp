@@ -1,6 +1,6 @@
 // Tests of the agent factory, save/load (round trip, rejected files, files written before the
 // redesign), determinism of the weight trajectory and the allocation-free hot path.
-#include "core/agent.h"
+#include "cac/core/agent.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -13,12 +13,12 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/params.h"
-#include "core/actor_critic_agent.h"
-#include "core/algos/cac.h"
-#include "core/critics/cascade_critic.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/params.h"
+#include "cac/core/actor_critic_agent.h"
+#include "cac/core/algos/cac.h"
+#include "cac/core/critics/cascade_critic.h"
 #include "toy_task.h"
 
 // Counts heap allocations of this thread, to prove that Agent::act allocates nothing. Counted

@@ -1,6 +1,6 @@
 // Tests of the box code: box count, mixed-radix numbering, exact edges (closed below, the last
 // interval closed above), out-of-range and NaN inputs, one-hot encoding and bad axes.
-#include "core/box_code.h"
+#include "cac/core/box_code.h"
 
 #include <array>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

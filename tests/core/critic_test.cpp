@@ -1,7 +1,7 @@
 // Tests of the critic interface on every registered critic (core/critics/registry.h): the
 // protocol, save/restore and copies, the shape and discount checks, and the TD error. The list
 // comes from the registry, so a new critic is held to the same contract.
-#include "core/critic.h"
+#include "cac/core/critic.h"
 
 #include <cctype>
 #include <cmath>
@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/critics/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::core {
 namespace {

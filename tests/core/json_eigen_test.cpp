@@ -1,12 +1,12 @@
 // Tests of the Eigen <-> JSON helpers: exact round trip, shape and type errors named.
-#include "core/json_eigen.h"
+#include "cac/core/json_eigen.h"
 
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <Eigen/Dense>
 
-#include "base/rng.h"
-#include "core/critic.h"
+#include "cac/base/rng.h"
+#include "cac/core/critic.h"
 
 namespace cac::core::test {
 

@@ -1,7 +1,7 @@
 // Tests of the normalized Gaussian grid code: unit count and layout, partition of unity, the
 // product form equal to the normalized network computed unit by unit, circular axes, far
 // extrapolation to the nearest unit, and bad axes or inputs.
-#include "core/rbf_code.h"
+#include "cac/core/rbf_code.h"
 
 #include <array>
 #include <cmath>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

@@ -5,7 +5,7 @@
 // decay and tail.
 // The fixed points on an episodic MRP are tested on the critics built of these units
 // (cascade_critic_test, linear_critic_test).
-#include "core/supervised_trace.h"
+#include "cac/core/supervised_trace.h"
 
 #include <cmath>
 #include <cstdint>
@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/rng.h"
+#include "cac/base/error.h"
+#include "cac/base/rng.h"
 
 namespace cac::core {
 namespace {

@@ -1,11 +1,11 @@
 // Tests of the complete-serial-compound code: one active tap per line, walking and falling off.
-#include "core/tapped_delay_line.h"
+#include "cac/core/tapped_delay_line.h"
 
 #include <array>
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

@@ -10,9 +10,9 @@
 #include <initializer_list>
 #include <vector>
 
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/agent.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/agent.h"
 
 namespace cac::core::test {
 

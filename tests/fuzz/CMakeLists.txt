@@ -19,7 +19,6 @@ foreach(t ${CAC_FUZZ_TARGETS})
     add_test(NAME fuzz.${t}.corpus COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/${t})
     set_tests_properties(fuzz.${t}.corpus PROPERTIES LABELS fuzz)
   endif()
-  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE cac_tasks cac_warnings)
 endforeach()
 # The plot scripts are the apps' cac_plots library.

@@ -3,12 +3,12 @@
 // through the up-front trial checks at the paper's dt, as `cac train` does.
 #include <string>
 
-#include "base/json_input.h"
-#include "base/number.h"
-#include "base/params.h"
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/run_resolver.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/base/json_input.h"
+#include "cac/base/number.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/run_resolver.h"
+#include "fuzz_target.h"
 
 namespace {
 constexpr double kPaperDt = 0.01;  // [s]

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "base/number.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/base/number.h"
+#include "fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return cac::fuzz::run_refusing([&] {

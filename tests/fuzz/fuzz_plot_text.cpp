@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/gnuplot.h"
-#include "apps/plot_scripts.h"
-#include "tests/apps/gnuplot_lexer.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "../apps/gnuplot_lexer.h"
+#include "cac/apps/gnuplot.h"
+#include "cac/apps/plot_scripts.h"
+#include "fuzz_target.h"
 
 namespace {
 

@@ -2,9 +2,9 @@
 // load_agent does). A loaded agent must also act on a zero observation without failing.
 #include <vector>
 
-#include "base/json_input.h"
-#include "core/agent.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/base/json_input.h"
+#include "cac/core/agent.h"
+#include "fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return cac::fuzz::run_refusing([&] {

@@ -16,10 +16,10 @@
 #include <string>
 #include <string_view>
 
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
+#include "fuzz_target.h"
 
 namespace {
 

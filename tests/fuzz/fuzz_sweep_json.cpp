@@ -1,9 +1,9 @@
 // Fuzz target: the sweep.json reader of `cac sweep --resume`: the strict JSON parse, the plan
 // read from it and checked, and the comparison against the plan it stores.
-#include "base/json_input.h"
-#include "tasks/sweep/sweep_plan.h"
-#include "tasks/sweep/sweep_resume.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/base/json_input.h"
+#include "cac/tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_resume.h"
+#include "fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return cac::fuzz::run_refusing([&] {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 

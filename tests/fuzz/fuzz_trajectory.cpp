@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "render/trajectory_csv.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/render/trajectory_csv.h"
+#include "fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return cac::fuzz::run_refusing([&] {

@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "tasks/sweep/sweep_files.h"
-#include "tests/fuzz/fuzz_target.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "fuzz_target.h"
 
 namespace {
 

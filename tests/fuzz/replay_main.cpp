@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/fuzz/fuzz_target.h"
+#include "fuzz_target.h"
 
 namespace {
 

@@ -78,6 +78,20 @@ if [ -n "$python" ]; then
     *) echo "import cac from the package says '$got'"; exit 1 ;;
   esac
 fi
+# The packaged headers as a consumer includes them, <cac/core/agent.h> (the consumer project's
+# main.cpp), with the package's pkg-config flags; the old <core/agent.h> does not resolve.
+pc=$(find "$root/usr" -name cac.pc | head -1)
+[ -n "$pc" ] || { echo "package lacks cac.pc"; exit 1; }
+cflags=$(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags cac)
+# shellcheck disable=SC2086 # the flags are words
+c++ -std=c++20 -fsyntax-only $cflags -DCAC_PACKAGE_VERSION='""' \
+  "$src/tests/install/consumer/main.cpp" 2> "$work/headers.log" \
+  || { cat "$work/headers.log"; echo "the packaged headers do not compile the consumer"; exit 1; }
+echo '#include <core/agent.h>' > "$work/old.cpp"
+# shellcheck disable=SC2086 # the flags are words
+if c++ -std=c++20 -fsyntax-only $cflags "$work/old.cpp" > /dev/null 2>&1; then
+  echo "<core/agent.h> resolves with the package's flags"; exit 1
+fi
 if [ -n "$mpirun" ]; then
   source "$src/tests/apps/sweep_lib.sh"
   "$root/usr/bin/cac" sweep "${SWEEP_ARGS[@]}" --threads 2 --out "$work/threads" > /dev/null

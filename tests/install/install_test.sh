@@ -62,6 +62,15 @@ flags=$(pkg-config --cflags --libs cac) || { echo "pkg-config does not find cac.
 [ "$(pkg-config --modversion cac)" = "$version" ] || { echo "cac.pc has another version"; exit 1; }
 cxx=(c++)
 command -v ccache > /dev/null && cxx=(ccache c++)
+# The headers are <cac/M/...> only: the old top-level <core/agent.h> is not on the path, and
+# no installed header includes another without cac/.
+echo '#include <core/agent.h>' > "$work/old.cpp"
+# shellcheck disable=SC2086 # the flags are words
+if "${cxx[@]}" -std=c++20 -fsyntax-only $(pkg-config --cflags cac) "$work/old.cpp" > /dev/null 2>&1; then
+  echo "<core/agent.h> resolves with cac.pc's flags (only <cac/core/agent.h> may)"; exit 1
+fi
+old=$(grep -rlE '^ *# *include *["<](base|core|sim|tasks|render|apps)/' "$prefix/include" || true)
+[ -z "$old" ] || { echo "installed headers include without cac/: $old"; exit 1; }
 # shellcheck disable=SC2086 # the flags are words
 "${cxx[@]}" -std=c++20 -O1 -DCAC_PACKAGE_VERSION="\"$version\"" "$src/tests/install/consumer/main.cpp" \
   $flags -o "$work/consumer_pc" > "$work/pc_build.log" 2>&1 || { cat "$work/pc_build.log"; echo "$flags"; exit 1; }

@@ -1,6 +1,6 @@
 // The follow camera: eases towards the cart, never lets it stray past the clamp, and its
 // path does not depend on the frame rate beyond the discretisation.
-#include "render/camera.h"
+#include "cac/render/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Screen boxes of bodies: a projected box lands where the projection puts its corners, bodies
 // behind the eye or off screen are handled, and merging keeps every pixel covered.
-#include "render/edge_boxes.h"
+#include "cac/render/edge_boxes.h"
 
 #include <gtest/gtest.h>
 

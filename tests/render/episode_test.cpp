@@ -1,7 +1,7 @@
 // The episode pipeline end to end at a small size: one PNG per frame at the video rate,
 // episode.csv with one row per frame, identical bytes on a second run, errors before output,
 // and the video-only mode (no PNGs).
-#include "render/episode.h"
+#include "cac/render/episode.h"
 
 #include <gtest/gtest.h>
 
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "render/png_io.h"
-#include "render/trajectory_csv.h"
-#include "tests/render/temp_dir.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/render/png_io.h"
+#include "cac/render/trajectory_csv.h"
+#include "temp_dir.h"
 
 namespace cac::render {
 namespace {

@@ -1,5 +1,5 @@
 // The bitmap font: coverage of the characters the overlay uses, fallback, and layout maths.
-#include "render/font.h"
+#include "cac/render/font.h"
 
 #include <gtest/gtest.h>
 

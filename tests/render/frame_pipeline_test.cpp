@@ -1,17 +1,17 @@
 // The frame pipeline: PNGs byte-identical to write_png and in order, the video fed the same
 // frames, and every failure (bad options, a PNG that cannot be written, ffmpeg missing, failing
 // or leaving early) a RuntimeFailure with no temp file left and the frames kept.
-#include "render/frame_pipeline.h"
+#include "cac/render/frame_pipeline.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <functional>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "render/png_io.h"
-#include "tests/render/temp_dir.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/render/png_io.h"
+#include "temp_dir.h"
 
 namespace cac::render {
 namespace {

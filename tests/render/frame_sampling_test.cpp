@@ -1,10 +1,10 @@
 // Resampling to the frame clock: exact picks when dt divides the frame period, linear
 // interpolation otherwise, zero-order hold of the action, and the frame count at the end.
-#include "render/frame_sampling.h"
+#include "cac/render/frame_sampling.h"
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::render {
 namespace {

@@ -1,10 +1,10 @@
 // The OSMesa context: a core profile with a renderer string, a buffer of the right size, and
 // shader errors surfacing as RuntimeFailure with the compiler's log.
-#include "render/gl_context.h"
+#include "cac/render/gl_context.h"
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::render::gl {
 namespace {

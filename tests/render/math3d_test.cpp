@@ -1,5 +1,5 @@
 // Tests of render/math3d.h: the planar shadow projection.
-#include "render/math3d.h"
+#include "cac/render/math3d.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Tests of render/meshes.cpp: closed, consistently wound meshes with the volumes, areas and
 // normals of their solids.
-#include "render/meshes.h"
+#include "cac/render/meshes.h"
 
 #include <gtest/gtest.h>
 

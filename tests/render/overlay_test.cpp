@@ -1,7 +1,7 @@
 // Overlay layout without GL: everything inside the image and something drawn in each corner,
 // readouts that follow the frame, the action bar's side follows the action's sign, and an
 // unknown V still lays out.
-#include "render/overlay.h"
+#include "cac/render/overlay.h"
 
 #include <gtest/gtest.h>
 

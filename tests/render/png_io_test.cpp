@@ -1,13 +1,13 @@
 // PNG writer/reader: exact round trip, and clear errors for missing or corrupt files.
-#include "render/png_io.h"
+#include "cac/render/png_io.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "base/error.h"
-#include "tests/render/temp_dir.h"
+#include "cac/base/error.h"
+#include "temp_dir.h"
 
 namespace cac::render {
 namespace {

@@ -1,6 +1,6 @@
 // Pixel checks on rendered frames: size, lean direction of the pole, the cart's position,
 // overlay and shadow presence and bytewise determinism. Objects are found by their distinct hues.
-#include "render/renderer.h"
+#include "cac/render/renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <optional>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::render {
 namespace {

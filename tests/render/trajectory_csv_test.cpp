@@ -1,10 +1,10 @@
 // Trajectory CSV parsing (columns by name, optional value/action, errors naming the line and
 // column) and the episode.csv format.
-#include "render/trajectory_csv.h"
+#include "cac/render/trajectory_csv.h"
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::render {
 namespace {

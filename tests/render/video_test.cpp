@@ -1,7 +1,7 @@
 // Video encoding: argument checks before ffmpeg runs, a clear error when ffmpeg is missing
 // (frames untouched), and real encodes when ffmpeg is installed: from PNG files, and from raw
 // frames on a pipe, which must give the same picture.
-#include "render/video.h"
+#include "cac/render/video.h"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <functional>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/subprocess.h"
-#include "render/png_io.h"
-#include "tests/render/temp_dir.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/subprocess.h"
+#include "cac/render/png_io.h"
+#include "temp_dir.h"
 
 namespace cac::render {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of sim/analytic_cartpole.cpp: the equations' signs and special cases, the inverse
 // dynamics, each integrator's update rule and order.
-#include "sim/analytic_cartpole.h"
+#include "cac/sim/analytic_cartpole.h"
 
 #include <cmath>
 #include <cstring>
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/rng.h"
+#include "cac/base/error.h"
+#include "cac/base/rng.h"
 
 namespace cac::sim {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of sim/bullet_cartpole.cpp: conventions, determinism (trajectory hash), substeps,
 // reset, and the options it rejects. The physics cases are in validation_test.cpp.
-#include "sim/bullet_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,9 +18,9 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/rng.h"
-#include "sim/analytic_cartpole.h"
+#include "cac/base/error.h"
+#include "cac/base/rng.h"
+#include "cac/sim/analytic_cartpole.h"
 
 namespace cac::sim {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of sim/cartpole_engine.cpp: engine, integrator and actuation names and messages, and the
 // engine factory.
-#include "sim/cartpole_engine.h"
+#include "cac/sim/cartpole_engine.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <limits>
 #include <string>
 
-#include "base/error.h"
-#include "sim/analytic_cartpole.h"
-#include "sim/bullet_cartpole.h"
+#include "cac/base/error.h"
+#include "cac/sim/analytic_cartpole.h"
+#include "cac/sim/bullet_cartpole.h"
 
 namespace cac::sim {
 namespace {

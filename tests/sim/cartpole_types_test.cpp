@@ -1,5 +1,5 @@
 // Tests of sim/cartpole_types.cpp: parameter validation names the bad field.
-#include "sim/cartpole_types.h"
+#include "cac/sim/cartpole_types.h"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::sim {
 namespace {

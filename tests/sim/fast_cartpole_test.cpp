@@ -2,7 +2,7 @@
 // bound, their exact symmetries and special values, and one fast Euler step against
 // AnalyticCartPole's within a bound of a few dozen roundings of the terms' magnitudes. Both
 // forms of the multiply-add are tested (std::fma is exact in software where the CPU has none).
-#include "sim/fast_cartpole.h"
+#include "cac/sim/fast_cartpole.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "base/rng.h"
-#include "sim/analytic_cartpole.h"
+#include "cac/base/rng.h"
+#include "cac/sim/analytic_cartpole.h"
 
 namespace cac::sim {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of sim/validation.cpp: every physical validation case is within its tolerance, and the
 // report formats are well formed.
-#include "sim/validation.h"
+#include "cac/sim/validation.h"
 
 #include <set>
 #include <string>

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "base/params.h"
+#include "cac/base/params.h"
 
 namespace cac::test {
 

@@ -3,11 +3,11 @@
 #include <memory>
 #include <span>
 
-#include "base/params.h"
-#include "core/box_code.h"
-#include "tasks/cartpole/cartpole_boxes.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/observations/registry.h"
+#include "cac/base/params.h"
+#include "cac/core/box_code.h"
+#include "cac/tasks/cartpole/cartpole_boxes.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/observations/registry.h"
 
 namespace cac::tasks {
 

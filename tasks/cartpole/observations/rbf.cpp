@@ -4,11 +4,11 @@
 #include <memory>
 #include <span>
 
-#include "base/params.h"
-#include "core/rbf_code.h"
-#include "tasks/cartpole/cartpole_rbf.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/observations/registry.h"
+#include "cac/base/params.h"
+#include "cac/core/rbf_code.h"
+#include "cac/tasks/cartpole/cartpole_rbf.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/observations/registry.h"
 
 namespace cac::tasks {
 

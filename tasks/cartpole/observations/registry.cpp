@@ -1,8 +1,8 @@
 // The registered observation codes, in the order of --help and messages: one line each, naming
 // the part function its .cpp defines (so no registration depends on static initialisation).
-#include "tasks/cartpole/observations/registry.h"
+#include "cac/tasks/cartpole/observations/registry.h"
 
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 namespace cac::tasks {
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string_view>
 
-#include "base/part_list.h"
-#include "tasks/cartpole/observation.h"
+#include "cac/base/part_list.h"
+#include "cac/tasks/cartpole/observation.h"
 
 namespace cac::tasks {
 

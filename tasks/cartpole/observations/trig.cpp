@@ -4,9 +4,9 @@
 #include <memory>
 #include <span>
 
-#include "base/params.h"
-#include "tasks/cartpole/cartpole_task.h"
-#include "tasks/cartpole/observations/registry.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/observations/registry.h"
 
 namespace cac::tasks {
 

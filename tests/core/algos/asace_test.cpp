@@ -1,7 +1,7 @@
 // Tests of the ASE/ACE agent: the update rules against steps computed by hand, the internal
 // reinforcement at a failure (p = 0) and at a time-out, exploration off, save/load round trip,
 // bad configurations, and convergence of the ACE to the exact discounted value of a chain.
-#include "core/algos/asace.h"
+#include "cac/core/algos/asace.h"
 
 #include <array>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/agent.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
 
 namespace cac::core {
 namespace {

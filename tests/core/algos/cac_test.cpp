@@ -1,6 +1,6 @@
 // Tests of the algorithm cac on its own: a critic's TD error as the actor's signal (terminal
 // and truncated ends, dt-scaled step sizes, the discount from tau_c), its keys and aliases.
-#include "core/algos/cac.h"
+#include "cac/core/algos/cac.h"
 
 #include <cmath>
 
@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "../toy_task.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "core/critics/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::core {
 namespace {

@@ -1,14 +1,14 @@
 // Tests of the algorithm pg: the EWMA baseline signal, and the baseline rate in the unit of the
 // actor's time rule.
-#include "core/algos/pg.h"
+#include "cac/core/algos/pg.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "../toy_task.h"
-#include "base/error.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
 
 namespace cac::core {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the mixed actor signal: r_int is the weighted sum of its parts exactly, its corners
 // are the TD error and PG's r - b, it saves and loads bit for bit, bad weights are refused.
-#include "core/algos/signal_mix.h"
+#include "cac/core/algos/signal_mix.h"
 
 #include <cmath>
 #include <string>
@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/agent.h"
-#include "core/agent_config.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/agent.h"
+#include "cac/core/agent_config.h"
 
 namespace cac::core {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the actor codes rbf and rbf-odd through the registry: the grid's size and layout,
 // the partition of unity of rbf, the exact oddness of rbf-odd and its closed form
 // b(x) - b(-x), an odd policy through it, and refused parameters.
-#include "core/codes/grid_code.h"
+#include "cac/core/codes/grid_code.h"
 
 #include <array>
 #include <cmath>
@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/codes/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/codes/registry.h"
 
 namespace cac::core {
 namespace {

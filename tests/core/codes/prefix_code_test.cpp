@@ -1,6 +1,6 @@
 // Tests of the actor code prefix: the observation's first inputs copied exactly, and refused
 // parameters and shapes.
-#include "core/codes/prefix_code.h"
+#include "cac/core/codes/prefix_code.h"
 
 #include <array>
 #include <cmath>
@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/codes/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/codes/registry.h"
 
 namespace cac::core {
 namespace {

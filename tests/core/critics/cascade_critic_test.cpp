@@ -1,7 +1,7 @@
 // Tests of the neural cascade critic: trace identity (complex-step brute force), cascade
 // residual targets, the terminal tail on every unit, NLMS on the readout only, DP fixed point on
 // an episodic MRP, save/restore, validation. The unit's own rule: supervised_trace_test.
-#include "core/critics/cascade_critic.h"
+#include "cac/core/critics/cascade_critic.h"
 
 #include <array>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "../mrp_fixture.h"
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

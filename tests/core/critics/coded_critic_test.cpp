@@ -1,7 +1,7 @@
 // Tests of the coded critic: its code against the normalized Gaussian grid's closed form, the
 // identity with its inner critic run on the code (steps times step_gain), TD(lambda)'s fixed
 // point on an aliasing code, the save round trip, the refusal of bad params, and the agent.
-#include "core/critics/coded_critic.h"
+#include "cac/core/critics/coded_critic.h"
 
 #include <array>
 #include <cmath>
@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "../mrp_fixture.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "core/agent.h"
-#include "core/agent_config.h"
-#include "core/critics/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
+#include "cac/core/agent_config.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::core {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the linear critic: trace identity, the DP fixed point on the episodic MRP (also
 // with the NLMS weighting it shares with the cascade readout), tail, save/restore.
-#include "core/critics/linear_critic.h"
-#include "core/json_eigen.h"
+#include "cac/core/critics/linear_critic.h"
+#include "cac/core/json_eigen.h"
 
 #include <array>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../mrp_fixture.h"
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::core {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the TD(lambda) critic against closed forms: TD(0) on a single tap, the exact fixed
 // point on a deterministic chain, the delta it reports, and the critic protocol it shares.
-#include "core/critics/td_lambda_critic.h"
+#include "cac/core/critics/td_lambda_critic.h"
 
 #include <array>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "core/tapped_delay_line.h"
+#include "cac/base/error.h"
+#include "cac/core/tapped_delay_line.h"
 
 namespace cac::core {
 namespace {

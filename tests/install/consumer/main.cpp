@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "core/agent.h"
-#include "core/agent_config.h"
-#include "sim/cartpole_engine.h"
-#include "sim/cartpole_types.h"
+#include <cac/core/agent.h>
+#include <cac/core/agent_config.h>
+#include <cac/sim/cartpole_engine.h>
+#include <cac/sim/cartpole_types.h>
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Tests of the 1983 box observation: 162 boxes, the exact edges of the paper in their box
 // numbering (x fastest), the failure limits as outer edges, and the widened 36 deg variant.
-#include "tasks/cartpole/cartpole_boxes.h"
+#include "cac/tasks/cartpole/cartpole_boxes.h"
 
 #include <array>
 #include <cmath>

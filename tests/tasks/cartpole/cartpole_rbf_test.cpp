@@ -1,7 +1,7 @@
 // Tests of the cart-pole's Gaussian grid (axis order and centres, widths, bad grids) and of the
 // upright linear and quadratic features (the gate's closed form, the products, evenness,
 // continuity across +-pi, a peak a linear read-out can form, the code's length).
-#include "tasks/cartpole/cartpole_rbf.h"
+#include "cac/tasks/cartpole/cartpole_rbf.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks {
 namespace {

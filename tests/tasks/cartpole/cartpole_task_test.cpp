@@ -1,6 +1,6 @@
 // Tests of the cart-pole task: start ranges, observation, actuation, failure thresholds
 // (angle, 2.4 m from the cart's own start), the 10 s truncation and determinism.
-#include "tasks/cartpole/cartpole_task.h"
+#include "cac/tasks/cartpole/cartpole_task.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "tasks/cartpole/cartpole_rbf.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/cartpole_rbf.h"
 
 namespace cac::tasks {
 namespace {

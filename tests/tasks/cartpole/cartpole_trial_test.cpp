@@ -1,8 +1,8 @@
 // Tests of the trial protocol: third consecutive success ends the trial, epochs are counted
 // including the successful ones, rejection after max_epochs, determinism by seed, divergence
 // reporting, and that a policy learned by `cac train` balances for 10 s without noise.
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 #include <gtest/gtest.h>
 
@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "../config_value.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "core/agent.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/agent.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,17 +1,17 @@
 // Tests of the policy roll-out and evaluation: with exploration off the actor does not learn, so
 // an evaluation's episode k depends on the saved weights and k alone (any order, any earlier
 // episodes); the episode follows the task's protocol; the bounds are refused.
-#include "tasks/cartpole/policy_rollout.h"
+#include "cac/tasks/cartpole/policy_rollout.h"
 
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <vector>
 
-#include "base/error.h"
-#include "core/agent.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/base/error.h"
+#include "cac/core/agent.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace cac::tasks {
 namespace {

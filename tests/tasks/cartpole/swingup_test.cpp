@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "../config_value.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "base/rng.h"
-#include "core/actor.h"
-#include "core/algos/cac.h"
-#include "sim/cartpole_engine.h"
-#include "tasks/cartpole/cartpole_rbf.h"
-#include "tasks/presets/preset_store.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/base/rng.h"
+#include "cac/core/actor.h"
+#include "cac/core/algos/cac.h"
+#include "cac/sim/cartpole_engine.h"
+#include "cac/tasks/cartpole/cartpole_rbf.h"
+#include "cac/tasks/presets/preset_store.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 namespace cac::tasks {
 namespace {

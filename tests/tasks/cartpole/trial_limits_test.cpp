@@ -1,14 +1,14 @@
 // Tests of tasks/cartpole/trial_limits.h: each limit is refused with a message naming the flag or
 // key and the limit, and the paper presets at every paper dt pass.
-#include "tasks/cartpole/trial_limits.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/cartpole/trial_limits.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
 
 namespace cac::tasks {
 namespace {

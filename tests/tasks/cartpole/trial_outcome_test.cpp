@@ -1,9 +1,9 @@
 // Tests of tasks/cartpole/trial_outcome.h: the outcome names written to trials.csv.
-#include "tasks/cartpole/trial_outcome.h"
+#include "cac/tasks/cartpole/trial_outcome.h"
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,15 +1,15 @@
 // Tests of the value map: grid layout, reading without learning (the agent's weights, saved
 // before and after, are identical, and a second map equals the first), and bad grids.
-#include "tasks/cartpole/value_map.h"
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/cartpole/value_map.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "base/error.h"
-#include "tasks/cartpole/cartpole_trial.h"
+#include "cac/base/error.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
 
 namespace cac::tasks {
 namespace {

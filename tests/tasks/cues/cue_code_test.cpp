@@ -1,6 +1,6 @@
 // Closed-form properties of the microstimulus code: peak positions at trace heights i/m,
 // the trace-height scaling, and temporal precision falling with elapsed time.
-#include "tasks/cues/cue_code.h"
+#include "cac/tasks/cues/cue_code.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks {
 namespace {

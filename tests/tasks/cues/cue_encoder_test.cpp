@@ -1,6 +1,6 @@
 // The input codes on the real stream: the paper code passes x(t) through, the CSC has exactly
 // one active tap per started cue at its delay, microstimuli follow each cue's onset.
-#include "tasks/cues/cue_encoder.h"
+#include "cac/tasks/cues/cue_encoder.h"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // Tests of the Figure 3 protocol on the simulated TD signals: the qualitative signatures of a
 // reward-prediction learner, over 100 critics and several root seeds, and probe isolation.
 // Assertions compare responses with margins in standard errors, never copied numbers.
-#include "tasks/cues/two_cue_experiment.h"
+#include "cac/tasks/cues/two_cue_experiment.h"
 
 #include <cmath>
 #include <map>
@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
-#include "base/params.h"
-#include "core/critics/registry.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/core/critics/registry.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,13 +1,13 @@
 // Tests of the two-cue timeline: the event table gives exactly the specified channel values, the
 // reward and its pulses share step 29, and trial types come with the configured frequencies.
-#include "tasks/cues/two_cue.h"
+#include "cac/tasks/cues/two_cue.h"
 
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the preset files: the shipped ones load and keep every old name, `extends` is a JSON
 // merge patch (keys replace, objects merge, null removes a task), and a bad file is refused
 // with its path and key.
-#include "tasks/presets/preset_store.h"
+#include "cac/tasks/presets/preset_store.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "../config_value.h"
-#include "base/error.h"
-#include "base/params.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
 
 namespace cac::tasks {
 namespace {

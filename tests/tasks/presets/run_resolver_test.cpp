@@ -1,7 +1,7 @@
 // Tests of the run resolver: every preset on every task trains or is refused up front, aliases
 // pin their task, --tuned-for keeps a pair's old meaning, flags beat a config file which beats
 // the preset, keys the rules ignore are refused, and config.json reproduces its run.
-#include "tasks/presets/run_resolver.h"
+#include "cac/tasks/presets/run_resolver.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "../config_value.h"
-#include "base/error.h"
-#include "base/params.h"
-#include "tasks/cartpole/trial_limits.h"
+#include "cac/base/error.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/trial_limits.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,16 +1,16 @@
 // Tests of tasks/sweep/sweep_files.cpp: trials.csv round trips, summary.csv on a known cell, and
 // the strict reader's refusals.
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_report.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_report.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "base/error.h"
-#include "base/number.h"
-#include "tasks/sweep/sweep_seeds.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/number.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 #include <thread>
 
-#include "base/rng.h"
-#include "tasks/sweep/sweep.h"
+#include "cac/base/rng.h"
+#include "cac/tasks/sweep/sweep.h"
 
 namespace cac::tasks::sweep_test_support {
 

@@ -1,17 +1,17 @@
 // Tests of the trials journal (tasks/sweep/sweep_journal.cpp): appends are trials.csv rows, a cut
 // last line is ignored and dropped, rows already in trials.csv are taken once, contradictions and
 // rows of another sweep are refused.
-#include "tasks/sweep/sweep_journal.h"
+#include "cac/tasks/sweep/sweep_journal.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,5 +1,5 @@
 // Tests of tasks/sweep/sweep_lock.cpp: one lock per directory, and the stale-temp cleanup.
-#include "tasks/sweep/sweep_lock.h"
+#include "cac/tasks/sweep/sweep_lock.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <fstream>
 #include <string>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

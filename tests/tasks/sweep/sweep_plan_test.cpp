@@ -1,13 +1,13 @@
 // Tests of tasks/sweep/sweep_plan.cpp: validation, canonical indices, the schedule and names.
-#include "tasks/sweep/sweep_plan.h"
+#include "cac/tasks/sweep/sweep_plan.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
 
-#include "base/error.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,17 +1,17 @@
 // Tests of tasks/sweep/sweep_request.cpp: a flag given wins, a flag left out takes the stored
 // sweep.json's value and else its default, and a stored value is read checked, named by its file
 // and key.
-#include "tasks/sweep/sweep_request.h"
+#include "cac/tasks/sweep/sweep_request.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of tasks/sweep/sweep_resume.cpp: the first JSON difference, and starting or resuming a
 // sweep directory.
-#include "tasks/sweep/sweep_resume.h"
+#include "cac/tasks/sweep/sweep_resume.h"
 
 #include <gtest/gtest.h>
 
@@ -8,13 +8,13 @@
 #include <limits>
 #include <string>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "base/params.h"
-#include "tasks/cartpole/cartpole_trial.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_journal.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/base/params.h"
+#include "cac/tasks/cartpole/cartpole_trial.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_journal.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

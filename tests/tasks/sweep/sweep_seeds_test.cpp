@@ -1,5 +1,5 @@
 // Tests of tasks/sweep/sweep_seeds.cpp: a trial's seed depends on (seed, algo, dt, trial) only.
-#include "tasks/sweep/sweep_seeds.h"
+#include "cac/tasks/sweep/sweep_seeds.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <tuple>
 
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of tasks/sweep/sweep_stats.cpp: type-7 quantiles on hand-computed samples, the cell summary
 // over successful trials only, and the intervals against closed forms (Wilson, hypergeometric
 // sums, the exact bootstrap distribution of an order statistic).
-#include "tasks/sweep/sweep_stats.h"
+#include "cac/tasks/sweep/sweep_stats.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

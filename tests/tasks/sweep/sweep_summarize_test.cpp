@@ -1,6 +1,6 @@
 // Tests of tasks/sweep/sweep_summarize.cpp: a folder's own trials.csv summarizes to its sweep's
 // cells exactly, files pool per label and dt, a lower cap re-censors, and the refusals.
-#include "tasks/sweep/sweep_summarize.h"
+#include "cac/tasks/sweep/sweep_summarize.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "base/error.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {

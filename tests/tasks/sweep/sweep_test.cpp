@@ -1,7 +1,7 @@
 // Tests of the sweep's work queue (tasks/sweep/sweep.cpp) on a fake trial: thread-count
 // determinism, resume after an interruption (also from the journal), growth, the lock, timely
 // writes, workers that take batches, and inconsistent results.
-#include "tasks/sweep/sweep.h"
+#include "cac/tasks/sweep/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -11,11 +11,11 @@
 #include <string>
 #include <thread>
 
-#include "base/error.h"
-#include "base/fileio.h"
-#include "tasks/sweep/sweep_files.h"
-#include "tasks/sweep/sweep_journal.h"
-#include "tests/tasks/sweep/sweep_fixture.h"
+#include "cac/base/error.h"
+#include "cac/base/fileio.h"
+#include "cac/tasks/sweep/sweep_files.h"
+#include "cac/tasks/sweep/sweep_journal.h"
+#include "sweep_fixture.h"
 
 namespace cac::tasks {
 namespace {
