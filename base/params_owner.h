@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "base/params_box.h"
-#include "base/params_visit.h"
+#include "cac/base/params_box.h"
+#include "cac/base/params_visit.h"
 
 namespace cac {
 

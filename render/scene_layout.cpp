@@ -1,5 +1,5 @@
 // The bodies of the cart-pole scene and where one frame puts them (scene_layout.h).
-#include "render/scene_layout.h"
+#include "cac/render/scene_layout.h"
 
 #include <algorithm>
 #include <numbers>

@@ -5,11 +5,11 @@
 
 #include <vector>
 
-#include "render/gl.h"
-#include "render/gl_context.h"
-#include "render/math3d.h"
-#include "render/meshes.h"
-#include "render/renderer.h"
+#include "cac/render/gl.h"
+#include "cac/render/gl_context.h"
+#include "cac/render/math3d.h"
+#include "cac/render/meshes.h"
+#include "cac/render/renderer.h"
 
 namespace cac::render {
 

@@ -4,7 +4,7 @@
 // Messages: to a serving thread, an array of canonical indices (or kStop alone); back to rank 0,
 // on one tag from every rank, a byte buffer: a header, packed records, then an error's text
 // (sweep_mpi_wire.h). The other ranks' serving threads are in sweep_mpi_serve.cpp.
-#include "tasks/sweep/sweep_mpi.h"
+#include "cac/tasks/sweep/sweep_mpi.h"
 
 #include <algorithm>
 #include <array>
@@ -20,10 +20,10 @@
 #include <thread>
 #include <vector>
 
-#include "base/error.h"
-#include "base/interrupt.h"
-#include "tasks/sweep/mpi_load.h"
-#include "tasks/sweep/sweep_mpi_wire.h"
+#include "cac/base/error.h"
+#include "cac/base/interrupt.h"
+#include "cac/tasks/sweep/mpi_load.h"
+#include "cac/tasks/sweep/sweep_mpi_wire.h"
 
 namespace cac::tasks::mpi {
 

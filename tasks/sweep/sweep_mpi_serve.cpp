@@ -9,10 +9,10 @@
 #include <thread>
 #include <vector>
 
-#include "base/error.h"
-#include "base/interrupt.h"
-#include "tasks/sweep/sweep_mpi.h"
-#include "tasks/sweep/sweep_mpi_wire.h"
+#include "cac/base/error.h"
+#include "cac/base/interrupt.h"
+#include "cac/tasks/sweep/sweep_mpi.h"
+#include "cac/tasks/sweep/sweep_mpi_wire.h"
 
 namespace cac::tasks::mpi {
 

@@ -1,10 +1,10 @@
 // The message encoding of sweep_mpi_wire.h.
-#include "tasks/sweep/sweep_mpi_wire.h"
+#include "cac/tasks/sweep/sweep_mpi_wire.h"
 
 #include <bit>
 #include <cstring>
 
-#include "base/error.h"
+#include "cac/base/error.h"
 
 namespace cac::tasks::mpi::wire {
 

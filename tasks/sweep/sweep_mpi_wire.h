@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "tasks/sweep/mpi_transport.h"
-#include "tasks/sweep/sweep.h"
+#include "cac/tasks/sweep/mpi_transport.h"
+#include "cac/tasks/sweep/sweep.h"
 
 namespace cac::tasks::mpi::wire {
 
