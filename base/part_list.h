@@ -62,7 +62,7 @@ class PartList final : public PartSpace {
 //   CAC_PART_LIST(CriticPart, "critic", LIST)  is the PartList of them, in LIST's order
 #define CAC_DECLARE_PART(f) cac_part_type f();
 #define CAC_DECLARE_PARTS(Part, LIST) \
-  using cac_part_type = Part;         \
+  using cac_part_type = Part; \
   LIST(CAC_DECLARE_PART)
 #define CAC_PART_ENTRY(f) f(),
 #define CAC_PART_LIST(Part, noun, LIST) ::cac::PartList<Part>(noun, {LIST(CAC_PART_ENTRY)})

@@ -11,9 +11,10 @@
 namespace cac::core {
 
 #define CAC_ALGORITHMS(ALGO) \
-  ALGO(cac_algorithm_part)   \
-  ALGO(pg_algorithm_part)    \
-  ALGO(asace_algorithm_part)
+  ALGO(cac_algorithm_part) \
+  ALGO(pg_algorithm_part) \
+  ALGO(asace_algorithm_part) \
+  // (end of the list: a new algorithm is one line above, ending in a backslash)
 
 CAC_DECLARE_PARTS(AlgorithmPart, CAC_ALGORITHMS)
 

@@ -10,10 +10,11 @@
 namespace cac::core {
 
 #define CAC_ACTOR_CODES(CODE) \
-  CODE(none_code_part)        \
-  CODE(rbf_code_part)         \
-  CODE(rbf_odd_code_part)     \
-  CODE(prefix_code_part)
+  CODE(none_code_part) \
+  CODE(rbf_code_part) \
+  CODE(rbf_odd_code_part) \
+  CODE(prefix_code_part) \
+  // (end of the list: a new actor code is one line above, ending in a backslash)
 
 CAC_DECLARE_PARTS(ActorCodePart, CAC_ACTOR_CODES)
 

@@ -4,12 +4,13 @@
 
 namespace cac::core {
 
-#define CAC_CRITICS(CRITIC)   \
+#define CAC_CRITICS(CRITIC) \
   CRITIC(cascade_critic_part) \
-  CRITIC(coded_critic_part)   \
-  CRITIC(linear_critic_part)  \
-  CRITIC(null_critic_part)    \
-  CRITIC(td_lambda_critic_part)
+  CRITIC(coded_critic_part) \
+  CRITIC(linear_critic_part) \
+  CRITIC(null_critic_part) \
+  CRITIC(td_lambda_critic_part) \
+  // (end of the list: a new critic is one line above, ending in a backslash)
 
 CAC_DECLARE_PARTS(CriticPart, CAC_CRITICS)
 

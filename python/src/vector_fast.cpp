@@ -193,6 +193,9 @@ struct Loops {
 // A kernel's functions, each compiled for the instruction set of the attribute ATTR (none: the
 // build's baseline). One macro for the three: they differ by the attribute alone (which cannot
 // be parenthesized, hence the NOLINT).
+// The kernel macro keeps its aligned backslashes (.clang-format does not align them, so that a
+// registry's new line is one line: core/critics/registry.cpp).
+// clang-format off
 // NOLINTBEGIN(bugprone-macro-parentheses)
 #define CAC_FAST_KERNEL(NAME, ATTR)                                                         \
   template <bool kSemi, bool kForce, bool kCart, bool kLibm>                                \
@@ -221,6 +224,7 @@ struct Loops {
     }                                                                                       \
   };
 // NOLINTEND(bugprone-macro-parentheses)
+// clang-format on
 
 CAC_FAST_KERNEL(Generic, )
 #ifdef CAC_TARGET_AVX2

@@ -6,11 +6,12 @@
 
 namespace cac::tasks {
 
-#define CAC_OBSERVATIONS(OBS)  \
+#define CAC_OBSERVATIONS(OBS) \
   OBS(scaled_observation_part) \
-  OBS(boxes_observation_part)  \
-  OBS(trig_observation_part)   \
-  OBS(rbf_observation_part)
+  OBS(boxes_observation_part) \
+  OBS(trig_observation_part) \
+  OBS(rbf_observation_part) \
+  // (end of the list: a new observation code is one line above, ending in a backslash)
 
 CAC_DECLARE_PARTS(ObservationPart, CAC_OBSERVATIONS)
 
