@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libeigen3-dev libbullet-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libpng-dev
   libopenmpi-dev openmpi-bin
