@@ -10,13 +10,18 @@ function(cac_module_tests module)
   set(target ${module}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE cac_${module} GTest::gtest_main cac_warnings)
-  target_compile_definitions(${target} PRIVATE CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
   gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                        TEST_FILTER "-*_slow.*:*_slow/*" PROPERTIES LABELS "unit;${module}")
   gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                        TEST_FILTER "*_slow.*:*_slow/*" PROPERTIES LABELS "slow;${module}")
 endfunction()
 
+# The test data folder, an absolute path, only where it is read: a compile of the other test
+# files does not depend on where the tree is, so a copy of it elsewhere (the recipe test,
+# tests/docs/recipe_test.py) finds them in the compiler cache.
+set_source_files_properties(base/data_dir_test.cpp core/agent_test.cpp
+                            tasks/cartpole/cartpole_trial_test.cpp
+                            PROPERTIES COMPILE_DEFINITIONS CAC_TEST_DATA_DIR="${CAC_TEST_DATA_DIR}")
 cac_module_tests(base)
 cac_module_tests(core)
 cac_module_tests(sim)
@@ -99,6 +104,20 @@ if(NOT CAC_SANITIZE)
            COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_commands.py
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(docs.commands PROPERTIES LABELS docs TIMEOUT 600)
+endif()
+
+# The recipes of docs/architecture.md ("How to add ..."), followed in a scratch copy of the tree
+# under test_out/recipe/ (tests/docs/recipe_test.py): a throwaway part of each kind, built, its
+# unit tests and the preset tests run, one epoch trained with each, the copy removed. It builds
+# cac, core_tests and tasks_tests once more, through this build's compiler cache
+# (scripts/build.sh uses ccache when installed): 12 s warm, 77 s when the parts are new to the
+# cache, 533 s without it (2 cores). Labels recipe and slow; not in the sanitizer build.
+if(NOT CAC_SANITIZE)
+  add_test(NAME recipe.parts
+           COMMAND ${cac_docs_python} ${CMAKE_CURRENT_SOURCE_DIR}/docs/recipe_test.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(recipe.parts PROPERTIES LABELS "recipe;slow" TIMEOUT 1200 PROCESSORS 2
+                       SKIP_RETURN_CODE 77)
 endif()
 
 # Layering: only sim includes Bullet, only render includes GL, core includes no other module.
