@@ -263,6 +263,7 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
     body["set"] = base.set;
     body["tasks"] = base.tasks;
     p.chain = base.chain;
+    p.home_task = base.home_task;
   }
   nlohmann::json patch = nlohmann::json::object();
   patch["set"] = object_key(raw_json, "set", where);
@@ -284,6 +285,14 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
     task(it.key(), where + ": tasks." + excerpt(it.key()));
   }
   if (p.tasks.empty()) throw UsageError(where + ": runs on no task (key tasks)");
+  const std::vector<std::string> runs_on = p.task_names();
+  const auto own = std::find_if(runs_on.begin(), runs_on.end(),
+                                [&](const std::string& t) { return p.own_tasks.contains(t); });
+  if (own != runs_on.end()) {
+    p.home_task = *own;
+  } else if (!p.supports(p.home_task)) {
+    p.home_task = runs_on.front();
+  }
   // The keys are checked now, on throwaway configurations resolved as a run on each task
   // would be, so that a bad file is refused whatever task a run picks.
   TrainConfig probe;

@@ -58,6 +58,11 @@ struct LearnerPreset {
   // refused among its own and dropped among the inherited ones (it had no effect there).
   std::vector<std::string> own_set;
   std::map<std::string, std::vector<std::string>, std::less<>> own_tasks;
+  // The task a run without --task picks when the preset does not run on paper2014: the first
+  // of the tasks the nearest file of its chain gives a section of its own, so that a task added
+  // to a root preset (inherited by the presets that null the root's other tasks) does not
+  // become the default of a preset made for one task.
+  std::string home_task;
 
   bool is_alias() const { return !alias_preset.empty(); }
   // The tasks it runs on, in the store's order (kDefaultTask first, then by name).

@@ -108,8 +108,7 @@ LearnerRun resolve_learner(const PresetStore& store, std::string_view algo,
   } else if (task) {
     run.task = *task;
   } else {
-    const std::vector<std::string> own = asked.task_names();
-    run.task = asked.supports(kDefaultTask) ? std::string(kDefaultTask) : own.front();
+    run.task = asked.supports(kDefaultTask) ? std::string(kDefaultTask) : asked.home_task;
   }
   const TaskDef& def = store.task(run.task);  // an unknown --task is named as such first
   run.preset = is_preset_file(algo) ? std::string(algo) : preset.name;

@@ -725,7 +725,8 @@ def follow(source, build, src, sbuild, work):
 
     # 2. Build it: the main build's configuration, its compiler cache (ccache) if it has one.
     env = dict(os.environ)
-    env["CAC_DATA_DIR"] = src
+    # The copy's binaries find their data (presets/) in the tree they were built from, the copy.
+    env.pop("CAC_DATA_DIR", None)
     config = []
     # Every option that changes a compile of the libraries (CAC_WITH_PYTHON: position-
     # independent code); the copy builds only the targets below, not the Python module.
@@ -761,15 +762,17 @@ def follow(source, build, src, sbuild, work):
                 "with this CCACHE_DIR? (scripts/build.sh: ccache with paths relative to the "
                 "source folder)")
 
-    # 3. The tests the recipes name: the new unit tests, and PresetStore|RunResolver (every
-    # shipped preset, the new ones too, on every task, the new one too, trains or is refused).
-    for exe, pattern in (("core_tests", "RecipeAlgo.*:RecipeCritic.*:RecipeCode.*"),
-                         ("tasks_tests", "RecipeObs.*:PresetStore*:RunResolver*")):
-        out = run([os.path.join(sbuild, "tests", exe), f"--gtest_filter={pattern}",
-                   "--gtest_brief=1"], env=env)
+    # 3. The tests the recipes name: the new unit tests; then every unit test of core and tasks
+    # but the slow ones (PresetStore|RunResolver: every shipped preset, the new ones too, on
+    # every task, the new one too, trains or is refused; and no test may pin a list of parts).
+    for exe, pattern, count in (("core_tests", "RecipeAlgo.*:RecipeCritic.*:RecipeCode.*", 3),
+                                ("tasks_tests", "RecipeObs.*", 1)):
+        out = run([os.path.join(sbuild, "tests", exe), f"--gtest_filter={pattern}"], env=env)
         m = re.search(r"\[  PASSED  \] (\d+) test", out)
-        if not m or int(m.group(1)) == 0:
-            raise Failure(f"{exe} --gtest_filter={pattern}: ran no test")
+        expect(m and int(m.group(1)) == count, f"{exe}: the {count} new unit tests pass")
+    for exe in ("core_tests", "tasks_tests"):
+        run([os.path.join(sbuild, "tests", exe), "--gtest_filter=-*_slow.*:*_slow/*",
+             "--gtest_brief=1"], env=env)
 
     # 4. Every new part trains one epoch, and the CLI names it.
     cac = os.path.join(sbuild, "apps", "cac")

@@ -14,6 +14,7 @@
 #include "../config_value.h"
 #include "base/error.h"
 #include "base/params.h"
+#include "tasks/presets/run_resolver.h"
 
 namespace cac::tasks {
 namespace {
@@ -126,6 +127,23 @@ TEST_F(PresetDir, ExtendsIsAMergePatch) {
   const LearnerPreset a = store.learner("a", "--algo");
   EXPECT_EQ(a.task_names(), (std::vector<std::string>{"t", "u"}));
   EXPECT_EQ(a.tuned_tasks(), (std::vector<std::string>{"t"}));
+}
+
+// A run without --task of a preset that does not run on paper2014 takes the first task the
+// nearest file of its chain gives a section of its own: a task added to the root (inherited)
+// does not become the default of a preset made for another, whatever their names' order.
+TEST_F(PresetDir, ThePresetsOwnSectionIsItsDefaultTaskNotAnInheritedOne) {
+  write("b.json", R"({"name": "b", "extends": "a", "summary": "made for u",
+                      "provenance": {"tuned": false, "note": "x"},
+                      "tasks": {"u": {"set": {"agent.actor.learning_rate": 3.0}}}})");
+  write("c.json", R"({"name": "c", "extends": "b", "summary": "no section of its own",
+                      "provenance": {"tuned": false, "note": "x"}})");
+  const PresetStore store(dir_);
+  EXPECT_EQ(store.learner("a", "--algo").home_task, "t");
+  EXPECT_EQ(store.learner("b", "--algo").task_names(), (std::vector<std::string>{"t", "u"}));
+  EXPECT_EQ(store.learner("b", "--algo").home_task, "u");
+  EXPECT_EQ(store.learner("c", "--algo").home_task, "u");
+  EXPECT_EQ(resolve_learner(store, "c", std::nullopt, std::nullopt).task, "u");
 }
 
 TEST_F(PresetDir, APresetFileWorksLikeAName) {
