@@ -19,9 +19,9 @@ namespace cac::core {
 CAC_DECLARE_PARTS(AlgorithmPart, CAC_ALGORITHMS)
 
 const PartList<AlgorithmPart>& algorithm_parts() {
-  static const PartList<AlgorithmPart> list =
+  static const PartList<AlgorithmPart> kParts =
       CAC_PART_LIST(AlgorithmPart, "algorithm", CAC_ALGORITHMS);
-  return list;
+  return kParts;
 }
 
 AgentConfig::AgentConfig() : algo(algorithm_parts(), "cac") {}

@@ -19,9 +19,9 @@ namespace cac::core {
 CAC_DECLARE_PARTS(ActorCodePart, CAC_ACTOR_CODES)
 
 const PartList<ActorCodePart>& actor_code_parts() {
-  static const PartList<ActorCodePart> list =
+  static const PartList<ActorCodePart> kParts =
       CAC_PART_LIST(ActorCodePart, "actor code", CAC_ACTOR_CODES);
-  return list;
+  return kParts;
 }
 
 std::unique_ptr<ActorCode> make_actor_code(const Choice& code, int obs_dim) {

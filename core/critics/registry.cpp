@@ -15,8 +15,8 @@ namespace cac::core {
 CAC_DECLARE_PARTS(CriticPart, CAC_CRITICS)
 
 const PartList<CriticPart>& critic_parts() {
-  static const PartList<CriticPart> list = CAC_PART_LIST(CriticPart, "critic", CAC_CRITICS);
-  return list;
+  static const PartList<CriticPart> kParts = CAC_PART_LIST(CriticPart, "critic", CAC_CRITICS);
+  return kParts;
 }
 
 std::unique_ptr<Critic> make_critic(const Choice& critic, const CriticSetup& setup, Rng& rng) {

@@ -16,9 +16,9 @@ namespace cac::tasks {
 CAC_DECLARE_PARTS(ObservationPart, CAC_OBSERVATIONS)
 
 const PartList<ObservationPart>& observation_parts() {
-  static const PartList<ObservationPart> list =
+  static const PartList<ObservationPart> kParts =
       CAC_PART_LIST(ObservationPart, "observation", CAC_OBSERVATIONS);
-  return list;
+  return kParts;
 }
 
 std::unique_ptr<ObservationCode> make_observation(const CartPoleTaskParams& task) {
