@@ -95,16 +95,17 @@ srun --mpi=list 2>&1 | grep -q pmix || skip "this Slurm has no pmix plugin"
 
 # A plan whose trials cost a known time: swing-up episodes that mostly run to their time limit,
 # 100 each. A threaded run of its first K trials is the reference (a trial's seed depends on the
-# plan's seed, the learner, dt and its index only) and sizes the plan to about 200 s of the two
+# plan's seed, the learner, dt and its index only) and sizes the plan to about 300 s of the two
 # ranks' time, so it outlasts the one-minute limit (enforced within about 30 s after it) even
-# when the machine runs twice as fast as during the reference (a build ending beside it).
+# when the machine runs three times as fast as during the reference (a build ending beside it:
+# at 200 s a suite run beside a sanitizer build ended the job before its limit).
 plan=(--algos cac-swingup-gated --task swingup --dts 0.01 --max-epochs 100 --seed 5)
 k=16
 t0=$(date +%s.%N)
 "$bin" sweep "${plan[@]}" --trials $k --threads 2 --out "$dir/out/threads" --quiet >/dev/null ||
   fail "the threaded reference run failed"
 t1=$(date +%s.%N)
-n=$(awk -v a="$t0" -v b="$t1" -v k=$k 'BEGIN { c = (b - a) / k; n = int(200 / c) + 1; if (n < 8 * k) n = 8 * k; print n }')
+n=$(awk -v a="$t0" -v b="$t1" -v k=$k 'BEGIN { c = (b - a) / k; n = int(300 / c) + 1; if (n < 8 * k) n = 8 * k; print n }')
 echo "slurm: reference $k trials in $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }') s; the plan has $n trials"
 
 # docs/sweep.md's script, as written there, with this test's sizes: 2 tasks, one minute, the
