@@ -77,14 +77,15 @@ if(CAC_WITH_PYTHON)
 endif()
 # docs/sweep.md's sbatch script under a one-node Slurm started for the test (tests/slurm/): the
 # time limit's exit 143 with the finished trials kept, the resume, the threaded run's trials.
-# About 4 minutes (the sweep is sized to outlast the one-minute limit), plus about 15 s to
+# About 6 minutes (345 s alone; the sweep is sized to outlast the one-minute limit at three
+# times the reference pace, so a loaded machine can take longer: timeout 900 s), plus about 15 s to
 # install slurm-wlm and munge where missing; skipped (77) where they cannot be installed or the
 # daemons cannot run (not root). Not under the sanitizers: Open MPI's leaks (docs/sweep.md).
 if(CAC_WITH_MPI AND NOT CAC_SANITIZE)
   add_test(NAME slurm.sbatch_time_limit
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CAC_BIN}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/slurm)
-  set_tests_properties(slurm.sbatch_time_limit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  set_tests_properties(slurm.sbatch_time_limit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                        LABELS slurm)
 endif()
 # The fuzz targets' corpus replays (tests/fuzz/CMakeLists.txt).
