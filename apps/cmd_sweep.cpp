@@ -8,11 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <iomanip>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -183,28 +182,6 @@ std::vector<tasks::TrainConfig> stored_configs(const tasks::SweepPlan& plan) {
   return configs;
 }
 
-// --stats: what coordinating the sweep cost the process that owns DIR, per trial run now.
-void print_stats(const tasks::SweepRun& run, bool mpi) {
-  constexpr double kMicro = 1e6;  // seconds to microseconds
-  constexpr double kMilli = 1e3;  // seconds to milliseconds
-  const double n = std::max(1, run.ran);
-  const tasks::SweepCosts& c = run.costs;
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(1) << "sweep stats: " << run.ran << " trials; recording "
-     << c.record_s / n * kMicro << " us per trial (journal append, counts); " << c.rewrites
-     << " rewrites of trials.csv and summaries, " << c.rewrite_s * kMilli << " ms in all";
-  if (mpi) {
-    os << "; rank 0 dispatcher awake " << c.dispatch_busy_s / n * kMicro << " us per trial, "
-       << std::setprecision(3) << static_cast<double>(c.messages) / n << std::setprecision(1)
-       << " messages per trial; " << c.remote_trials
-       << " trials ran on other ranks; their threads waited " << c.handouts << " times for work, "
-       << c.handout_wait_s * kMilli << " ms in all ("
-       << (c.handouts > 0 ? c.handout_wait_s / static_cast<double>(c.handouts) * kMicro : 0.0)
-       << " us each), against " << c.remote_run_s << " s of trial time";
-  }
-  std::cerr << os.str() << "\n";
-}
-
 std::string threads_text(int n) { return std::to_string(n) + (n == 1 ? " thread" : " threads"); }
 
 // The plan with every algorithm's effective configuration stored in it.
@@ -269,7 +246,7 @@ tasks::TrialFn trial_fn(const tasks::SweepPlan& plan,
 // layout is one rank per core). A plan error on rank 0 is broadcast as an empty plan, so the
 // other ranks stop quietly and mpirun exits with rank 0's code.
 void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>& given) {
-  const tasks::mpi::Job job;
+  tasks::mpi::Job job;
   const int threads = thread_count(args, given, 1);
   tasks::SweepPlan plan;
   double record_interval = kDefaultProgressIntervalS;  // rank 0's: the others print nothing
@@ -299,9 +276,15 @@ void run_mpi_sweep(const SweepArgs& args, const std::function<bool(const char*)>
   const tasks::SweepRun run = tasks::mpi::coordinate(
       job, plan, sweep_options(args, plan, progress, threads), threads, trial);
   progress.finish();
-  report_sweep(plan, run, args.out,
-               std::to_string(job.size()) + " ranks x " + threads_text(threads));
-  if (args.stats) print_stats(run, job.size() > 1);
+  // MPI_Finalize waits for the launcher (some 45 ms with Open MPI 4.1, a fence over its
+  // socket); the reports need no MPI, so they are written meanwhile, on a thread of their own.
+  auto reports = std::async(std::launch::async, [&] {
+    report_sweep(plan, run, args.out,
+                 std::to_string(job.size()) + " ranks x " + threads_text(threads));
+    if (args.stats) std::cerr << tasks::costs_text(run, job.size() > 1) << "\n";
+  });
+  job.finalize();
+  reports.get();
 }
 #endif
 
@@ -323,7 +306,7 @@ void run_sweep_command(const SweepArgs& args, const std::function<bool(const cha
       tasks::run_sweep(plan, sweep_options(args, plan, progress, threads), trial_fn(plan, configs));
   progress.finish();
   report_sweep(plan, run, args.out, threads_text(threads));
-  if (args.stats) print_stats(run, false);
+  if (args.stats) std::cerr << tasks::costs_text(run, false) << "\n";
 }
 
 void setup_sweep(CLI::App& app) {

@@ -2,6 +2,9 @@
 // includes mpi.h and links the MPI library; `cac` loads it only under mpirun or srun.
 #include <mpi.h>
 
+#include <cstdlib>
+#include <cstring>
+
 #include "cac/tasks/sweep/mpi_transport.h"
 
 namespace {
@@ -10,7 +13,23 @@ MPI_Datatype datatype(int type) { return type == kCacMpiInt64 ? MPI_INT64_T : MP
 
 int result(int rc) { return rc == MPI_SUCCESS ? 0 : 1; }
 
+// Open MPI 4.1 picks its point-to-point layer by trying each: Debian's build tries the layers
+// meant for a network (cm with its back ends, UCX) before shared memory, which costs about
+// 0.2 s of MPI_Init on a machine without such a network: a tiny sweep's whole trial time. When
+// mpirun put every rank on this node, ob1 over shared memory carries the sweep's few small
+// messages as well, so it is asked for directly, unless the user chose one (`mpirun --mca pml
+// X` and OMPI_MCA_pml both arrive as that variable, and win). Other MPI libraries read no
+// OMPI_ variable.
+void prefer_local_pml() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  if (size == nullptr || local == nullptr || std::strcmp(size, local) != 0) return;
+  if (std::getenv("OMPI_MCA_pml") != nullptr) return;
+  setenv("OMPI_MCA_pml", "ob1", /*overwrite=*/0);
+}
+
 int init(int* rank, int* size) {
+  prefer_local_pml();
   int provided = 0;
   if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided) != MPI_SUCCESS) {
     return kCacMpiInitFailed;

@@ -7,8 +7,10 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <iomanip>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -361,6 +363,27 @@ SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options, const Tri
 SweepRun run_sweep(const SweepPlan& plan, const SweepOptions& options,
                    const std::vector<Worker>& workers) {
   return run_queue(plan, options, [&](std::size_t) { return workers; });
+}
+
+std::string costs_text(const SweepRun& run, bool mpi) {
+  constexpr double kMicro = 1e6;  // seconds to microseconds
+  constexpr double kMilli = 1e3;  // seconds to milliseconds
+  const double n = std::max(1, run.ran);
+  const SweepCosts& c = run.costs;
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "sweep stats: " << run.ran << " trials; recording "
+     << c.record_s / n * kMicro << " us per trial (journal append, counts); " << c.rewrites
+     << " rewrites of trials.csv and summaries, " << c.rewrite_s * kMilli << " ms in all";
+  if (mpi) {
+    os << "; rank 0 dispatcher awake " << c.dispatch_busy_s / n * kMicro << " us per trial, "
+       << std::setprecision(3) << static_cast<double>(c.messages) / n << std::setprecision(1)
+       << " messages per trial; " << c.remote_trials
+       << " trials ran on other ranks; their threads waited " << c.handouts << " times for work, "
+       << c.handout_wait_s * kMilli << " ms in all ("
+       << (c.handouts > 0 ? c.handout_wait_s / static_cast<double>(c.handouts) * kMicro : 0.0)
+       << " us each), against " << c.remote_run_s << " s of trial time";
+  }
+  return os.str();
 }
 
 }  // namespace cac::tasks

@@ -104,6 +104,10 @@ struct SweepRun {
   SweepCosts costs;
 };
 
+// `cac sweep --stats`' line (no newline): the costs per trial run now; `mpi` adds the
+// transport's.
+std::string costs_text(const SweepRun& run, bool mpi);
+
 // At most this share of the wall time goes to rewriting trials.csv and the summaries: a
 // rewrite that took t seconds is followed by none for t / kMaxRewriteShare seconds, so a sweep
 // of 16,000 quick trials does not spend its time formatting rows it formatted before.

@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <thread>
 #include <vector>
 
@@ -62,17 +61,12 @@ struct Slot {
   bool ended = false;
 };
 
-struct Sending {
-  std::vector<std::int64_t> data;
-  CacMpiRequest* request = nullptr;  // the plugin's, until test or wait frees it
-};
-
 // Rank 0's dispatcher: a Worker of the sweep engine that stands for every thread of the other
 // ranks, so the messages cost one thread on rank 0 however many ranks there are.
 class Dispatcher {
  public:
   Dispatcher(const Job& job, int threads_per_rank, SweepCosts& costs)
-      : mpi_(job.transport()), costs_(costs) {
+      : mpi_(job.transport()), costs_(costs), outbox_(job.transport()) {
     for (int r = 1; r < job.size(); ++r) {
       for (int t = 0; t < threads_per_rank; ++t) slots_.push_back({r, t});
     }
@@ -85,7 +79,7 @@ class Dispatcher {
     while (true) {
       const auto t0 = Clock::now();
       bool progressed = receive_results(queue);
-      complete_sends();
+      outbox_.reap();
       const bool stopping = queue.stopping();
       if (stopping && !signal_seen && interrupt_signal() != 0) signal_seen = Clock::now();
       bool all_ended = true;
@@ -130,8 +124,7 @@ class Dispatcher {
         pause = std::min(pause * 2, kLongestPoll);
       }
     }
-    for (Sending& s : sending_) mpi_.wait(s.request);
-    sending_.clear();
+    outbox_.drain();
   }
 
  private:
@@ -142,22 +135,8 @@ class Dispatcher {
   }
 
   void send(const Slot& s, std::vector<std::int64_t> data) {
-    sending_.push_back({std::move(data), nullptr});
-    Sending& out = sending_.back();
-    const int rc = mpi_.isend(out.data.data(), static_cast<int>(out.data.size()), kCacMpiInt64,
-                              s.rank, task_tag(s.thread), &out.request);
-    if (rc != 0) sending_.pop_back();
-    check(rc, "MPI_Isend");
+    outbox_.post(std::move(data), kCacMpiInt64, s.rank, task_tag(s.thread));
     ++costs_.messages;
-  }
-
-  void complete_sends() {
-    while (!sending_.empty()) {
-      int done = 0;
-      check(mpi_.test(sending_.front().request, &done), "MPI_Test");
-      if (done == 0) return;
-      sending_.pop_front();
-    }
   }
 
   bool receive_results(TrialQueue& queue) {
@@ -223,7 +202,7 @@ class Dispatcher {
   SweepCosts& costs_;
   std::vector<Slot> slots_;
   int threads_per_rank_ = 1;
-  std::deque<Sending> sending_;  // Isends not yet complete, in order
+  Outbox<std::int64_t> outbox_;
 };
 
 }  // namespace
@@ -241,7 +220,13 @@ Job::Job() : mpi_(load_transport()) {
   check(rc, "MPI_Init_thread");
 }
 
-Job::~Job() { mpi_.finalize(); }
+Job::~Job() { finalize(); }
+
+void Job::finalize() {
+  if (finalized_) return;
+  finalized_ = true;
+  mpi_.finalize();
+}
 
 std::string Job::broadcast(const std::string& text) const {
   std::int64_t n = static_cast<std::int64_t>(text.size());

@@ -30,9 +30,12 @@ class Job {
   const CacMpiTransport& transport() const { return mpi_; }
   // Rank 0's `text` on every rank (the sweep plan, so that no other rank reads DIR).
   std::string broadcast(const std::string& text) const;
+  // MPI_Finalize, once (the destructor calls it if this did not): no MPI call may follow.
+  void finalize();
 
  private:
   const CacMpiTransport& mpi_;
+  bool finalized_ = false;
   int rank_ = 0;
   int size_ = 1;
 };

@@ -1,6 +1,7 @@
 // The serving threads of an MPI sweep's ranks other than 0 (sweep_mpi.h's serve_trials): each
 // runs the trials rank 0 hands it and sends their records back in batches.
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
@@ -27,6 +28,9 @@ using namespace wire;  // NOLINT(google-build-using-namespace): this file's mess
 // quarter of the smallest window that is not one trial at a time... of kMaxWindow / 2 = 256).
 constexpr double kFlushS = 0.01;
 constexpr std::size_t kFlushRecords = 32;
+// Rank 0 keeps each thread about 50 ms of trials ahead (sweep_mpi.h), so a thread with work
+// queued probes for more this often, not once per trial.
+constexpr auto kProbeEvery = std::chrono::milliseconds(1);
 // Test hook (tests/apps/sweep_mpi_die.sh): rank 1 kills itself with SIGKILL when about to start
 // its (K+1)-th trial, to show that a dying rank loses no trial that reached rank 0.
 constexpr const char* kKillAfterEnv = "CAC_TEST_MPI_KILL_RANK1_AFTER";
@@ -42,11 +46,17 @@ class Server {
         thread_(thread),
         trial_(trial),
         started_(started),
-        kill_after_(kill_after) {}
+        kill_after_(kill_after),
+        outbox_(mpi) {}
 
   void run() {
     while (true) {
-      take_messages(queue_.empty());
+      // With work queued, more is looked for at most once per kProbeEvery: each probe runs the
+      // transport's progress engine, several microseconds, against trials of some 20 us.
+      if (queue_.empty() || Clock::now() - last_probe_ >= kProbeEvery) {
+        take_messages(queue_.empty());
+        last_probe_ = Clock::now();
+      }
       if (stop_) return finish(Status::Ended, 0, "");
       if (const int sig = interrupt_signal(); sig != 0) {
         return finish(Status::Interrupted, sig, "");
@@ -108,9 +118,17 @@ class Server {
         status == Status::Batch ? 0 : static_cast<std::int64_t>(queue_.size()) + extra_dropped;
     h.waited_s = waited_s_;
     h.waits = waits_;
-    const std::vector<char> buf = encode(h, records_, text);
-    check(mpi_.send(buf.data(), static_cast<int>(buf.size()), kCacMpiBytes, 0, kResultTag),
-          "MPI_Send");
+    // Batches go without waiting (the thread runs its next trial meanwhile); the last message
+    // after them, once they are sent, so that nothing is in flight when the thread ends.
+    if (status == Status::Batch) {
+      outbox_.reap();
+      outbox_.post(encode(h, records_, text), kCacMpiBytes, 0, kResultTag);
+    } else {
+      outbox_.drain();
+      const std::vector<char> buf = encode(h, records_, text);
+      check(mpi_.send(buf.data(), static_cast<int>(buf.size()), kCacMpiBytes, 0, kResultTag),
+            "MPI_Send");
+    }
     records_.clear();
     unsent_s_ = 0.0;
     waited_s_ = 0.0;
@@ -135,6 +153,8 @@ class Server {
   std::int64_t waits_ = 0;
   bool stop_ = false;
   bool first_wait_ = true;
+  Clock::time_point last_probe_{};
+  Outbox<char> outbox_;  // batches in flight
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <thread>
@@ -90,5 +91,50 @@ std::optional<std::vector<T>> receive(const CacMpiTransport& mpi, int source, in
   check(mpi.recv(data.data(), n, type, sender, tag), "MPI_Recv");
   return data;
 }
+
+// Messages sent without waiting (MPI_Isend), each buffer kept until its send completed: a
+// blocking MPI_Send spins in the transport until the receiver takes the message, which is up
+// to a poll pause of the other side's (kLongestPoll) per message.
+template <class T>
+class Outbox {
+ public:
+  explicit Outbox(const CacMpiTransport& mpi) : mpi_(mpi) {}
+  ~Outbox() { drain(); }
+  Outbox(const Outbox&) = delete;
+  Outbox& operator=(const Outbox&) = delete;
+  Outbox(Outbox&&) = delete;
+  Outbox& operator=(Outbox&&) = delete;
+
+  void post(std::vector<T> data, int type, int dest, int tag) {
+    sending_.push_back({std::move(data), nullptr});
+    Sending& out = sending_.back();
+    const int rc = mpi_.isend(out.data.data(), static_cast<int>(out.data.size()), type, dest, tag,
+                              &out.request);
+    if (rc != 0) sending_.pop_back();
+    check(rc, "MPI_Isend");
+  }
+  // Frees the buffers of the sends that completed, in order.
+  void reap() {
+    while (!sending_.empty()) {
+      int done = 0;
+      check(mpi_.test(sending_.front().request, &done), "MPI_Test");
+      if (done == 0) return;
+      sending_.pop_front();
+    }
+  }
+  // Waits for every send.
+  void drain() {
+    for (Sending& s : sending_) mpi_.wait(s.request);
+    sending_.clear();
+  }
+
+ private:
+  struct Sending {
+    std::vector<T> data;
+    CacMpiRequest* request = nullptr;  // the plugin's, until test or wait frees it
+  };
+  const CacMpiTransport& mpi_;
+  std::deque<Sending> sending_;  // in the order posted (a deque never moves its elements)
+};
 
 }  // namespace cac::tasks::mpi::wire
