@@ -91,7 +91,7 @@ echo "trials $(load)" >>"$OUT/load.txt"
 if command -v mpirun >/dev/null; then
   log "tiny-trial sweeps: 2 threads against mpirun -np 2 (2,000 and 16,000 trials)"
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 REF_BIN=${BENCH_REF_BIN:-} \
-    bench/sweep_scaling.sh "$B/apps/cac" 3 2000 16000 >"$OUT/sweep_scaling.txt"
+    bench/sweep_scaling.sh "$B/apps/cac" 3 1 2000 16000 64000 >"$OUT/sweep_scaling.txt"
   echo "scaling $(load)" >>"$OUT/load.txt"
 fi
 

@@ -127,7 +127,10 @@ PresetStore::PresetStore(const fs::path& dir) : dir_(dir) {
           t.file.string() + ": best." + (b == &t.best_cac ? "cac" : "any") + ".preset";
       const LearnerPreset bp = learner((*b)->preset, at);
       if (!bp.is_alias() && !bp.supports(name)) {
-        throw UsageError(at + ": " + (*b)->preset + " does not run on task " + name);
+        std::string what = at;
+        what += ": " + (*b)->preset;
+        what += " does not run on task " + name;
+        throw UsageError(what);
       }
     }
   }

@@ -18,6 +18,7 @@ std::vector<LearnerRun> sweep_learners(const PresetStore& store,
     // Each --set goes to every algorithm that has the key; the others drop it (below: one
     // that no algorithm has is refused).
     std::vector<Setting> settings;
+    settings.reserve(sets.size());
     for (const auto& s : sets) settings.push_back(parse_assignment(s, Trust::Lenient));
     apply_settings(l.cfg, std::move(settings));
     // One --set for every algorithm must not turn them all into the same learner: rows

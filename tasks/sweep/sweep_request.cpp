@@ -43,7 +43,9 @@ SweepPlan request_plan(const PlanRequest& q, const PlanDefaults& defaults,
   plan.task = pick(q.task, stored, json_path, "task", [&] { return defaults.task(plan.algos); });
   const std::vector<double> task_dts =
       defaults.dts(plan.task, stored_task ? json_path + ": key task" : std::string("--task"));
-  plan.dts = pick(q.dts, stored, json_path, "dts", [&] { return task_dts; });
+  // A copy: task_dts is read again below (a captured reference is never moved from).
+  plan.dts = pick(q.dts, stored, json_path, "dts",
+                  [&] { return task_dts; });  // NOLINT(performance-no-automatic-move)
   if (q.dts && q.dts->empty()) plan.dts = task_dts;
   if (q.tuned_for || (stored && stored->contains("tuned_for"))) {
     plan.tuned_for =
