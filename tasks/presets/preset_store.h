@@ -19,8 +19,9 @@ namespace cac::tasks {
 // The task a run uses when neither --task nor a config file nor an alias names one.
 inline constexpr std::string_view kDefaultTask = "paper2014";
 
-// A task: the protocol's rules (task.* keys) and the defaults of runs on it.
-struct TaskDef {
+// A task: the protocol's rules (task.* keys) and the defaults of runs on it. (clang-tidy 14
+// finds that its implicit move constructor may throw: every member's moves are noexcept.)
+struct TaskDef {  // NOLINT(bugprone-exception-escape)
   std::string name;
   std::string summary;              // one line for --help and `cac presets`
   double default_dt = 0.01;         // [s] of `cac train` without --dt

@@ -12,7 +12,8 @@ inline constexpr std::int32_t kCacMpiTransportVersion = 1;
 inline constexpr const char* kCacMpiTransportSymbol = "cac_mpi_transport";
 
 // The element types of messages (MPI_BYTE, MPI_INT64_T). Counts are in elements.
-enum CacMpiType : int { kCacMpiBytes = 0, kCacMpiInt64 = 1 };
+inline constexpr int kCacMpiBytes = 0;
+inline constexpr int kCacMpiInt64 = 1;
 // `source` of iprobe: any rank (MPI_ANY_SOURCE).
 inline constexpr int kCacMpiAnySource = -1;
 // What init returns besides 0 (every other call returns 0 on success, 1 on failure).
