@@ -9,7 +9,8 @@ env; the bare Bullet step (bench/sim_bench BM_BulletForce, CPU time) runs betwee
     PYTHONPATH=build/python[:GYMNASIUM_SRC] /usr/bin/python3 bench/vector_bench.py \\
         [--rounds 5] [--sizes 1,16,64,256,1024,4096] [--sim-bench build/bench/sim_bench]
     ... bench/vector_bench.py --memory      # bytes per environment (fresh interpreters)
-    ... bench/vector_bench.py --ref REF/build/python   # this build against another's module
+    ... bench/vector_bench.py --ref REF/build/python [--ref-bullet-sizes 1024]
+                                      # this build against another's module
 
 Every contender runs Gymnasium CartPole-v1's task: explicit Euler at 0.02 s (Bullet:
 semi-implicit, the only Euler it has), +-10 N, 12 degrees, a fixed +-2.4 m track, starts in
@@ -235,29 +236,49 @@ print((time.process_time() - c0) / calls / n * 1e9)
 
 
 def against_ref(args):
-    """The analytic and Bullet vector envs of this build and of another build's module (an older
-    version's), each in a fresh interpreter, alternating round by round."""
-    n = max(int(s) for s in args.sizes.split(","))
+    """The analytic vector env (at the largest of --sizes) and the Bullet one (at each of
+    --ref-bullet-sizes) of this build and of another build's module (an older version's), each
+    in a fresh interpreter, alternating round by round; the bare Bullet step between the
+    rounds."""
+    sizes = [int(s) for s in args.sizes.split(",")]
+    runs = [("analytic", max(sizes))] + [("bullet", int(m))
+                                         for m in args.ref_bullet_sizes.split(",")]
     here = os.environ.get("PYTHONPATH", "")
+    load0 = " ".join(open("/proc/loadavg").read().split()[:3])
     res = {}
+    bare = []
     for _ in range(args.rounds):
-        for engine in ("analytic", "bullet"):
-            m = n if engine == "analytic" else min(n, 1024)
+        for engine, m in runs:
             for tag, path in (("this build", here), ("ref", args.ref)):
                 r = subprocess.run([sys.executable, "-c", REF_PROBE, str(m), engine],
                                    env=dict(os.environ, PYTHONPATH=path), capture_output=True,
                                    text=True, check=True)
                 res.setdefault((engine, m, tag), []).append(float(r.stdout))
+        b = bare_bullet_ns(args.sim_bench)
+        if b is not None:
+            bare.append(b)
     load = " ".join(open("/proc/loadavg").read().split()[:3])
     print(f"\nThis build against {args.ref} ({args.rounds} alternating rounds, fresh interpreters, "
-          f"CartPole-v1's task, CPU per env-step; load {load}):\n")
-    print("| vector env | this build | ref | ref / this build, per round then the median |")
-    print("|---|---:|---:|---:|")
-    for engine, m in dict.fromkeys((e, m) for e, m, _ in res):
+          f"CartPole-v1's task, CPU per env-step; load {load0} at the start, {load} at the "
+          f"end):\n")
+    b = statistics.median(bare) if bare else None
+    extra = " this build / bare step | ref / bare step |" if b else ""
+    print("| vector env | this build | ref | ref / this build, per round then the median |" +
+          extra)
+    print("|---|---:|---:|---:|" + ("---:|---:|" if b else ""))
+    for engine, m in runs:
         new, old = res[(engine, m, "this build")], res[(engine, m, "ref")]
         ratio = statistics.median(o / x for o, x in zip(old, new))
+        cells = ""
+        if b and engine == "bullet":
+            cells = f" {statistics.median(new) / b:.2f}x | {statistics.median(old) / b:.2f}x |"
+        elif b:
+            cells = " | |"
         print(f"| {engine}, {m} envs | {statistics.median(new):.1f} ns | "
-              f"{statistics.median(old):.1f} ns | {ratio:.2f}x |")
+              f"{statistics.median(old):.1f} ns | {ratio:.2f}x |" + cells)
+    if b:
+        print(f"\nBare Bullet step (`sim_bench BM_BulletForce`, between the rounds): {b:.1f} ns "
+              f"({min(bare):.1f} – {max(bare):.1f}).")
 
 
 def memory(args):
@@ -282,6 +303,9 @@ def main():
     ap.add_argument("--sim-bench", default="build/bench/sim_bench")
     ap.add_argument("--memory", action="store_true")
     ap.add_argument("--ref", help="another build's python folder (PYTHONPATH) to time against")
+    # 0.2.0's (412dbfb's) Bullet worlds are 7 MB each: 4,096 of them would need 29 GB.
+    ap.add_argument("--ref-bullet-sizes", default="1024", help="with --ref: the Bullet vector "
+                    "env's sizes (default 1024)")
     args = ap.parse_args()
     if args.memory:
         memory(args)

@@ -4,6 +4,7 @@ add_library(cac_sim
   bullet_cartpole.cpp
   cartpole_engine.cpp
   cartpole_types.cpp
+  compact_bullet_cartpole.cpp
   validation.cpp
 )
 target_include_directories(cac_sim PUBLIC $<BUILD_INTERFACE:${CAC_INCLUDE_DIR}>)

@@ -15,6 +15,7 @@
 
 #include <cstdlib>
 #include <new>
+#include <stdexcept>
 #include <string>
 
 #include "cac/base/error.h"
@@ -82,6 +83,10 @@ void BulletOptions::validate() const {
   }
 }
 
+bool BulletOptions::direct() const {
+  return !world_step && !rk4 && acceleration != AccelerationMethod::JointMotor;
+}
+
 // The dynamics world and its collision machinery: built only for the steps that go through it
 // (world_step, RK4, the joint motor). The direct step needs none of it: the multibody alone.
 struct BulletCartPole::Dynamics {
@@ -110,7 +115,7 @@ struct BulletCartPole::World {
   btAlignedObjectArray<btMatrix3x3> scratch_m;
 
   World(const CartPoleParams& p, const BulletOptions& o) {
-    direct = !o.world_step && !o.rk4 && o.acceleration != AccelerationMethod::JointMotor;
+    direct = o.direct();
     const btVector3 gravity(0.0, 0.0, -p.gravity);
     if (!direct) {
       dynamics = std::make_unique<Dynamics>();
@@ -268,6 +273,56 @@ void BulletCartPole::step_acceleration(double accel_mps2, double h_s) {
       world_->step(force_for_acceleration(state(), params_, accel_mps2), pole_torque, h);
     }
   }
+}
+
+// What the direct step reads of the multibody (Bullet 3.24's btMultiBody.cpp:
+// computeAccelerationsArticulatedBodyAlgorithmMultiDof, applyDeltaVeeMultiDof,
+// stepPositionsMultiDof), by where it comes from:
+// - set up once from the params and never written by a step: masses, inertias, joint axes and
+//   offsets, the cart's parent-to-link rotation (a prismatic joint never updates it), damping,
+//   the velocity cap, the gyroscopic-term flag;
+// - the fixed base's position, orientation and velocity: the step maps them to themselves
+//   exactly (zero velocity: zero acceleration, position += 0, orientation times the identity);
+// - written before it is read within each step: the scratch arrays, m_matrixBuf (rotations),
+//   m_vectorBuf (h), m_realBuf past the velocities (D^-1), m_internalNeedsJointFeedback;
+// - applied forces and joint torques: added by the step and cleared at its end (and by
+//   resume(), in case a step was cut short);
+// - what carries: the joint positions (m_jointPos[0]) and velocities (m_realBuf), and the link
+//   caches stepPositionsMultiDof derives from the positions (updateCacheMultiDof): the pole's
+//   m_cachedRotParentToThis and both m_cachedRVector. setJointPos would derive them again
+//   (the same function of the same positions: the same bits) at the price of a second sine and
+//   cosine per step; carry() copies them instead.
+// The world path carries more (the solver's seed, the motor, the collision objects).
+BulletCarry BulletCartPole::carry() const {
+  if (!world_->direct) throw std::logic_error("BulletCartPole::carry: none on the world path");
+  const btMultiBody& b = *world_->body;
+  BulletCarry c;
+  c.state = state();
+  const btQuaternion& q = b.getParentToLocalRot(kPoleLink);
+  for (int k = 0; k < 4; ++k) c.pole_rotation[k] = q[k];
+  const btVector3& rc = b.getRVector(kCartLink);
+  const btVector3& rp = b.getRVector(kPoleLink);
+  for (int k = 0; k < 3; ++k) {
+    c.cart_offset[k] = rc[k];
+    c.pole_offset[k] = rp[k];
+  }
+  return c;
+}
+
+void BulletCartPole::resume(const BulletCarry& c) {
+  if (!world_->direct) throw std::logic_error("BulletCartPole::resume: none on the world path");
+  btMultiBody& b = *world_->body;
+  btMultibodyLink& cart = b.getLink(kCartLink);
+  btMultibodyLink& pole = b.getLink(kPoleLink);
+  cart.m_jointPos[0] = c.state.x;
+  pole.m_jointPos[0] = c.state.theta;
+  b.setJointVel(kCartLink, c.state.x_dot);
+  b.setJointVel(kPoleLink, c.state.theta_dot);
+  const double* q = c.pole_rotation;
+  pole.m_cachedRotParentToThis.setValue(q[0], q[1], q[2], q[3]);
+  cart.m_cachedRVector.setValue(c.cart_offset[0], c.cart_offset[1], c.cart_offset[2]);
+  pole.m_cachedRVector.setValue(c.pole_offset[0], c.pole_offset[1], c.pole_offset[2]);
+  b.clearForcesAndTorques();
 }
 
 CartPoleState BulletCartPole::state() const {

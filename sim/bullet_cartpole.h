@@ -36,6 +36,18 @@ struct BulletOptions {
 
   // Throws UsageError naming the invalid field.
   void validate() const;
+  // True for the direct path: no world, every step the multibody's own (see world_step).
+  bool direct() const;
+};
+
+// Everything a BulletCartPole on the direct path carries from one step to the next
+// (bullet_cartpole.cpp says why nothing else does): the joint coordinates, and the link
+// transforms Bullet caches from them. 112 bytes, against the multibody's 7 KB.
+struct BulletCarry {
+  CartPoleState state;
+  double pole_rotation[4] = {0.0, 0.0, 0.0, 1.0};  // the pole's parent-to-link quaternion
+  double cart_offset[3] = {};  // [m], each link's parent-to-link centre-of-mass vector
+  double pole_offset[3] = {};  // [m], in the link's frame
 };
 
 // Fixed base; link 0 prismatic along +x (the cart), link 1 revolute about +y (the pole), Z up,
@@ -56,6 +68,13 @@ class BulletCartPole final : public CartPoleEngine {
   CartPoleState state() const override;
   const CartPoleParams& params() const override { return params_; }
   const BulletOptions& options() const { return options_; }
+
+  // The direct path's whole state. resume() puts a cart-pole of the same params and options
+  // where carry() of another one was taken: its next steps are that one's, bit for bit, so
+  // one multibody can step any number of cart-poles in turn (CompactBulletCartPole). Both
+  // throw std::logic_error on the world path (its world carries more).
+  BulletCarry carry() const;
+  void resume(const BulletCarry& c);
 
  private:
   struct Dynamics;  // the dynamics world, only for steps through it (bullet_cartpole.cpp)

@@ -8,6 +8,7 @@
 #include "cac/base/error.h"
 #include "cac/sim/analytic_cartpole.h"
 #include "cac/sim/bullet_cartpole.h"
+#include "cac/sim/compact_bullet_cartpole.h"
 
 namespace cac::sim {
 
@@ -30,7 +31,7 @@ bool finite(const CartPoleState& s) {
 }
 
 std::unique_ptr<CartPoleEngine> make_engine(Engine engine, Integrator integrator,
-                                            const CartPoleParams& params) {
+                                            const CartPoleParams& params, BulletBody body) {
   switch (engine) {
     case Engine::Analytic:
       return std::make_unique<AnalyticCartPole>(params, integrator);
@@ -42,6 +43,9 @@ std::unique_ptr<CartPoleEngine> make_engine(Engine engine, Integrator integrator
       }
       BulletOptions options;
       options.rk4 = integrator == Integrator::RK4;
+      if (body == BulletBody::PerThread && options.direct()) {
+        return std::make_unique<CompactBulletCartPole>(params, options);
+      }
       return std::make_unique<BulletCartPole>(params, options);
     }
   }

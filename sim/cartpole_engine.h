@@ -80,10 +80,17 @@ class CartPoleEngine {
   CartPoleEngine& operator=(const CartPoleEngine&) = default;
 };
 
+// Where a Bullet engine keeps its multibody: its own (7 KB each), or the calling thread's,
+// shared by every engine of the same task, each engine keeping only its compact state
+// (CompactBulletCartPole: for thousands of them, as the vector env holds). The same results
+// bit for bit. RK4 always has its own (it steps through a world).
+enum class BulletBody { Own, PerThread };
+
 // Throws UsageError for an integrator the engine lacks (bullet + euler) or invalid params.
 // The engine starts at the zero state.
 std::unique_ptr<CartPoleEngine> make_engine(Engine engine, Integrator integrator,
-                                            const CartPoleParams& params);
+                                            const CartPoleParams& params,
+                                            BulletBody body = BulletBody::Own);
 
 // True if all four components of `s` are finite.
 bool finite(const CartPoleState& s);

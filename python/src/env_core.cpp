@@ -47,8 +47,8 @@ const tasks::CartPoleTaskParams& checked(const tasks::CartPoleTaskParams& params
 
 }  // namespace
 
-EnvCore::EnvCore(const tasks::CartPoleTaskParams& params, double dt)
-    : task_(checked(params, dt), dt) {}
+EnvCore::EnvCore(const tasks::CartPoleTaskParams& params, double dt, sim::BulletBody body)
+    : task_(checked(params, dt), dt, body) {}
 
 std::span<const double> EnvCore::reset(std::optional<std::uint64_t> seed,
                                        const std::optional<sim::CartPoleState>& start) {

@@ -10,6 +10,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "cac/sim/cartpole_engine.h"
 #include "cac/sim/cartpole_types.h"
 #include "cac/tasks/cartpole/cartpole_task.h"
 
@@ -37,7 +38,9 @@ class EnvCore {
  public:
   // Throws UsageError for what a trial of `cac train` would refuse of the task at dt
   // (tasks::check_task: dt's range, the substeps and epoch-length limits), naming "dt" or the key.
-  EnvCore(const tasks::CartPoleTaskParams& params, double dt);
+  // body: a Bullet engine's own multibody or the thread's (the vector env's; the same results).
+  EnvCore(const tasks::CartPoleTaskParams& params, double dt,
+          sim::BulletBody body = sim::BulletBody::Own);
 
   // A seed: restarts the episode count from that root (episode 1 draws with
   // tasks::epoch_seed(seed, 1), as epoch 1 of `cac train --seed SEED`); none: the next episode

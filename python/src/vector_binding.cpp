@@ -3,7 +3,7 @@
 // after an episode's end resets that environment, ignores its action and returns its first
 // observation with reward 0 and neither flag). The analytic engine with the scaled observation
 // steps as arrays (vector_batch.h); every other configuration one EnvCore per environment, on
-// up to `threads` threads (vector_pool.h).
+// up to `threads` threads (vector_pool.h), Bullet's on one multibody per thread.
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -118,7 +118,10 @@ class VectorCore {
             "configuration steps one task per environment): use precision='exact'");
       }
       envs_.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) envs_.emplace_back(params, dt);
+      // Bullet: each environment keeps its compact state, and each thread steps them on its
+      // own multibody (sim::CompactBulletCartPole), which stays in the cache.
+      for (std::size_t i = 0; i < n; ++i)
+        envs_.emplace_back(params, dt, sim::BulletBody::PerThread);
       dim_ = envs_.front().task().observation_dim();
     }
     n_ = n;

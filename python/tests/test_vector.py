@@ -71,10 +71,13 @@ def test_analytic_arrays_equal_single_envs(kwargs):
     compare_with_singles(7, 250, **kwargs)
 
 
-# Every other configuration steps one task per environment.
+# Every other configuration steps one task per environment (Bullet's, bar RK4, on one
+# multibody per thread).
 PER_ENV = [
     {"engine": "bullet", "integrator": "rk4", "actuation": "force", "observe_cart": True},
     {"engine": "bullet", "observation": "trig", "substeps": 2},
+    {"engine": "bullet", "actuation": "force", "substeps": 3, "physics.cart_friction": 0.3,
+     "physics.pole_friction": 0.01, "observe_cart": True, "obs_noise_std": 0.05},
     {"engine": "analytic", "observation": "boxes", "actuation": "force"},
     {"engine": "analytic", "task": "swingup", "observation": "rbf"},
 ]
@@ -209,7 +212,10 @@ def run_limited(code, limit=2**31):
 
 def test_4096_bullet_envs_step_within_2_gib_and_too_many_raise_memory_error():
     """4,096 Bullet cart-poles fit in 2 GiB of address space with room to spare; 2^20 of them
-    (the largest count accepted) do not, and say so with MemoryError, never a signal."""
+    (the largest count accepted) do not with the RBF observation (the compact Bullet path, a
+    few KiB per environment) or RK4 (a world per environment), nor analytic ones with the RBF
+    observation, and say so with MemoryError, never a signal. (2^20 default Bullet
+    environments, about 1.2 KiB each, fit.)"""
     r = run_limited("""
         import numpy as np, cac
         vec = cac.CartPoleVectorEnv(4096)
@@ -218,14 +224,17 @@ def test_4096_bullet_envs_step_within_2_gib_and_too_many_raise_memory_error():
             vec.step(np.zeros(4096))
         print("stepped")
         rbf = {"task": "swingup", "observation": "rbf"}
-        for engine, extra in (("bullet", {}), ("analytic", rbf)):
+        rk4 = {"integrator": "rk4", "actuation": "force"}
+        for name, engine, extra in (("bullet-rbf", "bullet", rbf), ("bullet-rk4", "bullet", rk4),
+                                    ("analytic-rbf", "analytic", rbf)):
             try:
                 cac.CartPoleVectorEnv(cac.MAX_VECTOR_ENVS, engine=engine, **extra)
             except MemoryError:
-                print("MemoryError", engine)
+                print("MemoryError", name)
     """)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.split() == ["stepped", "MemoryError", "bullet", "MemoryError", "analytic"]
+    assert r.stdout.split() == ["stepped", "MemoryError", "bullet-rbf", "MemoryError",
+                                "bullet-rk4", "MemoryError", "analytic-rbf"]
 
 
 def test_a_forked_child_steps_on_its_own_thread():

@@ -85,7 +85,7 @@ long long success_steps_for(double success_s, double dt) {
   return static_cast<long long>(std::floor(success_s / dt * (1.0 + kStepCountSlack))) + 1;
 }
 
-CartPoleTask::CartPoleTask(const CartPoleTaskParams& params, double dt)
+CartPoleTask::CartPoleTask(const CartPoleTaskParams& params, double dt, sim::BulletBody body)
     : params_(params),
       dt_(dt),
       physics_h_(0.0),
@@ -103,7 +103,7 @@ CartPoleTask::CartPoleTask(const CartPoleTaskParams& params, double dt)
   hold_theta_rad_ = params_.hold_theta_deg * kDegToRad;
   // The states of the last hold_steps_ steps span hold_s: 1000 at dt = 0.01 and hold_s = 10.
   hold_steps_ = success_steps_for(params_.hold_s, dt_) - 1;
-  engine_ = sim::make_engine(params_.engine, params_.integrator, params_.physics);
+  engine_ = sim::make_engine(params_.engine, params_.integrator, params_.physics, body);
   code_ = make_observation(params_);
   obs_.assign(static_cast<std::size_t>(code_->dim()), 0.0);
 }

@@ -150,8 +150,10 @@ struct CartPoleTaskSnapshot {
 
 class CartPoleTask {
  public:
-  // Builds the engine named in params (validated first; throws UsageError).
-  explicit CartPoleTask(const CartPoleTaskParams& params, double dt);
+  // Builds the engine named in params (validated first; throws UsageError); a Bullet engine
+  // with its own multibody or the thread's (sim::BulletBody: the same results).
+  explicit CartPoleTask(const CartPoleTaskParams& params, double dt,
+                        sim::BulletBody body = sim::BulletBody::Own);
   ~CartPoleTask();
   CartPoleTask(const CartPoleTask&) = delete;
   CartPoleTask& operator=(const CartPoleTask&) = delete;
