@@ -182,6 +182,13 @@ def speed(args):
               " | ".join(f"{med(n, 'cac bullet, 2 threads', 1) / b:.2f}x" for n in sizes) + " |")
     n = max(sizes)
     call_us, reset_ns, share = breakdown(n, args.steps)
+    if bare and (1, "cac bullet") in table:
+        b, t1, call_ns = statistics.median(bare), med(1, "cac bullet"), call_us * 1e3
+        print(f"\nWhere a Bullet env-step at 1 environment goes ({t1:.0f} ns, CPU): the Python "
+              f"call {call_ns:.0f} ns (a step() of one analytic environment, its own physics and "
+              f"rules some 20 ns of it) = {call_ns / b:.2f}x the bare step; the compiled "
+              f"env-step the remaining {t1 - call_ns:.0f} ns = {(t1 - call_ns) / b:.2f}x. At n "
+              f"environments the call adds {call_ns / b:.2f}x / n.")
     for label, name in (("an analytic", "cac analytic"), ("a fast analytic", "cac analytic, fast")):
         if (n, name) not in table:
             continue

@@ -32,6 +32,7 @@ namespace {
 constexpr int kCartLink = 0;
 constexpr int kPoleLink = 1;
 constexpr int kLinks = 2;
+constexpr int kBaseDofs = 6;  // btMultiBody's velocity vector: the base's 6, then the joints'
 // Bullet clamps joint velocities to 100 (m/s, rad/s) and impulses to 1000 N s by default;
 // a fast-spinning pole would be silently clamped. These values are never reached.
 constexpr double kUncappedVelocity = 1e12;
@@ -296,15 +297,17 @@ void BulletCartPole::step_acceleration(double accel_mps2, double h_s) {
 BulletCarry BulletCartPole::carry() const {
   if (!world_->direct) throw std::logic_error("BulletCartPole::carry: none on the world path");
   const btMultiBody& b = *world_->body;
+  const btMultibodyLink& cart = b.getLink(kCartLink);
+  const btMultibodyLink& pole = b.getLink(kPoleLink);
+  const btScalar* v = b.getVelocityVector();  // the base's 6 velocities, then the joints'
   BulletCarry c;
-  c.state = state();
-  const btQuaternion& q = b.getParentToLocalRot(kPoleLink);
+  c.state = {cart.m_jointPos[0], v[kBaseDofs + cart.m_dofOffset], pole.m_jointPos[0],
+             v[kBaseDofs + pole.m_dofOffset]};
+  const btQuaternion& q = pole.m_cachedRotParentToThis;
   for (int k = 0; k < 4; ++k) c.pole_rotation[k] = q[k];
-  const btVector3& rc = b.getRVector(kCartLink);
-  const btVector3& rp = b.getRVector(kPoleLink);
   for (int k = 0; k < 3; ++k) {
-    c.cart_offset[k] = rc[k];
-    c.pole_offset[k] = rp[k];
+    c.cart_offset[k] = cart.m_cachedRVector[k];
+    c.pole_offset[k] = pole.m_cachedRVector[k];
   }
   return c;
 }

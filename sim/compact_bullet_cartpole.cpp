@@ -27,7 +27,7 @@ bool same(const BulletOptions& a, const BulletOptions& b) {
 }
 
 // One multibody per thread, for the params and options it last stepped. A thread that
-// alternates between tasks rebuilds it at each switch (about 6 us): correct, only slower;
+// alternates between tasks rebuilds it at each switch (0.3 us of CPU): correct, only slower;
 // the vector env's threads each step one task.
 BulletCartPole& thread_body(const CartPoleParams& p, const BulletOptions& o) {
   thread_local std::unique_ptr<BulletCartPole> body;
