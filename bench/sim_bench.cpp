@@ -85,7 +85,8 @@ void BM_BulletReset(benchmark::State& state) {
 
 // n cart-poles stepped in turn, each on its own multibody (body 0) or all on this thread's
 // (1: CompactBulletCartPole, as the vector env steps them): what holding n of them costs a
-// step, once they no longer fit the cache. Counter bytes_per_engine: the heap each holds.
+// step, once they no longer fit the cache. Counter bytes_per_engine: the heap each holds
+// (mallinfo2's in-use bytes; meaningful at large n, where freed blocks no longer cover it).
 void BM_BulletForceMany(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(1));
   const auto body = state.range(0) != 0 ? BulletBody::PerThread : BulletBody::Own;

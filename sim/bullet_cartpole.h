@@ -42,7 +42,7 @@ struct BulletOptions {
 
 // Everything a BulletCartPole on the direct path carries from one step to the next
 // (bullet_cartpole.cpp says why nothing else does): the joint coordinates, and the link
-// transforms Bullet caches from them. 112 bytes, against the multibody's 7 KB.
+// transforms Bullet caches from them. 112 bytes, against the multibody's 5 KB.
 struct BulletCarry {
   CartPoleState state;
   double pole_rotation[4] = {0.0, 0.0, 0.0, 1.0};  // the pole's parent-to-link quaternion

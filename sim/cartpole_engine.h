@@ -80,7 +80,7 @@ class CartPoleEngine {
   CartPoleEngine& operator=(const CartPoleEngine&) = default;
 };
 
-// Where a Bullet engine keeps its multibody: its own (7 KB each), or the calling thread's,
+// Where a Bullet engine keeps its multibody: its own (5 KB each), or the calling thread's,
 // shared by every engine of the same task, each engine keeping only its compact state
 // (CompactBulletCartPole: for thousands of them, as the vector env holds). The same results
 // bit for bit. RK4 always has its own (it steps through a world).

@@ -1,6 +1,6 @@
 // A Bullet cart-pole that keeps only its BulletCarry (112 bytes) and steps on the calling
 // thread's BulletCartPole: thousands of them (the vector env's) share a few multibodies that
-// stay in the cache, instead of each holding its own 7 KB. The same results as a
+// stay in the cache, instead of each holding its own 5 KB. The same results as a
 // BulletCartPole of the same params and options, bit for bit (tests/sim).
 #pragma once
 
