@@ -13,14 +13,14 @@ DTS=${DTS:-0.01}
 CODED="agent.critic_kind=coded agent.critic.bias_input=0 agent.critic_code.step_gain=30"
 declare -A ALGO=([coded-mix]=cac-boot-ct-2s [coded-mix-off]=cac-boot-ct-2s [pg]=pg-ct-long
                  [boot2s]=cac-boot-ct-2s [boot2s-off]=cac-boot-ct-2s
-                 [preset]=cac-coded-long [preset-off]=cac-coded-long [pg-ct]=pg-ct)
+                 [preset]=cac-coded-ct-2s [preset-off]=cac-coded-ct-2s [pg-ct]=pg-ct)
 declare -A SETS=(
   [coded-mix]="$CODED agent.signal_mix.baseline_weight=0.5"
   [coded-mix-off]="agent.signal_mix.baseline_weight=0.5 agent.critic_kind=none"  # the critic keys are inert without it
   [pg]=""
   [boot2s]=""
   [boot2s-off]="agent.critic_kind=none"
-  [preset]=""                            # the pick as a preset (presets/cac-coded-long.json)
+  [preset]=""                            # the pick as a preset (presets/cac-coded-ct-2s.json)
   [preset-off]="agent.critic_kind=none"  # its twin: the same trial seeds, signal r - 0.5 b
   [pg-ct]=""
 )
