@@ -61,3 +61,13 @@ if [ -f "$here/dt0.005-seed3231-trials.csv" ]; then
   mapfile -t s31 < <(split "$here/dt0.005-seed3231-trials.csv" s3231)
   "$CAC" summarize "${s31[@]}" --max-epochs 10000 --seed 3231 --baseline coded-mix | sed '1d'
 fi
+if [ -f "$here/preset-seed3251-trials.csv" ]; then
+  # the pick as the preset cac-coded-ct-2s (first run as cac-coded-long: other trial seeds)
+  for dt in 0.01 0.005; do
+    echo
+    echo "## The pick as a preset, --task long, dt $dt, fresh root seed 3251 (pre-registered: docs/tuning.md), 200 trials"
+    awk -F, -v dt="$dt" 'NR == 1 || $3 == dt' "$here/preset-seed3251-trials.csv" > "$tmp/p51-$dt.csv"
+    mapfile -t p51 < <(split "$tmp/p51-$dt.csv" "p51-$dt")
+    "$CAC" summarize "${p51[@]}" --max-epochs 10000 --seed 3251 --baseline preset | sed '1d'
+  done
+fi
