@@ -62,8 +62,9 @@ if [ -f "$here/dt0.005-seed3231-trials.csv" ]; then
   "$CAC" summarize "${s31[@]}" --max-epochs 10000 --seed 3231 --baseline coded-mix | sed '1d'
 fi
 if [ -f "$here/preset-seed3251-trials.csv" ]; then
-  # the pick as the preset cac-coded-ct-2s (first run as cac-coded-long: other trial seeds)
-  for dt in 0.01 0.005; do
+  # the pick as the preset cac-coded-ct-2s (first run as cac-coded-long: other trial seeds;
+  # dt 0.02 and 0.0025 added after, the preset, its twin and pg-ct only)
+  for dt in 0.01 0.005 0.02 0.0025; do
     echo
     echo "## The pick as a preset, --task long, dt $dt, fresh root seed 3251 (pre-registered: docs/tuning.md), 200 trials"
     awk -F, -v dt="$dt" 'NR == 1 || $3 == dt' "$here/preset-seed3251-trials.csv" > "$tmp/p51-$dt.csv"
