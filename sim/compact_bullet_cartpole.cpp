@@ -14,7 +14,10 @@ bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
-// Bit for bit, not ==: a multibody of -0.0 friction is not one of +0.0.
+// Bit for bit, not ==: a multibody of -0.0 friction is not one of +0.0. A field added to
+// either struct must be compared here too: the size checks stop the build until it is.
+static_assert(sizeof(CartPoleParams) == 6 * sizeof(double), "compare the new field in same()");
+static_assert(sizeof(BulletOptions) <= 4 * sizeof(int), "compare the new field in same()");
 bool same(const CartPoleParams& a, const CartPoleParams& b) {
   return same_bits(a.cart_mass, b.cart_mass) && same_bits(a.pole_mass, b.pole_mass) &&
          same_bits(a.pole_half_length, b.pole_half_length) && same_bits(a.gravity, b.gravity) &&
