@@ -37,8 +37,13 @@ CartPoleTaskParams swingup() {
   return cfg.task;
 }
 
-// The largest cart acceleration of the task [m/s^2].
-const double kSwingupAccel = swingup().a_max;
+// The largest cart acceleration of the task [m/s^2]. Read on first use, not by a static
+// initializer: under ctest each test case is a process of its own, and loading the preset
+// store before main() cost every tasks_tests case its time (2.2 s of 2.4 under ASan).
+double swingup_accel() {
+  static const double a = swingup().a_max;
+  return a;
+}
 
 StepResult step(CartPoleTask& task, double u) {
   const std::array<double, 1> a{u};
@@ -196,10 +201,10 @@ double pump_and_catch(const sim::CartPoleState& s) {
     a = catch_accel(s);
   } else {
     const double push = std::cos(s.theta) * s.theta_dot >= 0.0 ? -1.0 : 1.0;
-    a = push * kSwingupAccel * std::min(1.0, kPumpGain * std::abs(energy)) - kCentre * s.x -
+    a = push * swingup_accel() * std::min(1.0, kPumpGain * std::abs(energy)) - kCentre * s.x -
         kCentre * s.x_dot;
   }
-  return std::clamp(a / kSwingupAccel, -1.0, 1.0);
+  return std::clamp(a / swingup_accel(), -1.0, 1.0);
 }
 
 TEST(Swingup, AHandControllerSwingsUpAndHolds) {
@@ -280,10 +285,10 @@ TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
   actor.set_exploration(false);
   core::RowMatrix w = core::RowMatrix::Zero(1, n);
   const int f = n - kUprightFeatures;  // the features' order: theta, theta_dot, x, x_dot
-  w(0, f) = -kCatchGain[2] / kSwingupAccel * g.upright_theta_scale;
-  w(0, f + 1) = -kCatchGain[3] / kSwingupAccel * g.upright_theta_dot_scale;
-  w(0, f + 2) = -kCatchGain[0] / kSwingupAccel * cfg.task.fail_x;
-  w(0, f + 3) = -kCatchGain[1] / kSwingupAccel * g.x_dot_max;
+  w(0, f) = -kCatchGain[2] / swingup_accel() * g.upright_theta_scale;
+  w(0, f + 1) = -kCatchGain[3] / swingup_accel() * g.upright_theta_dot_scale;
+  w(0, f + 2) = -kCatchGain[0] / swingup_accel() * cfg.task.fail_x;
+  w(0, f + 3) = -kCatchGain[1] / swingup_accel() * g.x_dot_max;
   actor.set_output_weights(w);
   const std::array<sim::CartPoleState, 4> starts{{{0.0, 0.0, 10 * kDeg, 0.0},
                                                   {0.0, 0.0, -10 * kDeg, 0.5},
@@ -297,7 +302,7 @@ TEST(Swingup, FixedWeightsOnTheGatedCodeCatchAndHold) {
       actor.act(obs, a);
       const auto s = task.state();
       ASSERT_NEAR(a[0],
-                  std::tanh(upright_gate(s.theta, g.gate_power) * catch_accel(s) / kSwingupAccel),
+                  std::tanh(upright_gate(s.theta, g.gate_power) * catch_accel(s) / swingup_accel()),
                   1e-12);
       r = task.step(a);
       obs = r.observation;
