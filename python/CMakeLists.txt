@@ -21,8 +21,9 @@ pybind11_add_module(cac_python_core MODULE
   src/vector_simd.cpp
 )
 # The vector env's SIMD kernels agree bit for bit only if the compiler fuses no multiply-add of
-# its own (the AVX2 and AVX-512 ones could, the generic one cannot); the rules' loop vectorizes
-# only with comparisons that may be made early (the files' heads say why; no value changes).
+# its own (the fast loop's are explicit std::fma calls, the same in every kernel); the rules'
+# loop vectorizes only with comparisons that may be made early (the files' heads say why; no
+# value changes).
 set_source_files_properties(src/vector_draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_source_files_properties(src/vector_fast.cpp PROPERTIES COMPILE_OPTIONS
                                                            "-ffp-contract=off;-fno-trapping-math")

@@ -1,7 +1,8 @@
 // The cart-pole equations of analytic_cartpole.cpp in a form a loop over many cart-poles
 // compiles to SIMD code: a polynomial sine and cosine instead of libm's calls, reciprocals of
 // the constants instead of divisions (one division per step is left), optional fused
-// multiply-adds (the vector env takes none, so that every SIMD kernel gives the same bits).
+// multiply-adds (the vector env takes them in every SIMD kernel: std::fma rounds once whether
+// it is an instruction or libm's software, so every kernel gives the same bits).
 // For opt-in fast batched stepping only: the results are not AnalyticCartPole's bits, but
 // within the bounds stated here (tests/sim/fast_cartpole_test.cpp), some 10^12 times below the
 // Euler integrators' own error per step.

@@ -69,7 +69,7 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
                      p.integrator == sim::Integrator::SemiImplicitEuler,
                      p.actuation == sim::Actuation::Force,
                      p.observe_cart,
-                     p.track == tasks::Track::Relative ? 1.0 : 0.0,
+                     p.track == tasks::Track::Relative,
                      p.free_joint ? std::numeric_limits<double>::infinity() : fail_theta_rad_,
                      p.fail_x,
                      static_cast<double>(success_steps_),
@@ -317,7 +317,6 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
 // EnvCore::reset(nullopt) of r.index[0, count), as reset() does it one at a time.
 void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& out) {
   if (count == 0) return;
-  const auto dim = static_cast<std::size_t>(dim_);
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t i = r.index[j];
     if (seeded_[i] == 0) {
@@ -328,8 +327,27 @@ void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& o
     r.episode[j] = static_cast<std::uint64_t>(++episode_[i]);
   }
   restart_draws(simd_, draws_,
-                {count, r.root.data(), r.episode.data(), r.words.data(), r.x.data(), r.x_dot.data(),
-                 r.theta.data(), r.theta_dot.data(), r.obs.data()});
+                {count,
+                 r.root.data(),
+                 r.episode.data(),
+                 {r.words[0].data(), r.words[1].data(), r.words[2].data(), r.words[3].data()},
+                 r.x.data(),
+                 r.x_dot.data(),
+                 r.theta.data(),
+                 r.theta_dot.data(),
+                 {r.obs[0].data(), r.obs[1].data(), r.obs[2].data(), r.obs[3].data()}});
+  const bool fast = precision_ == Precision::Fast;
+  if (dim_ == 4) {
+    fast ? place<4, true>(r, count, out) : place<4, false>(r, count, out);
+  } else {
+    fast ? place<2, true>(r, count, out) : place<2, false>(r, count, out);
+  }
+}
+
+// The restarts' draws into their environments. The fast loop has already zeroed their step
+// counts, ends and rewards, and so their flags (kFast); the exact pass has not.
+template <std::size_t kDim, bool kFast>
+void AnalyticBatch::place(const Restarts& r, std::size_t count, const StepOutputs& out) {
   // Through raw pointers: the stores below cannot alias the vectors' own pointers.
   double* const x = x_.data();
   double* const x_dot = x_dot_.data();
@@ -339,10 +357,10 @@ void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& o
   double* const steps = steps_.data();
   double* const ended = ended_.data();
   Rng* const rng = rng_.data();
-  const bool noisy = params_.obs_noise_std > 0.0;
+  double* const obs = out.obs;
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t i = r.index[j];
-    rng[i].set_state({{r.words[4 * j], r.words[4 * j + 1], r.words[4 * j + 2], r.words[4 * j + 3]},
+    rng[i].set_state({{r.words[0][j], r.words[1][j], r.words[2][j], r.words[3][j]},
                       rng[i].state().spare,
                       false});
     x[i] = r.x[j];
@@ -350,14 +368,20 @@ void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& o
     theta[i] = r.theta[j];
     theta_dot[i] = r.theta_dot[j];
     start_x[i] = r.x[j];
-    steps[i] = 0.0;
-    ended[i] = 0.0;
-    double* o = out.obs + i * dim;
-    for (std::size_t k = 0; k < dim; ++k) o[k] = r.obs[j * dim + k];
-    if (noisy) add_noise(i, o);
-    out.rewards[i] = 0.0;
-    out.terminated[i] = false;
-    out.truncated[i] = false;
+    double* o = obs + i * kDim;
+    for (std::size_t k = 0; k < kDim; ++k) o[k] = r.obs[k][j];
+    if constexpr (!kFast) {
+      steps[i] = 0.0;
+      ended[i] = 0.0;
+      out.rewards[i] = 0.0;
+      out.terminated[i] = false;
+      out.truncated[i] = false;
+    }
+  }
+  // Each environment's noise from its own generator, after its draws (the order across
+  // environments does not matter).
+  if (params_.obs_noise_std > 0.0) {
+    for (std::size_t j = 0; j < count; ++j) add_noise(r.index[j], obs + r.index[j] * kDim);
   }
 }
 

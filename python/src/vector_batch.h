@@ -73,11 +73,13 @@ class AnalyticBatch {
     std::array<std::size_t, kRestarts> index;
     std::array<std::uint64_t, kRestarts> root;
     std::array<std::uint64_t, kRestarts> episode;
-    std::array<std::uint64_t, 4 * kRestarts> words;
+    std::array<std::array<std::uint64_t, kRestarts>, 4> words;
     std::array<double, kRestarts> x, x_dot, theta, theta_dot;
-    std::array<double, 4 * kRestarts> obs;
+    std::array<std::array<double, kRestarts>, 4> obs;
   };
   void restart(Restarts& r, std::size_t count, const StepOutputs& out);
+  template <std::size_t kDim, bool kFast>
+  void place(const Restarts& r, std::size_t count, const StepOutputs& out);
   void throw_not_finite(std::size_t begin, std::size_t end) const;
   void observe(std::size_t i, double* obs);
   void add_noise(std::size_t i, double* obs);  // CartPoleTask's input noise, in index order

@@ -19,13 +19,13 @@ const std::uint64_t kEpochTag = hash_tag("cartpole.epoch");
 // lane's Rng lives in registers (its array is scalarized), so the loop vectorizes where the
 // instruction set has 64-bit multiplies and conversions (AVX-512; AVX2 lacks the conversion).
 template <bool kCart>
-[[gnu::always_inline]] inline void draw_loop(const RestartDraws d, std::size_t r,
-                                             const std::uint64_t* __restrict root,
-                                             const std::uint64_t* __restrict episode,
-                                             std::uint64_t* __restrict words, double* __restrict x,
-                                             double* __restrict x_dot, double* __restrict theta,
-                                             double* __restrict theta_dot, double* __restrict obs) {
-  constexpr std::size_t kDim = kCart ? 4 : 2;
+[[gnu::always_inline]] inline void draw_loop(
+    const RestartDraws d, std::size_t r, const std::uint64_t* __restrict root,
+    const std::uint64_t* __restrict episode, std::uint64_t* __restrict w0,
+    std::uint64_t* __restrict w1, std::uint64_t* __restrict w2, std::uint64_t* __restrict w3,
+    double* __restrict x, double* __restrict x_dot, double* __restrict theta,
+    double* __restrict theta_dot, double* __restrict o0, double* __restrict o1,
+    double* __restrict o2, double* __restrict o3) {
   for (std::size_t j = 0; j < r; ++j) {
     Rng rng(derive_seed(root[j], {kEpochTag, episode[j]}));
     // Draw order is CartPoleTask::reset's: theta, x, x_dot, theta_dot.
@@ -34,29 +34,35 @@ template <bool kCart>
     const double xd = rng.uniform(-d.x_dot_range, d.x_dot_range);
     const double td = rng.uniform(-d.theta_dot_range, d.theta_dot_range);
     const RngState st = rng.state();
-    words[4 * j] = st.words[0];
-    words[4 * j + 1] = st.words[1];
-    words[4 * j + 2] = st.words[2];
-    words[4 * j + 3] = st.words[3];
+    w0[j] = st.words[0];
+    w1[j] = st.words[1];
+    w2[j] = st.words[2];
+    w3[j] = st.words[3];
     x[j] = xs;
     x_dot[j] = xd;
     theta[j] = th;
     theta_dot[j] = td;
-    double* o = obs + j * kDim;
     if constexpr (kCart) {
-      o[0] = (xs - (d.relative ? xs : 0.0)) / d.x_scale;
-      o[1] = xd / d.x_dot_scale;
+      o0[j] = (xs - (d.relative ? xs : 0.0)) / d.x_scale;
+      o1[j] = xd / d.x_dot_scale;
+      o2[j] = th / d.theta_scale;
+      o3[j] = td / d.theta_dot_scale;
+    } else {
+      o0[j] = th / d.theta_scale;
+      o1[j] = td / d.theta_dot_scale;
     }
-    o[kDim - 2] = th / d.theta_scale;
-    o[kDim - 1] = td / d.theta_dot_scale;
   }
 }
 
 [[gnu::always_inline]] inline void draws(const RestartDraws& d, const RestartBlock& b) {
+  const auto& w = b.words;
+  const auto& o = b.obs;
   if (d.observe_cart) {
-    draw_loop<true>(d, b.r, b.root, b.episode, b.words, b.x, b.x_dot, b.theta, b.theta_dot, b.obs);
+    draw_loop<true>(d, b.r, b.root, b.episode, w[0], w[1], w[2], w[3], b.x, b.x_dot, b.theta,
+                    b.theta_dot, o[0], o[1], o[2], o[3]);
   } else {
-    draw_loop<false>(d, b.r, b.root, b.episode, b.words, b.x, b.x_dot, b.theta, b.theta_dot, b.obs);
+    draw_loop<false>(d, b.r, b.root, b.episode, w[0], w[1], w[2], w[3], b.x, b.x_dot, b.theta,
+                     b.theta_dot, o[0], o[1], o[2], o[3]);
   }
 }
 

@@ -1,7 +1,8 @@
 // The fused fast step of the analytic vector env, the loops beside it and the run-time choice of
 // kernel (see vector_fast.h, vector_simd.h). Compiled with -ffp-contract=off: the only fused
-// multiply-adds are the explicit ones of sim/fast_cartpole.h, so the AVX2 and AVX-512 kernels,
-// which both take them, agree bit for bit; and with -fno-trapping-math, without which the
+// multiply-adds are the explicit ones of sim/fast_cartpole.h (std::fma: an instruction in the
+// AVX2 and AVX-512 kernels, libm's correctly rounded fma in the generic one, the same bits), so
+// every kernel agrees bit for bit; and with -fno-trapping-math, without which the
 // compiler keeps a comparison made under a condition behind a branch, so the loop of the rules
 // would not vectorize (no code here reads the floating-point exception flags; no value
 // changes). The restarts' draws are in vector_draws.cpp, compiled without it: the generator's
@@ -40,11 +41,13 @@ template <bool kFma, bool kLibm>
   }
 }
 
-// One physics step of a cart-pole under action a (clamped to [-1, 1], as CartPoleTask does).
+// One physics step of a cart-pole under action a (clamped to [-1, 1], as CartPoleTask does:
+// for the finite actions the caller passes, min and max give std::clamp's value in two
+// instructions instead of its comparisons and blends).
 template <bool kFma, bool kSemi, bool kForce>
 [[gnu::always_inline]] inline CartPoleState move(const FastTask& t, const CartPoleState& s,
                                                  double a, SinCos sc) {
-  const double u = t.input_max * std::clamp(a, -1.0, 1.0);
+  const double u = t.input_max * std::min(std::max(a, -1.0), 1.0);
   const sim::CartPoleAccel acc =
       kForce ? sim::fast::accel_force<kFma>(t.k, s.x_dot, s.theta_dot, u, sc)
              : sim::fast::accel_prescribed<kFma>(t.k, s.theta_dot, u, sc);
@@ -72,9 +75,12 @@ template <bool kFma, bool kSemi, bool kForce, bool kLibm>
 
 // The last physics step with the task's rules (AnalyticBatch's exact rules pass, with
 // reciprocals for the observation's scales). An environment that restarts moves too (its state
-// is replaced afterwards). Returns the count of environments that did not restart and whose
-// state is not finite (an integer: a floating-point sum would not vectorize in order).
-template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kLibm>
+// and observation are replaced afterwards); its step count, end and reward are zeroed here, so
+// that the restart does not scatter them. Returns nonzero if an environment that did not
+// restart has a state that is not finite (integer bits: a floating-point sum would not
+// vectorize in order). kRelative: the track's origin is the episode's start x (else start_x
+// is not read).
+template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kRelative, bool kLibm>
 [[gnu::always_inline]] inline std::uint64_t step_loop(
     const FastTask t, std::size_t m, double* __restrict x, double* __restrict x_dot,
     double* __restrict theta, double* __restrict theta_dot, const double* __restrict start_x,
@@ -84,9 +90,8 @@ template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kLibm>
   constexpr std::size_t kDim = kCart ? 4 : 2;
   std::uint64_t not_finite = 0;
   for (std::size_t i = 0; i < m; ++i) {
-    const double rs = ended[i] != 0.0 ? 1.0 : 0.0;
+    const double rs = ended[i] != 0.0 ? 1.0 : 0.0;  // a double: a bool would not vectorize
     const CartPoleState s{x[i], x_dot[i], theta[i], theta_dot[i]};
-    const double sx = start_x[i];
     const CartPoleState n = move<kFma, kSemi, kForce>(
         t, s, actions[i], angle_trig<kFma, kLibm>(s.theta, libm_sin, libm_cos, i));
     x[i] = n.x;
@@ -95,18 +100,20 @@ template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kLibm>
     theta_dot[i] = n.theta_dot;
     restart[i] = rs;
     const double count = steps[i] + 1.0;
-    steps[i] = count;
+    steps[i] = rs != 0.0 ? 0.0 : count;
     // NaN when one of the four is infinite or NaN (or their sum overflows: the caller then
     // finds every state finite and goes on).
     const double probe = ((n.x + n.x_dot) + (n.theta + n.theta_dot)) * 0.0;
     // The exponent bits of a NaN are all set, those of +-0 none: an OR of bits, no comparison
     // to count (SSE2 could not turn one into a 64-bit integer).
-    not_finite |= std::bit_cast<std::uint64_t>(rs == 0.0 ? probe : 0.0) & kExponentBits;
-    const double dx = n.x - t.relative * sx;
+    not_finite |= std::bit_cast<std::uint64_t>(rs != 0.0 ? 0.0 : probe) & kExponentBits;
+    const double dx = kRelative ? n.x - start_x[i] : n.x;
     const bool failed = (std::abs(n.theta) > t.fail_theta) | (std::abs(dx) > t.fail_x);
     const bool timed_out = !failed & (count >= t.success_steps);
-    rewards[i] = failed ? t.reward_fail : t.reward_step;
-    ended[i] = failed ? 1.0 : (timed_out ? 2.0 : 0.0);
+    const double reward = failed ? t.reward_fail : t.reward_step;
+    const double end = failed ? 1.0 : (timed_out ? 2.0 : 0.0);
+    rewards[i] = rs != 0.0 ? 0.0 : reward;
+    ended[i] = rs != 0.0 ? 0.0 : end;
     double* o = obs + i * kDim;
     if constexpr (kCart) {
       o[0] = dx * t.inv_x_scale;
@@ -173,15 +180,15 @@ using BitsFn = void (*)(std::size_t, const double*, std::uint64_t*);
 using FlagsFn = void (*)(std::size_t, const double*, bool*, bool*);
 using CopyFn = std::size_t (*)(std::size_t, const double*, double*);
 
-// The loops of one kernel (kFma false for every kernel: see the file's head); each function
+// The loops of one kernel (kFma true for every kernel: see the file's head); each function
 // compiled for the kernel's instruction set by the attribute of the struct that instantiates it.
-template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kLibm>
+template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kRelative, bool kLibm>
 struct Loops {
   [[gnu::always_inline]] static std::uint64_t step(const FastTask& t, const FastBlock& b,
                                                    const double* ls, const double* lc) {
-    return step_loop<kFma, kSemi, kForce, kCart, kLibm>(t, b.m, b.x, b.x_dot, b.theta, b.theta_dot,
-                                                        b.start_x, b.actions, b.steps, b.ended,
-                                                        b.restart, b.obs, b.rewards, ls, lc);
+    return step_loop<kFma, kSemi, kForce, kCart, kRelative, kLibm>(
+        t, b.m, b.x, b.x_dot, b.theta, b.theta_dot, b.start_x, b.actions, b.steps, b.ended,
+        b.restart, b.obs, b.rewards, ls, lc);
   }
   [[gnu::always_inline]] static void physics(const FastTask& t, const FastBlock& b,
                                              const double* ls, const double* lc) {
@@ -198,9 +205,9 @@ struct Loops {
 // clang-format off
 // NOLINTBEGIN(bugprone-macro-parentheses)
 #define CAC_FAST_KERNEL(NAME, ATTR)                                                         \
-  template <bool kSemi, bool kForce, bool kCart, bool kLibm>                                \
+  template <bool kSemi, bool kForce, bool kCart, bool kRelative, bool kLibm>                \
   struct NAME {                                                                             \
-    using L = Loops<false, kSemi, kForce, kCart, kLibm>;                                    \
+    using L = Loops<true, kSemi, kForce, kCart, kRelative, kLibm>;                          \
     ATTR static std::uint64_t step(const FastTask& t, const FastBlock& b, const double* ls, \
                                    const double* lc) {                                      \
       return L::step(t, b, ls, lc);                                                         \
@@ -233,10 +240,10 @@ CAC_FAST_KERNEL(Avx512, CAC_TARGET_AVX512)
 #endif
 #undef CAC_FAST_KERNEL
 
-// One kernel's functions for every configuration: step[semi][force][cart][libm],
+// One kernel's functions for every configuration: step[semi][force][cart][relative][libm],
 // physics[semi][force][libm].
 struct Kernel {
-  StepFn step[2][2][2][2];
+  StepFn step[2][2][2][2][2];
   PhysicsFn physics[2][2][2];
   FarFn far;
   BitsFn bits;
@@ -244,24 +251,27 @@ struct Kernel {
   CopyFn copy;
 };
 
-template <template <bool, bool, bool, bool> class K, int kIndex = 0>
+template <template <bool, bool, bool, bool, bool> class K, int kIndex = 0>
 constexpr void fill(Kernel& k) {
-  constexpr bool kSemi = (kIndex & 8) != 0;
-  constexpr bool kForce = (kIndex & 4) != 0;
-  constexpr bool kCart = (kIndex & 2) != 0;
+  constexpr bool kSemi = (kIndex & 16) != 0;
+  constexpr bool kForce = (kIndex & 8) != 0;
+  constexpr bool kCart = (kIndex & 4) != 0;
+  constexpr bool kRelative = (kIndex & 2) != 0;
   constexpr bool kLibm = (kIndex & 1) != 0;
-  k.step[kSemi][kForce][kCart][kLibm] = &K<kSemi, kForce, kCart, kLibm>::step;
-  if constexpr (!kCart) k.physics[kSemi][kForce][kLibm] = &K<kSemi, kForce, false, kLibm>::physics;
-  if constexpr (kIndex == 0) {
-    k.far = &K<false, false, false, false>::far;
-    k.bits = &K<false, false, false, false>::bits;
-    k.flags = &K<false, false, false, false>::flags;
-    k.copy = &K<false, false, false, false>::copy;
+  k.step[kSemi][kForce][kCart][kRelative][kLibm] = &K<kSemi, kForce, kCart, kRelative, kLibm>::step;
+  if constexpr (!kCart && !kRelative) {
+    k.physics[kSemi][kForce][kLibm] = &K<kSemi, kForce, false, false, kLibm>::physics;
   }
-  if constexpr (kIndex < 15) fill<K, kIndex + 1>(k);
+  if constexpr (kIndex == 0) {
+    k.far = &K<false, false, false, false, false>::far;
+    k.bits = &K<false, false, false, false, false>::bits;
+    k.flags = &K<false, false, false, false, false>::flags;
+    k.copy = &K<false, false, false, false, false>::copy;
+  }
+  if constexpr (kIndex < 31) fill<K, kIndex + 1>(k);
 }
 
-template <template <bool, bool, bool, bool> class K>
+template <template <bool, bool, bool, bool, bool> class K>
 constexpr Kernel kernel_of() {
   Kernel k{};
   fill<K>(k);
@@ -322,8 +332,8 @@ bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b) {
       if (sub + 1 < substeps) {
         k.physics[t.semi_implicit][t.force][libm](t, blk, libm_sin, libm_cos);
       } else {
-        not_finite |=
-            k.step[t.semi_implicit][t.force][t.observe_cart][libm](t, blk, libm_sin, libm_cos);
+        not_finite |= k.step[t.semi_implicit][t.force][t.observe_cart][t.relative][libm](
+            t, blk, libm_sin, libm_cos);
       }
     }
     k.flags(blk.m, blk.ended, blk.terminated, blk.truncated);

@@ -1,7 +1,8 @@
 // The analytic vector env's loops over many environments, compiled for each SIMD kernel
 // (vector_simd.h): the opt-in fast step (precision="fast": the physics of sim/fast_cartpole.h
-// and the task's rules fused in one loop; every kernel gives the same bits: none fuses a
-// multiply-add), and for both precisions
+// and the task's rules fused in one loop; every kernel gives the same bits: all fuse the same
+// multiply-adds, the generic one through libm's fma, which rounds once as the instruction does),
+// and for both precisions
 // the restarts' draws and the actions' copy (bit for bit what the scalar code gives, on any
 // kernel).
 #pragma once
@@ -22,7 +23,7 @@ struct FastTask {
   bool semi_implicit;  // else explicit Euler (RK4 has no fast kernel)
   bool force;          // else a prescribed acceleration
   bool observe_cart;   // observation (x - origin, x_dot, theta, theta_dot), else (theta, ...)
-  double relative;     // 1: the track's origin is the episode's start x; 0: x = 0
+  bool relative;       // the track's origin is the episode's start x (else x = 0)
   double fail_theta;   // [rad], +inf with a free joint
   double fail_x;       // [m]
   double success_steps;
@@ -79,20 +80,21 @@ struct RestartDraws {
 };
 
 // r restarts at once: from root[j] and episode[j] (the environment's root seed and the number of
-// the episode it starts), the generator's four words after its four draws (words[4 j + k]), the
-// start state and its observation row without noise (obs, r rows): each bit for bit what
-// Rng(tasks::epoch_seed(root, episode)) and CartPoleTask::reset give (the same integer and
-// floating-point operations, none fused), in lanes of the kernel's vector width.
+// the episode it starts), the generator's four words after its four draws (words[k][j]), the
+// start state and its observation without noise (component k in obs[k][j]): each bit for bit
+// what Rng(tasks::epoch_seed(root, episode)) and CartPoleTask::reset give (the same integer and
+// floating-point operations, none fused), in lanes of the kernel's vector width. One array per
+// component, so that each is stored a vector at a time (not interleaved lane by lane).
 struct RestartBlock {
   std::size_t r;
   const std::uint64_t* root;
   const std::uint64_t* episode;
-  std::uint64_t* words;
+  std::uint64_t* words[4];
   double* x;
   double* x_dot;
   double* theta;
   double* theta_dot;
-  double* obs;
+  double* obs[4];
 };
 void restart_draws(Simd simd, const RestartDraws& d, const RestartBlock& b);  // vector_draws.cpp
 

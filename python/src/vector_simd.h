@@ -25,8 +25,8 @@ Simd best_simd();
 #if defined(__x86_64__) && !defined(__clang__)
 #define CAC_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define CAC_TARGET_AVX512 \
-  __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,prefer-vector-width=512")))
+  __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,fma,prefer-vector-width=512")))
 #elif defined(__x86_64__)
 #define CAC_TARGET_AVX2 __attribute__((target("avx2,fma")))
-#define CAC_TARGET_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw")))
+#define CAC_TARGET_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,fma")))
 #endif

@@ -105,7 +105,8 @@ FREE_FAR = dict(task="swingup", observation="scaled", observe_cart=True, integra
 @pytest.mark.parametrize("simd", KERNELS[1:])
 @pytest.mark.parametrize("params", [GYM, dict(WIDE, substeps=3), FREE_FAR])
 def test_every_kernel_gives_the_generic_kernels_bits(simd, params):
-    # None fuses a multiply-add, so the vector code does the scalar code's IEEE operations.
+    # All fuse the same multiply-adds (the generic kernel through libm's fma, rounded once as the
+    # instruction is), so the vector code does the scalar code's IEEE operations.
     same(run(core(500, simd="generic", **params), 200), run(core(500, simd=simd, **params), 200))
 
 
