@@ -41,11 +41,13 @@ struct SinCos {
 // sin(-t) = -sin(t) and cos(-t) = cos(t) exactly; NaN for a NaN or infinite t. The reduction
 // r = t - k pi/2 (k the integer nearest t 2/pi, or next to it) takes pi/2 in three parts (Cody
 // and Waite): the first two have 33 significant bits, so k C1 and k C2 are exact and r carries
-// at most one rounding of its own size; on |r| <= pi/4 the Taylor series to r^17 (sine) and
-// r^16 (cosine) leave out less than 1e-19, and their evaluation (Estrin's scheme: pairs of
-// terms first, a shorter chain of dependent operations than Horner's) adds below an ulp; the
-// quadrant k mod 4 picks the signs and which of the two is which. No branch, no table, no call:
-// the compiler vectorizes a loop of it.
+// at most one rounding of its own size; on |r| <= pi/4 the polynomials of degree 13 (sine) and
+// 14 (cosine), minimax of the relative error (scripts/minimax_sincos.py, Remez's algorithm in
+// 60-digit arithmetic), are within 3.7e-18 and 3.9e-20 of sin r / r and cos r (2^-58 and
+// 2^-64, where the Taylor series of those degrees would be 1e-12 and 1e-14 away), and their
+// evaluation (Horner's scheme, one multiply-add per coefficient) adds below an ulp; the quadrant
+// k mod 4 picks the signs and which of the two is which. No branch, no table, no call: the
+// compiler vectorizes a loop of it.
 template <bool kFma>
 [[gnu::always_inline]] inline SinCos sincos(double t) {
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
@@ -59,23 +61,23 @@ template <bool kFma>
   const double k = shifted - kRound;
   const double r = mul_add<kFma>(-k, kC3, mul_add<kFma>(-k, kC2, mul_add<kFma>(-k, kC1, t)));
   const double z = r * r;
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  // sin r = r + r z S(z), cos r = 1 + z C(z), S and C of degree 7 with the 1/n! of the series.
-  const double s01 = mul_add<kFma>(z, 1.0 / 120.0, -1.0 / 6.0);
-  const double s23 = mul_add<kFma>(z, 1.0 / 362880.0, -1.0 / 5040.0);
-  const double s45 = mul_add<kFma>(z, 1.0 / 6227020800.0, -1.0 / 39916800.0);
-  const double s67 = mul_add<kFma>(z, 1.0 / 355687428096000.0, -1.0 / 1307674368000.0);
-  const double s03 = mul_add<kFma>(z2, s23, s01);
-  const double s47 = mul_add<kFma>(z2, s67, s45);
-  const double s = mul_add<kFma>(r * z, mul_add<kFma>(z4, s47, s03), r);
-  const double c01 = mul_add<kFma>(z, 1.0 / 24.0, -0.5);
-  const double c23 = mul_add<kFma>(z, 1.0 / 40320.0, -1.0 / 720.0);
-  const double c45 = mul_add<kFma>(z, 1.0 / 479001600.0, -1.0 / 3628800.0);
-  const double c67 = mul_add<kFma>(z, 1.0 / 20922789888000.0, -1.0 / 87178291200.0);
-  const double c03 = mul_add<kFma>(z2, c23, c01);
-  const double c47 = mul_add<kFma>(z2, c67, c45);
-  const double c = mul_add<kFma>(z, mul_add<kFma>(z4, c47, c03), 1.0);
+  // sin r = r + r z S(z), S of degree 5; cos r = 1 + z C(z), C of degree 6 (its first
+  // coefficient is -1/2 exactly). Each near its Taylor series' -1/3!, 1/5!, ... and 1/4!, ...
+  double sp = 0x1.5d8fd1ff72e95p-33;
+  sp = mul_add<kFma>(z, sp, -0x1.ae5e5a929b86cp-26);
+  sp = mul_add<kFma>(z, sp, 0x1.71de3567d4988p-19);
+  sp = mul_add<kFma>(z, sp, -0x1.a01a019bfdf04p-13);
+  sp = mul_add<kFma>(z, sp, 0x1.111111110f7d0p-7);
+  sp = mul_add<kFma>(z, sp, -0x1.5555555555548p-3);
+  const double s = mul_add<kFma>(r * z, sp, r);
+  double cp = -0x1.8f75443645acdp-37;
+  cp = mul_add<kFma>(z, cp, 0x1.1ee96cc718639p-29);
+  cp = mul_add<kFma>(z, cp, -0x1.27e4f72b745e1p-22);
+  cp = mul_add<kFma>(z, cp, 0x1.a01a019b2d86ap-16);
+  cp = mul_add<kFma>(z, cp, -0x1.6c16c16c13ba6p-10);
+  cp = mul_add<kFma>(z, cp, 0x1.5555555555539p-5);
+  cp = mul_add<kFma>(z, cp, -0.5);
+  const double c = mul_add<kFma>(z, cp, 1.0);
   // The quadrant q = k mod 4: 0 (sin r, cos r), 1 (cos r, -sin r), 2 (-sin r, -cos r), 3 (-cos
   // r, sin r), chosen and signed by bit masks (SSE2 has no 64-bit comparison to select by).
   const auto q = std::bit_cast<std::uint64_t>(shifted);

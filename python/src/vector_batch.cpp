@@ -84,10 +84,7 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
   restart_.assign(n, 0.0);
   steps_.assign(n, 0.0);
   ended_.assign(n, 2.0);  // as if every episode had ended: the first step restarts
-  rng_.assign(n, Rng());
-  root_.assign(n, 0);
-  episode_.assign(n, 0);
-  seeded_.assign(n, 0);
+  env_.assign(n, Protocol{});
 }
 
 double AnalyticBatch::origin(std::size_t i) const {
@@ -108,23 +105,24 @@ void AnalyticBatch::observe(std::size_t i, double* obs) {
 }
 
 void AnalyticBatch::add_noise(std::size_t i, double* obs) {
-  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * rng_[i].normal();
+  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * env_[i].rng.normal();
 }
 
 // EnvCore::reset, then CartPoleTask::reset and reset_to.
 void AnalyticBatch::reset(std::size_t i, std::optional<std::uint64_t> seed, double* obs) {
+  Protocol& e = env_[i];
   if (seed) {
-    root_[i] = *seed;
-    seeded_[i] = 1;
-    episode_[i] = 0;
-  } else if (seeded_[i] == 0) {
-    root_[i] = entropy_seed();
-    seeded_[i] = 1;
+    e.root = *seed;
+    e.seeded = 1;
+    e.episode = 0;
+  } else if (e.seeded == 0) {
+    e.root = entropy_seed();
+    e.seeded = 1;
   }
-  ++episode_[i];
+  ++e.episode;
   ended_[i] = 0.0;
-  Rng& rng = rng_[i];
-  rng.reseed(tasks::epoch_seed(root_[i], episode_[i]));
+  Rng& rng = e.rng;
+  rng.reseed(tasks::epoch_seed(e.root, e.episode));
   const auto& p = params_;
   // Draw order is CartPoleTask::reset's: theta, x, x_dot, theta_dot.
   const double th = p.init_theta_deg * kDegToRad;
@@ -318,13 +316,13 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
 void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& out) {
   if (count == 0) return;
   for (std::size_t j = 0; j < count; ++j) {
-    const std::size_t i = r.index[j];
-    if (seeded_[i] == 0) {
-      root_[i] = entropy_seed();
-      seeded_[i] = 1;
+    Protocol& e = env_[r.index[j]];
+    if (e.seeded == 0) {
+      e.root = entropy_seed();
+      e.seeded = 1;
     }
-    r.root[j] = root_[i];
-    r.episode[j] = static_cast<std::uint64_t>(++episode_[i]);
+    r.root[j] = e.root;
+    r.episode[j] = static_cast<std::uint64_t>(++e.episode);
   }
   restart_draws(simd_, draws_,
                 {count,
@@ -356,13 +354,13 @@ void AnalyticBatch::place(const Restarts& r, std::size_t count, const StepOutput
   double* const start_x = start_x_.data();
   double* const steps = steps_.data();
   double* const ended = ended_.data();
-  Rng* const rng = rng_.data();
+  Protocol* const env = env_.data();
   double* const obs = out.obs;
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t i = r.index[j];
-    rng[i].set_state({{r.words[0][j], r.words[1][j], r.words[2][j], r.words[3][j]},
-                      rng[i].state().spare,
-                      false});
+    Rng& rng = env[i].rng;
+    rng.set_state(
+        {{r.words[0][j], r.words[1][j], r.words[2][j], r.words[3][j]}, rng.state().spare, false});
     x[i] = r.x[j];
     x_dot[i] = r.x_dot[j];
     theta[i] = r.theta[j];

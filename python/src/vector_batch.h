@@ -44,7 +44,7 @@ class AnalyticBatch {
 
   std::size_t size() const { return ended_.size(); }
   int observation_dim() const { return dim_; }
-  int episode(std::size_t i) const { return episode_[i]; }
+  int episode(std::size_t i) const { return env_[i].episode; }
   Precision precision() const { return precision_; }
   Simd simd() const { return simd_; }
 
@@ -102,10 +102,16 @@ class AnalyticBatch {
   // since it).
   std::vector<double> x_, x_dot_, theta_, theta_dot_, start_x_, input_;
   std::vector<double> steps_, ended_, restart_;
-  std::vector<Rng> rng_;
-  std::vector<std::uint64_t> root_;
-  std::vector<int> episode_;
-  std::vector<unsigned char> seeded_;
+  // Per environment in one cache line, since a restart reads and writes them all: its
+  // generator and EnvCore's episode protocol (root seed, episodes since it, seeded yet).
+  struct alignas(64) Protocol {
+    Rng rng = Rng();
+    std::uint64_t root = 0;
+    int episode = 0;
+    unsigned char seeded = 0;
+  };
+  static_assert(sizeof(Protocol) == 64);
+  std::vector<Protocol> env_;
 };
 
 }  // namespace cac::python
