@@ -227,6 +227,14 @@ void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* 
   if (fast_step(simd_, fast_, params_.substeps, b)) throw_not_finite(begin, end);
 }
 
+// This thread's scratch (112 KiB: not on the stack of a Python thread), its address returned by
+// a call: in a shared library the compiler would otherwise call __tls_get_addr at each use of
+// the thread_local, once per restart.
+[[gnu::noinline]] AnalyticBatch::Restarts& AnalyticBatch::restarts_scratch() {
+  static thread_local Restarts r;
+  return r;
+}
+
 void AnalyticBatch::throw_not_finite(std::size_t begin, std::size_t end) const {
   for (std::size_t i = begin; i < end; ++i) {
     if (restart_[i] == 0.0 && !sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
@@ -294,7 +302,7 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
   constexpr std::size_t kWords = kBlock / 64;
   static_assert(kRestarts >= kBlock);
   std::uint64_t words[kWords];
-  static thread_local Restarts r;  // 112 KiB: not on the stack of a Python thread
+  Restarts& r = restarts_scratch();
   std::size_t count = 0;
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t m = std::min(kBlock, end - b);

@@ -77,6 +77,7 @@ class AnalyticBatch {
     std::array<double, kRestarts> x, x_dot, theta, theta_dot;
     std::array<std::array<double, kRestarts>, 4> obs;
   };
+  static Restarts& restarts_scratch();
   void restart(Restarts& r, std::size_t count, const StepOutputs& out);
   template <std::size_t kDim, bool kFast>
   void place(const Restarts& r, std::size_t count, const StepOutputs& out);
