@@ -45,6 +45,7 @@ GYM_TASK = dict(task="paper2014", dt=0.02, integrator="euler", actuation="force"
                 observe_cart=True, init_theta_deg=math.degrees(0.05), init_x=0.05,
                 init_x_dot=0.05, init_theta_dot=0.05, success_steps=500)
 BULLET_TASK = dict(GYM_TASK, integrator="semi-implicit")
+NO_ENDS_TASK = dict(GYM_TASK, free_joint=True, fail_x=1e300, success_steps=1000000)
 
 
 def contenders(n):
@@ -65,6 +66,11 @@ def contenders(n):
     out["cac analytic, fast, copy=False"] = (
         cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", copy=False, **GYM_TASK),
         signed, False)
+    # The same loop with episodes that never end (a free pole, no track limit, no time-out): the
+    # difference to the one above is what the auto-resets cost.
+    out["fast, copy=False, no episode ends"] = (
+        cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", copy=False,
+                              **NO_ENDS_TASK), signed, False)
     out["cac bullet"] = (cac.CartPoleVectorEnv(n, engine="bullet", **BULLET_TASK), signed, False)
     out["cac bullet, 2 threads"] = (
         cac.CartPoleVectorEnv(n, engine="bullet", threads=2, **BULLET_TASK), signed, True)
@@ -94,7 +100,9 @@ def bare_bullet_ns(sim_bench):
 def breakdown(n, steps):
     """What an analytic env-step at n environments is made of: the Python call (a step of one
     environment, per call), the arrays (copy=True against copy=False) and the auto-resets (the
-    reset cost per environment times the share of env-steps that restart)."""
+    reset cost per environment times the share of env-steps that restart under the timed
+    loop's actions: one push per environment, held for all its steps, so episodes are shorter
+    than under a new push per step)."""
     one = cac.CartPoleVectorEnv(1, engine="analytic", **GYM_TASK)
     one.reset(seed=1)
     a1 = np.ones(1)
@@ -105,8 +113,9 @@ def breakdown(n, steps):
     resets_per_step = []
     vec.reset(seed=1)
     ended = np.zeros(n, dtype=bool)
+    push = 2.0 * rng.integers(0, 2, size=n) - 1.0
     for _ in range(200):
-        _, _, te, tr, _ = vec.step(2.0 * rng.integers(0, 2, size=n) - 1.0)
+        _, _, te, tr, _ = vec.step(push)
         resets_per_step.append(ended.mean())
         ended = te | tr
     c0 = CPU()
@@ -189,18 +198,29 @@ def speed(args):
               f"rules some 20 ns of it) = {call_ns / b:.2f}x the bare step; the compiled "
               f"env-step the remaining {t1 - call_ns:.0f} ns = {(t1 - call_ns) / b:.2f}x. At n "
               f"environments the call adds {call_ns / b:.2f}x / n.")
-    for label, name in (("an analytic", "cac analytic"), ("a fast analytic", "cac analytic, fast")):
-        if (n, name) not in table:
-            continue
-        total = med(n, name)
-        arrays = total - med(n, name + ", copy=False")
-        rest = total - call_us * 1e3 / n - arrays - reset_ns * share
-        print(f"\nWhere {label} env-step at {n} environments goes ({total:.1f} ns, CPU): the "
-              f"Python call {call_us:.2f} µs per step() of one environment, "
-              f"{call_us * 1e3 / n:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
-              f"copy=False) {arrays:.1f} ns; auto-reset {reset_ns:.1f} ns per reset x "
-              f"{share:.3f} resets per env-step = {reset_ns * share:.1f} ns; the physics, rules "
-              f"and observation the remaining {rest:.1f} ns.")
+    name = "cac analytic"
+    total = med(n, name)
+    arrays = total - med(n, name + ", copy=False")
+    rest = total - call_us * 1e3 / n - arrays - reset_ns * share
+    print(f"\nWhere an analytic env-step at {n} environments goes ({total:.1f} ns, CPU): the "
+          f"Python call {call_us:.2f} µs per step() of one environment, "
+          f"{call_us * 1e3 / n:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
+          f"copy=False) {arrays:.1f} ns; auto-reset {reset_ns:.1f} ns per reset x "
+          f"{share:.3f} resets per env-step = {reset_ns * share:.1f} ns; the physics, rules "
+          f"and observation the remaining {rest:.1f} ns.")
+    # The fast env's auto-resets, measured: its loop with and without episode ends, per round.
+    name = "cac analytic, fast"
+    total = med(n, name)
+    arrays = total - med(n, name + ", copy=False")
+    resets = statistics.median(a[0] - b[0] for a, b in zip(
+        table[(n, name + ", copy=False")], table[(n, "fast, copy=False, no episode ends")]))
+    rest = total - call_us * 1e3 / n - arrays - resets
+    print(f"\nWhere a fast analytic env-step at {n} environments goes ({total:.1f} ns, CPU): the "
+          f"Python call {call_us * 1e3 / n:.2f} ns; fresh arrays (copy=True against copy=False) "
+          f"{arrays:.1f} ns; auto-reset {resets:.2f} ns (copy=False with against without "
+          f"episode ends, per round, then the median: {resets / share:.1f} ns per reset x "
+          f"{share:.3f} resets per env-step); the physics, rules and observation the remaining "
+          f"{rest:.1f} ns.")
 
 
 MEMORY_PROBE = """
@@ -229,7 +249,10 @@ task = dict(task="paper2014", dt=0.02, integrator="euler", actuation="force", f_
             init_theta_dot=0.05, success_steps=500)
 if sys.argv[2] == "bullet":
     task["integrator"] = "semi-implicit"  # the only Euler Bullet has
-vec = cac.CartPoleVectorEnv(n, engine=sys.argv[2], **task)
+if sys.argv[2] == "fast":  # the opt-in fast analytic env
+    vec = cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", **task)
+else:
+    vec = cac.CartPoleVectorEnv(n, engine=sys.argv[2], **task)
 vec.reset(seed=1)
 push = 2.0 * np.random.default_rng(1).integers(0, 2, size=n) - 1.0
 for _ in range(5):
@@ -243,12 +266,12 @@ print((time.process_time() - c0) / calls / n * 1e9)
 
 
 def against_ref(args):
-    """The analytic vector env (at the largest of --sizes) and the Bullet one (at each of
-    --ref-bullet-sizes) of this build and of another build's module (an older version's), each
-    in a fresh interpreter, alternating round by round; the bare Bullet step between the
-    rounds."""
+    """The analytic vector env, exact and precision="fast" (at the largest of --sizes), and the
+    Bullet one (at each of --ref-bullet-sizes) of this build and of another build's module (an
+    older version's), each in a fresh interpreter, alternating round by round; the bare Bullet
+    step between the rounds."""
     sizes = [int(s) for s in args.sizes.split(",")]
-    runs = [("analytic", max(sizes))] + [("bullet", int(m))
+    runs = [("analytic", max(sizes)), ("fast", max(sizes))] + [("bullet", int(m))
                                          for m in args.ref_bullet_sizes.split(",")]
     here = os.environ.get("PYTHONPATH", "")
     load0 = " ".join(open("/proc/loadavg").read().split()[:3])

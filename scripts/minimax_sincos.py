@@ -86,8 +86,8 @@ def remez(kind, n, top, rounds=12, grid=2000):
             else:
                 merged.append(z)
         while len(merged) > n + 1:
-            drop = 0 if abs(error(kind, coef, merged[0])) < abs(error(kind, coef, merged[-1])) else -1
-            merged.pop(drop)
+            first, last = (abs(error(kind, coef, merged[k])) for k in (0, -1))
+            merged.pop(0 if first < last else -1)
         if len(merged) == n + 1:
             points = merged
     return coef, max(abs(e) for e in errs)
