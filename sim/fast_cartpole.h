@@ -45,7 +45,8 @@ struct SinCos {
 // 14 (cosine), minimax of the relative error (scripts/minimax_sincos.py, Remez's algorithm in
 // 60-digit arithmetic), are within 3.7e-18 and 3.9e-20 of sin r / r and cos r (2^-58 and
 // 2^-64, where the Taylor series of those degrees would be 1e-12 and 1e-14 away), and their
-// evaluation (Horner's scheme, one multiply-add per coefficient) adds below an ulp; the quadrant
+// evaluation (Estrin's scheme: pairs of terms first, a shorter chain of dependent operations
+// than Horner's, which the loop's latency shows) adds below an ulp; the quadrant
 // k mod 4 picks the signs and which of the two is which. No branch, no table, no call: the
 // compiler vectorizes a loop of it.
 template <bool kFma>
@@ -63,20 +64,18 @@ template <bool kFma>
   const double z = r * r;
   // sin r = r + r z S(z), S of degree 5; cos r = 1 + z C(z), C of degree 6 (its first
   // coefficient is -1/2 exactly). Each near its Taylor series' -1/3!, 1/5!, ... and 1/4!, ...
-  double sp = 0x1.5d8fd1ff72e95p-33;
-  sp = mul_add<kFma>(z, sp, -0x1.ae5e5a929b86cp-26);
-  sp = mul_add<kFma>(z, sp, 0x1.71de3567d4988p-19);
-  sp = mul_add<kFma>(z, sp, -0x1.a01a019bfdf04p-13);
-  sp = mul_add<kFma>(z, sp, 0x1.111111110f7d0p-7);
-  sp = mul_add<kFma>(z, sp, -0x1.5555555555548p-3);
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double s12 = mul_add<kFma>(z, 0x1.111111110f7d0p-7, -0x1.5555555555548p-3);
+  const double s34 = mul_add<kFma>(z, 0x1.71de3567d4988p-19, -0x1.a01a019bfdf04p-13);
+  const double s56 = mul_add<kFma>(z, 0x1.5d8fd1ff72e95p-33, -0x1.ae5e5a929b86cp-26);
+  const double sp = mul_add<kFma>(z4, s56, mul_add<kFma>(z2, s34, s12));
   const double s = mul_add<kFma>(r * z, sp, r);
-  double cp = -0x1.8f75443645acdp-37;
-  cp = mul_add<kFma>(z, cp, 0x1.1ee96cc718639p-29);
-  cp = mul_add<kFma>(z, cp, -0x1.27e4f72b745e1p-22);
-  cp = mul_add<kFma>(z, cp, 0x1.a01a019b2d86ap-16);
-  cp = mul_add<kFma>(z, cp, -0x1.6c16c16c13ba6p-10);
-  cp = mul_add<kFma>(z, cp, 0x1.5555555555539p-5);
-  cp = mul_add<kFma>(z, cp, -0.5);
+  const double c12 = mul_add<kFma>(z, 0x1.5555555555539p-5, -0.5);
+  const double c34 = mul_add<kFma>(z, 0x1.a01a019b2d86ap-16, -0x1.6c16c16c13ba6p-10);
+  const double c56 = mul_add<kFma>(z, 0x1.1ee96cc718639p-29, -0x1.27e4f72b745e1p-22);
+  const double c57 = mul_add<kFma>(z2, -0x1.8f75443645acdp-37, c56);
+  const double cp = mul_add<kFma>(z4, c57, mul_add<kFma>(z2, c34, c12));
   const double c = mul_add<kFma>(z, cp, 1.0);
   // The quadrant q = k mod 4: 0 (sin r, cos r), 1 (cos r, -sin r), 2 (-sin r, -cos r), 3 (-cos
   // r, sin r), chosen and signed by bit masks (SSE2 has no 64-bit comparison to select by).
