@@ -44,7 +44,7 @@ struct SinCos {
 // at most one rounding of its own size; on |r| <= pi/4 the polynomials of degree 13 (sine) and
 // 14 (cosine), minimax of the relative error (scripts/minimax_sincos.py, Remez's algorithm in
 // 60-digit arithmetic), are within 3.7e-18 and 3.9e-20 of sin r / r and cos r (2^-58 and
-// 2^-64, where the Taylor series of those degrees would be 1e-12 and 1e-14 away), and their
+// 2^-64, where the Taylor series of those degrees would be 3e-14 and 1e-15 away), and their
 // evaluation (Estrin's scheme: pairs of terms first, a shorter chain of dependent operations
 // than Horner's, which the loop's latency shows) adds below an ulp; the quadrant
 // k mod 4 picks the signs and which of the two is which. No branch, no table, no call: the
