@@ -69,7 +69,7 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
                      p.integrator == sim::Integrator::SemiImplicitEuler,
                      p.actuation == sim::Actuation::Force,
                      p.observe_cart,
-                     p.track == tasks::Track::Relative ? 1.0 : 0.0,
+                     p.track == tasks::Track::Relative,
                      p.free_joint ? std::numeric_limits<double>::infinity() : fail_theta_rad_,
                      p.fail_x,
                      static_cast<double>(success_steps_),
@@ -84,10 +84,7 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
   restart_.assign(n, 0.0);
   steps_.assign(n, 0.0);
   ended_.assign(n, 2.0);  // as if every episode had ended: the first step restarts
-  rng_.assign(n, Rng());
-  root_.assign(n, 0);
-  episode_.assign(n, 0);
-  seeded_.assign(n, 0);
+  env_.assign(n, Protocol{});
 }
 
 double AnalyticBatch::origin(std::size_t i) const {
@@ -108,23 +105,24 @@ void AnalyticBatch::observe(std::size_t i, double* obs) {
 }
 
 void AnalyticBatch::add_noise(std::size_t i, double* obs) {
-  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * rng_[i].normal();
+  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * env_[i].rng.normal();
 }
 
 // EnvCore::reset, then CartPoleTask::reset and reset_to.
 void AnalyticBatch::reset(std::size_t i, std::optional<std::uint64_t> seed, double* obs) {
+  Protocol& e = env_[i];
   if (seed) {
-    root_[i] = *seed;
-    seeded_[i] = 1;
-    episode_[i] = 0;
-  } else if (seeded_[i] == 0) {
-    root_[i] = entropy_seed();
-    seeded_[i] = 1;
+    e.root = *seed;
+    e.seeded = 1;
+    e.episode = 0;
+  } else if (e.seeded == 0) {
+    e.root = entropy_seed();
+    e.seeded = 1;
   }
-  ++episode_[i];
+  ++e.episode;
   ended_[i] = 0.0;
-  Rng& rng = rng_[i];
-  rng.reseed(tasks::epoch_seed(root_[i], episode_[i]));
+  Rng& rng = e.rng;
+  rng.reseed(tasks::epoch_seed(e.root, e.episode));
   const auto& p = params_;
   // Draw order is CartPoleTask::reset's: theta, x, x_dot, theta_dot.
   const double th = p.init_theta_deg * kDegToRad;
@@ -229,6 +227,14 @@ void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* 
   if (fast_step(simd_, fast_, params_.substeps, b)) throw_not_finite(begin, end);
 }
 
+// This thread's scratch (112 KiB: not on the stack of a Python thread), its address returned by
+// a call: in a shared library the compiler would otherwise call __tls_get_addr at each use of
+// the thread_local, once per restart.
+[[gnu::noinline]] AnalyticBatch::Restarts& AnalyticBatch::restarts_scratch() {
+  static thread_local Restarts r;
+  return r;
+}
+
 void AnalyticBatch::throw_not_finite(std::size_t begin, std::size_t end) const {
   for (std::size_t i = begin; i < end; ++i) {
     if (restart_[i] == 0.0 && !sim::finite({x_[i], x_dot_[i], theta_[i], theta_dot_[i]})) {
@@ -296,7 +302,7 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
   constexpr std::size_t kWords = kBlock / 64;
   static_assert(kRestarts >= kBlock);
   std::uint64_t words[kWords];
-  static thread_local Restarts r;  // 112 KiB: not on the stack of a Python thread
+  Restarts& r = restarts_scratch();
   std::size_t count = 0;
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t m = std::min(kBlock, end - b);
@@ -317,19 +323,37 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
 // EnvCore::reset(nullopt) of r.index[0, count), as reset() does it one at a time.
 void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& out) {
   if (count == 0) return;
-  const auto dim = static_cast<std::size_t>(dim_);
   for (std::size_t j = 0; j < count; ++j) {
-    const std::size_t i = r.index[j];
-    if (seeded_[i] == 0) {
-      root_[i] = entropy_seed();
-      seeded_[i] = 1;
+    Protocol& e = env_[r.index[j]];
+    if (e.seeded == 0) {
+      e.root = entropy_seed();
+      e.seeded = 1;
     }
-    r.root[j] = root_[i];
-    r.episode[j] = static_cast<std::uint64_t>(++episode_[i]);
+    r.root[j] = e.root;
+    r.episode[j] = static_cast<std::uint64_t>(++e.episode);
   }
   restart_draws(simd_, draws_,
-                {count, r.root.data(), r.episode.data(), r.words.data(), r.x.data(), r.x_dot.data(),
-                 r.theta.data(), r.theta_dot.data(), r.obs.data()});
+                {count,
+                 r.root.data(),
+                 r.episode.data(),
+                 {r.words[0].data(), r.words[1].data(), r.words[2].data(), r.words[3].data()},
+                 r.x.data(),
+                 r.x_dot.data(),
+                 r.theta.data(),
+                 r.theta_dot.data(),
+                 {r.obs[0].data(), r.obs[1].data(), r.obs[2].data(), r.obs[3].data()}});
+  const bool fast = precision_ == Precision::Fast;
+  if (dim_ == 4) {
+    fast ? place<4, true>(r, count, out) : place<4, false>(r, count, out);
+  } else {
+    fast ? place<2, true>(r, count, out) : place<2, false>(r, count, out);
+  }
+}
+
+// The restarts' draws into their environments. The fast loop has already zeroed their step
+// counts, ends and rewards, and so their flags (kFast); the exact pass has not.
+template <std::size_t kDim, bool kFast>
+void AnalyticBatch::place(const Restarts& r, std::size_t count, const StepOutputs& out) {
   // Through raw pointers: the stores below cannot alias the vectors' own pointers.
   double* const x = x_.data();
   double* const x_dot = x_dot_.data();
@@ -338,26 +362,32 @@ void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& o
   double* const start_x = start_x_.data();
   double* const steps = steps_.data();
   double* const ended = ended_.data();
-  Rng* const rng = rng_.data();
-  const bool noisy = params_.obs_noise_std > 0.0;
+  Protocol* const env = env_.data();
+  double* const obs = out.obs;
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t i = r.index[j];
-    rng[i].set_state({{r.words[4 * j], r.words[4 * j + 1], r.words[4 * j + 2], r.words[4 * j + 3]},
-                      rng[i].state().spare,
-                      false});
+    Rng& rng = env[i].rng;
+    rng.set_state(
+        {{r.words[0][j], r.words[1][j], r.words[2][j], r.words[3][j]}, rng.state().spare, false});
     x[i] = r.x[j];
     x_dot[i] = r.x_dot[j];
     theta[i] = r.theta[j];
     theta_dot[i] = r.theta_dot[j];
     start_x[i] = r.x[j];
-    steps[i] = 0.0;
-    ended[i] = 0.0;
-    double* o = out.obs + i * dim;
-    for (std::size_t k = 0; k < dim; ++k) o[k] = r.obs[j * dim + k];
-    if (noisy) add_noise(i, o);
-    out.rewards[i] = 0.0;
-    out.terminated[i] = false;
-    out.truncated[i] = false;
+    double* o = obs + i * kDim;
+    for (std::size_t k = 0; k < kDim; ++k) o[k] = r.obs[k][j];
+    if constexpr (!kFast) {
+      steps[i] = 0.0;
+      ended[i] = 0.0;
+      out.rewards[i] = 0.0;
+      out.terminated[i] = false;
+      out.truncated[i] = false;
+    }
+  }
+  // Each environment's noise from its own generator, after its draws (the order across
+  // environments does not matter).
+  if (params_.obs_noise_std > 0.0) {
+    for (std::size_t j = 0; j < count; ++j) add_noise(r.index[j], obs + r.index[j] * kDim);
   }
 }
 
