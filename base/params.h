@@ -90,7 +90,8 @@ void resolve_auto_trust(const P& params, std::vector<Setting>& settings) {
   bool any_auto = false;
   for (const Setting& s : settings) any_auto = any_auto || s.trust == Trust::Auto;
   if (!any_auto) return;
-  const std::vector<KeyInfo> keys = list_keys(params);
+  const KeyList known = known_keys(params);
+  const std::vector<KeyInfo>& keys = *known;
   bool legacy = false;
   for (const Setting& s : settings) {
     if (s.trust != Trust::Auto || legacy) continue;
@@ -123,13 +124,14 @@ void apply_settings(P& params, std::vector<Setting> settings) {
   resolve_auto_trust(params, settings);
   std::vector<bool> done(settings.size(), false);
   std::vector<std::string> key(settings.size());
+  KeyList known;  // the keys of params as it stands: the last round changed nothing
   while (true) {
-    const std::vector<KeyInfo> keys = list_keys(params);
+    known = known_keys(params);
     std::vector<std::size_t> selectors;
     for (std::size_t i = 0; i < settings.size(); ++i) {
       if (done[i]) continue;
-      key[i] = canonical_key(keys, settings[i].key, nullptr);
-      const KeyInfo* k = find_key(keys, key[i]);
+      key[i] = canonical_key(*known, settings[i].key, nullptr);
+      const KeyInfo* k = find_key(*known, key[i]);
       if (k && k->role == KeyRole::Selector) selectors.push_back(i);
     }
     if (selectors.empty()) break;
@@ -142,7 +144,7 @@ void apply_settings(P& params, std::vector<Setting> settings) {
       done[i] = true;
     }
   }
-  const std::vector<KeyInfo> keys = list_keys(params);
+  const std::vector<KeyInfo>& keys = *known;
   for (std::size_t i = 0; i < settings.size(); ++i) {
     if (done[i]) continue;
     const Setting& s = settings[i];
@@ -169,7 +171,8 @@ void apply_settings(P& params, std::vector<Setting> settings) {
 // Whether `key` (an old name read as today's) is a field or selector of params as it stands.
 template <class P>
 bool has_key(const P& params, const std::string& key) {
-  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  const params_detail::KeyList known = params_detail::known_keys(params);
+  const std::vector<KeyInfo>& keys = *known;
   const KeyInfo* k =
       params_detail::find_key(keys, params_detail::canonical_key(keys, key, nullptr));
   return k != nullptr && (k->role == KeyRole::Field || k->role == KeyRole::Selector);
@@ -179,7 +182,8 @@ bool has_key(const P& params, const std::string& key) {
 // key is gone, or "unknown key 'KEY'".
 template <class P>
 std::string missing_key_reason(const P& params, const std::string& key) {
-  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  const params_detail::KeyList known = params_detail::known_keys(params);
+  const std::vector<KeyInfo>& keys = *known;
   const std::string canonical = params_detail::canonical_key(keys, key, nullptr);
   if (const KeyInfo* k = params_detail::find_key(keys, canonical);
       k != nullptr && k->role == KeyRole::Retired) {
@@ -231,7 +235,7 @@ std::vector<Setting> settings_from_json(const P& params, const nlohmann::json& j
                                         const std::string& where = "config") {
   if (!j.is_object()) throw UsageError(where + ": expected a JSON object");
   std::vector<Setting> out;
-  params_detail::flatten_json(j, "", params_detail::list_keys(params), trust, where, out);
+  params_detail::flatten_json(j, "", *params_detail::known_keys(params), trust, where, out);
   return out;
 }
 
@@ -241,10 +245,11 @@ std::vector<Setting> settings_from_json_each(const P& params, const nlohmann::js
                                              TrustOf trust_of,
                                              const std::string& where = "config") {
   std::vector<Setting> out;
-  const std::vector<KeyInfo> keys = params_detail::list_keys(params);
+  if (j.empty()) return out;
+  const params_detail::KeyList keys = params_detail::known_keys(params);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const nlohmann::json one = {{it.key(), *it}};
-    params_detail::flatten_json(one, "", keys, trust_of(it.key()), where, out);
+    params_detail::flatten_json(one, "", *keys, trust_of(it.key()), where, out);
   }
   return out;
 }
@@ -298,6 +303,10 @@ class Boxed final : public ParamsBox {
   void list(const std::string& prefix, std::vector<KeyInfo>& out, bool docs) const override {
     params_detail::KeyLister l{&out, prefix, docs};
     const_cast<P&>(value_).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  }
+  void key_shape(std::string& out) const override {
+    params_detail::KeyShape s{&out};
+    const_cast<P&>(value_).visit(s);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   }
   void validate(std::string_view prefix) const override { value_.validate(prefix); }
   void carry_from(const ParamsBox& from) override {

@@ -55,6 +55,8 @@ class ParamsBox {
   virtual void to_json(nlohmann::json& out) const = 0;  // merged into the object `out`
   // Appends its keys; `docs` fills the docs of fields and selectors (base/params_visit.h).
   virtual void list(const std::string& prefix, std::vector<KeyInfo>& out, bool docs) const = 0;
+  // Appends the shape of its keys (base/params_visit.h's KeyShape).
+  virtual void key_shape(std::string& out) const = 0;
   // Throws UsageError naming prefix + the first bad key.
   virtual void validate(std::string_view prefix) const = 0;
   // Takes the values of the keys `from` has too (a choice switching alternatives).

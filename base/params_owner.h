@@ -46,7 +46,8 @@ std::optional<Owner> find_owner_searched(const P& params, std::string_view key) 
   for (int depth = 0; depth < kMaxChanges; ++depth) {
     std::vector<State> next;
     for (const State& s : level) {
-      for (const KeyInfo& sel : list_keys(s.cfg)) {
+      const KeyList state_keys = known_keys(s.cfg);
+      for (const KeyInfo& sel : *state_keys) {
         if (sel.role != KeyRole::Selector) continue;
         bool switched = false;  // a selector is switched once on a path
         for (const auto& step : s.path.path) switched = switched || step.first == sel.key;
@@ -58,8 +59,8 @@ std::optional<Owner> find_owner_searched(const P& params, std::string_view key) 
           if (!set_key(t.cfg, r)) continue;
           t.path.path.emplace_back(sel.key, value);
           if (t.path.path.size() == 1) t.path.current = sel.value;
-          const std::vector<KeyInfo> keys = list_keys(t.cfg);
-          if (const KeyInfo* k = find_key(keys, key)) {
+          const KeyList keys = known_keys(t.cfg);
+          if (const KeyInfo* k = find_key(*keys, key)) {
             t.path.info = *k;
             return t.path;
           }
@@ -96,7 +97,7 @@ std::optional<Owner> find_owner(const P& params, std::string_view key,
 
 template <class P>
 std::optional<Owner> find_owner(const P& params, std::string_view key) {
-  return find_owner(params, key, list_keys(params));
+  return find_owner(params, key, *known_keys(params));
 }
 
 }  // namespace params_detail

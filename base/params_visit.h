@@ -5,9 +5,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -229,6 +231,79 @@ std::vector<KeyInfo> list_keys(const P& params, bool docs = false) {
   KeyLister l{&out, "", docs};
   const_cast<P&>(params).visit(l);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   return out;
+}
+
+// What decides a configuration's list of keys, in short: every name visit() gives in order,
+// where nested structs and parts open and close, and each selector's value (a choice's with the
+// size of its space). Equal shapes (of one type) list equal keys, without building them: a
+// struct may list keys by a rule, a choice or a runtime list (the two-cue run's sections).
+struct KeyShape {
+  std::string* out;
+  void add(char tag, std::string_view text) {
+    out->push_back(tag);
+    out->append(text);
+    out->push_back('\n');
+  }
+  template <class T>
+  void operator()(std::string_view name, T& /*field*/, std::string_view /*doc*/) {
+    add('f', name);
+  }
+  template <class E>
+  void rule(std::string_view name, E& field, std::string_view /*doc*/) {
+    add('r', name);
+    add('=', enum_name(field));
+  }
+  template <class Q>
+  void nested(std::string_view name, Q& q) {
+    add('n', name);
+    q.visit(*this);
+    out->push_back('}');
+  }
+  void box(ParamsBox& b) {
+    out->push_back('b');
+    b.key_shape(*out);
+    out->push_back('}');
+  }
+  void choice(std::string_view name, Choice& c, std::string_view /*doc*/) { part('c', name, c); }
+  void choice_inline(std::string_view name, Choice& c, std::string_view /*doc*/) {
+    part('i', name, c);
+  }
+  void alias(std::string_view old_key, std::string_view new_key) {
+    add('a', old_key);
+    add('>', new_key);
+  }
+  void retired(std::string_view key, std::string_view why) {
+    add('x', key);
+    add(':', why);
+  }
+
+ private:
+  void part(char tag, std::string_view name, Choice& c) {
+    add(tag, name);
+    add('=', c.name());
+    add('#', std::to_string(c.space().size()));  // a part registered later adds a choice
+    c.params().key_shape(*out);
+    out->push_back('}');
+  }
+};
+
+using KeyList = std::shared_ptr<const std::vector<KeyInfo>>;
+
+// list_keys(params) without the docs, remembered per thread by KeyShape: the readers list a
+// tree many times (each round of apply_settings, each state of find_owner's search, each
+// preset of a store), in few distinct shapes.
+template <class P>
+KeyList known_keys(const P& params) {
+  std::string id;
+  KeyShape s{&id};
+  const_cast<P&>(params).visit(s);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  thread_local std::unordered_map<std::string, KeyList> known;
+  if (const auto it = known.find(id); it != known.end()) return it->second;
+  constexpr std::size_t kMaxKnown = 1024;
+  if (known.size() >= kMaxKnown) known.clear();
+  KeyList keys = std::make_shared<const std::vector<KeyInfo>>(list_keys(params));
+  known.emplace(std::move(id), keys);
+  return keys;
 }
 
 template <class P>

@@ -113,7 +113,10 @@ PresetStore::PresetStore(const fs::path& dir) : dir_(dir) {
     learners_.emplace(name, std::move(j));
   }
   // Every preset resolves, and every task names a default learner that runs on it.
-  for (const auto& [name, j] : learners_) (void)learner(name, "presets");
+  for (const auto& [name, j] : learners_) {
+    Resolution chain;
+    (void)resolve(name, "presets", chain, &resolved_);
+  }
   for (const auto& [name, t] : tasks_) {
     const LearnerPreset p = learner(t.default_algo, t.file.string() + ": default_algo");
     if (!p.is_alias() && !p.supports(name)) {
@@ -188,15 +191,31 @@ const nlohmann::json& PresetStore::raw(std::string_view name, std::string_view f
 
 LearnerPreset PresetStore::learner(std::string_view name_or_file, std::string_view flag) const {
   Resolution chain;
-  return resolve(name_or_file, flag, chain);
+  return resolve(name_or_file, flag, chain, nullptr);
 }
 
 LearnerPreset PresetStore::resolve(std::string_view name_or_file, std::string_view flag,
-                                   Resolution& chain) const {
+                                   Resolution& chain, Memo* fill) const {
   nlohmann::json file_json;
   const nlohmann::json* raw_json = nullptr;
   fs::path file;
-  if (is_preset_file(name_or_file)) {
+  const bool named = !is_preset_file(name_or_file);
+  if (named) {
+    raw_json = &raw(name_or_file, flag);  // first: it names an unknown preset
+    if (const auto hit = resolved_.find(name_or_file); hit != resolved_.end()) {
+      const std::vector<fs::path>& ids = hit->second.ids;
+      const bool room = chain.steps.size() + ids.size() <= kMaxPresetDepth;
+      const bool met = std::any_of(ids.begin(), ids.end(), [&](const fs::path& id) {
+        return std::any_of(chain.steps.begin(), chain.steps.end(),
+                           [&](const ResolutionStep& s) { return s.id == id; });
+      });
+      if (room && !met) {
+        chain.visited.insert(chain.visited.end(), ids.begin(), ids.end());
+        return hit->second.preset;
+      }
+    }
+    file = files_.find(name_or_file)->second;
+  } else {
     file = fs::path(name_or_file);
     try {
       file_json = read_json_object(file, "a preset");
@@ -205,35 +224,44 @@ LearnerPreset PresetStore::resolve(std::string_view name_or_file, std::string_vi
     }
     check_learner(file_json, file.string());
     raw_json = &file_json;
-  } else {
-    raw_json = &raw(name_or_file, flag);  // first: it names an unknown preset
-    file = files_.find(name_or_file)->second;
   }
   // One count for `extends` and `alias` together, and a file met again is a cycle: each step
   // of either kind would otherwise recurse without end.
   const fs::path id = identity(file);
-  const auto again =
-      std::find_if(chain.begin(), chain.end(), [&](const ResolutionStep& s) { return s.id == id; });
-  if (again != chain.end() || chain.size() >= kMaxPresetDepth) {
+  const auto again = std::find_if(chain.steps.begin(), chain.steps.end(),
+                                  [&](const ResolutionStep& s) { return s.id == id; });
+  if (again != chain.steps.end() || chain.steps.size() >= kMaxPresetDepth) {
     std::string path;
-    for (auto it = again == chain.end() ? chain.begin() : again; it != chain.end(); ++it) {
+    for (auto it = again == chain.steps.end() ? chain.steps.begin() : again;
+         it != chain.steps.end(); ++it) {
       path += shown(it->file, dir_) + " -> ";
     }
     path += shown(file, dir_);
     throw UsageError(std::string(flag) + ": " +
-                     (again != chain.end()
+                     (again != chain.steps.end()
                           ? "a cycle of presets (" + path + ")"
                           : "presets nest more than " + std::to_string(kMaxPresetDepth) +
                                 " deep through extends and alias (" + path + ")"));
   }
-  chain.push_back({id, file});
-  LearnerPreset p = build(*raw_json, file, chain);
-  chain.pop_back();
+  chain.steps.push_back({id, file});
+  const std::size_t first = chain.visited.size();
+  chain.visited.push_back(id);
+  const bool files_before = chain.files;
+  chain.files = !named;
+  LearnerPreset p = build(*raw_json, file, chain, fill);
+  chain.steps.pop_back();
+  // Only a resolution through shipped names is kept: a preset file is read anew each time.
+  if (fill != nullptr && !chain.files) {
+    std::vector<fs::path> ids(chain.visited.begin() + static_cast<std::ptrdiff_t>(first),
+                              chain.visited.end());
+    fill->emplace(std::string(name_or_file), Resolved{p, std::move(ids)});
+  }
+  chain.files = chain.files || files_before;
   return p;
 }
 
 LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path& file,
-                                 Resolution& chain) const {
+                                 Resolution& chain, Memo* fill) const {
   const std::string where = file.string();
   LearnerPreset p;
   p.file = file;
@@ -248,7 +276,7 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
     }
     p.alias_task = a->at("task").get<std::string>();
     task(p.alias_task, where + ": alias.task");  // the pinned task exists
-    const LearnerPreset target = resolve(p.alias_preset, where + ": alias.preset", chain);
+    const LearnerPreset target = resolve(p.alias_preset, where + ": alias.preset", chain, fill);
     if (target.is_alias()) throw UsageError(where + ": an alias must name a preset, not an alias");
     if (!target.supports(p.alias_task)) {
       throw UsageError(where + ": alias: " + p.alias_preset + " does not run on task " +
@@ -261,7 +289,7 @@ LearnerPreset PresetStore::build(const nlohmann::json& raw_json, const fs::path&
   // replace, objects merge, null removes (a task the parent runs on and this one does not).
   nlohmann::json body = {{"set", nlohmann::json::object()}, {"tasks", nlohmann::json::object()}};
   if (const std::string parent = string_key(raw_json, "extends", where, false); !parent.empty()) {
-    const LearnerPreset base = resolve(parent, where + ": extends", chain);
+    const LearnerPreset base = resolve(parent, where + ": extends", chain, fill);
     if (base.is_alias()) throw UsageError(where + ": extends an alias (" + parent + ")");
     body["set"] = base.set;
     body["tasks"] = base.tasks;

@@ -104,17 +104,32 @@ class PresetStore {
     std::filesystem::path id;    // the canonical path
     std::filesystem::path file;  // as named, for messages
   };
-  using Resolution = std::vector<ResolutionStep>;
-  LearnerPreset resolve(std::string_view name_or_file, std::string_view flag,
-                        Resolution& chain) const;
+  struct Resolution {
+    std::vector<ResolutionStep> steps;
+    std::vector<std::filesystem::path> visited;  // every file resolved through, in order
+    bool files = false;                          // a preset file among them (not a shipped name)
+  };
+  // A shipped preset as resolved while the store was read, and the files its resolution went
+  // through (itself first). A parent shared by many presets is resolved and checked once: the
+  // copy is what resolving it again would give wherever those files are not on the chain yet
+  // and the chain has room for them (else it is resolved again, for the message).
+  struct Resolved {
+    LearnerPreset preset;
+    std::vector<std::filesystem::path> ids;
+  };
+  using Memo = std::map<std::string, Resolved, std::less<>>;
+  // `fill`, while the store is read, receives every shipped preset resolved.
+  LearnerPreset resolve(std::string_view name_or_file, std::string_view flag, Resolution& chain,
+                        Memo* fill) const;
   LearnerPreset build(const nlohmann::json& raw, const std::filesystem::path& file,
-                      Resolution& chain) const;
+                      Resolution& chain, Memo* fill) const;
   const nlohmann::json& raw(std::string_view name, std::string_view flag) const;
 
   std::filesystem::path dir_;
   std::map<std::string, TaskDef, std::less<>> tasks_;
   std::map<std::string, nlohmann::json, std::less<>> learners_;
   std::map<std::string, std::filesystem::path, std::less<>> files_;
+  Memo resolved_;  // written by the constructor only: read by any thread after
 };
 
 // True for a preset given as a file (a name ending in .json) rather than a shipped name.

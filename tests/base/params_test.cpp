@@ -4,6 +4,8 @@
 #include "cac/base/params.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cac/base/part_list.h"
 
@@ -68,6 +70,26 @@ TEST(Params, SetsEveryFieldTypeIncludingEnumsByName) {
   EXPECT_EQ(o.seed, 18446744073709551615ULL);
   EXPECT_EQ(o.inner.shape, Shape::Square);
   EXPECT_EQ(o.inner.count, 9);
+}
+
+// Keys listed by a runtime list, not by a selector (the two-cue run's critic sections): the
+// keys the readers remember (known_keys) follow what visit() lists.
+struct Sections {
+  std::vector<std::pair<std::string, Inner>> parts;
+  template <class V>
+  void visit(V& v) {
+    for (auto& [name, part] : parts) v.nested(name, part);
+  }
+};
+
+TEST(Params, RememberedKeysFollowWhatVisitLists) {
+  Sections a{{{"x", Inner{}}}};
+  Sections b{{{"y", Inner{}}}};
+  EXPECT_EQ(params_detail::known_keys(a)->front().key, "x.shape");
+  EXPECT_EQ(params_detail::known_keys(b)->front().key, "y.shape");
+  apply_setting(b, "y.count=2");
+  EXPECT_EQ(b.parts[0].second.count, 2);
+  EXPECT_THROW(apply_setting(b, "x.count=2"), UsageError);
 }
 
 TEST(Params, EnumErrorsNameKeyValueAndChoices) {

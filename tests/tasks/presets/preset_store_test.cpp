@@ -402,5 +402,47 @@ TEST(PresetStore, ApplyKeysReadsDottedKeys) {
   EXPECT_TRUE(cfg.task.observe_cart);
 }
 
+// The readers remember a configuration's keys by their shape (known_keys, base/params_visit.h):
+// the keys listed afresh must be those, on every shipped preset on every task and on every
+// configuration one selector change away (the states find_owner searches).
+TEST(PresetStore, KeysRememberedByTheirShapeAreTheKeysListed) {
+  using params_detail::known_keys;
+  using params_detail::list_keys;
+  const auto same = [](const TrainConfig& cfg) {
+    const std::vector<KeyInfo> fresh = list_keys(cfg);
+    const params_detail::KeyList known = known_keys(cfg);
+    if (fresh.size() != known->size()) return false;
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      const KeyInfo& a = fresh[i];
+      const KeyInfo& b = (*known)[i];
+      if (a.key != b.key || a.doc != b.doc || a.role != b.role || a.choices != b.choices ||
+          a.value != b.value)
+        return false;
+    }
+    return true;
+  };
+  const PresetStore& store = PresetStore::shipped();
+  std::size_t configs = 0;
+  for (const std::string& name : store.learner_names()) {
+    const LearnerPreset p = store.learner(name, "test");
+    if (p.is_alias()) continue;
+    for (const std::string& task : p.task_names()) {
+      const TrainConfig cfg = preset(name, task);
+      EXPECT_TRUE(same(cfg)) << name << " on " << task;
+      ++configs;
+      for (const KeyInfo& sel : list_keys(cfg)) {
+        if (sel.role != KeyRole::Selector) continue;
+        for (const std::string& value : sel.choices) {
+          TrainConfig t = cfg;
+          if (!params_detail::set_key(t, SetRequest{sel.key, sel.key, value, nullptr})) continue;
+          EXPECT_TRUE(same(t)) << name << " on " << task << " with " << sel.key << "=" << value;
+          ++configs;
+        }
+      }
+    }
+  }
+  EXPECT_GT(configs, 100U);
+}
+
 }  // namespace
 }  // namespace cac::tasks
