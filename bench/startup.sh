@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The fixed costs BENCHMARKS.md states, each printed with the load: the process start-up
-# (`cac --help`, median wall time of 10), one short `cac train` with its figure and without it
-# (gnuplot hidden from PATH: the difference is the gnuplot child), and x264 alone on the demo
-# episode's 501 frames (ffmpeg with cac's own encoding options on the PNG frames of `cac
-# render`, CPU and wall time).
+# (`cac --help`, median wall time of 10), the preset store (`cac presets`, which reads and checks
+# every preset file, beside `cac --version`, which reads none; medians of 10), one short `cac
+# train` with its figure and without it (gnuplot hidden from PATH: the difference is the gnuplot
+# child), and x264 alone on the demo episode's 501 frames (ffmpeg with cac's own encoding
+# options on the PNG frames of `cac render`, CPU and wall time).
 # Usage: bench/startup.sh CAC_BIN [ROUNDS]   (default 3 rounds)
 set -uo pipefail
 bin=$(readlink -f "$1"); rounds=${2:-3}
@@ -17,8 +18,14 @@ wall() {  # wall SECONDS-FILE COMMAND...: runs it, appends its wall time
 }
 median() { sort -g "$1" | awk '{a[NR]=$1} END {print a[int((NR + 1) / 2)]}'; }
 for r in $(seq 1 "$rounds"); do
-  : >"$work/help"
-  for _ in $(seq 1 10); do wall "$work/help" "$bin" --help; done
+  : >"$work/help"; : >"$work/version"; : >"$work/presets"
+  for _ in $(seq 1 10); do
+    wall "$work/help" "$bin" --help
+    wall "$work/version" "$bin" --version
+    wall "$work/presets" "$bin" presets
+  done
+  printf 'round %s: cac --version %.3f s, cac presets %.3f s (medians of 10); load %s\n' \
+    "$r" "$(median "$work/version")" "$(median "$work/presets")" "$(load)"
   : >"$work/train"; : >"$work/train_nofig"
   rm -rf "$work/t"; wall "$work/train" "$bin" train --algo cac --dt 0.01 --seed 1 --out "$work/t" --quiet
   rm -rf "$work/t"; wall "$work/train_nofig" env PATH=/nonexistent "$bin" train --algo cac --dt 0.01 \
