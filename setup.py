@@ -33,7 +33,11 @@ class CMakeBuild(build_ext):
     """Configures and builds cac_python_core, then copies cac/_cac*.so where setuptools wants it."""
 
     def build_extension(self, ext):
-        build_dir = pathlib.Path(self.build_temp).resolve() / "cmake"
+        # One level below the tree, as scripts/build.sh's build/ is: ccache (with CCACHE_BASEDIR
+        # the tree, set below as build.sh sets it) hashes paths relative to each object's folder,
+        # so build-py/core/ and build/core/ give the same command lines and a wheel built beside a
+        # build of the tree reuses its compiles (tests/install/wheel_test.sh: 360 s without).
+        build_dir = ROOT / "build-py"
         args = [
             "-DCMAKE_BUILD_TYPE=Release",
             f"-DPython_EXECUTABLE={sys.executable}",
@@ -44,6 +48,7 @@ class CMakeBuild(build_ext):
         ]
         if shutil.which("ccache"):
             args.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+            os.environ.setdefault("CCACHE_BASEDIR", str(ROOT))
         args += shlex.split(os.environ.get("CMAKE_ARGS", ""))
         subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build_dir)] + args, check=True)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
@@ -74,6 +79,7 @@ setup(
     cmdclass={"build_ext": CMakeBuild},
     data_files=preset_files(),
     zip_safe=False,
-    # Beside, not inside, the CMake build folder build/ of scripts/build.sh.
+    # Beside, not inside, the CMake build folder build/ of scripts/build.sh (the extension's own
+    # CMake build is build-py/, CMakeBuild says why).
     options={"build": {"build_base": "build-pip"}},
 )

@@ -153,7 +153,8 @@ if(NOT CAC_SANITIZE)
                    ${PROJECT_VERSION} "${cac_install_python}" "${cac_install_mpirun}")
   set_tests_properties(install.deb PROPERTIES TIMEOUT 300)
   # The wheel and `pip install .` of the Python module, each into a venv (it compiles the module
-  # and the libraries once more, in build-pip/).
+  # and the libraries once more, in build-py/: 360 s on 2 cores, about 60 s when ccache holds the
+  # suite's own compiles, as it does after scripts/build.sh).
   if(CAC_WITH_PYTHON)
     add_test(NAME install.wheel
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/wheel_test.sh ${PROJECT_SOURCE_DIR}

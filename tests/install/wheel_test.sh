@@ -2,9 +2,10 @@
 # ctest install.wheel: `python3 -m build --no-isolation --wheel` of the source tree, installed
 # into a `venv --system-site-packages` (numpy from Debian), then `pip install
 # --no-build-isolation` of the tree into a second venv (an incremental rebuild: setup.py keeps
-# its CMake build in build-pip/); in both, from outside the trees: `import cac` from the venv,
-# its version, a step of the env and the gymnasium.envs entry point. The test build leaves out
-# the renderer (CMAKE_ARGS) to keep its compile short; the wheel's packaging is the same with it.
+# its CMake build in build-py/); in both, from outside the trees: `import cac` from the venv,
+# its version, a step of the env and the gymnasium.envs entry point. The module is configured as
+# scripts/build.sh configures the suite's build (warnings are errors in CI), so with ccache its
+# compiles are the suite's own and hit (setup.py says how): 360 s of compiling without.
 # Usage: wheel_test.sh SOURCE_DIR VERSION PYTHON
 set -euo pipefail
 src=$1; version=$2; python=$3
@@ -13,7 +14,7 @@ src=$1; version=$2; python=$3
   exit 1; }
 work=$(mktemp -d /tmp/cac_wheel_test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-export CMAKE_ARGS="-DCAC_WITH_RENDER=OFF ${CMAKE_ARGS:-}"
+[ "${CI:-}" = "true" ] && export CMAKE_ARGS="-DCAC_WERROR=ON ${CMAKE_ARGS:-}"
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 "$python" -m build --no-isolation --wheel --outdir "$work/dist" "$src" > "$work/build.log" 2>&1 \
   || { tail -40 "$work/build.log"; exit 1; }
