@@ -167,7 +167,14 @@ case $case in
     command -v ffmpeg >/dev/null || { echo "no ffmpeg: skipped"; exit 77; }
     "$bin" render --trajectory "$data/render_traj.csv" --seconds 60 --fps 50 --width 320 --height 240 \
       --msaa 0 --video v.mp4 --no-frames --out o --quiet & pid=$!
-    for _ in $(seq 200); do ls v.mp4.tmp.* >/dev/null 2>&1 && break; sleep 0.05; done
+    # Up to 30 s for the encoder to start: a loaded machine under the sanitizers once took
+    # more than the 10 s this waited before (the case skipped in CI); a render that ends first
+    # ends the wait too.
+    for _ in $(seq 600); do
+      ls v.mp4.tmp.* >/dev/null 2>&1 && break
+      kill -0 $pid 2>/dev/null || break
+      sleep 0.05
+    done
     kill -9 $pid; wait $pid 2>/dev/null
     ls v.mp4.tmp.* >/dev/null 2>&1 || { echo "the render ended before the kill: skipped"; exit 77; }
     "$bin" render --trajectory "$data/render_traj.csv" --fps 5 --width 64 --height 48 --msaa 0 \
