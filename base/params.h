@@ -98,7 +98,7 @@ void resolve_auto_trust(const P& params, std::vector<Setting>& settings) {
     const KeyInfo* k = find_key(keys, s.key);
     if (k) {
       legacy = k->role == KeyRole::Alias || k->role == KeyRole::Retired;
-    } else if (const auto o = find_owner(params, s.key, keys)) {
+    } else if (const auto o = find_owner(params, s.key)) {
       legacy = o->info.role == KeyRole::Alias || o->info.role == KeyRole::Retired;
     }
   }
@@ -160,7 +160,7 @@ void apply_settings(P& params, std::vector<Setting> settings) {
       }
       continue;
     }
-    if (const auto owner = find_owner(params, key[i], keys)) {
+    if (const auto owner = find_owner(params, key[i])) {
       if (s.trust == Trust::Strict) throw UsageError(s.where + ": " + owner_message(s.key, *owner));
       continue;
     }

@@ -73,18 +73,17 @@ std::optional<Owner> find_owner_searched(const P& params, std::string_view key) 
   return std::nullopt;
 }
 
-// find_owner_searched, remembered per thread: which keys exist depends only on the selectors'
-// values, so the answer for a key is the same wherever those values are (a preset store asks
-// it for every inherited key of every preset).
-// `keys` is list_keys(params).
+// find_owner_searched, remembered per thread by the configuration's KeyShape and the key: the
+// search's every state follows from the shape (equal shapes list equal keys, and a selector
+// switched in equal shapes gives equal shapes), and a preset store asks it for every inherited
+// key of every preset. The selectors' values alone would not do: a runtime list (the two-cue
+// run's sections) changes the keys without a selector.
 template <class P>
-std::optional<Owner> find_owner(const P& params, std::string_view key,
-                                const std::vector<KeyInfo>& keys) {
+std::optional<Owner> find_owner(const P& params, std::string_view key) {
   std::string where;
-  for (const KeyInfo& k : keys) {
-    if (k.role != KeyRole::Selector) continue;
-    where.append(k.key).append("=").append(k.value).push_back('\n');
-  }
+  KeyShape shape{&where};
+  const_cast<P&>(params).visit(shape);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  where.push_back('\0');
   where.append(key);
   thread_local std::map<std::string, std::optional<Owner>, std::less<>> known;
   if (const auto it = known.find(where); it != known.end()) return it->second;
@@ -93,11 +92,6 @@ std::optional<Owner> find_owner(const P& params, std::string_view key,
   std::optional<Owner> owner = find_owner_searched(params, key);
   known.emplace(std::move(where), owner);
   return owner;
-}
-
-template <class P>
-std::optional<Owner> find_owner(const P& params, std::string_view key) {
-  return find_owner(params, key, *known_keys(params));
 }
 
 }  // namespace params_detail

@@ -444,5 +444,45 @@ TEST(PresetStore, KeysRememberedByTheirShapeAreTheKeysListed) {
   EXPECT_GT(configs, 100U);
 }
 
+// find_owner remembers its answers by the configuration's shape and the key: a remembered
+// answer must be the one a fresh search gives, for keys a configuration lacks that one
+// selector change brings (asked twice, so the second answer comes from memory).
+TEST(PresetStore, OwnersRememberedByShapeAreTheOwnersSearched) {
+  using params_detail::find_owner;
+  using params_detail::find_owner_searched;
+  using params_detail::list_keys;
+  const PresetStore& store = PresetStore::shipped();
+  std::size_t asked = 0;
+  for (const std::string& name : store.learner_names()) {
+    const LearnerPreset p = store.learner(name, "test");
+    if (p.is_alias()) continue;
+    const TrainConfig cfg = preset(name, p.task_names().front());
+    const std::vector<KeyInfo> have = list_keys(cfg);
+    for (const KeyInfo& sel : have) {
+      if (sel.role != KeyRole::Selector) continue;
+      for (const std::string& value : sel.choices) {
+        TrainConfig t = cfg;
+        if (!params_detail::set_key(t, SetRequest{sel.key, sel.key, value, nullptr})) continue;
+        int taken = 0;
+        for (const KeyInfo& k : list_keys(t)) {
+          if (taken == 2 || params_detail::find_key(have, k.key) != nullptr) continue;
+          ++taken;
+          const auto fresh = find_owner_searched(cfg, k.key);
+          for (int round = 0; round < 2; ++round) {
+            const auto known = find_owner(cfg, k.key);
+            ASSERT_EQ(fresh.has_value(), known.has_value()) << name << " " << k.key;
+            if (!fresh) continue;
+            EXPECT_EQ(fresh->path, known->path) << name << " " << k.key;
+            EXPECT_EQ(fresh->current, known->current) << name << " " << k.key;
+            EXPECT_EQ(fresh->info.key, known->info.key) << name << " " << k.key;
+          }
+          ++asked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(asked, 50U);
+}
+
 }  // namespace
 }  // namespace cac::tasks
