@@ -18,6 +18,7 @@ pybind11_add_module(cac_python_core MODULE
   src/vector_draws.cpp
   src/vector_fast.cpp
   src/vector_pool.cpp
+  src/vector_restart.cpp
   src/vector_simd.cpp
 )
 # The vector env's SIMD kernels agree bit for bit only if the compiler fuses no multiply-add of

@@ -4,16 +4,13 @@
 #include "vector_batch.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
 
 #include "cac/base/error.h"
 #include "cac/sim/analytic_cartpole.h"
-#include "cac/tasks/cartpole/cartpole_trial.h"
 #include "numpy_io.h"
 
 namespace cac::python {
@@ -84,7 +81,11 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
   restart_.assign(n, 0.0);
   steps_.assign(n, 0.0);
   ended_.assign(n, 2.0);  // as if every episode had ended: the first step restarts
-  env_.assign(n, Protocol{});
+  prefix_.assign(n, 0);
+  episode_.assign(n, 0);
+  seeded_.assign(n, 0);
+  unseeded_ = n;
+  rng_.assign(n, Rng());
 }
 
 double AnalyticBatch::origin(std::size_t i) const {
@@ -105,24 +106,21 @@ void AnalyticBatch::observe(std::size_t i, double* obs) {
 }
 
 void AnalyticBatch::add_noise(std::size_t i, double* obs) {
-  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * env_[i].rng.normal();
+  for (int j = 0; j < dim_; ++j) obs[j] += params_.obs_noise_std * rng_[i].normal();
 }
 
 // EnvCore::reset, then CartPoleTask::reset and reset_to.
 void AnalyticBatch::reset(std::size_t i, std::optional<std::uint64_t> seed, double* obs) {
-  Protocol& e = env_[i];
-  if (seed) {
-    e.root = *seed;
-    e.seeded = 1;
-    e.episode = 0;
-  } else if (e.seeded == 0) {
-    e.root = entropy_seed();
-    e.seeded = 1;
+  if (seed || seeded_[i] == 0) {
+    prefix_[i] = epoch_prefix(seed ? *seed : entropy_seed());
+    unseeded_ -= seeded_[i] == 0 ? 1 : 0;
+    seeded_[i] = 1;
   }
-  ++e.episode;
+  if (seed) episode_[i] = 0;
+  ++episode_[i];
   ended_[i] = 0.0;
-  Rng& rng = e.rng;
-  rng.reseed(tasks::epoch_seed(e.root, e.episode));
+  Rng& rng = rng_[i];
+  rng.reseed(epoch_seed_of(prefix_[i], episode_[i]));
   const auto& p = params_;
   // Draw order is CartPoleTask::reset's: theta, x, x_dot, theta_dot.
   const double th = p.init_theta_deg * kDegToRad;
@@ -203,8 +201,14 @@ void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actio
     finish(begin, end, out);
     return;
   }
-  step_fast(begin, end, actions, out);
-  finish(begin, end, out);
+  // Block by block, so that a block's restarts write lines the step has just left in the
+  // first-level cache.
+  constexpr std::size_t kChunk = 256;
+  for (std::size_t b = begin; b < end; b += kChunk) {
+    const std::size_t e = std::min(end, b + kChunk);
+    step_fast(b, e, actions, out);
+    finish(b, e, out);
+  }
 }
 
 void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* actions,
@@ -225,14 +229,6 @@ void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* 
                     out.terminated + begin,
                     out.truncated + begin};
   if (fast_step(simd_, fast_, params_.substeps, b)) throw_not_finite(begin, end);
-}
-
-// This thread's scratch (112 KiB: not on the stack of a Python thread), its address returned by
-// a call: in a shared library the compiler would otherwise call __tls_get_addr at each use of
-// the thread_local, once per restart.
-[[gnu::noinline]] AnalyticBatch::Restarts& AnalyticBatch::restarts_scratch() {
-  static thread_local Restarts r;
-  return r;
 }
 
 void AnalyticBatch::throw_not_finite(std::size_t begin, std::size_t end) const {
@@ -278,116 +274,6 @@ void AnalyticBatch::step_exact(std::size_t begin, std::size_t end, const double*
   for (std::size_t i = begin; i < end; ++i) {
     out.terminated[i] = ended_[i] == 1.0;
     out.truncated[i] = ended_[i] == 2.0;
-  }
-}
-
-// What the vector passes leave out: the cos-theta reward, the observation noise (each
-// environment's own generator: the order across environments does not matter) and the
-// environments that restart.
-void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs& out) {
-  const auto& p = params_;
-  const auto dim = static_cast<std::size_t>(dim_);
-  const bool cos_reward = p.reward == tasks::RewardKind::CosTheta;
-  const bool noisy = p.obs_noise_std > 0.0;
-  if (cos_reward || noisy) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (restart_[i] != 0.0) continue;
-      if (cos_reward && !out.terminated[i]) out.rewards[i] = std::cos(theta_[i]) * dt_;
-      if (noisy) add_noise(i, out.obs + i * dim);
-    }
-  }
-  // The restarts, found by their bits (a few in a hundred environments restart per step: a
-  // branch per environment would mispredict on each of them), then drawn together.
-  constexpr std::size_t kBlock = 1024;
-  constexpr std::size_t kWords = kBlock / 64;
-  static_assert(kRestarts >= kBlock);
-  std::uint64_t words[kWords];
-  Restarts& r = restarts_scratch();
-  std::size_t count = 0;
-  for (std::size_t b = begin; b < end; b += kBlock) {
-    const std::size_t m = std::min(kBlock, end - b);
-    if (count + m > kRestarts) {
-      restart(r, count, out);
-      count = 0;
-    }
-    restart_words(simd_, m, &restart_[b], words);
-    for (std::size_t w = 0; w * 64 < m; ++w) {
-      for (std::uint64_t bits = words[w]; bits != 0; bits &= bits - 1) {
-        r.index[count++] = b + w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-      }
-    }
-  }
-  restart(r, count, out);
-}
-
-// EnvCore::reset(nullopt) of r.index[0, count), as reset() does it one at a time.
-void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& out) {
-  if (count == 0) return;
-  for (std::size_t j = 0; j < count; ++j) {
-    Protocol& e = env_[r.index[j]];
-    if (e.seeded == 0) {
-      e.root = entropy_seed();
-      e.seeded = 1;
-    }
-    r.root[j] = e.root;
-    r.episode[j] = static_cast<std::uint64_t>(++e.episode);
-  }
-  restart_draws(simd_, draws_,
-                {count,
-                 r.root.data(),
-                 r.episode.data(),
-                 {r.words[0].data(), r.words[1].data(), r.words[2].data(), r.words[3].data()},
-                 r.x.data(),
-                 r.x_dot.data(),
-                 r.theta.data(),
-                 r.theta_dot.data(),
-                 {r.obs[0].data(), r.obs[1].data(), r.obs[2].data(), r.obs[3].data()}});
-  const bool fast = precision_ == Precision::Fast;
-  if (dim_ == 4) {
-    fast ? place<4, true>(r, count, out) : place<4, false>(r, count, out);
-  } else {
-    fast ? place<2, true>(r, count, out) : place<2, false>(r, count, out);
-  }
-}
-
-// The restarts' draws into their environments. The fast loop has already zeroed their step
-// counts, ends and rewards, and so their flags (kFast); the exact pass has not.
-template <std::size_t kDim, bool kFast>
-void AnalyticBatch::place(const Restarts& r, std::size_t count, const StepOutputs& out) {
-  // Through raw pointers: the stores below cannot alias the vectors' own pointers.
-  double* const x = x_.data();
-  double* const x_dot = x_dot_.data();
-  double* const theta = theta_.data();
-  double* const theta_dot = theta_dot_.data();
-  double* const start_x = start_x_.data();
-  double* const steps = steps_.data();
-  double* const ended = ended_.data();
-  Protocol* const env = env_.data();
-  double* const obs = out.obs;
-  for (std::size_t j = 0; j < count; ++j) {
-    const std::size_t i = r.index[j];
-    Rng& rng = env[i].rng;
-    rng.set_state(
-        {{r.words[0][j], r.words[1][j], r.words[2][j], r.words[3][j]}, rng.state().spare, false});
-    x[i] = r.x[j];
-    x_dot[i] = r.x_dot[j];
-    theta[i] = r.theta[j];
-    theta_dot[i] = r.theta_dot[j];
-    start_x[i] = r.x[j];
-    double* o = obs + i * kDim;
-    for (std::size_t k = 0; k < kDim; ++k) o[k] = r.obs[k][j];
-    if constexpr (!kFast) {
-      steps[i] = 0.0;
-      ended[i] = 0.0;
-      out.rewards[i] = 0.0;
-      out.terminated[i] = false;
-      out.truncated[i] = false;
-    }
-  }
-  // Each environment's noise from its own generator, after its draws (the order across
-  // environments does not matter).
-  if (params_.obs_noise_std > 0.0) {
-    for (std::size_t j = 0; j < count; ++j) add_noise(r.index[j], obs + r.index[j] * kDim);
   }
 }
 

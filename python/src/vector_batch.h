@@ -44,7 +44,7 @@ class AnalyticBatch {
 
   std::size_t size() const { return ended_.size(); }
   int observation_dim() const { return dim_; }
-  int episode(std::size_t i) const { return env_[i].episode; }
+  int episode(std::size_t i) const { return static_cast<int>(episode_[i]); }
   Precision precision() const { return precision_; }
   Simd simd() const { return simd_; }
 
@@ -66,12 +66,12 @@ class AnalyticBatch {
                   const StepOutputs& out);
   void step_fast(std::size_t begin, std::size_t end, const double* actions, const StepOutputs& out);
   void finish(std::size_t begin, std::size_t end, const StepOutputs& out);
-  // Scratch of up to kRestarts restarts (one per thread that steps, 112 KiB): the restarts of a
-  // step are drawn together, a vector's width of them per instruction.
-  static constexpr std::size_t kRestarts = 1024;
+  // Scratch of up to kRestarts restarts (one per thread that steps, 30 KiB): the restarts of a
+  // block are drawn together, a vector's width of them per instruction (vector_restart.cpp).
+  static constexpr std::size_t kRestarts = 256;
   struct Restarts {
     std::array<std::size_t, kRestarts> index;
-    std::array<std::uint64_t, kRestarts> root;
+    std::array<std::uint64_t, kRestarts> prefix;
     std::array<std::uint64_t, kRestarts> episode;
     std::array<std::array<std::uint64_t, kRestarts>, 4> words;
     std::array<double, kRestarts> x, x_dot, theta, theta_dot;
@@ -81,6 +81,7 @@ class AnalyticBatch {
   void restart(Restarts& r, std::size_t count, const StepOutputs& out);
   template <std::size_t kDim, bool kFast>
   void place(const Restarts& r, std::size_t count, const StepOutputs& out);
+  void seed_restarts(std::size_t begin, std::size_t end);
   void throw_not_finite(std::size_t begin, std::size_t end) const;
   void observe(std::size_t i, double* obs);
   void add_noise(std::size_t i, double* obs);  // CartPoleTask's input noise, in index order
@@ -103,16 +104,15 @@ class AnalyticBatch {
   // since it).
   std::vector<double> x_, x_dot_, theta_, theta_dot_, start_x_, input_;
   std::vector<double> steps_, ended_, restart_;
-  // Per environment in one cache line, since a restart reads and writes them all: its
-  // generator and EnvCore's episode protocol (root seed, episodes since it, seeded yet).
-  struct alignas(64) Protocol {
-    Rng rng = Rng();
-    std::uint64_t root = 0;
-    int episode = 0;
-    unsigned char seeded = 0;
-  };
-  static_assert(sizeof(Protocol) == 64);
-  std::vector<Protocol> env_;
+  // Per environment, EnvCore's episode protocol as arrays (a restart reads a few numbers of
+  // each, not a cache line of its own): the epoch_prefix of its root seed, the episodes since
+  // that seed, whether it has one (unseeded_: how many have none, counted down by reset), and
+  // its generator after the episode's draws (read by the observation noise alone, so kept only
+  // with noise).
+  std::vector<std::uint64_t> prefix_, episode_;
+  std::vector<unsigned char> seeded_;
+  std::size_t unseeded_ = 0;
+  std::vector<Rng> rng_;
 };
 
 }  // namespace cac::python

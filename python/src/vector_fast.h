@@ -79,15 +79,23 @@ struct RestartDraws {
   double theta_dot_scale;
 };
 
-// r restarts at once: from root[j] and episode[j] (the environment's root seed and the number of
-// the episode it starts), the generator's four words after its four draws (words[k][j]), the
-// start state and its observation without noise (component k in obs[k][j]): each bit for bit
-// what Rng(tasks::epoch_seed(root, episode)) and CartPoleTask::reset give (the same integer and
-// floating-point operations, none fused), in lanes of the kernel's vector width. One array per
-// component, so that each is stored a vector at a time (not interleaved lane by lane).
+// The part of tasks::epoch_seed(root, episode) that depends on the root alone (derive_seed's
+// value after the epoch tag), computed once per root: an episode's seed is then one splitmix64
+// step of it and the episode number (epoch_seed_of).
+std::uint64_t epoch_prefix(std::uint64_t root);
+std::uint64_t epoch_seed_of(std::uint64_t prefix, std::uint64_t episode);
+
+// r restarts at once: restart j starts episode episode[j] of the root whose epoch_prefix is
+// prefix[j]. Writes the generator's four words after its four draws (words[k][j]; not if
+// words[0] is null), the start state and its observation without noise (component k in
+// obs[k][j]): each bit for bit what Rng(tasks::epoch_seed(root, episode)) and
+// CartPoleTask::reset give (the same integer and floating-point operations, none fused), in
+// lanes of the kernel's vector width. One array per component, so that each is stored a vector
+// at a time (not interleaved lane by lane, nor scattered: a loop with scattered stores does not
+// vectorize).
 struct RestartBlock {
   std::size_t r;
-  const std::uint64_t* root;
+  const std::uint64_t* prefix;
   const std::uint64_t* episode;
   std::uint64_t* words[4];
   double* x;
