@@ -198,17 +198,10 @@ void AnalyticBatch::step(std::size_t begin, std::size_t end, const double* actio
                          const StepOutputs& out) {
   if (precision_ == Precision::Exact) {
     step_exact(begin, end, actions, out);
-    finish(begin, end, out);
-    return;
+  } else {
+    step_fast(begin, end, actions, out);
   }
-  // Block by block, so that a block's restarts write lines the step has just left in the
-  // first-level cache.
-  constexpr std::size_t kChunk = 256;
-  for (std::size_t b = begin; b < end; b += kChunk) {
-    const std::size_t e = std::min(end, b + kChunk);
-    step_fast(b, e, actions, out);
-    finish(b, e, out);
-  }
+  finish(begin, end, out);
 }
 
 void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* actions,

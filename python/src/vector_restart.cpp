@@ -83,8 +83,17 @@ void AnalyticBatch::restart(Restarts& r, std::size_t count, const StepOutputs& o
   if (count == 0) return;
   const bool noisy = params_.obs_noise_std > 0.0;
   auto& w = r.words;
+  // Draws in whole vectors (of up to 8 lanes: a block has some tens of restarts, and a scalar
+  // remainder of up to 7 would cost as much as the vectors), the lanes beyond count drawn from
+  // zeros and left unread.
+  const std::size_t lanes = (count + 7) / 8 * 8;
+  static_assert(kRestarts % 8 == 0);
+  for (std::size_t j = count; j < lanes; ++j) {
+    r.prefix[j] = 0;
+    r.episode[j] = 0;
+  }
   restart_draws(simd_, draws_,
-                {count,
+                {lanes,
                  r.prefix.data(),
                  r.episode.data(),
                  {noisy ? w[0].data() : nullptr, w[1].data(), w[2].data(), w[3].data()},
