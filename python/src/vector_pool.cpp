@@ -48,7 +48,10 @@ void ChunkPool::stop() {
 void ChunkPool::run(std::size_t n, std::size_t min_chunk,
                     const std::function<void(std::size_t, std::size_t)>& fn) {
   if (n == 0) return;
-  std::size_t chunks = getpid() == pid_ ? static_cast<std::size_t>(threads()) : 1;
+  // Without workers no fork can have lost them: no getpid() (a system call, some 0.2 us, a
+  // sixth of a one-environment step).
+  std::size_t chunks =
+      workers_.empty() || getpid() != pid_ ? 1 : static_cast<std::size_t>(threads());
   chunks = std::min(chunks, std::max<std::size_t>(1, n / std::max<std::size_t>(1, min_chunk)));
   if (chunks == 1) {
     fn(0, n);
