@@ -53,6 +53,9 @@ AnalyticBatch::AnalyticBatch(std::size_t n, const tasks::CartPoleTaskParams& par
             q.x_dot_scale,
             q.theta_scale,
             q.theta_dot_scale};
+  // An episode starts within |theta_mean| + theta_range (half the polynomial's range: a
+  // margin for the draw's roundings).
+  starts_far_ = !(std::abs(draws_.theta_mean) + draws_.theta_range <= sim::fast::kSinCosMaxArg / 2);
   if (precision_ == Precision::Fast) {
     if (params_.integrator == sim::Integrator::RK4) {
       throw UsageError(
@@ -221,7 +224,9 @@ void AnalyticBatch::step_fast(std::size_t begin, std::size_t end, const double* 
                     out.rewards + begin,
                     out.terminated + begin,
                     out.truncated + begin};
-  if (fast_step(simd_, fast_, params_.substeps, b)) throw_not_finite(begin, end);
+  const FastResult r = fast_step(simd_, fast_, params_.substeps, b, far_now_);
+  if (r.far) far_next_.store(true, std::memory_order_relaxed);
+  if (r.not_finite) throw_not_finite(begin, end);
 }
 
 void AnalyticBatch::throw_not_finite(std::size_t begin, std::size_t end) const {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -51,6 +52,12 @@ class AnalyticBatch {
   // EnvCore::reset(seed, nullopt) of environment i: a seed restarts its episode count from that
   // root; none starts its next episode. Writes its first observation to obs.
   void reset(std::size_t i, std::optional<std::uint64_t> seed, double* obs);
+
+  // Before each step (of every range, on one thread): what the previous step found of the
+  // angles, for the fast loop.
+  void begin_step() {
+    far_now_ = far_next_.exchange(false, std::memory_order_relaxed) || starts_far_;
+  }
 
   // One step of environments [begin, end), actions[i] finite (checked by the caller), with
   // Gymnasium's next-step autoreset: an environment whose episode ended at the previous step
@@ -113,6 +120,13 @@ class AnalyticBatch {
   std::vector<unsigned char> seeded_;
   std::size_t unseeded_ = 0;
   std::vector<Rng> rng_;
+  // Whether an angle may be beyond the fast loop's polynomial (its range or NaN), so that it
+  // checks each block first: at this step (far_now_: as the last step left them, or the
+  // episode starts' range allows one, starts_far_) and at the next (far_next_, set by any
+  // range's step).
+  bool starts_far_ = true;
+  bool far_now_ = true;
+  std::atomic<bool> far_next_{true};
 };
 
 }  // namespace cac::python

@@ -195,6 +195,7 @@ class VectorCore {
     {
       const py::gil_scoped_release release;
       if (batch_) {
+        batch_->begin_step();
         pool_->run(n_, kMinChunkBatch,
                    [this, a, &out](std::size_t b, std::size_t e) { batch_->step(b, e, a, out); });
       } else {

@@ -78,8 +78,8 @@ template <bool kFma, bool kSemi, bool kForce, bool kLibm>
 // and observation are replaced afterwards); its step count, end and reward are zeroed here, so
 // that the restart does not scatter them. Returns nonzero if an environment that did not
 // restart has a state that is not finite (integer bits: a floating-point sum would not
-// vectorize in order). kRelative: the track's origin is the episode's start x (else start_x
-// is not read).
+// vectorize in order), bit 0 if an angle is beyond sim::fast::kSinCosMaxArg. kRelative: the track's
+// origin is the episode's start x (else start_x is not read).
 template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kRelative, bool kLibm>
 [[gnu::always_inline]] inline std::uint64_t step_loop(
     const FastTask t, std::size_t m, double* __restrict x, double* __restrict x_dot,
@@ -107,6 +107,8 @@ template <bool kFma, bool kSemi, bool kForce, bool kCart, bool kRelative, bool k
     // The exponent bits of a NaN are all set, those of +-0 none: an OR of bits, no comparison
     // to count (SSE2 could not turn one into a 64-bit integer).
     not_finite |= std::bit_cast<std::uint64_t>(rs != 0.0 ? 0.0 : probe) & kExponentBits;
+    // Bit 0 (no exponent bit): an angle the next step's polynomial may not take.
+    not_finite |= static_cast<std::uint64_t>(!(std::abs(n.theta) <= sim::fast::kSinCosMaxArg));
     const double dx = kRelative ? n.x - start_x[i] : n.x;
     const bool failed = (std::abs(n.theta) > t.fail_theta) | (std::abs(dx) > t.fail_x);
     const bool timed_out = !failed & (count >= t.success_steps);
@@ -311,16 +313,17 @@ FastBlock part(const FastBlock& b, std::size_t j, std::size_t m, std::size_t dim
 
 }  // namespace
 
-bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b) {
+FastResult fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b,
+                     bool may_be_far) {
   const Kernel& k = kernel(simd);
   const std::size_t dim = t.observe_cart ? 4 : 2;
-  std::uint64_t not_finite = 0;
+  std::uint64_t found = 0;
   double libm_sin[kBlock];
   double libm_cos[kBlock];
   for (std::size_t j = 0; j < b.m; j += kBlock) {
     const FastBlock blk = part(b, j, std::min(kBlock, b.m - j), dim);
     for (int sub = 0; sub < substeps; ++sub) {
-      const bool libm = k.far(blk.m, blk.theta) != 0;
+      const bool libm = (sub > 0 || may_be_far) && k.far(blk.m, blk.theta) != 0;
       if (libm) {
         for (std::size_t i = 0; i < blk.m; ++i) {
           const double th = blk.theta[i];
@@ -332,13 +335,13 @@ bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b) {
       if (sub + 1 < substeps) {
         k.physics[t.semi_implicit][t.force][libm](t, blk, libm_sin, libm_cos);
       } else {
-        not_finite |= k.step[t.semi_implicit][t.force][t.observe_cart][t.relative][libm](
+        found |= k.step[t.semi_implicit][t.force][t.observe_cart][t.relative][libm](
             t, blk, libm_sin, libm_cos);
       }
     }
     k.flags(blk.m, blk.ended, blk.terminated, blk.truncated);
   }
-  return not_finite != 0;
+  return {(found & kExponentBits) != 0, (found & 1U) != 0};
 }
 
 std::size_t copy_finite(Simd simd, std::size_t n, const double* from, double* to) {

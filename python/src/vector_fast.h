@@ -59,10 +59,17 @@ struct FastBlock {
 // One control step of the environments [0, m) of `b` with `substeps` physics steps of t.h:
 // each block of them is checked for an angle beyond sim::fast::kSinCosMaxArg first, whose sine
 // and cosine then come from libm (so each environment's arithmetic depends on its own state
-// alone, never on its neighbours or the chunking). Returns true if an environment that did not
-// restart may have a state that is no longer finite (or one whose components sum beyond the
-// largest double).
-bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b);
+// alone, never on its neighbours or the chunking). may_be_far false: the caller knows that no
+// angle of `b` is beyond it (nor NaN), and the first substep skips the check. not_finite: an
+// environment that did not restart may have a state that is no longer finite (or one whose
+// components sum beyond the largest double); far: an angle after the step (before the
+// restarts replace theirs) may be beyond kSinCosMaxArg or NaN.
+struct FastResult {
+  bool not_finite;
+  bool far;
+};
+FastResult fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b,
+                     bool may_be_far);
 
 // What CartPoleTask::reset draws an episode's start from, and how it observes it.
 struct RestartDraws {

@@ -149,6 +149,9 @@ def test_over_whole_episodes_the_deviation_is_far_below_the_integrators_own_erro
     dict(init_theta_mean_deg=1e8), dict(init_theta_mean_deg=1e20),
     dict(init_theta_mean_deg=1e300),
     dict(init_theta_deg=3e8),  # within +-5.2e6 rad: a fifth of each block near, the rest far
+    # Near starts that spin beyond the range (to some 1e20 rad) at the first step: the angles a
+    # step leaves are what the next step checks for (the starts' range alone skips the check).
+    dict(init_theta_dot=1e22),
 ])
 def test_angles_beyond_the_polynomials_range_take_libms_sine(start):
     """A free pole started beyond fast::kSinCosMaxArg (1e6 rad; from 2^52 rad on the polynomial's
