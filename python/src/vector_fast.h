@@ -98,8 +98,8 @@ std::uint64_t epoch_seed_of(std::uint64_t prefix, std::uint64_t episode);
 // obs[k][j]): each bit for bit what Rng(tasks::epoch_seed(root, episode)) and
 // CartPoleTask::reset give (the same integer and floating-point operations, none fused), in
 // lanes of the kernel's vector width. One array per component, so that each is stored a vector
-// at a time (not interleaved lane by lane, nor scattered: a loop with scattered stores does not
-// vectorize).
+// at a time (not interleaved lane by lane, nor scattered: GCC 12 does not vectorize the loop
+// with scattered stores).
 struct RestartBlock {
   std::size_t r;
   const std::uint64_t* prefix;
