@@ -59,10 +59,17 @@ struct FastBlock {
 // One control step of the environments [0, m) of `b` with `substeps` physics steps of t.h:
 // each block of them is checked for an angle beyond sim::fast::kSinCosMaxArg first, whose sine
 // and cosine then come from libm (so each environment's arithmetic depends on its own state
-// alone, never on its neighbours or the chunking). Returns true if an environment that did not
-// restart may have a state that is no longer finite (or one whose components sum beyond the
-// largest double).
-bool fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b);
+// alone, never on its neighbours or the chunking). may_be_far false: the caller knows that no
+// angle of `b` is beyond it (nor NaN), and the first substep skips the check. not_finite: an
+// environment that did not restart may have a state that is no longer finite (or one whose
+// components sum beyond the largest double); far: an angle after the step (before the
+// restarts replace theirs) may be beyond kSinCosMaxArg or NaN.
+struct FastResult {
+  bool not_finite;
+  bool far;
+};
+FastResult fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock& b,
+                     bool may_be_far);
 
 // What CartPoleTask::reset draws an episode's start from, and how it observes it.
 struct RestartDraws {
@@ -79,15 +86,23 @@ struct RestartDraws {
   double theta_dot_scale;
 };
 
-// r restarts at once: from root[j] and episode[j] (the environment's root seed and the number of
-// the episode it starts), the generator's four words after its four draws (words[k][j]), the
-// start state and its observation without noise (component k in obs[k][j]): each bit for bit
-// what Rng(tasks::epoch_seed(root, episode)) and CartPoleTask::reset give (the same integer and
-// floating-point operations, none fused), in lanes of the kernel's vector width. One array per
-// component, so that each is stored a vector at a time (not interleaved lane by lane).
+// The part of tasks::epoch_seed(root, episode) that depends on the root alone (derive_seed's
+// value after the epoch tag), computed once per root: an episode's seed is then one splitmix64
+// step of it and the episode number (epoch_seed_of).
+std::uint64_t epoch_prefix(std::uint64_t root);
+std::uint64_t epoch_seed_of(std::uint64_t prefix, std::uint64_t episode);
+
+// r restarts at once: restart j starts episode episode[j] of the root whose epoch_prefix is
+// prefix[j]. Writes the generator's four words after its four draws (words[k][j]; not if
+// words[0] is null), the start state and its observation without noise (component k in
+// obs[k][j]): each bit for bit what Rng(tasks::epoch_seed(root, episode)) and
+// CartPoleTask::reset give (the same integer and floating-point operations, none fused), in
+// lanes of the kernel's vector width. One array per component, so that each is stored a vector
+// at a time (not interleaved lane by lane, nor scattered: GCC 12 does not vectorize the loop
+// with scattered stores).
 struct RestartBlock {
   std::size_t r;
-  const std::uint64_t* root;
+  const std::uint64_t* prefix;
   const std::uint64_t* episode;
   std::uint64_t* words[4];
   double* x;
