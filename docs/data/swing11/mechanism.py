@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+# Issue 31, item 3 (session 11): the swing-up's sign mechanism measured per episode. Reruns
+# trials of a swing-up learner through cac.Agent and cac.CartPoleEnv with `cac train`'s loop
+# (the first episode seeded with the trial seed; checked against the sweep's episode and step
+# counts) and writes one row per episode: its length and ending, the time near upright, the
+# actor signal there, the actor's four upright weights (theta, theta_dot, x, x_dot) at its end,
+# and the summed squares of the inputs (the four upright features, and the grid units' mean and
+# largest), which with the actor step set each weight's effective step.
+#
+# Usage: PYTHONPATH=<build>/python /usr/bin/python3 mechanism.py OUT.csv.gz LEARNER SEED...
+#   LEARNER: a key of LEARNERS; SEED: trial seeds (a sweep's trials.csv `seed` column).
+import csv
+import gzip
+import json
+import math
+import sys
+
+import numpy as np
+
+import cac
+
+DT = 0.01
+STREAK = 3
+CAP = 2000
+GRID_UNITS = 756
+HOLD_STEPS = 1000  # hold_s 10 s at dt 0.01
+UP12 = math.radians(12.0)
+UP30 = math.radians(30.0)
+# label -> (preset, agent params, task params beyond the preset's)
+LEARNERS = {
+    "cac-m0.5": ("cac-swingup-gated", {"signal_mix.baseline_weight": 0.5}, {}),
+    "twin16-m0.5": ("cac-swingup-gated",
+                    {"signal_mix.baseline_weight": 0.5, "critic_kind": "none"}, {}),
+    "pg-ref": ("pg-swingup-gated", {}, {}),
+}
+# the task keys the -gated presets set (presets/*-swingup-gated.json)
+GATED = {"cac-swingup-gated": 16.0, "pg-swingup-gated": 4.0}
+
+
+def upright_weights(agent):
+    a = json.loads(agent.to_json())["state"]["actor"]
+    return [float(v) for v in a["output_weights"]["data"][GRID_UNITS:GRID_UNITS + 4]]
+
+
+def wrap(theta):
+    return (theta + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def run(label, seed, writer):
+    preset, params, task = LEARNERS[label]
+    env = cac.CartPoleEnv(task="swingup", dt=DT, **{"rbf.upright_linear": True,
+                                                   "rbf.gate_power": GATED[preset], **task})
+    agent = cac.Agent(preset, env.observation_space.shape[0], dt=DT, seed=seed, task="swingup",
+                      **params)
+    w = upright_weights(agent)
+    streak = 0
+    total_steps = 0
+    for epoch in range(1, CAP + 1):
+        obs, info = env.reset(seed=seed if epoch == 1 else None)
+        reward = 0.0
+        sq = np.zeros(GRID_UNITS + 4)
+        steps = up12 = up30 = 0
+        first_up30 = ""
+        sig_up30 = 0.0
+        sig_abs_up30 = 0.0
+        v_up30 = 0.0
+        while True:
+            sq += obs * obs
+            action = agent.act(obs, reward)
+            th = wrap(float(env.state[2]))
+            if steps > 0 and abs(th) < UP30:  # r_int of step 0 is unused (the placeholder)
+                up30 += 1
+                s = agent.intrinsic_reward()
+                sig_up30 += s
+                sig_abs_up30 += abs(s)
+                v_up30 += agent.value()
+                if first_up30 == "":
+                    first_up30 = steps
+                if abs(th) < UP12:
+                    up12 += 1
+            steps += 1
+            obs, reward, terminated, truncated, _ = env.step(action)
+            if terminated or truncated:
+                agent.end_episode(obs, reward, terminated)
+                break
+        total_steps += steps
+        st = env.get_state()
+        # the task's own success test (cartpole_task.cpp): truncated, upright over the last 10 s
+        held = truncated and st["steps"] - st["last_unheld_step"] >= HOLD_STEPS
+        w_new = upright_weights(agent)
+        x_end = float(env.state[0])
+        grid = sq[:GRID_UNITS]
+        writer.writerow([label, seed, epoch, steps, "track" if terminated else ("held" if held else "timeout"),
+                         f"{x_end:.3f}", up12, up30, first_up30,
+                         f"{sig_up30:.5g}", f"{sig_abs_up30:.5g}",
+                         f"{v_up30 / up30:.4g}" if up30 else "",
+                         ";".join(f"{v:.4g}" for v in w_new),
+                         ";".join(f"{b - a:.4g}" for a, b in zip(w, w_new)),
+                         ";".join(f"{v:.4g}" for v in sq[GRID_UNITS:]),
+                         f"{grid.mean():.4g}", f"{grid.max():.4g}"])
+        w = w_new
+        streak = streak + 1 if held else 0
+        if streak == STREAK:
+            return epoch, total_steps
+    return None, total_steps
+
+
+def main():
+    out, label, seeds = sys.argv[1], sys.argv[2], [int(s) for s in sys.argv[3:]]
+    with gzip.open(out, "wt", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12",
+                     "steps_up30", "first_up30", "signal_sum_up30", "signal_abs_sum_up30",
+                     "v_mean_up30", "w_upright", "dw_upright", "sumsq_upright",
+                     "sumsq_grid_mean", "sumsq_grid_max"])
+        for seed in seeds:
+            won, steps = run(label, seed, wr)
+            print(label, seed, won if won else f">{CAP}", steps, flush=True)
+
+
+if __name__ == "__main__":
+    main()
