@@ -37,9 +37,9 @@ LEARNERS = {
 GATED = {"cac-swingup-gated": 16.0, "pg-swingup-gated": 4.0}
 
 
-def upright_weights(agent):
+def output_weights(agent):
     a = json.loads(agent.to_json())["state"]["actor"]
-    return [float(v) for v in a["output_weights"]["data"][GRID_UNITS:GRID_UNITS + 4]]
+    return np.array([float(v) for v in a["output_weights"]["data"]])
 
 
 def wrap(theta):
@@ -52,7 +52,6 @@ def run(label, seed, writer):
                                                    "rbf.gate_power": GATED[preset], **task})
     agent = cac.Agent(preset, env.observation_space.shape[0], dt=DT, seed=seed, task="swingup",
                       **params)
-    w = upright_weights(agent)
     streak = 0
     total_steps = 0
     for epoch in range(1, CAP + 1):
@@ -61,9 +60,11 @@ def run(label, seed, writer):
         sq = np.zeros(GRID_UNITS + 4)
         steps = up12 = up30 = 0
         first_up30 = ""
+        last_up30 = ""
         sig_up30 = 0.0
         sig_abs_up30 = 0.0
         v_up30 = 0.0
+        top_obs = []  # the observations within 30 degrees, for the unit's slope there
         while True:
             sq += obs * obs
             action = agent.act(obs, reward)
@@ -74,31 +75,40 @@ def run(label, seed, writer):
                 sig_up30 += s
                 sig_abs_up30 += abs(s)
                 v_up30 += agent.value()
+                top_obs.append(np.array(obs))
                 if first_up30 == "":
                     first_up30 = steps
+                last_up30 = steps
                 if abs(th) < UP12:
                     up12 += 1
             steps += 1
             obs, reward, terminated, truncated, _ = env.step(action)
             if terminated or truncated:
+                w_pre = output_weights(agent)[GRID_UNITS:GRID_UNITS + 4]
                 agent.end_episode(obs, reward, terminated)
                 break
         total_steps += steps
         st = env.get_state()
         # the task's own success test (cartpole_task.cpp): truncated, upright over the last 10 s
         held = truncated and st["steps"] - st["last_unheld_step"] >= HOLD_STEPS
-        w_new = upright_weights(agent)
+        w_all = output_weights(agent)
+        w_new = w_all[GRID_UNITS:GRID_UNITS + 4]
+        # the tanh unit's slope phi'(a) = 1 - tanh(a)^2 at the episode's near-upright inputs, by
+        # its weights at the episode's end: the factor in every eligibility increment there
+        slope = (float(np.mean(1.0 - np.tanh(np.array(top_obs) @ w_all[:len(obs)]) ** 2))
+                 if top_obs else None)
         x_end = float(env.state[0])
         grid = sq[:GRID_UNITS]
         writer.writerow([label, seed, epoch, steps, "track" if terminated else ("held" if held else "timeout"),
                          f"{x_end:.3f}", up12, up30, first_up30,
                          f"{sig_up30:.5g}", f"{sig_abs_up30:.5g}",
                          f"{v_up30 / up30:.4g}" if up30 else "",
+                         f"{slope:.4g}" if slope is not None else "",
                          ";".join(f"{v:.4g}" for v in w_new),
-                         ";".join(f"{b - a:.4g}" for a, b in zip(w, w_new)),
+                         ";".join(f"{b - a:.4g}" for a, b in zip(w_pre, w_new)),
+                         steps - last_up30 if up30 else "",
                          ";".join(f"{v:.4g}" for v in sq[GRID_UNITS:]),
                          f"{grid.mean():.4g}", f"{grid.max():.4g}"])
-        w = w_new
         streak = streak + 1 if held else 0
         if streak == STREAK:
             return epoch, total_steps
@@ -111,7 +121,7 @@ def main():
         wr = csv.writer(f)
         wr.writerow(["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12",
                      "steps_up30", "first_up30", "signal_sum_up30", "signal_abs_sum_up30",
-                     "v_mean_up30", "w_upright", "dw_upright", "sumsq_upright",
+                     "v_mean_up30", "slope_up30", "w_upright", "dw_upright_last_step", "steps_after_up30", "sumsq_upright",
                      "sumsq_grid_mean", "sumsq_grid_max"])
         for seed in seeds:
             won, steps = run(label, seed, wr)

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Phase 4's tables (`cac summarize`): the upright-scale screen by family on the tuning root seed
+# 3411, each family's u = 1 base (phase 3's rows, docs/data/swing31/screen-trials.csv) with its
+# four scales, ranked by tuning.md's rule; then the confirmation on root seed 3441.
+# Usage: [CAC=build/apps/cac] docs/data/swing11/tables.sh > docs/data/swing11/tables.md
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+CAC=${CAC:-build/apps/cac}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
+  mkdir -p "$2"
+  awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
+    { s = $1; sub(/^[^,]*,/, ""); f = dir "/" s ".csv"
+      if (!(f in seen)) { print header > f; seen[f] = 1 } print >> f }' "$1"
+}
+summarize() {  # summarize DIR SEED BASELINE LABEL...: the interval and comparison tables
+  local dir=$1 seed=$2 base=$3 args=()
+  shift 3
+  for l in "$@"; do args+=("$l=$dir/$l.csv"); done
+  "$CAC" summarize "${args[@]}" --max-epochs 2000 --seed "$seed" --baseline "$base" | sed '1d'
+}
+rank() {  # rank CSV N LABEL...: successes, then the median of all (failure 1e9), then the won's
+  local csv=$1 n=$2
+  shift 2
+  awk -F, -v labs="$*" 'NR > 1 { n[$1]++; e = ($6 == 1 && $7 <= 2000) ? $7 : 1e9; v[$1, n[$1]] = e
+      if (e < 1e9) { w[$1]++; won[$1] = won[$1] " " $7 } }
+    function med(lab, won_only,   a, i, j, t, m) {
+      m = 0; for (i = 1; i <= n[lab]; i++) if (!won_only || v[lab, i] < 1e9) a[++m] = v[lab, i]
+      for (i = 2; i <= m; i++) { t = a[i]; for (j = i - 1; j > 0 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
+      if (m == 0) return 1e9
+      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
+    END { k = split(labs, L, " "); for (i = 1; i <= k; i++) { l = L[i]
+      printf "%d|%s|%s|%d|%s|%s\n", w[l] + 0, med(l, 0), med(l, 1), i, l, won[l] } }' "$csv" |
+    sort -t'|' -k1,1nr -k2,2n -k3,3n -k4,4n |
+    awk -F'|' -v n="$n" '{ m = $2 >= 1e9 ? ">2000" : $2; mw = $3 >= 1e9 ? "–" : $3
+      printf "| %d | `%s` | %s/%d | %s | %s |%s |\n", NR, $5, $1, n, m, mw, $6 }'
+}
+# the screen: phase 3's u = 1 rows of the three bases, then this phase's 12 settings
+csv=$tmp/screen.csv
+{ head -1 "$here/screen-trials.csv"
+  grep -E '^(cac-m0\.5|twin16-m0\.5|pg-s0\.2),' "$here/../swing31/screen-trials.csv"
+  tail -n +2 "$here/screen-trials.csv"; } > "$csv"
+split "$csv" "$tmp/s"
+echo "## The screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
+echo
+echo "u multiplies the upright features' theta and theta_dot scales (0.2 rad, 2 rad/s at u = 1, the"
+echo "base's own row, phase 3's: docs/data/swing31/screen-trials.csv)."
+for fam in "CAC:cac-m0.5" "the critic-off twin:twin-m0.5:twin16-m0.5" "PG:pg-s0.2"; do
+  name=${fam%%:*}
+  rest=${fam#*:}
+  stem=${rest%%:*}
+  base=${rest##*:}
+  labels=("$base" "$stem-u0.5" "$stem-u2" "$stem-u4" "$stem-u8")
+  echo
+  echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
+  summarize "$tmp/s" 3411 "$base" "${labels[@]}"
+  echo
+  echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
+  echo "median of the won trials, then u = 1 first and the settings' order):"
+  echo
+  echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
+  echo "|---:|---|---:|---:|---:|---|"
+  rank "$csv" 10 "${labels[@]}"
+  echo
+  awk -F, -v labs=" ${labels[*]:1} " 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
+    END { printf "The family'"'"'s four new settings: %d/%d won.\n", w, n }' "$csv"
+done
+csv=$here/confirm3441-trials.csv
+[ -f "$csv" ] || exit 0
+split "$csv" "$tmp/c"
+mapfile -t labels < <(awk -F, 'NR > 1 && !seen[$1]++ { print $1 }' "$csv")
+cac=${labels[0]}
+echo
+echo "## The confirmation: the family winners, root seed 3441 (never tuned on), cap 2000, 20 trials each"
+summarize "$tmp/c" 3441 "$cac" "${labels[@]}"
+echo
+echo "Episodes to success of the won trials:"
+awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
+  "$csv" | sort
