@@ -45,7 +45,7 @@ def main():
           "change | slope φ′ within 30°, episodes 1–300 / 301–1000 / 1001–2000 "
           "| weight change per 1000 steps within 30°, same phases |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ratios, gaps = [], []
+    ratios, gaps = {}, {}
     for (label, seed), rows in data.items():
         won = len(rows) >= 3 and all(r["end"] == "held" for r in rows[-3:])
         up = [r for r in rows if int(r["steps_up30"]) > 0]
@@ -80,12 +80,19 @@ def main():
               f"{', '.join(f'{v:+.1f}' for v in w)} | {sig / s30 if s30 else 0:+.4f} | "
               f"{last / total:.0%} | {' / '.join(slopes)} | {' / '.join(rates)} |")
         for r in up:
-            ratios.append((vec(r["sumsq_upright"]), float(r["sumsq_grid_mean"]),
-                           float(r["sumsq_grid_max"])))
+            ratios.setdefault(label, []).append((vec(r["sumsq_upright"]),
+                                                 float(r["sumsq_grid_mean"]),
+                                                 float(r["sumsq_grid_max"])))
             if r["end"] == "track":
-                gaps.append(int(r["steps_after_up30"]))
+                gaps.setdefault(label, []).append(int(r["steps_after_up30"]))
+    for label in ratios:
+        summary(label, ratios[label], gaps.get(label, []))
+
+
+def summary(label, ratios, gaps):
     print()
-    print(f"Over the {len(ratios)} episodes that reach within 30°, the summed squared input per "
+    print(f"{label}: over the {len(ratios)} episodes that reach within 30°, the summed squared "
+          "input per "
           "episode (median): upright features "
           + ", ".join(f"{n} {st.median(u[i] for u, _, _ in ratios):.3g}"
                       for i, n in enumerate(NAMES))

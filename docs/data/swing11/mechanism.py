@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 # Issue 31, item 3 (session 11): the swing-up's sign mechanism measured per episode. Reruns
 # trials of a swing-up learner through cac.Agent and cac.CartPoleEnv with `cac train`'s loop
-# (the first episode seeded with the trial seed; checked against the sweep's episode and step
-# counts) and writes one row per episode: its length and ending, the time near upright, the
-# actor signal there, the actor's four upright weights (theta, theta_dot, x, x_dot) at its end,
+# (the first episode seeded with the trial seed; each trial's episodes and steps are printed, to
+# check against the sweep's trials.csv) and writes one row per episode: its length and ending,
+# the time near upright, the actor signal there, the tanh unit's slope there, the actor's four
+# upright weights (theta, theta_dot, x, x_dot) at its end and the last step's change of them,
 # and the summed squares of the inputs (the four upright features, and the grid units' mean and
 # largest), which with the actor step set each weight's effective step.
 #
@@ -32,6 +33,7 @@ LEARNERS = {
     "twin16-m0.5": ("cac-swingup-gated",
                     {"signal_mix.baseline_weight": 0.5, "critic_kind": "none"}, {}),
     "pg-ref": ("pg-swingup-gated", {}, {}),
+    "pg-s0.2": ("pg-swingup-gated", {"actor.noise_std": 0.2}, {}),
 }
 # the task keys the -gated presets set (presets/*-swingup-gated.json)
 GATED = {"cac-swingup-gated": 16.0, "pg-swingup-gated": 4.0}
@@ -99,7 +101,8 @@ def run(label, seed, writer):
                  if top_obs else None)
         x_end = float(env.state[0])
         grid = sq[:GRID_UNITS]
-        writer.writerow([label, seed, epoch, steps, "track" if terminated else ("held" if held else "timeout"),
+        end = "track" if terminated else ("held" if held else "timeout")
+        writer.writerow([label, seed, epoch, steps, end,
                          f"{x_end:.3f}", up12, up30, first_up30,
                          f"{sig_up30:.5g}", f"{sig_abs_up30:.5g}",
                          f"{v_up30 / up30:.4g}" if up30 else "",
@@ -121,8 +124,8 @@ def main():
         wr = csv.writer(f)
         wr.writerow(["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12",
                      "steps_up30", "first_up30", "signal_sum_up30", "signal_abs_sum_up30",
-                     "v_mean_up30", "slope_up30", "w_upright", "dw_upright_last_step", "steps_after_up30", "sumsq_upright",
-                     "sumsq_grid_mean", "sumsq_grid_max"])
+                     "v_mean_up30", "slope_up30", "w_upright", "dw_upright_last_step",
+                     "steps_after_up30", "sumsq_upright", "sumsq_grid_mean", "sumsq_grid_max"])
         for seed in seeds:
             won, steps = run(label, seed, wr)
             print(label, seed, won if won else f">{CAP}", steps, flush=True)
