@@ -7,34 +7,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 CAC=${CAC:-build/apps/cac}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
-  mkdir -p "$2"
-  awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
-    { s = $1; sub(/^[^,]*,/, ""); f = dir "/" s ".csv"
-      if (!(f in seen)) { print header > f; seen[f] = 1 } print >> f }' "$1"
-}
-summarize() {  # summarize DIR SEED BASELINE LABEL...: the interval and comparison tables
-  local dir=$1 seed=$2 base=$3 args=()
-  shift 3
-  for l in "$@"; do args+=("$l=$dir/$l.csv"); done
-  "$CAC" summarize "${args[@]}" --max-epochs 2000 --seed "$seed" --baseline "$base" | sed '1d'
-}
-rank() {  # rank CSV LABEL...: successes, then the median of all (failure 1e9), then the won's
-  local csv=$1
-  shift
-  awk -F, -v labs="$*" 'NR > 1 { n[$1]++; e = ($6 == 1 && $7 <= 2000) ? $7 : 1e9; v[$1, n[$1]] = e
-      if (e < 1e9) { w[$1]++; won[$1] = won[$1] " " $7 } }
-    function med(lab, won_only,   a, i, j, t, m) {
-      m = 0; for (i = 1; i <= n[lab]; i++) if (!won_only || v[lab, i] < 1e9) a[++m] = v[lab, i]
-      for (i = 2; i <= m; i++) { t = a[i]; for (j = i - 1; j > 0 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
-      if (m == 0) return 1e9
-      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
-    END { k = split(labs, L, " "); for (i = 1; i <= k; i++) { l = L[i]
-      printf "%d|%s|%s|%d|%s|%s\n", w[l] + 0, med(l, 0), med(l, 1), i, l, won[l] } }' "$csv" |
-    sort -t'|' -k1,1nr -k2,2n -k3,3n -k4,4n |
-    awk -F'|' '{ m = $2 >= 1e9 ? ">2000" : $2; mw = $3 >= 1e9 ? "–" : $3
-      printf "| %d | `%s` | %s/%d | %s | %s |%s |\n", NR, $5, $1, 10, m, mw, $6 }'
-}
+. "$here/table-lib.sh"
 csv=$here/screen-trials.csv
 split "$csv" "$tmp/s"
 families=("CAC:cac-ref:cac-ref cac-m0.25 cac-m0.5 cac-m0.75 cac-m0.5-a10 cac-m0.5-a1 cac-peak-m0.5 cac-boot-m0.5 lin-m0.5 lin-m0.5-c3"
@@ -55,7 +28,7 @@ for fam in "${families[@]}"; do
   echo
   echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
   echo "|---:|---|---:|---:|---:|---|"
-  rank "$csv" "${labels[@]}"
+  rank "$csv" 10 "${labels[@]}"
   echo
   awk -F, -v labs=" ${labels[*]} " 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
     END { printf "The family: %d/%d won.\n", w, n }' "$csv"

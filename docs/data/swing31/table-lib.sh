@@ -1,0 +1,30 @@
+# The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
+# swing11/tables.sh), sourced by them: `split`, `summarize` and `rank`. Needs $CAC.
+split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
+  mkdir -p "$2"
+  awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
+    { s = $1; sub(/^[^,]*,/, ""); f = dir "/" s ".csv"
+      if (!(f in seen)) { print header > f; seen[f] = 1 } print >> f }' "$1"
+}
+summarize() {  # summarize DIR SEED BASELINE LABEL...: the interval and comparison tables
+  local dir=$1 seed=$2 base=$3 args=()
+  shift 3
+  for l in "$@"; do args+=("$l=$dir/$l.csv"); done
+  "$CAC" summarize "${args[@]}" --max-epochs 2000 --seed "$seed" --baseline "$base" | sed '1d'
+}
+rank() {  # rank CSV N LABEL...: successes, then the median of all (failure 1e9), then the won's
+  local csv=$1 n=$2
+  shift 2
+  awk -F, -v labs="$*" 'NR > 1 { n[$1]++; e = ($6 == 1 && $7 <= 2000) ? $7 : 1e9; v[$1, n[$1]] = e
+      if (e < 1e9) { w[$1]++; won[$1] = won[$1] " " $7 } }
+    function med(lab, won_only,   a, i, j, t, m) {
+      m = 0; for (i = 1; i <= n[lab]; i++) if (!won_only || v[lab, i] < 1e9) a[++m] = v[lab, i]
+      for (i = 2; i <= m; i++) { t = a[i]; for (j = i - 1; j > 0 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
+      if (m == 0) return 1e9
+      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
+    END { k = split(labs, L, " "); for (i = 1; i <= k; i++) { l = L[i]
+      printf "%d|%s|%s|%d|%s|%s\n", w[l] + 0, med(l, 0), med(l, 1), i, l, won[l] } }' "$csv" |
+    sort -t'|' -k1,1nr -k2,2n -k3,3n -k4,4n |
+    awk -F'|' -v n="$n" '{ m = $2 >= 1e9 ? ">2000" : $2; mw = $3 >= 1e9 ? "–" : $3
+      printf "| %d | `%s` | %s/%d | %s | %s |%s |\n", NR, $5, $1, n, m, mw, $6 }'
+}
