@@ -21,8 +21,10 @@ namespace {
 using sim::CartPoleState;
 using sim::fast::SinCos;
 
-// Environments per block: libm's sines of a block's far angles stay in the first-level cache.
-constexpr std::size_t kBlock = 256;
+// Environments per block: libm's sines of a block's far angles (16 KiB) stay in the first-level
+// cache. 1,024 rather than 256: 2.5% less time per env-step at 4,096 environments (fewer calls
+// and loop heads per step; 4,096 gave no more within the noise: BENCHMARKS.md).
+constexpr std::size_t kBlock = 1024;
 constexpr std::uint64_t kExponentBits = 0x7ff0000000000000U;
 
 // The angle's sine and cosine: the polynomial, or (kLibm) libm's precomputed ones where the
@@ -318,8 +320,9 @@ FastResult fast_step(Simd simd, const FastTask& t, int substeps, const FastBlock
   const Kernel& k = kernel(simd);
   const std::size_t dim = t.observe_cart ? 4 : 2;
   std::uint64_t found = 0;
-  double libm_sin[kBlock];
-  double libm_cos[kBlock];
+  // Not on the stack of a Python thread (whose size the script may set small).
+  static thread_local double libm_sin[kBlock];
+  static thread_local double libm_cos[kBlock];
   for (std::size_t j = 0; j < b.m; j += kBlock) {
     const FastBlock blk = part(b, j, std::min(kBlock, b.m - j), dim);
     for (int sub = 0; sub < substeps; ++sub) {
