@@ -73,9 +73,9 @@ class AnalyticBatch {
                   const StepOutputs& out);
   void step_fast(std::size_t begin, std::size_t end, const double* actions, const StepOutputs& out);
   void finish(std::size_t begin, std::size_t end, const StepOutputs& out);
-  // Scratch of up to kRestarts restarts (one per thread that steps, 30 KiB): the restarts of a
+  // Scratch of up to kRestarts restarts (one per thread that steps, 120 KiB): the restarts of a
   // block are drawn together, a vector's width of them per instruction (vector_restart.cpp).
-  static constexpr std::size_t kRestarts = 256;
+  static constexpr std::size_t kRestarts = 1024;
   struct Restarts {
     std::array<std::size_t, kRestarts> index;
     std::array<std::uint64_t, kRestarts> prefix;

@@ -51,7 +51,10 @@ void AnalyticBatch::finish(std::size_t begin, std::size_t end, const StepOutputs
   // The restarts, found by their bits (a few in a hundred environments restart per step: a
   // branch per environment would mispredict on each of them), each with its root's prefix and
   // its next episode's number, then drawn together.
-  constexpr std::size_t kBlock = kRestarts;
+  // Blocks of 256 environments scanned, their restarts gathered until the scratch is full:
+  // drawn in fewer calls, so fewer unused lanes of the last vector (BENCHMARKS.md).
+  constexpr std::size_t kBlock = 256;
+  static_assert(kRestarts % kBlock == 0);
   constexpr std::size_t kWords = kBlock / 64;
   std::uint64_t words[kWords];
   Restarts& r = restarts_scratch();
