@@ -106,8 +106,10 @@ FREE_FAR = dict(task="swingup", observation="scaled", observe_cart=True, integra
 @pytest.mark.parametrize("params", [GYM, dict(WIDE, substeps=3), FREE_FAR])
 def test_every_kernel_gives_the_generic_kernels_bits(simd, params):
     # All fuse the same multiply-adds (the generic kernel through libm's fma, rounded once as the
-    # instruction is), so the vector code does the scalar code's IEEE operations.
-    same(run(core(500, simd="generic", **params), 200), run(core(500, simd=simd, **params), 200))
+    # instruction is), so the vector code does the scalar code's IEEE operations. 1,500
+    # environments: two of the step's blocks of 1,024, the second partial, ending 4 lanes into
+    # a vector of 8.
+    same(run(core(1500, simd="generic", **params), 200), run(core(1500, simd=simd, **params), 200))
 
 
 def test_the_same_seed_gives_the_same_results():
