@@ -99,7 +99,8 @@ def bare_bullet_ns(sim_bench):
 
 def breakdown(n, steps):
     """What an analytic env-step at n environments is made of: the Python call (a step of one
-    environment, per call), the arrays (copy=True against copy=False) and the auto-resets (the
+    environment, per call: with fresh arrays, and with copy=False for the breakdowns that count
+    the arrays apart), the arrays (copy=True against copy=False) and the auto-resets (the
     reset cost per environment times the share of env-steps that restart under the timed
     loop's actions: one push per environment, held for all its steps, so episodes are shorter
     than under a new push per step)."""
@@ -108,6 +109,9 @@ def breakdown(n, steps):
     a1 = np.ones(1)
     calls = max(steps, 2000)
     call_us = time_steps(one, a1, calls)[0] / calls * 1e6
+    bare_call = cac.CartPoleVectorEnv(1, engine="analytic", copy=False, **GYM_TASK)
+    bare_call.reset(seed=1)
+    call_nocopy_us = time_steps(bare_call, a1, calls)[0] / calls * 1e6
     vec = cac.CartPoleVectorEnv(n, engine="analytic", copy=False, **GYM_TASK)
     rng = np.random.default_rng(7)
     resets_per_step = []
@@ -122,7 +126,7 @@ def breakdown(n, steps):
     for s in range(20):
         vec.reset(seed=s)
     reset_ns = (CPU() - c0) / (20 * n) * 1e9
-    return call_us, reset_ns, statistics.mean(resets_per_step)
+    return call_us, call_nocopy_us, reset_ns, statistics.mean(resets_per_step)
 
 
 def speed(args):
@@ -190,7 +194,7 @@ def speed(args):
         print("| cac bullet, 2 threads, per env-step (wall) / bare Bullet step | " +
               " | ".join(f"{med(n, 'cac bullet, 2 threads', 1) / b:.2f}x" for n in sizes) + " |")
     n = max(sizes)
-    call_us, reset_ns, share = breakdown(n, args.steps)
+    call_us, call_nocopy_us, reset_ns, share = breakdown(n, args.steps)
     if bare and (1, "cac bullet") in table:
         b, t1, call_ns = statistics.median(bare), med(1, "cac bullet"), call_us * 1e3
         print(f"\nWhere a Bullet env-step at 1 environment goes ({t1:.0f} ns, CPU): the Python "
@@ -201,10 +205,12 @@ def speed(args):
     name = "cac analytic"
     total = med(n, name)
     arrays = total - med(n, name + ", copy=False")
-    rest = total - call_us * 1e3 / n - arrays - reset_ns * share
+    # The call without its arrays (copy=False): the arrays are counted apart, as the difference.
+    call = call_nocopy_us * 1e3 / n
+    rest = total - call - arrays - reset_ns * share
     print(f"\nWhere an analytic env-step at {n} environments goes ({total:.1f} ns, CPU): the "
-          f"Python call {call_us:.2f} µs per step() of one environment, "
-          f"{call_us * 1e3 / n:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
+          f"Python call {call_nocopy_us:.2f} µs per step() of one environment with copy=False, "
+          f"{call:.2f} ns per env-step at {n}; fresh arrays (copy=True against "
           f"copy=False) {arrays:.1f} ns; auto-reset {reset_ns:.1f} ns per reset x "
           f"{share:.3f} resets per env-step = {reset_ns * share:.1f} ns; the physics, rules "
           f"and observation the remaining {rest:.1f} ns.")
@@ -214,9 +220,9 @@ def speed(args):
     arrays = total - med(n, name + ", copy=False")
     resets = statistics.median(a[0] - b[0] for a, b in zip(
         table[(n, name + ", copy=False")], table[(n, "fast, copy=False, no episode ends")]))
-    rest = total - call_us * 1e3 / n - arrays - resets
+    rest = total - call - arrays - resets
     print(f"\nWhere a fast analytic env-step at {n} environments goes ({total:.1f} ns, CPU): the "
-          f"Python call {call_us * 1e3 / n:.2f} ns; fresh arrays (copy=True against copy=False) "
+          f"Python call {call:.2f} ns; fresh arrays (copy=True against copy=False) "
           f"{arrays:.1f} ns; auto-reset {resets:.2f} ns (copy=False with against without "
           f"episode ends, per round, then the median: {resets / share:.1f} ns per reset x "
           f"{share:.3f} resets per env-step); the physics, rules and observation the remaining "
