@@ -72,6 +72,8 @@ def contenders(n):
         cac.CartPoleVectorEnv(n, engine="analytic", precision="fast", copy=False,
                               **NO_ENDS_TASK), signed, False)
     out["cac bullet"] = (cac.CartPoleVectorEnv(n, engine="bullet", **BULLET_TASK), signed, False)
+    out["cac bullet, copy=False"] = (
+        cac.CartPoleVectorEnv(n, engine="bullet", copy=False, **BULLET_TASK), signed, False)
     out["cac bullet, 2 threads"] = (
         cac.CartPoleVectorEnv(n, engine="bullet", threads=2, **BULLET_TASK), signed, True)
     for env, _, _ in out.values():
@@ -191,6 +193,8 @@ def speed(args):
         b = statistics.median(bare)
         print("| cac bullet per env-step / bare Bullet step (CPU) | " +
               " | ".join(f"{med(n, 'cac bullet') / b:.2f}x" for n in sizes) + " |")
+        print("| cac bullet, copy=False, per env-step / bare Bullet step (CPU) | " +
+              " | ".join(f"{med(n, 'cac bullet, copy=False') / b:.2f}x" for n in sizes) + " |")
         print("| cac bullet, 2 threads, per env-step (wall) / bare Bullet step | " +
               " | ".join(f"{med(n, 'cac bullet, 2 threads', 1) / b:.2f}x" for n in sizes) + " |")
     n = max(sizes)
@@ -202,6 +206,10 @@ def speed(args):
               f"rules some 20 ns of it) = {call_ns / b:.2f}x the bare step; the compiled "
               f"env-step the remaining {t1 - call_ns:.0f} ns = {(t1 - call_ns) / b:.2f}x. At n "
               f"environments the call adds {call_ns / b:.2f}x / n.")
+        t1, call_ns = med(1, "cac bullet, copy=False"), call_nocopy_us * 1e3
+        print(f"With copy=False ({t1:.0f} ns): the call {call_ns:.0f} ns = {call_ns / b:.2f}x "
+              f"the bare step, the compiled env-step {t1 - call_ns:.0f} ns = "
+              f"{(t1 - call_ns) / b:.2f}x; at n environments the call adds {call_ns / b:.2f}x / n.")
     name = "cac analytic"
     total = med(n, name)
     arrays = total - med(n, name + ", copy=False")

@@ -58,6 +58,10 @@ class CartPoleVectorEnv(VectorBase):
         self.render_mode = None
         self.spec = None
         self.closed = False
+        # The compiled step() called directly: no Python frame of this method's (about 0.1 us
+        # a call) nor pybind11's dispatch (fast_call.h). A subclass's own step() stays its own.
+        if type(self).step is CartPoleVectorEnv.step:
+            self.step = self._core.step_function()
 
     def reset(self, *, seed=None, options=None):
         """(observations (n, d), info). seed: None, an int S (env i gets S + i) or n seeds."""

@@ -1,9 +1,9 @@
-// cac._cac.CartPoleVectorCore: n cart-poles stepped in one call on numpy arrays with the GIL
-// released, auto-resetting as Gymnasium's vector API does by default (next-step mode: the step
-// after an episode's end resets that environment, ignores its action and returns its first
-// observation with reward 0 and neither flag). The analytic engine with the scaled observation
-// steps as arrays (vector_batch.h); every other configuration one EnvCore per environment, on
-// up to `threads` threads (vector_pool.h), Bullet's on one multibody per thread.
+// cac._cac.CartPoleVectorCore: n cart-poles stepped in one call on numpy arrays (the GIL
+// released for a long step), auto-resetting as Gymnasium's vector API does by default (next-step
+// mode: the step after an episode's end resets that environment, ignores its action and returns its
+// first observation with reward 0 and neither flag). The analytic engine with the scaled
+// observation steps as arrays (vector_batch.h); every other configuration one EnvCore per
+// environment, on up to `threads` threads (vector_pool.h), Bullet's on one multibody per thread.
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -22,6 +22,7 @@
 #include "cac/base/error.h"
 #include "cac/base/excerpt.h"
 #include "env_core.h"
+#include "fast_call.h"
 #include "numpy_io.h"
 #include "vector_batch.h"
 #include "vector_fast.h"
@@ -41,6 +42,11 @@ constexpr int kMaxThreads = 256;
 // env-step costs about 0.7 us, one of the analytic arrays about 25 ns.
 constexpr std::size_t kMinChunkEnvCore = 64;
 constexpr std::size_t kMinChunkBatch = 4096;
+// A step of fewer nanoseconds' work than this keeps the GIL (a rough count per env-step: the
+// analytic arrays' and an EnvCore's, Bullet's the dearest).
+constexpr double kGilFreeWorkNs = 20000.0;
+constexpr double kBatchEnvStepNs = 25.0;
+constexpr double kEnvCoreStepNs = 600.0;
 
 // An integer in [lo, hi] from Python (bools and non-integers refused): UsageError "WHAT must be
 // ...".
@@ -193,7 +199,8 @@ class VectorCore {
     const StepOutputs out = arrays.outputs();
     const double* a = actions_.data();
     {
-      const py::gil_scoped_release release;
+      std::optional<py::gil_scoped_release> release;
+      if (releases_gil()) release.emplace();
       if (batch_) {
         batch_->begin_step();
         pool_->run(n_, kMinChunkBatch,
@@ -240,6 +247,14 @@ class VectorCore {
     read_numbers(actions, actions_, "actions");
   }
 
+  // Whether a step lasts long enough to let other Python threads run meanwhile: releasing the
+  // GIL and taking it back costs some hundred nanoseconds, as much as a few Bullet environments'
+  // steps; a shorter step keeps it (another thread waits at most about kGilFreeWorkNs).
+  bool releases_gil() const {
+    const double per_env_ns = batch_ ? kBatchEnvStepNs : kEnvCoreStepNs;
+    return static_cast<double>(n_) * per_env_ns > kGilFreeWorkNs;
+  }
+
   void step_envs(std::size_t begin, std::size_t end, const double* a, const StepOutputs& out) {
     const auto dim = static_cast<std::size_t>(dim_);
     for (std::size_t i = begin; i < end; ++i) {
@@ -274,6 +289,10 @@ class VectorCore {
   Simd simd_ = Simd::Generic;
 };
 
+constexpr const char* kStepDoc =
+    "step(actions) -> (observations (n, d), rewards (n,), terminated (n,), truncated (n,), "
+    "info)";
+
 }  // namespace
 
 void bind_vector(py::module_& m) {
@@ -296,6 +315,12 @@ void bind_vector(py::module_& m) {
            py::arg("precision") = "exact", py::arg("simd") = "auto")
       .def("reset", &VectorCore::reset, py::arg("seed") = py::none())
       .def("step", &VectorCore::step, py::arg("actions"))
+      // step() without pybind11's dispatch, for CartPoleVectorEnv.step (fast_call.h).
+      .def("step_function",
+           [](const py::object& self) {
+             return fast_method<&VectorCore::step>(self, self.cast<VectorCore&>(), "step",
+                                                   "actions", kStepDoc);
+           })
       .def_property_readonly("num_envs", &VectorCore::ssize)
       .def_property_readonly("observation_dim", &VectorCore::observation_dim)
       .def_property_readonly("threads", &VectorCore::threads)

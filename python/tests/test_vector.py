@@ -2,6 +2,7 @@
 bit for bit on both engines and both of its paths (the analytic engine's arrays, one task per
 environment otherwise), at any thread count; its limits (counts, seeds, memory)."""
 
+import gc
 import os
 import signal
 import subprocess
@@ -263,12 +264,14 @@ def test_a_forked_child_steps_on_its_own_thread():
     assert got == expected
 
 
-def test_python_threads_sharing_one_env_take_turns():
-    """step() releases the GIL; a reset() or step() from another Python thread waits for it
+@pytest.mark.parametrize("n", [2, 64])
+def test_python_threads_sharing_one_env_take_turns(n):
+    """A step() of 64 Bullet environments releases the GIL (one of 2 keeps it: releasing it
+    would cost more than the step); a reset() or step() from another Python thread waits for it
     rather than racing (and without deadlocking on the GIL)."""
     import threading
 
-    vec = cac.CartPoleVectorEnv(64, threads=2)
+    vec = cac.CartPoleVectorEnv(n, threads=2)
     vec.reset(seed=1)
     errors = []
 
@@ -277,7 +280,7 @@ def test_python_threads_sharing_one_env_take_turns():
             for i in range(200):
                 if i % 50 == k:
                     vec.reset(seed=k)
-                vec.step(np.zeros(64))
+                vec.step(np.zeros(n))
         except Exception as e:  # noqa: BLE001 (reported below)
             errors.append(e)
 
@@ -287,3 +290,45 @@ def test_python_threads_sharing_one_env_take_turns():
     for t in threads:
         t.join(timeout=60)
     assert not any(t.is_alive() for t in threads) and errors == []
+
+
+def test_step_is_the_compiled_function_with_the_bindings_behaviour():
+    """CartPoleVectorEnv.step is the compiled step() called directly (no Python frame): it
+    takes the actions by position or by name, refuses other arguments as a Python function
+    does, maps errors as the binding does, and keeps its environment alive."""
+    vec = cac.CartPoleVectorEnv(3, engine="analytic")
+    with pytest.raises(RuntimeError, match=r"^step\(\) before reset\(\)"):
+        vec.step(np.zeros(3))
+    vec.reset(seed=5)
+    ref = cac.CartPoleVectorEnv(3, engine="analytic")
+    ref.reset(seed=5)
+    for k in range(30):
+        a = np.full(3, (-1.0) ** k)
+        got = vec.step(a) if k % 2 else vec.step(actions=a)
+        want = ref._core.step(a)
+        for g, w in zip(got[:4], want[:4]):
+            np.testing.assert_array_equal(g, w)
+        assert got[4] == {}
+    for args, kwargs in [((), {}), ((np.zeros(3), 1), {}), ((), {"act": np.zeros(3)}),
+                         ((np.zeros(3),), {"actions": np.zeros(3)})]:
+        with pytest.raises(TypeError, match=r"^step\(\) takes exactly one argument \(actions\)"):
+            vec.step(*args, **kwargs)
+    with pytest.raises(ValueError, match="^actions: nan is not a finite number"):
+        vec.step(np.array([0.0, np.nan, 0.0]))
+    step = vec.step
+    del vec, ref
+    gc.collect()
+    assert step(np.zeros(3))[1].shape == (3,)
+
+
+def test_a_subclass_keeps_its_own_step():
+    class Logged(cac.CartPoleVectorEnv):
+        def step(self, actions):
+            self.calls = getattr(self, "calls", 0) + 1
+            return super().step(actions)
+
+    vec = Logged(2, engine="analytic")
+    vec.reset(seed=1)
+    vec.step(np.zeros(2))
+    vec.step(np.zeros(2))
+    assert vec.calls == 2
