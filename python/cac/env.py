@@ -162,6 +162,13 @@ class CartPoleEnv(EnvBase):
             # Bad render options fail here, whatever the mode, not at the first render().
             _cac.Frames(*self._render_args)
         self._frames = None
+        self._bind_step()
+
+    def _bind_step(self):
+        # The compiled step() called directly: no Python frame of this method's nor pybind11's
+        # dispatch (about 0.25 us of a 1 us step). A subclass's own step() stays its own.
+        if type(self).step is CartPoleEnv.step:
+            self.step = self._core.step_function()
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode: (observation, info). seed restarts the episode count;
@@ -200,7 +207,7 @@ class CartPoleEnv(EnvBase):
     def __getstate__(self):
         # The compiled core is rebuilt from the constructor's arguments and then restored;
         # frames (an OSMesa context) are remade on the next render().
-        d = {k: v for k, v in self.__dict__.items() if k not in ("_core", "_frames")}
+        d = {k: v for k, v in self.__dict__.items() if k not in ("_core", "_frames", "step")}
         d["_core_state"] = self._core.get_state()
         return d
 
@@ -215,6 +222,7 @@ class CartPoleEnv(EnvBase):
         self._core = _cac.CartPoleCore(init["task"], init["dt"], init["engine"], **params)
         self._core.set_state(core_state)
         self._frames = None
+        self._bind_step()
 
     @property
     def state(self):

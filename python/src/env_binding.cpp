@@ -17,6 +17,7 @@
 #include "cac/tasks/cartpole/cartpole_trial.h"
 #include "cac/tasks/presets/preset_store.h"
 #include "env_core.h"
+#include "fast_call.h"
 #include "numpy_io.h"
 
 namespace cac::python {
@@ -125,6 +126,13 @@ void bind_env(py::module_& m) {
           },
           py::arg("seed") = py::none(), py::arg("state") = py::none())
       .def("step", &step, py::arg("action"))
+      // step() without pybind11's dispatch, for CartPoleEnv.step (fast_call.h).
+      .def("step_function",
+           [](const py::object& self) {
+             return fast_method<&step>(self, self.cast<EnvCore&>(), "step", "action",
+                                       "step(action) -> (observation, reward, terminated, "
+                                       "truncated, info)");
+           })
       .def("get_state", [](const EnvCore& e) { return state_dict(e.snapshot()); })
       .def(
           "set_state", [](EnvCore& e, const py::dict& d) { e.restore(snapshot_of(d)); },

@@ -1,11 +1,13 @@
-// A C++ method of one argument as a CPython function (METH_FASTCALL) bound to its object:
-// called without pybind11's dispatch, which costs about 100 ns a call (the type lookup of
-// `self` by the hash of its name, the argument vectors it allocates: BENCHMARKS.md), a fifth of
-// a one-environment vector step. Errors reach Python as through a pybind11 binding: its
+// A C++ function of an object and one argument as a CPython function (METH_FASTCALL) bound to
+// that object: called without pybind11's dispatch, which costs some 100 ns a call (the type
+// lookup of `self` by the hash of its name, the argument vectors it allocates), a fifth of a
+// one-environment vector step. Errors reach Python as through a pybind11 binding: its
 // registered translators, applied as its dispatcher applies them.
 #pragma once
 
 #include <Python.h>
+
+#include <functional>
 
 #include <pybind11/pybind11.h>
 
@@ -49,9 +51,10 @@ constexpr const char* kCapsule = "cac._cac.fast_call";
 
 }  // namespace fast_call_detail
 
-// owner.NAME as a function of one argument, positional or by the keyword ARG; self is the C++
-// object inside owner. NAME, ARG and DOC must outlive the module (string literals).
-template <auto Method, class T>
+// owner.NAME as a function of one argument, positional or by the keyword ARG: Fn(self, arg), Fn
+// a member function of T or a function of (T&, arg); self is the C++ object inside owner. NAME,
+// ARG and DOC must outlive the module (string literals).
+template <auto Fn, class T>
 pybind11::object fast_method(const pybind11::object& owner, T& self, const char* name,
                              const char* arg, const char* doc) {
   namespace py = pybind11;
@@ -76,7 +79,7 @@ pybind11::object fast_method(const pybind11::object& owner, T& self, const char*
             auto* b = static_cast<Bound<T>*>(PyCapsule_GetPointer(capsule, kCapsule<T>));
             if (b == nullptr) return nullptr;
             try {
-              return (b->object->*Method)(py::handle(args[0])).release().ptr();
+              return std::invoke(Fn, *b->object, py::handle(args[0])).release().ptr();
             } catch (...) {
               fast_call_detail::translate_current_exception();
               return nullptr;

@@ -136,3 +136,40 @@ def test_swingup_upright_quadratic_features_have_their_bounds():
         obs, _, terminated, truncated, _ = env.step([rng.uniform(-1.0, 1.0)])
         if terminated or truncated:
             obs, _ = env.reset()
+
+
+def test_step_is_the_compiled_function_with_the_bindings_behaviour():
+    """CartPoleEnv.step is the compiled step() called directly: by position or by name, the
+    binding's results and errors, other arguments refused as a Python function refuses them; a
+    pickled or copied env gets its own; a subclass's step() stays its own."""
+    import copy
+    import pickle
+
+    env, ref = cac.CartPoleEnv(engine="analytic"), cac.CartPoleEnv(engine="analytic")
+    env.reset(seed=4)
+    ref.reset(seed=4)
+    for k in range(20):
+        a = 0.3 * (-1) ** k
+        got = env.step(a) if k % 2 else env.step(action=a)
+        want = ref._core.step(a)
+        np.testing.assert_array_equal(got[0], want[0])
+        assert got[1:] == want[1:]
+    for args, kwargs in [((), {}), ((0.0, 1), {}), ((), {"a": 0.0})]:
+        with pytest.raises(TypeError, match=r"^step\(\) takes exactly one argument \(action\)"):
+            env.step(*args, **kwargs)
+    with pytest.raises(ValueError, match="^action: nan is not a finite number"):
+        env.step(float("nan"))
+    for twin in (pickle.loads(pickle.dumps(env)), copy.deepcopy(env)):
+        np.testing.assert_array_equal(twin.step(0.1)[0], copy.deepcopy(env).step(0.1)[0])
+        twin.step(0.2)
+        assert twin.steps == env.steps + 2
+
+    class Counted(cac.CartPoleEnv):
+        def step(self, action):
+            self.calls = getattr(self, "calls", 0) + 1
+            return super().step(action)
+
+    mine = Counted()
+    mine.reset(seed=1)
+    mine.step(0.0)
+    assert mine.calls == 1
