@@ -28,9 +28,10 @@ except ImportError:
     gymnasium = None
 
 # Episodes that never end, so the loops time steps only: the cart-pole starts at rest upright
-# (an equilibrium it stays in under action 0) and success is 10^9 s away. The physics costs the
-# same in any state.
-ENDLESS = {"init_theta_deg": 0, "init_theta_dot": 0, "init_x_dot": 0, "success_s": 1e9}
+# (an equilibrium it stays in under action 0) and success is 10^4 s (10^6 steps at dt 0.01)
+# away, far beyond a round's steps and within the task's limit of 10^7 steps per episode. The
+# physics costs the same in any state.
+ENDLESS = {"init_theta_deg": 0, "init_theta_dot": 0, "init_x_dot": 0, "success_s": 1e4}
 VECTOR_ENVS = 64
 GYMNASIUM_QUOTED_US = 9.5  # the issue's figure for Gymnasium's CartPole-v1 raw step here
 ANCHOR = "pure-Python CartPole-v1-like step, numpy state (anchor)"
@@ -102,8 +103,9 @@ def measure(steps):
     bullet.reset(seed=1)
     action = np.array([0.0])
     out["CartPoleEnv.step, Bullet"] = per_step_us(bullet.step, action, steps)
-    # The compiled step alone, without CartPoleEnv's Python method around it.
-    out["CartPoleCore.step (compiled, no wrapper), Bullet"] = per_step_us(
+    # The same compiled step through its pybind11 binding (CartPoleEnv.step is a CPython
+    # fast-call function: python/src/fast_call.h).
+    out["CartPoleCore.step (pybind11's dispatch), Bullet"] = per_step_us(
         bullet._core.step, action, steps
     )
     analytic = cac.CartPoleEnv(engine="analytic", **ENDLESS)
@@ -178,8 +180,9 @@ def main():
     print(f"| CartPoleEnv.step (Bullet) | {ours:.3f} µs | <= 2 µs |")
     print(f"| CartPoleVectorEnv({VECTOR_ENVS}), Bullet | {1.0 / vec_us:.3f} M env-steps/s | "
           f">= 1 M env-steps/s |")
-    wrapped = ratio("CartPoleEnv.step, Bullet", "CartPoleCore.step (compiled, no wrapper), Bullet")
-    print(f"| CartPoleEnv.step / its compiled step alone (Bullet) | {wrapped:.2f}x | — |")
+    wrapped = ratio("CartPoleEnv.step, Bullet", "CartPoleCore.step (pybind11's dispatch), Bullet")
+    print(f"| CartPoleEnv.step (fast call) / CartPoleCore.step (pybind11), Bullet | "
+          f"{wrapped:.2f}x | — |")
     print(f"\nWall clock over the whole run: {time.perf_counter() - START:.1f} s for "
           f"{CLOCK() - START_CPU:.1f} s of this process's CPU time.")
     return 0
