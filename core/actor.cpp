@@ -59,6 +59,15 @@ void Actor::learn(double r_int) {
   const double step = p_.learning_rate * r_int;
   wh_ += step * eh_;
   wo_ += step * eo_;
+  // The bound is applied after the step, per synapse, so a weight at +B under a negative step
+  // moves inward by exactly that step, and off (0) leaves the rule untouched.
+  // std::clamp keeps a NaN a NaN, so finite() still sees a diverged actor.
+  if (const double b = p_.weight_bound; b > 0.0) {
+    for (RowMatrix* w : {&wh_, &wo_}) {
+      double* x = w->data();
+      for (Eigen::Index i = 0; i < w->size(); ++i) x[i] = std::clamp(x[i], -b, b);
+    }
+  }
 }
 
 void Actor::layer_forward(const RowMatrix& w, const Eigen::VectorXd& z, RowMatrix& e,

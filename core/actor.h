@@ -22,7 +22,8 @@ class Actor {
   // per step (effective_actor_params makes it so).
   Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng);
 
-  // w_j <- w_j + epsilon_a * r_int * e_j, with the traces up to t-1.
+  // w_j <- w_j + epsilon_a * r_int * e_j, with the traces up to t-1; then, with weight_bound
+  // B > 0, each weight clipped to [-B, B].
   void learn(double r_int);
   // Forward: y = phi(w.z), fresh noise sigma, out = clip(y + sigma, -1, 1); then the trace
   // e <- gamma_a e + sigma * phi'(w.z) * z. Hidden units emit y + sigma unclipped.

@@ -24,6 +24,12 @@ void ActorParams::validate(std::string_view prefix) const {
   require_param(std::isfinite(init_weight_range) && init_weight_range >= 0.0, prefix,
                 "init_weight_range",
                 "must be finite and >= 0, got " + format_double(init_weight_range));
+  // A bound the initial weights already break would be a second, silent initial rule.
+  require_param(std::isfinite(weight_bound) && weight_bound >= 0.0, prefix, "weight_bound",
+                "must be finite and >= 0 (0 = off), got " + format_double(weight_bound));
+  require_param(weight_bound == 0.0 || init_weight_range <= weight_bound, prefix, "weight_bound",
+                "must be 0 (off) or >= init_weight_range " + format_double(init_weight_range) +
+                    ", got " + format_double(weight_bound));
   switch (time_rule) {
     case ActorTimeRule::PerStep:
       require_param(

@@ -30,6 +30,9 @@ struct ActorParams {
   bool bias_input = false;         // whether each unit has a constant bias input
   double bias_value = 1.0;         // value of that bias input
   double init_weight_range = 0.0;  // w ~ U(+-range); 0 => w0 = 0
+  // B: after each update every weight is clipped to [-B, B], each synapse on its own (a local
+  // rule: it reads only its own weight). 0 = off, the unbounded rule bit for bit.
+  double weight_bound = 0.0;
   Activation activation = Activation::Tanh;
   ActorTimeRule time_rule = ActorTimeRule::PerStep;
   // Per-step rule. rho: 0 = white noise (the paper). > 0: Gaussian AR(1) noise (an
@@ -55,6 +58,8 @@ struct ActorParams {
     v("bias_input", bias_input, "give each actor unit a constant bias input [bool]");
     v("bias_value", bias_value, "value of the actor's bias input [1]");
     v("init_weight_range", init_weight_range, "initial actor weights ~ U(+-range), 0 => all 0 [1]");
+    v("weight_bound", weight_bound,
+      "bound B on every actor weight, each clipped to [-B, B] after each update, 0 = off [1]");
     v("activation", activation, "actor activation: tanh | rational-tanh");
     v.rule("time_rule", time_rule,
            "how the constants follow dt: per-step (trace_decay, noise_correlation as given) or "

@@ -1,5 +1,5 @@
 // Tests of the RL-neuron actor: unbiased node-perturbation gradient, trace and update formulas,
-// exploration switch, clipping, save/restore, validation.
+// exploration switch, clipping, the weight bound, save/restore, validation.
 #include "cac/core/actor.h"
 
 #include <algorithm>
@@ -273,6 +273,102 @@ void expect_round_trip_continues(double noise_correlation) {
   EXPECT_THROW(c.from_json(a.to_json()), UsageError);
 }
 
+// The weight bound B (weight_bound): after every update each weight is the unbounded step
+// clipped to [-B, B], w <- clamp(w + eps r e, -B, B), so the bound holds after any sequence of
+// updates, on both layers and the bias weights, and is reached (the rewards are large).
+TEST(Actor, WeightBoundHoldsAfterAnyUpdateSequence) {
+  ActorParams p;
+  p.hidden_units = 3;
+  p.bias_input = true;
+  p.init_weight_range = 0.5;
+  p.noise_std = 0.3;
+  p.learning_rate = 5.0;
+  p.weight_bound = 1.5;
+  Rng rng(17);
+  Actor actor(p, 4, 2, rng);
+  Rng draws(18);
+  bool reached = false;
+  for (int t = 0; t < 3000; ++t) {
+    const double x[4] = {draws.uniform(-3, 3), draws.uniform(-3, 3), draws.uniform(-3, 3),
+                         draws.uniform(-3, 3)};
+    double out[2];
+    actor.act(x, out);
+    const RowMatrix wo = actor.output_weights();
+    const RowMatrix eo = actor.output_trace();
+    const double r = draws.uniform(-10, 10);
+    actor.learn(r);
+    const RowMatrix expected = (wo + p.learning_rate * r * eo).cwiseMax(-1.5).cwiseMin(1.5);
+    ASSERT_EQ(actor.output_weights(), expected) << "step " << t;
+    ASSERT_LE(actor.output_weights().cwiseAbs().maxCoeff(), 1.5);
+    ASSERT_LE(actor.hidden_weights().cwiseAbs().maxCoeff(), 1.5);
+    reached = reached || actor.output_weights().cwiseAbs().maxCoeff() == 1.5;
+    if (t % 50 == 49) actor.reset_traces();
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_TRUE(actor.finite());
+}
+
+// Off (0) is the unbounded rule, and a bound no weight reaches changes nothing: with B = 1e300
+// the weights, traces and actions are bit for bit those of the unbounded actor.
+TEST(Actor, AnUnreachedWeightBoundIsBitIdenticalToNone) {
+  ActorParams p;
+  p.hidden_units = 2;
+  p.bias_input = true;
+  p.init_weight_range = 0.5;
+  p.learning_rate = 2.0;
+  ActorParams q = p;
+  q.weight_bound = 1e300;
+  Rng ra(9), rb(9), draws(10);
+  Actor a(p, 3, 1, ra);
+  Actor b(q, 3, 1, rb);
+  for (int t = 0; t < 2000; ++t) {
+    const double x[3] = {draws.uniform(-2, 2), draws.uniform(-2, 2), draws.uniform(-2, 2)};
+    double ya = 0.0, yb = 0.0;
+    a.act(x, std::span<double>(&ya, 1));
+    b.act(x, std::span<double>(&yb, 1));
+    ASSERT_EQ(ya, yb) << "step " << t;
+    const double r = draws.uniform(-3, 3);
+    a.learn(r);
+    b.learn(r);
+  }
+  EXPECT_EQ(a.output_weights(), b.output_weights());
+  EXPECT_EQ(a.hidden_weights(), b.hidden_weights());
+  EXPECT_EQ(a.output_trace(), b.output_trace());
+  EXPECT_GT(a.output_weights().cwiseAbs().maxCoeff(), 1.0);  // the weights did move
+}
+
+// A weight at +B: an update that pushes it outward leaves it at B; one of the opposite sign moves
+// it inward by exactly the unbounded step (the bound keeps no memory of the excess), so a wrong
+// sign at the bound can be undone by one update of the size that set it.
+TEST(Actor, AWeightAtTheBoundMovesInwardUnderAnOppositeUpdate) {
+  ActorParams p;
+  p.noise_std = 0.5;
+  p.learning_rate = 1.0;
+  p.weight_bound = 2.0;
+  Rng rng(4);
+  Actor actor(p, 1, 1, rng);
+  RowMatrix w(1, 1);
+  w << 2.0;
+  const double x[1] = {0.1};
+  double out = 0.0;
+  actor.set_output_weights(w);
+  actor.act(x, std::span<double>(&out, 1));
+  const double e = actor.output_trace()(0, 0);
+  ASSERT_NE(e, 0.0);
+  const double outward = (e > 0 ? 1.0 : -1.0) * 0.5 / std::abs(e);  // eps r e = +0.5
+  actor.learn(outward);
+  EXPECT_EQ(actor.output_weights()(0, 0), 2.0);
+  actor.learn(-outward);  // eps r e = -0.5, the same trace
+  EXPECT_EQ(actor.output_weights()(0, 0), 2.0 + 1.0 * -outward * e);
+  EXPECT_NEAR(actor.output_weights()(0, 0), 1.5, 1e-15);
+  w << -2.0;  // and symmetrically at -B
+  actor.set_output_weights(w);
+  actor.learn(-outward);
+  EXPECT_EQ(actor.output_weights()(0, 0), -2.0);
+  actor.learn(outward);
+  EXPECT_NEAR(actor.output_weights()(0, 0), -1.5, 1e-15);
+}
+
 TEST(Actor, JsonRoundTripContinuesTheSameNoise) {
   expect_round_trip_continues(0.0);
   expect_round_trip_continues(0.8);
@@ -302,6 +398,17 @@ TEST(Actor, ValidationNamesTheField) {
   EXPECT_NE(message(p).find("actor.noise_correlation"), std::string::npos);
   p.noise_correlation = -0.1;
   EXPECT_NE(message(p).find("actor.noise_correlation"), std::string::npos);
+  for (const double b : {-1.0, std::nan(""), HUGE_VAL}) {
+    p = {};
+    p.weight_bound = b;
+    EXPECT_NE(message(p).find("actor.weight_bound"), std::string::npos) << b;
+  }
+  p = {};
+  p.init_weight_range = 0.5;
+  p.weight_bound = 0.4;  // the initial weights would break it
+  EXPECT_NE(message(p).find("actor.weight_bound"), std::string::npos);
+  p.weight_bound = 0.5;
+  EXPECT_EQ(message(p), "");
 }
 
 }  // namespace
