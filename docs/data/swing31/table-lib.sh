@@ -17,11 +17,12 @@ rank() {  # rank CSV N LABEL...: successes, then the median of all (failure 1e9)
   shift 2
   awk -F, -v labs="$*" 'NR > 1 { n[$1]++; e = ($6 == 1 && $7 <= 2000) ? $7 : 1e9; v[$1, n[$1]] = e
       if (e < 1e9) { w[$1]++; won[$1] = won[$1] " " $7 } }
-    function med(lab, won_only,   a, i, j, t, m) {
+    function med(lab, won_only,   a, i, j, t, m, r) {
       m = 0; for (i = 1; i <= n[lab]; i++) if (!won_only || v[lab, i] < 1e9) a[++m] = v[lab, i]
       for (i = 2; i <= m; i++) { t = a[i]; for (j = i - 1; j > 0 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
       if (m == 0) return 1e9
-      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
+      r = m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2
+      return r > 2000 ? 1e9 : r }  # a mean of a won and a lost trial is beyond the cap too
     END { k = split(labs, L, " "); for (i = 1; i <= k; i++) { l = L[i]
       printf "%d|%s|%s|%d|%s|%s\n", w[l] + 0, med(l, 0), med(l, 1), i, l, won[l] } }' "$csv" |
     sort -t'|' -k1,1nr -k2,2n -k3,3n -k4,4n |
