@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Phase 5's tables (`cac summarize`): the weight-bound screen by family on the tuning root seed
+# 3411, each family's base (phase 3's rows, docs/data/swing31/screen-trials.csv) with its four
+# bounds, ranked by tuning.md's rule; then the confirmation on root seed 3451 if it has run.
+# Usage: [CAC=build/apps/cac] docs/data/swing12/tables.sh > docs/data/swing12/tables.md
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+CAC=${CAC:-build/apps/cac}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$here/../swing31/table-lib.sh"
+csv=$tmp/screen.csv
+{ head -1 "$here/screen-trials.csv"
+  grep -E '^(cac-m0\.5|twin16-m0\.5|pg-s0\.2),' "$here/../swing31/screen-trials.csv"
+  tail -n +2 "$here/screen-trials.csv"; } > "$csv"
+split "$csv" "$tmp/s"
+echo "## The weight-bound screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
+echo
+echo "bB sets agent.actor.weight_bound to B (every actor weight clipped to [-B, B] after each"
+echo "update; off in the base: its own row, phase 3's, docs/data/swing31/screen-trials.csv)."
+for fam in "CAC:cac-m0.5:cac-m0.5" "the critic-off twin:twin-m0.5:twin16-m0.5" "PG:pg-s0.2:pg-s0.2"; do
+  name=${fam%%:*} rest=${fam#*:}
+  stem=${rest%%:*} base=${rest##*:}
+  labels=("$base")
+  for b in 4 8 16 32; do labels+=("$stem-b$b"); done
+  echo
+  echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
+  summarize "$tmp/s" 3411 "$base" "${labels[@]}"
+  echo
+  echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
+  echo "median of the won trials, then the base first and the settings' order):"
+  echo
+  echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
+  echo "|---:|---|---:|---:|---:|---|"
+  rank "$csv" 10 "${labels[@]}"
+  echo
+  awk -F, -v labs=" ${labels[*]:1} " 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
+    END { printf "The family'"'"'s four bounded settings: %d/%d won.\n", w, n }' "$csv"
+done
+csv=$here/confirm3451-trials.csv
+[ -f "$csv" ] || exit 0
+split "$csv" "$tmp/c"
+mapfile -t labels < <(awk -F, 'NR > 1 && !seen[$1]++ { print $1 }' "$csv")
+echo
+echo "## The confirmation: root seed 3451 (never tuned on), cap 2000, 20 trials each"
+summarize "$tmp/c" 3451 "${labels[0]}" "${labels[@]}"
+for pair in "cac-m0.5:cac-m0.5-b8" "twin16-m0.5:twin-m0.5-b8" "pg-s0.2:pg-s0.2-b8"; do
+  [ -f "$tmp/c/${pair%%:*}.csv" ] && [ -f "$tmp/c/${pair##*:}.csv" ] || continue
+  echo
+  echo "### \`${pair##*:}\` against its base \`${pair%%:*}\` on 3451 (the same trial seeds)"
+  summarize "$tmp/c" 3451 "${pair%%:*}" "${pair%%:*}" "${pair##*:}"
+done
+echo
+echo "Episodes to success of the won trials:"
+awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
+  "$csv" | sort
+# cac-m0.5 over every fresh seed it ran on: 3421 (40 trials, phase 2), 3431, 3441 and 3451 (20 each)
+[ -f "$tmp/c/cac-m0.5.csv" ] || exit 0
+s31=$here/../swing31
+split "$s31/trials.csv" "$tmp/p2"
+split "$s31/confirm3431-trials.csv" "$tmp/p3"
+split "$here/../swing11/confirm3441-trials.csv" "$tmp/p4"
+echo
+echo "## Pooled: cac-m0.5 over its four fresh seeds (3421: 40; 3431, 3441, 3451: 20 each), against cac-m0.5-b8 on 3451"
+"$CAC" summarize "cac-m0.5=$tmp/p2/cac-m0.5.csv" "cac-m0.5=$tmp/p3/cac-m0.5.csv" \
+  "cac-m0.5=$tmp/p4/cac-m0.5.csv" "cac-m0.5=$tmp/c/cac-m0.5.csv" "cac-m0.5-b8=$tmp/c/cac-m0.5-b8.csv" \
+  --max-epochs 2000 --seed 3451 --baseline cac-m0.5 | sed '1d'
