@@ -269,6 +269,18 @@ TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadrati
   EXPECT_EQ(with.observation_dim(), without.observation_dim() + kUprightQuadraticFeatures);
 }
 
+// cac-bounded-swingup-gated is exactly the setting issue 31's phase 5 screened and confirmed as
+// --set pairs on cac-swingup-gated (docs/data/swing12/confirm-settings.txt): m 0.5 and B 8.
+TEST(Swingup, TheBoundedPresetIsTheScreenedSetting) {
+  TrainConfig screened = preset("cac-swingup-gated", "swingup");
+  set_param(screened, "agent.signal_mix.baseline_weight", "0.5");
+  set_param(screened, "agent.actor.weight_bound", "8");
+  EXPECT_EQ(params_to_json(preset("cac-bounded-swingup-gated", "swingup")),
+            params_to_json(screened));
+  EXPECT_EQ(test::value_of(preset("cac-swingup-gated", "swingup"), "agent.actor.weight_bound"),
+            0.0);
+}
+
 // The gated code can express the hand catch: with zero weights on the grid units and the catch
 // gains, scaled to the features, on the four upright features, the actor's greedy action is
 // tanh(g(theta) a_catch / a_max) in every state, and it catches the pole from tilted and moving
