@@ -35,6 +35,11 @@ LEARNERS = {
     "pg-ref": ("pg-swingup-gated", {}, {}),
     "pg-s0.2": ("pg-swingup-gated", {"actor.noise_std": 0.2}, {}),
 }
+# the columns of run()'s rows
+HEADER = ["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12", "steps_up30",
+          "first_up30", "signal_sum_up30", "signal_abs_sum_up30", "v_mean_up30", "slope_up30",
+          "w_upright", "dw_upright_last_step", "steps_after_up30", "sumsq_upright",
+          "sumsq_grid_mean", "sumsq_grid_max"]
 # the task keys the -gated presets set (presets/*-swingup-gated.json)
 GATED = {"cac-swingup-gated": 16.0, "pg-swingup-gated": 4.0}
 
@@ -122,10 +127,7 @@ def main():
     out, label, seeds = sys.argv[1], sys.argv[2], [int(s) for s in sys.argv[3:]]
     with gzip.open(out, "wt", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12",
-                     "steps_up30", "first_up30", "signal_sum_up30", "signal_abs_sum_up30",
-                     "v_mean_up30", "slope_up30", "w_upright", "dw_upright_last_step",
-                     "steps_after_up30", "sumsq_upright", "sumsq_grid_mean", "sumsq_grid_max"])
+        wr.writerow(HEADER)
         for seed in seeds:
             won, steps = run(label, seed, wr)
             print(label, seed, won if won else f">{CAP}", steps, flush=True)

@@ -27,19 +27,7 @@ screen() {  # screen FILE TITLE WHAT SUFFIX...
     local stem=${rest%%:*} base=${rest##*:}
     local labels=("$base")
     for x in "$@"; do labels+=("$stem-$x"); done
-    echo
-    echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
-    summarize "$tmp/${file%.csv}" 3411 "$base" "${labels[@]}"
-    echo
-    echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
-    echo "median of the won trials, then the base first and the settings' order):"
-    echo
-    echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
-    echo "|---:|---|---:|---:|---:|---|"
-    rank "$csv" 10 "${labels[@]}"
-    echo
-    awk -F, -v labs=" ${labels[*]:1} " 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
-      END { printf "The family'"'"'s four new settings: %d/%d won.\n", w, n }' "$csv"
+    family "$tmp/${file%.csv}" "$csv" "$name" "$base" new "${labels[@]}"
   done
 }
 screen screen-trials.csv "The scale screen" "u multiplies the upright features' theta and theta_dot scales (0.2 rad, 2 rad/s at u = 1: the

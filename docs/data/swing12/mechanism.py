@@ -55,10 +55,7 @@ def main():
     out, label, seeds = sys.argv[1], sys.argv[2], [int(s) for s in sys.argv[3:]]
     with gzip.open(out, "wt", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["learner", "seed", "episode", "steps", "end", "x_end", "steps_up12",
-                     "steps_up30", "first_up30", "signal_sum_up30", "signal_abs_sum_up30",
-                     "v_mean_up30", "slope_up30", "w_upright", "dw_upright_last_step",
-                     "steps_after_up30", "sumsq_upright", "sumsq_grid_mean", "sumsq_grid_max"])
+        wr.writerow(m.HEADER)
         for seed in seeds:
             won, steps = m.run(label, seed, wr)
             w = last["w"]

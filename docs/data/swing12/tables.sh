@@ -23,19 +23,7 @@ for fam in "CAC:cac-m0.5:cac-m0.5" "the critic-off twin:twin-m0.5:twin16-m0.5" "
   stem=${rest%%:*} base=${rest##*:}
   labels=("$base")
   for b in 4 8 16 32; do labels+=("$stem-b$b"); done
-  echo
-  echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
-  summarize "$tmp/s" 3411 "$base" "${labels[@]}"
-  echo
-  echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
-  echo "median of the won trials, then the base first and the settings' order):"
-  echo
-  echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
-  echo "|---:|---|---:|---:|---:|---|"
-  rank "$csv" 10 "${labels[@]}"
-  echo
-  awk -F, -v labs=" ${labels[*]:1} " 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
-    END { printf "The family'"'"'s four bounded settings: %d/%d won.\n", w, n }' "$csv"
+  family "$tmp/s" "$csv" "$name" "$base" bounded "${labels[@]}"
 done
 csv=$here/confirm3451-trials.csv
 [ -f "$csv" ] || exit 0
@@ -65,3 +53,18 @@ echo "## Pooled: cac-m0.5 over its four fresh seeds (3421: 40; 3431, 3441, 3451:
 "$CAC" summarize "cac-m0.5=$tmp/p2/cac-m0.5.csv" "cac-m0.5=$tmp/p3/cac-m0.5.csv" \
   "cac-m0.5=$tmp/p4/cac-m0.5.csv" "cac-m0.5=$tmp/c/cac-m0.5.csv" "cac-m0.5-b8=$tmp/c/cac-m0.5-b8.csv" \
   --max-epochs 2000 --seed 3451 --baseline cac-m0.5 | sed '1d'
+# the preset under its own name (its own trial seeds) on root seed 3461, then the bounded CAC
+# over its two fresh samples against cac-m0.5 over its four fresh seeds
+p=$here/preset3461-trials.csv
+[ -f "$p" ] || exit 0
+echo
+echo "## The preset \`cac-bounded-swingup-gated\` under its own name: root seed 3461 (never used), cap 2000, 20 trials"
+"$CAC" summarize "cac-bounded-swingup-gated=$p" --max-epochs 2000 --seed 3461 | sed '1d'
+echo
+echo "Episodes to success of the won trials:$(awk -F, 'NR > 1 && $5 == 1 { printf " %s", $6 }' "$p")"
+echo
+echo "## Pooled: the bounded CAC on 3451 (as --set) and 3461 (the preset), against cac-m0.5 over its four fresh seeds"
+"$CAC" summarize "cac-m0.5=$tmp/p2/cac-m0.5.csv" "cac-m0.5=$tmp/p3/cac-m0.5.csv" \
+  "cac-m0.5=$tmp/p4/cac-m0.5.csv" "cac-m0.5=$tmp/c/cac-m0.5.csv" \
+  "bounded=$tmp/c/cac-m0.5-b8.csv" "bounded=$p" \
+  --max-epochs 2000 --seed 3461 --baseline cac-m0.5 | sed '1d'

@@ -1,5 +1,6 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
-# swing11/tables.sh), sourced by them: `split`, `summarize` and `rank`. Needs $CAC.
+# swing11/tables.sh, swing12/tables.sh), sourced by them: `split`, `summarize`, `rank` and
+# `family`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
   mkdir -p "$2"
   awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
@@ -28,4 +29,23 @@ rank() {  # rank CSV N LABEL...: successes, then the median of all (failure 1e9)
     sort -t'|' -k1,1nr -k2,2n -k3,3n -k4,4n |
     awk -F'|' -v n="$n" '{ m = $2 >= 1e9 ? ">2000" : $2; mw = $3 >= 1e9 ? "–" : $3
       printf "| %d | `%s` | %s/%d | %s | %s |%s |\n", NR, $5, $1, n, m, mw, $6 }'
+}
+family() {  # family DIR CSV NAME BASE WHAT LABEL...: one family of a screen on 3411 (10 trials per
+  # setting; LABEL... the base first): its summary against the base, the ranking by tuning.md's
+  # rule, and the count of its new settings ("The family's four WHAT settings")
+  local dir=$1 csv=$2 name=$3 base=$4 what=$5
+  shift 5
+  echo
+  echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
+  summarize "$dir" 3411 "$base" "$@"
+  echo
+  echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
+  echo "median of the won trials, then the base first and the settings' order):"
+  echo
+  echo "| rank | setting | won | median, all | median, won | episodes of the won trials |"
+  echo "|---:|---|---:|---:|---:|---|"
+  rank "$csv" 10 "$@"
+  echo
+  awk -F, -v labs=" ${*:2} " -v what="$what" 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
+    END { printf "The family'"'"'s four %s settings: %d/%d won.\n", what, w, n }' "$csv"
 }
