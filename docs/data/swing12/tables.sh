@@ -68,3 +68,20 @@ echo "## Pooled: the bounded CAC on 3451 (as --set) and 3461 (the preset), again
   "cac-m0.5=$tmp/p4/cac-m0.5.csv" "cac-m0.5=$tmp/c/cac-m0.5.csv" \
   "bounded=$tmp/c/cac-m0.5-b8.csv" "bounded=$p" \
   --max-epochs 2000 --seed 3461 --baseline cac-m0.5 | sed '1d'
+# The bounded PG and twin's second fresh sample on 3461 (docs/tuning.md, registered by the lead
+# after the preset's run there), beside the preset; then the three bounded learners pooled over
+# 3451 and 3461
+q=$here/second3461-trials.csv
+[ -f "$q" ] || exit 0
+split "$q" "$tmp/q"
+echo
+echo "## The bounded learners on root seed 3461: the preset beside \`twin-m0.5-b8\` and \`pg-s0.2-b8\` (their own trial seeds), cap 2000, 20 trials each"
+"$CAC" summarize "cac-bounded-swingup-gated=$p" "twin-m0.5-b8=$tmp/q/twin-m0.5-b8.csv" \
+  "pg-s0.2-b8=$tmp/q/pg-s0.2-b8.csv" --max-epochs 2000 --seed 3461 \
+  --baseline cac-bounded-swingup-gated | sed '1d'
+echo
+echo "## Pooled over 3451 and 3461: the bounded CAC, twin and PG (40 trials each)"
+"$CAC" summarize "bounded-cac=$tmp/c/cac-m0.5-b8.csv" "bounded-cac=$p" \
+  "bounded-twin=$tmp/c/twin-m0.5-b8.csv" "bounded-twin=$tmp/q/twin-m0.5-b8.csv" \
+  "bounded-pg=$tmp/c/pg-s0.2-b8.csv" "bounded-pg=$tmp/q/pg-s0.2-b8.csv" \
+  --max-epochs 2000 --seed 3461 --baseline bounded-cac | sed '1d'
