@@ -40,6 +40,12 @@ chown munge:munge "$mdir/key" "$mdir/sock"
 chmod 700 "$mdir/key"
 host=$(hostname)
 port=$(( 20000 + ($$ % 20000) ))
+# Job ids of this run's own: Slurm's PMIx plugin keeps a folder /tmp/spmix_appdir_UID_JOB.STEP
+# per step (TmpFS) and does not always remove it (its finalize logs "could not open" and leaves
+# it), and a later step of the same id fails to launch on the stale one ("File exists"): two
+# runs that both started at job 1 met there. From the clock and the pid, so that two runs do
+# not share ids; their folders are removed at the end.
+first_job=$(( 1000 + ($(date +%s) % 1000000) * 60 + $$ % 60 ))
 conf=$dir/slurm.conf
 cleanup() {
   [ -n "${SLURM_CONF:-}" ] && scancel --full -u root >/dev/null 2>&1
@@ -51,6 +57,7 @@ cleanup() {
     [ -s "$p" ] && kill -9 "$(cat "$p")" 2>/dev/null
   done
   [ -n "${mdir:-}" ] && rm -rf "$mdir"
+  rm -rf "/tmp/spmix_appdir_$(id -u)_${first_job}".* "/tmp/spmix_appdir_$(id -u)_$(( first_job + 1 ))".*
   return 0
 }
 trap cleanup EXIT
@@ -62,6 +69,7 @@ runuser -u munge -- munged --socket="$mdir/sock/munge.socket" --key-file="$mdir/
   --seed-file="$mdir/key/munged.seed" || skip "munged did not start ($mdir/key/munged.log)"
 cat > "$conf" <<EOF
 ClusterName=cactest
+FirstJobId=$first_job
 SlurmctldHost=$host
 SlurmctldPort=$port
 SlurmdPort=$(( port + 1 ))
