@@ -55,8 +55,14 @@ Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
   so_ = yo_;
 }
 
-void Actor::learn(double r_int) {
-  const double step = p_.learning_rate * r_int;
+void Actor::learn(double r_int) { apply_step(p_.learning_rate * r_int); }
+
+// (epsilon_a f) r_int: with f = 1 the product is epsilon_a r_int exactly, so learn()'s step.
+void Actor::learn_at_failure(double r_int) {
+  apply_step((p_.learning_rate * p_.failure_step_scale) * r_int);
+}
+
+void Actor::apply_step(double step) {
   wh_ += step * eh_;
   wo_ += step * eo_;
   // The bound is applied after the step, per synapse, so a weight at +B under a negative step

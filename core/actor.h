@@ -25,6 +25,9 @@ class Actor {
   // w_j <- w_j + epsilon_a * r_int * e_j, with the traces up to t-1; then, with weight_bound
   // B > 0, each weight clipped to [-B, B].
   void learn(double r_int);
+  // The same update at a failure (a terminated episode's last step), its step scaled by
+  // failure_step_scale f: epsilon_a * f * r_int * e_j, then the bound. f = 1 is learn().
+  void learn_at_failure(double r_int);
   // Forward: y = phi(w.z), fresh noise sigma, out = clip(y + sigma, -1, 1); then the trace
   // e <- gamma_a e + sigma * phi'(w.z) * z. Hidden units emit y + sigma unclipped.
   // With exploration off: sigma = 0 and the traces are not updated. Allocation-free.
@@ -58,6 +61,8 @@ class Actor {
   void from_json(const nlohmann::json& j);  // same shape required; UsageError on a problem
 
  private:
+  // w <- w + step * e in both layers, then the bound.
+  void apply_step(double step);
   // One layer: y = phi(W z), sigma ~ N(0, s^2), E <- gamma E + (sigma .* phi') z^T. With
   // noise_correlation rho > 0, sigma is AR(1) and E takes the innovation's score, which needs
   // the last step's phi' z^T (g_prev).

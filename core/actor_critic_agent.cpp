@@ -51,12 +51,16 @@ void ActorCriticAgent::begin_episode() {
   r_int_ = 0.0;
 }
 
-void ActorCriticAgent::drive(double r_int) {
+void ActorCriticAgent::drive(double r_int, bool failure) {
   if (first_step_) {
     r_int_ = 0.0;  // no actor trace yet: nothing to learn
   } else {
-    r_int_ = r_int;
-    actor_.learn(r_int_);
+    r_int_ = r_int;  // the signal as computed: f scales the actor's step, not what it read
+    if (failure) {
+      actor_.learn_at_failure(r_int_);
+    } else {
+      actor_.learn(r_int_);
+    }
   }
 }
 
@@ -78,7 +82,7 @@ void ActorCriticAgent::act(std::span<const double> obs, double reward, std::span
 
 void ActorCriticAgent::end_episode(std::span<const double> obs, double reward, EpisodeEnd end) {
   check_obs(obs);
-  drive(signal_->end_episode(obs, reward, end, first_step_));
+  drive(signal_->end_episode(obs, reward, end, first_step_), end == EpisodeEnd::Terminated);
   actor_.reset_traces();
   first_step_ = true;
 }

@@ -45,7 +45,8 @@ class ActorCriticAgent final : public Agent {
 
  private:
   void check_obs(std::span<const double> obs) const;
-  void drive(double r_int);  // the actor learns from r_int(t), except at t = 0
+  // The actor learns from r_int(t), except at t = 0; at a failure with its failure step.
+  void drive(double r_int, bool failure = false);
 
   AgentConfig cfg_;
   double dt_;

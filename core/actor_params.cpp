@@ -30,6 +30,9 @@ void ActorParams::validate(std::string_view prefix) const {
   require_param(weight_bound == 0.0 || init_weight_range <= weight_bound, prefix, "weight_bound",
                 "must be 0 (off) or >= init_weight_range " + format_double(init_weight_range) +
                     ", got " + format_double(weight_bound));
+  require_param(
+      std::isfinite(failure_step_scale) && failure_step_scale >= 0.0 && failure_step_scale <= 1.0,
+      prefix, "failure_step_scale", "must be in [0, 1], got " + format_double(failure_step_scale));
   switch (time_rule) {
     case ActorTimeRule::PerStep:
       require_param(

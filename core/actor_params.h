@@ -33,6 +33,9 @@ struct ActorParams {
   // B: after each update every weight is clipped to [-B, B], each synapse on its own (a local
   // rule: it reads only its own weight). 0 = off, the unbounded rule bit for bit.
   double weight_bound = 0.0;
+  // f: the step at a failure (a terminated episode's last update) is scaled by f, the other
+  // steps are not; 1 = the unscaled rule bit for bit (every preset), 0 = no actor step there.
+  double failure_step_scale = 1.0;
   Activation activation = Activation::Tanh;
   ActorTimeRule time_rule = ActorTimeRule::PerStep;
   // Per-step rule. rho: 0 = white noise (the paper). > 0: Gaussian AR(1) noise (an
@@ -60,6 +63,9 @@ struct ActorParams {
     v("init_weight_range", init_weight_range, "initial actor weights ~ U(+-range), 0 => all 0 [1]");
     v("weight_bound", weight_bound,
       "bound B on every actor weight, each clipped to [-B, B] after each update, 0 = off [1]");
+    v("failure_step_scale", failure_step_scale,
+      "factor f in [0, 1] on the actor's step at a failure (a terminated episode's last "
+      "update), 1 = as every other step [1]");
     v("activation", activation, "actor activation: tanh | rational-tanh");
     v.rule("time_rule", time_rule,
            "how the constants follow dt: per-step (trace_decay, noise_correlation as given) or "

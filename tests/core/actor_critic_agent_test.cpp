@@ -1,9 +1,10 @@
 // Tests of the actor-critic agent: the Kimura-Kobayashi identity (actor-critic update ==
 // REINFORCE with baseline V), the coupling signal at every step of the protocol, the same
-// actor whatever drives it, and a smoke test on the toy balancing task.
+// actor whatever drives it, the failure step's scale, and a smoke test on the toy balancing task.
 #include "cac/core/actor_critic_agent.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -275,6 +276,71 @@ TEST(ActorCriticAgent, WithAPrefixCodeTheActorReadsTheFirstInputsAndTheCriticAll
   const Eigen::VectorXd& z = coded.actor().last_output_input();
   ASSERT_EQ(z.size(), 1);
   EXPECT_EQ(z[0], x[0]);
+}
+
+// The failure step's scale f (agent.actor.failure_step_scale) at the protocol's ends. At a
+// failure (EpisodeEnd::Terminated) the actor's last update is exactly w + (epsilon_a f) r_int e
+// with the traces before the end, so f = 0 leaves every actor weight unchanged; a time-out's
+// last update is unscaled. The signal is untouched: r_int and the critic's terminal update (its
+// whole saved state) are those of the unscaled agent f = 1 on the same steps. For cac, pg and
+// the critic-off actor.
+TEST(ActorCriticAgent, TheFailureStepScaleScalesOnlyTheActorsStepAtAFailure) {
+  for (const char* setting : {"critic_kind=cascade", "algo=pg", "critic_kind=none"}) {
+    for (const char* f_text : {"0", "0.25", "0.5", "1"}) {
+      const double f = std::stod(f_text);
+      AgentConfig base = test::configured(test::toy_agent_config(),
+                                          {"actor.init_weight_range=0.3", "actor.hidden_units=2",
+                                           "actor.noise_std=0.3", "actor.learning_rate=0.5"});
+      apply_setting(base, setting);
+      AgentConfig scaled = base;
+      set_param(scaled, "actor.failure_step_scale", f_text);
+      const auto a_owner = make_ac(scaled, test::ToyTask::kDt, 2, 1, 77);
+      const auto r_owner = make_ac(base, test::ToyTask::kDt, 2, 1, 77);
+      ActorCriticAgent& a = *a_owner;
+      ActorCriticAgent& ref = *r_owner;
+      const double eps = a.actor().params().learning_rate;
+      Rng draws(78);
+      double action = 0.0;
+      for (int episode = 0; episode < 4; ++episode) {
+        const EpisodeEnd end = episode % 2 == 0 ? EpisodeEnd::Terminated : EpisodeEnd::Truncated;
+        for (ActorCriticAgent* agent : {&a, &ref}) agent->begin_episode();
+        Rng obs_draws = draws.split();
+        for (int t = 0; t < 30; ++t) {
+          const double x[2] = {obs_draws.uniform(-1, 1), obs_draws.uniform(-1, 1)};
+          a.act(x, 0.0, std::span<double>(&action, 1));
+          ref.act(x, 0.0, std::span<double>(&action, 1));
+        }
+        const RowMatrix wo = a.actor().output_weights(), wh = a.actor().hidden_weights();
+        const RowMatrix eo = a.actor().output_trace(), eh = a.actor().hidden_trace();
+        const double x_end[2] = {0.9, -0.4};
+        a.end_episode(x_end, end == EpisodeEnd::Terminated ? -1.0 : 0.2, end);
+        ref.end_episode(x_end, end == EpisodeEnd::Terminated ? -1.0 : 0.2, end);
+        const double r = a.intrinsic_reward();
+        ASSERT_NE(r, 0.0) << setting;
+        const double step = end == EpisodeEnd::Terminated ? (eps * f) * r : eps * r;
+        ASSERT_EQ(a.actor().output_weights(), RowMatrix(wo + step * eo)) << setting << " f " << f;
+        ASSERT_EQ(a.actor().hidden_weights(), RowMatrix(wh + step * eh)) << setting << " f " << f;
+        if (end == EpisodeEnd::Terminated && f == 0.0) {
+          ASSERT_EQ(a.actor().output_weights(), wo) << setting;
+          ASSERT_EQ(a.actor().hidden_weights(), wh) << setting;
+        }
+        if (episode == 0) {  // until the first failure both agents ran the same steps
+          EXPECT_EQ(r, ref.intrinsic_reward()) << setting;
+          nlohmann::json sa = a.to_json(), sr = ref.to_json();
+          for (nlohmann::json* j : {&sa, &sr}) {
+            j->erase("config");
+            (*j)["state"].erase("actor");
+          }
+          EXPECT_EQ(sa.dump(), sr.dump()) << setting << " f " << f;
+          if (f == 1.0) {
+            EXPECT_EQ(a.to_json().dump(), ref.to_json().dump()) << setting;
+          } else {
+            EXPECT_NE(a.actor().output_weights(), ref.actor().output_weights()) << setting;
+          }
+        }
+      }
+    }
+  }
 }
 
 // Smoke test of the whole loop with the cart-pole-like configuration on the toy unstable task

@@ -1,5 +1,6 @@
 // Tests of the RL-neuron actor: unbiased node-perturbation gradient, trace and update formulas,
-// exploration switch, clipping, the weight bound, save/restore, validation.
+// exploration switch, clipping, the weight bound, the failure step's scale, save/restore,
+// validation.
 #include "cac/core/actor.h"
 
 #include <algorithm>
@@ -369,6 +370,75 @@ TEST(Actor, AWeightAtTheBoundMovesInwardUnderAnOppositeUpdate) {
   EXPECT_NEAR(actor.output_weights()(0, 0), -1.5, 1e-15);
 }
 
+// The failure step's scale f (failure_step_scale): learn_at_failure is the update with the step
+// (epsilon_a f) r_int, so it is bit for bit learn() of an actor whose learning rate is
+// epsilon_a f (the same products in the same order), on both layers and through the bound;
+// f = 1 is learn() itself and f = 0 leaves every weight where it was.
+TEST(Actor, TheFailureStepIsTheStepOfTheScaledLearningRate) {
+  ActorParams p;
+  p.hidden_units = 2;
+  p.bias_input = true;
+  p.init_weight_range = 0.5;
+  p.noise_std = 0.3;
+  p.learning_rate = 3.0;
+  p.weight_bound = 2.0;
+  for (const double f : {1.0, 0.5, 0.25, 0.3, 0.0}) {
+    ActorParams scaled = p;
+    scaled.failure_step_scale = f;
+    ActorParams reference = p;
+    reference.learning_rate = p.learning_rate * f;
+    Rng ra(5), rb(5), draws(6);
+    Actor a(scaled, 3, 1, ra);
+    Actor b(reference, 3, 1, rb);
+    for (int t = 0; t < 400; ++t) {
+      const double x[3] = {draws.uniform(-2, 2), draws.uniform(-2, 2), draws.uniform(-2, 2)};
+      double ya = 0.0, yb = 0.0;
+      a.act(x, std::span<double>(&ya, 1));
+      b.act(x, std::span<double>(&yb, 1));
+      const double r = draws.uniform(-3, 3);
+      const RowMatrix wo = a.output_weights(), wh = a.hidden_weights();
+      a.learn_at_failure(r);
+      b.learn(r);
+      ASSERT_EQ(a.output_weights(), b.output_weights()) << "f " << f << " step " << t;
+      ASSERT_EQ(a.hidden_weights(), b.hidden_weights()) << "f " << f << " step " << t;
+      if (f == 0.0) {
+        ASSERT_EQ(a.output_weights(), wo) << "step " << t;
+        ASSERT_EQ(a.hidden_weights(), wh) << "step " << t;
+      }
+      if (t % 40 == 39) {
+        a.reset_traces();
+        b.reset_traces();
+      }
+    }
+  }
+}
+
+// f = 1 (the default, every preset): learn_at_failure is learn() bit for bit, the same weights
+// and actions over a long sequence of updates.
+TEST(Actor, AFailureStepScaleOfOneIsTheOrdinaryStep) {
+  ActorParams p;
+  p.hidden_units = 2;
+  p.init_weight_range = 0.5;
+  p.learning_rate = 2.0;
+  ASSERT_EQ(p.failure_step_scale, 1.0);
+  Rng ra(11), rb(11), draws(12);
+  Actor a(p, 2, 1, ra);
+  Actor b(p, 2, 1, rb);
+  for (int t = 0; t < 1000; ++t) {
+    const double x[2] = {draws.uniform(-2, 2), draws.uniform(-2, 2)};
+    double ya = 0.0, yb = 0.0;
+    a.act(x, std::span<double>(&ya, 1));
+    b.act(x, std::span<double>(&yb, 1));
+    ASSERT_EQ(ya, yb) << "step " << t;
+    const double r = draws.uniform(-3, 3);
+    a.learn(r);
+    b.learn_at_failure(r);
+  }
+  EXPECT_EQ(a.output_weights(), b.output_weights());
+  EXPECT_EQ(a.hidden_weights(), b.hidden_weights());
+  EXPECT_GT(a.output_weights().cwiseAbs().maxCoeff(), 1.0);  // the weights did move
+}
+
 TEST(Actor, JsonRoundTripContinuesTheSameNoise) {
   expect_round_trip_continues(0.0);
   expect_round_trip_continues(0.8);
@@ -409,6 +479,16 @@ TEST(Actor, ValidationNamesTheField) {
   EXPECT_NE(message(p).find("actor.weight_bound"), std::string::npos);
   p.weight_bound = 0.5;
   EXPECT_EQ(message(p), "");
+  for (const double f : {-0.1, 1.5, std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    p = {};
+    p.failure_step_scale = f;
+    EXPECT_NE(message(p).find("actor.failure_step_scale"), std::string::npos) << f;
+  }
+  for (const double f : {0.0, 0.5, 1.0}) {
+    p = {};
+    p.failure_step_scale = f;
+    EXPECT_EQ(message(p), "") << f;
+  }
 }
 
 }  // namespace
