@@ -1,6 +1,6 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
-# swing11/tables.sh, swing12/tables.sh), sourced by them: `split`, `summarize`, `rank` and
-# `family`. Needs $CAC.
+# swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh), sourced by them: `split`,
+# `summarize`, `rank` and `family`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
   mkdir -p "$2"
   awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
@@ -33,10 +33,12 @@ rank() {  # rank CSV N LABEL...: successes, then the median of all (failure 1e9)
 family() {  # family DIR CSV NAME BASE WHAT LABEL...: one family of a screen on 3411 (10 trials per
   # setting; LABEL... the base first): its summary against the base, the ranking by tuning.md's
   # rule, and the count of its new settings ("The family's four WHAT settings")
-  local dir=$1 csv=$2 name=$3 base=$4 what=$5
+  local dir=$1 csv=$2 name=$3 base=$4 what=$5 k word
   shift 5
+  k=$(($# - 1))
+  case $k in 3) word=three ;; 4) word=four ;; *) word=$k ;; esac
   echo
-  echo "### $name (4 settings, 40 trials, and the base), against \`$base\`"
+  echo "### $name ($k settings, $((10 * k)) trials, and the base), against \`$base\`"
   summarize "$dir" 3411 "$base" "$@"
   echo
   echo "Ranked (tuning.md's rule: successes, then the median episodes over all trials, then the"
@@ -46,6 +48,6 @@ family() {  # family DIR CSV NAME BASE WHAT LABEL...: one family of a screen on 
   echo "|---:|---|---:|---:|---:|---|"
   rank "$csv" 10 "$@"
   echo
-  awk -F, -v labs=" ${*:2} " -v what="$what" 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
-    END { printf "The family'"'"'s four %s settings: %d/%d won.\n", what, w, n }' "$csv"
+  awk -F, -v labs=" ${*:2} " -v what="$what" -v word="$word" 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
+    END { printf "The family'"'"'s %s %s settings: %d/%d won.\n", word, what, w, n }' "$csv"
 }
