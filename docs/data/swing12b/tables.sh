@@ -25,6 +25,16 @@ for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8";
   for f in 0 0.25 0.5; do labels+=("$base-f$f"); done
   family "$tmp/s" "$csv" "$name" "$base" failure-step "${labels[@]}"
 done
+# the mean episode length of the lost trials, each setting's and its base's
+echo
+echo "Steps per episode over the lost trials (all their 2000 episodes; an episode ends at the"
+echo "track or at 20 s = 2000 steps):"
+echo
+echo "| setting | lost trials | steps per episode |"
+echo "|---|---:|---:|"
+awk -F, 'NR > 1 && $6 != 1 { n[$1]++; s[$1] += $9; e[$1] += $8 }
+  END { for (k in n) printf "%s|%d|%.0f\n", k, n[k], s[k] / e[k] }' "$tmp/screen.csv" |
+  LC_ALL=C sort -t'|' -k1,1 | awk -F'|' '{ printf "| `%s` | %d | %s |\n", $1, $2, $3 }'
 csv=$here/confirm3471-trials.csv
 [ -f "$csv" ] || exit 0
 split "$csv" "$tmp/c"
