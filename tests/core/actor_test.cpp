@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -309,6 +311,21 @@ TEST(Actor, WeightBoundHoldsAfterAnyUpdateSequence) {
   EXPECT_TRUE(actor.finite());
 }
 
+// Two actors' actions on the same input, drawn uniformly in [-2, 2]^dim (dim <= 3), and the
+// reward drawn after it, uniformly in [-3, 3]: the step of the lockstep tests below.
+struct Lockstep {
+  double ya = 0.0, yb = 0.0, r = 0.0;
+};
+Lockstep act_both(Actor& a, Actor& b, std::size_t dim, Rng& draws) {
+  double x[3] = {0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < dim; ++k) x[k] = draws.uniform(-2, 2);
+  Lockstep s;
+  a.act(std::span<const double>(x, dim), std::span<double>(&s.ya, 1));
+  b.act(std::span<const double>(x, dim), std::span<double>(&s.yb, 1));
+  s.r = draws.uniform(-3, 3);
+  return s;
+}
+
 // Off (0) is the unbounded rule, and a bound no weight reaches changes nothing: with B = 1e300
 // the weights, traces and actions are bit for bit those of the unbounded actor.
 TEST(Actor, AnUnreachedWeightBoundIsBitIdenticalToNone) {
@@ -323,14 +340,10 @@ TEST(Actor, AnUnreachedWeightBoundIsBitIdenticalToNone) {
   Actor a(p, 3, 1, ra);
   Actor b(q, 3, 1, rb);
   for (int t = 0; t < 2000; ++t) {
-    const double x[3] = {draws.uniform(-2, 2), draws.uniform(-2, 2), draws.uniform(-2, 2)};
-    double ya = 0.0, yb = 0.0;
-    a.act(x, std::span<double>(&ya, 1));
-    b.act(x, std::span<double>(&yb, 1));
-    ASSERT_EQ(ya, yb) << "step " << t;
-    const double r = draws.uniform(-3, 3);
-    a.learn(r);
-    b.learn(r);
+    const Lockstep s = act_both(a, b, 3, draws);
+    ASSERT_EQ(s.ya, s.yb) << "step " << t;
+    a.learn(s.r);
+    b.learn(s.r);
   }
   EXPECT_EQ(a.output_weights(), b.output_weights());
   EXPECT_EQ(a.hidden_weights(), b.hidden_weights());
@@ -391,11 +404,7 @@ TEST(Actor, TheFailureStepIsTheStepOfTheScaledLearningRate) {
     Actor a(scaled, 3, 1, ra);
     Actor b(reference, 3, 1, rb);
     for (int t = 0; t < 400; ++t) {
-      const double x[3] = {draws.uniform(-2, 2), draws.uniform(-2, 2), draws.uniform(-2, 2)};
-      double ya = 0.0, yb = 0.0;
-      a.act(x, std::span<double>(&ya, 1));
-      b.act(x, std::span<double>(&yb, 1));
-      const double r = draws.uniform(-3, 3);
+      const double r = act_both(a, b, 3, draws).r;
       const RowMatrix wo = a.output_weights(), wh = a.hidden_weights();
       a.learn_at_failure(r);
       b.learn(r);
@@ -425,14 +434,10 @@ TEST(Actor, AFailureStepScaleOfOneIsTheOrdinaryStep) {
   Actor a(p, 2, 1, ra);
   Actor b(p, 2, 1, rb);
   for (int t = 0; t < 1000; ++t) {
-    const double x[2] = {draws.uniform(-2, 2), draws.uniform(-2, 2)};
-    double ya = 0.0, yb = 0.0;
-    a.act(x, std::span<double>(&ya, 1));
-    b.act(x, std::span<double>(&yb, 1));
-    ASSERT_EQ(ya, yb) << "step " << t;
-    const double r = draws.uniform(-3, 3);
-    a.learn(r);
-    b.learn_at_failure(r);
+    const Lockstep s = act_both(a, b, 2, draws);
+    ASSERT_EQ(s.ya, s.yb) << "step " << t;
+    a.learn(s.r);
+    b.learn_at_failure(s.r);
   }
   EXPECT_EQ(a.output_weights(), b.output_weights());
   EXPECT_EQ(a.hidden_weights(), b.hidden_weights());
