@@ -165,7 +165,11 @@ case $case in
     [ ! -e o/episode.csv ] || fail "rendered before the refusal" ;;
   video_killed)  # kill -9 while the video encodes: its temporary file goes at the next render
     command -v ffmpeg >/dev/null || { echo "no ffmpeg: skipped"; exit 77; }
-    "$bin" render --trajectory "$data/render_traj.csv" --seconds 60 --fps 50 --width 320 --height 240 \
+    # A trajectory of 60 s (the 12-row one renders in under half a second, so that the encoder
+    # could start and end between two looks below, and the case skipped itself in a CI run).
+    awk -F, 'NR == 1 { print; next } NR == 2 { for (k = 0; k < 3000; k++) { $1 = k * 0.02; print } }' \
+      OFS=, "$data/render_traj.csv" >long.csv
+    "$bin" render --trajectory long.csv --seconds 60 --fps 50 --width 320 --height 240 \
       --msaa 0 --video v.mp4 --no-frames --out o --quiet & pid=$!
     # Up to 30 s for the encoder to start: a loaded machine under the sanitizers once took
     # more than the 10 s this waited before (the case skipped in CI); a render that ends first
