@@ -26,6 +26,18 @@ core::RbfAxis line(const char* name, int n, double half_range) {
   return a;
 }
 
+int upright_grid_axes(const RbfGrid& g) { return g.upright_grid_cart ? 4 : 2; }
+
+// Checks the whole grid first, so a bad key is named as task.rbf.<key>.
+core::GridCodeParams upright_grid_params(const RbfGrid& g) {
+  validate_rbf_grid(g);
+  if (g.upright_grid == 0) throw std::invalid_argument("UprightGrid: upright_grid is off");
+  core::GridCodeParams p;
+  p.centres = g.upright_grid;
+  p.range = g.upright_grid_range;
+  return p;
+}
+
 void require_count(const char* key, int n, int min) {
   if (n < min) {
     throw UsageError(std::string("task.rbf.") + key + " must be an integer >= " +
@@ -51,11 +63,31 @@ void validate_rbf_grid(const RbfGrid& g) {
   require_range("gate_power", g.gate_power);
   require_range("upright_theta_scale", g.upright_theta_scale);
   require_range("upright_theta_dot_scale", g.upright_theta_dot_scale);
+  require_range("upright_grid_range", g.upright_grid_range);
+  if (g.upright_grid != 0) {
+    require_count("upright_grid", g.upright_grid, kMinLineCentres);
+    long long units = 1;
+    for (int a = 0; a < upright_grid_axes(g); ++a) {
+      units *= g.upright_grid;
+      if (units > core::kMaxActorCodeUnits) {
+        throw UsageError("task.rbf.upright_grid: " + std::to_string(g.upright_grid) + "^" +
+                         std::to_string(upright_grid_axes(g)) + " units exceed " +
+                         std::to_string(core::kMaxActorCodeUnits));
+      }
+    }
+  }
 }
 
 int rbf_code_dim(const RbfGrid& g) {
   return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0) +
-         (g.upright_quadratic ? kUprightQuadraticFeatures : 0);
+         (g.upright_quadratic ? kUprightQuadraticFeatures : 0) + upright_grid_dim(g);
+}
+
+int upright_grid_dim(const RbfGrid& g) {
+  if (g.upright_grid == 0) return 0;
+  long long units = 1;
+  for (int a = 0; a < upright_grid_axes(g); ++a) units *= g.upright_grid;
+  return static_cast<int>(units / 2);
 }
 
 double upright_gate(double theta, double power) {
@@ -88,6 +120,23 @@ void upright_quadratic_features(const RbfGrid& g, double fail_x, std::span<const
   for (std::size_t i = 0; i < q.size(); ++i) {
     for (std::size_t j = i; j < q.size(); ++j) out[n++] = gate * q[i] * q[j];
   }
+}
+
+UprightGrid::UprightGrid(const RbfGrid& grid, double fail_x)
+    : g_(grid),
+      fail_x_(fail_x),
+      code_(upright_grid_params(grid), upright_grid_axes(grid), /*odd=*/true) {}
+
+void UprightGrid::features(std::span<const double, 4> state, std::span<double> out) const {
+  if (out.size() != static_cast<std::size_t>(code_.dim())) {
+    throw std::invalid_argument("UprightGrid::features: wrong output size");
+  }
+  q_ = {state[2] / g_.upright_theta_scale, state[3] / g_.upright_theta_dot_scale,
+        state[0] / fail_x_, state[1] / g_.x_dot_max};
+  code_.encode(std::span<const double>(q_).first(static_cast<std::size_t>(upright_grid_axes(g_))),
+               out);
+  const double gate = upright_gate(state[2], g_.gate_power);
+  for (double& f : out) f *= gate;
 }
 
 core::RbfCode cartpole_rbf_code(const RbfGrid& g, double fail_x) {

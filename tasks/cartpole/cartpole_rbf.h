@@ -8,6 +8,7 @@
 
 #include <string_view>
 
+#include "cac/core/codes/grid_code.h"
 #include "cac/core/rbf_code.h"
 
 namespace cac::tasks {
@@ -36,6 +37,15 @@ struct RbfGrid {
   // theta_dot/theta_dot_s, x/fail_x, x_dot/x_dot_max), after the linear ones: with them a linear
   // read-out can form a peak at upright (g - q^T Q q), which the odd linear features cannot.
   bool upright_quadratic = false;
+  // The upright local grid (issue 31, phase 7; docs/swingup.md): with upright_grid = n > 0 the
+  // code gains g(theta) f(q), f the odd part b(q) - b(-q) of a normalized Gaussian grid of n
+  // centres per axis over +-upright_grid_range (the actor code rbf-odd's grid), q = (theta/
+  // theta_s, theta_dot/theta_dot_s), and with upright_grid_cart also (x/fail_x, x_dot/
+  // x_dot_max): a local code near upright, so that one update moves the policy only where the
+  // pole was, after the linear and quadratic features.
+  int upright_grid = 0;              // [count] centres per axis; 0 = off, else >= 2
+  double upright_grid_range = 2.0;   // [scaled units of q] outer centres at +-this
+  bool upright_grid_cart = false;    // the grid also over the cart's two scaled coordinates
 
   template <class V>
   void visit(V& v) {
@@ -53,6 +63,13 @@ struct RbfGrid {
       "theta_dot_s of the upright features [rad/s]");
     v("upright_quadratic", upright_quadratic,
       "append g(theta) (1, q_i q_j for i <= j), q the scaled state of upright_linear");
+    v("upright_grid", upright_grid,
+      "append g(theta) (b(q) - b(-q)), a Gaussian grid of this many centres per axis over "
+      "q = (theta/theta_s, theta_dot/theta_dot_s) [count; 0 = off, else >= 2]");
+    v("upright_grid_range", upright_grid_range,
+      "outer centres of the upright grid at +-this [scaled units of q, > 0]");
+    v("upright_grid_cart", upright_grid_cart,
+      "the upright grid also over (x/fail_x, x_dot/x_dot_max): four axes instead of two");
   }
 };
 
@@ -81,10 +98,15 @@ core::RbfCode cartpole_rbf_code(const RbfGrid& grid, double fail_x);
 void validate_rbf_grid(const RbfGrid& grid);
 
 // The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear, plus
-// kUprightQuadraticFeatures with grid.upright_quadratic (in that order).
+// kUprightQuadraticFeatures with grid.upright_quadratic, plus upright_grid_dim(grid) (in that
+// order).
 inline constexpr int kUprightFeatures = 4;
 inline constexpr int kUprightQuadraticFeatures = 1 + kUprightFeatures * (kUprightFeatures + 1) / 2;
 int rbf_code_dim(const RbfGrid& grid);
+
+// The upright grid's inputs: half of upright_grid^axes rounded down (the odd code pairs each
+// unit with its mirror image), axes 2 or 4 with upright_grid_cart; 0 when it is off.
+int upright_grid_dim(const RbfGrid& grid);
 
 // g(theta) = ((1 + cos theta)/2)^power: 1 upright, 0 hanging, even, 2 pi-periodic, and
 // exp(-power theta^2 / 4) to second order near upright.
@@ -104,5 +126,22 @@ void upright_features(const RbfGrid& grid, double fail_x, std::span<const double
 // a wrong output size.
 void upright_quadratic_features(const RbfGrid& grid, double fail_x,
                                 std::span<const double, 4> state, std::span<double> out);
+
+// The upright local grid of `grid` (grid.upright_grid > 0, validated): features(state) =
+// g(theta) (b(q) - b(-q)), with state and q as above. Odd under state -> -state, continuous
+// across +-pi and vanishing there, as the linear features. Not thread-safe (scratch).
+class UprightGrid {
+ public:
+  UprightGrid(const RbfGrid& grid, double fail_x);
+  int dim() const { return code_.dim(); }
+  // Throws std::invalid_argument on a wrong output size.
+  void features(std::span<const double, 4> state, std::span<double> out) const;
+
+ private:
+  RbfGrid g_;
+  double fail_x_;
+  core::GridCode code_;
+  mutable std::array<double, 4> q_{};
+};
 
 }  // namespace cac::tasks

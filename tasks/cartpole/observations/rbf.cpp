@@ -1,6 +1,6 @@
 // The observation code rbf: a normalized Gaussian grid over (x, x_dot, wrapped theta,
 // theta_dot) (tasks/cartpole/cartpole_rbf.h), optionally with the gated upright linear and
-// quadratic features; its keys are task.rbf.*.
+// quadratic features and the upright local grid; its keys are task.rbf.*.
 #include <memory>
 #include <span>
 
@@ -19,6 +19,7 @@ class Rbf final : public ObservationCode {
   explicit Rbf(const CartPoleTaskParams& p)
       : p_(p), g_(rbf_grid(p)), code_(cartpole_rbf_code(g_, p.fail_x)) {
     require_start_inside_track(p);
+    if (g_.upright_grid > 0) upright_grid_ = std::make_unique<UprightGrid>(g_, p.fail_x);
   }
   int dim() const override { return rbf_code_dim(g_); }
   void observe(const ObservationInput& in, std::span<double> out) override {
@@ -32,6 +33,10 @@ class Rbf final : public ObservationCode {
     }
     if (g_.upright_quadratic) {
       upright_quadratic_features(g_, p_.fail_x, v, out.subspan(next, kUprightQuadraticFeatures));
+      next += kUprightQuadraticFeatures;
+    }
+    if (upright_grid_) {
+      upright_grid_->features(v, out.subspan(next, static_cast<std::size_t>(upright_grid_->dim())));
     }
   }
 
@@ -39,6 +44,7 @@ class Rbf final : public ObservationCode {
   CartPoleTaskParams p_;
   RbfGrid g_;
   core::RbfCode code_;
+  std::unique_ptr<UprightGrid> upright_grid_;  // null unless task.rbf.upright_grid > 0
 };
 
 }  // namespace

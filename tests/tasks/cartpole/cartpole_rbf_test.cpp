@@ -9,8 +9,11 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cac/base/error.h"
+#include "cac/core/codes/grid_code.h"
 
 namespace cac::tasks {
 namespace {
@@ -213,6 +216,132 @@ TEST(CartPoleRbf, TheUprightQuadraticFeaturesAddElevenInputsAfterTheLinearOnes) 
   EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightQuadraticFeatures);
   g.upright_linear = true;
   EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + kUprightQuadraticFeatures);
+}
+
+// The upright grid is g(theta) times the actor code rbf-odd's grid of the scaled state, bit for
+// bit: over (theta/theta_s, theta_dot/theta_dot_s), and with the cart's axes over all four.
+TEST(CartPoleRbf, UprightGridIsTheGatedOddGridOfTheScaledState) {
+  constexpr double kTrack = 2.4;
+  const std::array state{0.6, -0.9, 0.15, -1.1};
+  for (const bool cart : {false, true}) {
+    RbfGrid g;
+    g.upright_grid = 5;
+    g.upright_grid_range = 1.5;
+    g.upright_grid_cart = cart;
+    const UprightGrid grid(g, kTrack);
+    core::GridCodeParams p;
+    p.centres = 5;
+    p.range = 1.5;
+    const int axes = cart ? 4 : 2;
+    const core::GridCode odd(p, axes, /*odd=*/true);
+    ASSERT_EQ(grid.dim(), odd.dim());
+    EXPECT_EQ(grid.dim(), cart ? 312 : 12);
+    const std::array q{0.15 / g.upright_theta_scale, -1.1 / g.upright_theta_dot_scale,
+                       0.6 / kTrack, -0.9 / g.x_dot_max};
+    std::vector<double> want(static_cast<std::size_t>(odd.dim()));
+    odd.encode(std::span<const double>(q).first(static_cast<std::size_t>(axes)), want);
+    std::vector<double> got(want.size());
+    grid.features(state, got);
+    const double gate = upright_gate(0.15, g.gate_power);
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k], gate * want[k]) << k;
+    std::vector<double> wrong(want.size() + 1);
+    EXPECT_THROW(grid.features(state, wrong), std::invalid_argument);
+  }
+}
+
+// Odd bit for bit under state -> -state (so tanh(w.f) keeps the hand catch's mirror symmetry),
+// continuous across the wrapped angle's jump at hanging, and vanishing there.
+TEST(CartPoleRbf, UprightGridIsOddAndContinuousAcrossPi) {
+  constexpr double kTrack = 2.4;
+  RbfGrid g;
+  g.upright_grid = 6;
+  g.upright_grid_cart = true;
+  const UprightGrid grid(g, kTrack);
+  std::vector<double> a(static_cast<std::size_t>(grid.dim()));
+  std::vector<double> b(a.size());
+  grid.features(std::array{0.6, -0.9, 0.25, 1.5}, a);
+  grid.features(std::array{-0.6, 0.9, -0.25, -1.5}, b);
+  double norm = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k], -b[k]) << k;
+    norm += std::abs(a[k]);
+  }
+  EXPECT_GT(norm, 0.1);  // not odd by being zero
+  grid.features(std::array{0.6, -0.9, kPi - 1e-6, 7.0}, a);
+  grid.features(std::array{0.6, -0.9, -kPi + 1e-6, 7.0}, b);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-12);
+    EXPECT_LT(std::abs(a[k]), 1e-12);
+  }
+}
+
+// Local: a feature pairs the units at c and -c, so it is small wherever q is four spacings or
+// more from both (each normalized Gaussian is then below e^-8 over the nearest unit's share).
+// That is what the grid is for: a kick at the track end moves the policy near where the pole
+// was, not at every upright state as the linear features' weights do.
+TEST(CartPoleRbf, UprightGridFeaturesAreLocal) {
+  constexpr double kTrack = 2.4;
+  RbfGrid g;
+  g.upright_grid = 9;
+  const UprightGrid grid(g, kTrack);
+  ASSERT_EQ(grid.dim(), 40);
+  const double spacing = 2.0 * g.upright_grid_range / 8;
+  // Unit k of the 9 x 9 grid (first axis fastest) sits at ((k % 9 - 4), (k / 9 - 4)) spacings.
+  std::vector<double> f(40);
+  int far_checked = 0;
+  for (double q0 = -2.0; q0 <= 2.0; q0 += 0.25) {
+    for (double q1 = -2.0; q1 <= 2.0; q1 += 0.25) {
+      grid.features(std::array{0.0, 0.0, q0 * g.upright_theta_scale,
+                               q1 * g.upright_theta_dot_scale},
+                    f);
+      for (int k = 0; k < 40; ++k) {
+        const double c0 = (k % 9 - 4) * spacing;
+        const double c1 = (k / 9 - 4) * spacing;
+        const double d_plus = std::hypot(q0 - c0, q1 - c1);
+        const double d_minus = std::hypot(q0 + c0, q1 + c1);
+        if (std::min(d_plus, d_minus) >= 4 * spacing) {
+          EXPECT_LT(std::abs(f[k]), 1e-3) << q0 << " " << q1 << " " << k;
+          ++far_checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(far_checked, 1000);
+}
+
+TEST(CartPoleRbf, TheUprightGridAddsHalfItsUnitsLastAndRefusesBadKeys) {
+  RbfGrid g;
+  const int grid_units = g.x * g.x_dot * g.theta * g.theta_dot;
+  EXPECT_EQ(upright_grid_dim(g), 0);
+  g.upright_linear = true;
+  g.upright_grid = 9;
+  EXPECT_EQ(upright_grid_dim(g), 40);
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 40);
+  g.upright_grid_cart = true;
+  EXPECT_EQ(upright_grid_dim(g), 9 * 9 * 9 * 9 / 2);
+  auto message = [](const RbfGrid& bad) {
+    try {
+      validate_rbf_grid(bad);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  RbfGrid bad;
+  bad.upright_grid = 1;
+  EXPECT_NE(message(bad).find("task.rbf.upright_grid"), std::string::npos) << message(bad);
+  bad.upright_grid = 12;  // 12^4 = 20,736 units
+  bad.upright_grid_cart = true;
+  EXPECT_NE(message(bad).find("task.rbf.upright_grid"), std::string::npos) << message(bad);
+  bad.upright_grid_cart = false;  // 144: fine on two axes
+  EXPECT_EQ(message(bad), "no error");
+  for (const double range : {0.0, -1.0, std::nan("")}) {
+    RbfGrid r;
+    r.upright_grid_range = range;
+    EXPECT_NE(message(r).find("task.rbf.upright_grid_range"), std::string::npos) << range;
+  }
+  RbfGrid off;
+  EXPECT_THROW(UprightGrid(off, 2.4), std::invalid_argument);
 }
 
 }  // namespace

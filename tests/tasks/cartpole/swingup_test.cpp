@@ -257,6 +257,26 @@ TEST(Swingup, QuadraticObservationFollowsTheGatedOne) {
   }
 }
 
+// With the upright grid as well, the observation is the gated one followed by the upright
+// grid's features of the same (wrapped) state.
+TEST(Swingup, UprightGridObservationFollowsTheGatedOne) {
+  const TrainConfig gated = preset("cac-swingup-gated");
+  CartPoleTaskParams local = gated.task;
+  rbf_grid(local).upright_grid = 9;
+  CartPoleTask a(local, kDt);
+  CartPoleTask b(gated.task, kDt);
+  const sim::CartPoleState s{0.3, -0.2, 0.1 + 2 * kPi, -0.7};
+  const auto oa = a.reset_to(s);
+  const auto ob = b.reset_to(s);
+  const UprightGrid grid(rbf_grid(local), local.fail_x);
+  ASSERT_EQ(grid.dim(), 40);
+  ASSERT_EQ(oa.size(), ob.size() + 40);
+  for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
+  std::vector<double> f(40);
+  grid.features(std::array{s.x, s.x_dot, 0.1, s.theta_dot}, f);
+  for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
+}
+
 // The critic-only value code of cac-boot-swingup-peak: its actor reads exactly the gated
 // observation (the grid and the linear upright features), its critic the quadratic features too.
 TEST(Swingup, ThePeakPresetsActorReadsTheGatedObservationAndItsCriticTheQuadraticOnes) {
