@@ -43,9 +43,9 @@ struct RbfGrid {
   // theta_s, theta_dot/theta_dot_s), and with upright_grid_cart also (x/fail_x, x_dot/
   // x_dot_max): a local code near upright, so that one update moves the policy only where the
   // pole was, after the linear and quadratic features.
-  int upright_grid = 0;              // [count] centres per axis; 0 = off, else >= 2
-  double upright_grid_range = 2.0;   // [scaled units of q] outer centres at +-this
-  bool upright_grid_cart = false;    // the grid also over the cart's two scaled coordinates
+  int upright_grid = 0;             // [count] centres per axis; 0 = off, else >= 2
+  double upright_grid_range = 2.0;  // [scaled units of q] outer centres at +-this
+  bool upright_grid_cart = false;   // the grid also over the cart's two scaled coordinates
 
   template <class V>
   void visit(V& v) {

@@ -236,8 +236,8 @@ TEST(CartPoleRbf, UprightGridIsTheGatedOddGridOfTheScaledState) {
     const core::GridCode odd(p, axes, /*odd=*/true);
     ASSERT_EQ(grid.dim(), odd.dim());
     EXPECT_EQ(grid.dim(), cart ? 312 : 12);
-    const std::array q{0.15 / g.upright_theta_scale, -1.1 / g.upright_theta_dot_scale,
-                       0.6 / kTrack, -0.9 / g.x_dot_max};
+    const std::array q{0.15 / g.upright_theta_scale, -1.1 / g.upright_theta_dot_scale, 0.6 / kTrack,
+                       -0.9 / g.x_dot_max};
     std::vector<double> want(static_cast<std::size_t>(odd.dim()));
     odd.encode(std::span<const double>(q).first(static_cast<std::size_t>(axes)), want);
     std::vector<double> got(want.size());
@@ -291,9 +291,8 @@ TEST(CartPoleRbf, UprightGridFeaturesAreLocal) {
   int far_checked = 0;
   for (double q0 = -2.0; q0 <= 2.0; q0 += 0.25) {
     for (double q1 = -2.0; q1 <= 2.0; q1 += 0.25) {
-      grid.features(std::array{0.0, 0.0, q0 * g.upright_theta_scale,
-                               q1 * g.upright_theta_dot_scale},
-                    f);
+      grid.features(
+          std::array{0.0, 0.0, q0 * g.upright_theta_scale, q1 * g.upright_theta_dot_scale}, f);
       for (int k = 0; k < 40; ++k) {
         const double c0 = (k % 9 - 4) * spacing;
         const double c1 = (k / 9 - 4) * spacing;
