@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Phase 7's tables (`cac summarize`): the upright-grid screen by family on the tuning root seed
+# 3411, each family's bounded B 8 base (phase 5's rows, docs/data/swing12/screen-trials.csv)
+# with its three grid settings, ranked by tuning.md's rule; then the confirmation on root seed
+# 3471 if it has run.
+# Usage: [CAC=build/apps/cac] docs/data/swing13/tables.sh > docs/data/swing13/tables.md
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+CAC=${CAC:-build/apps/cac}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$here/../swing31/table-lib.sh"
+csv=$tmp/screen.csv
+{ head -1 "$here/screen-trials.csv"
+  grep -E '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$here/../swing12/screen-trials.csv"
+  tail -n +2 "$here/screen-trials.csv"; } > "$csv"
+split "$csv" "$tmp/s"
+echo "## The upright-grid screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
+echo
+echo "g9: task.rbf.upright_grid 9 (the odd grid over theta, theta_dot: 40 inputs); g5c: 5 centres"
+echo "over all four coordinates (312 inputs); g5c-nl: that grid without the four linear upright"
+echo "features. The base: its own row, phase 5's (docs/data/swing12/screen-trials.csv)."
+for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8"; do
+  name=${fam%%:*} base=${fam#*:}
+  labels=("$base")
+  for g in g9 g5c g5c-nl; do labels+=("$base-$g"); done
+  family "$tmp/s" "$csv" "$name" "$base" upright-grid "${labels[@]}"
+done
+echo
+echo "Steps per episode over the lost trials (all their 2000 episodes; an episode ends at the"
+echo "track or at 20 s = 2000 steps):"
+echo
+echo "| setting | lost trials | steps per episode |"
+echo "|---|---:|---:|"
+awk -F, 'NR > 1 && $6 != 1 { n[$1]++; s[$1] += $9; e[$1] += $8 }
+  END { for (k in n) printf "%s|%d|%.0f\n", k, n[k], s[k] / e[k] }' "$tmp/screen.csv" |
+  LC_ALL=C sort -t'|' -k1,1 | awk -F'|' '{ printf "| `%s` | %d | %s |\n", $1, $2, $3 }'
+csv=$here/confirm3471-trials.csv
+[ -f "$csv" ] || exit 0
+split "$csv" "$tmp/c"
+mapfile -t labels < <(awk -F, 'NR > 1 && !seen[$1]++ { print $1 }' "$csv")
+echo
+echo "## The confirmation: root seed 3471 (never tuned on), cap 2000, 20 trials each"
+summarize "$tmp/c" 3471 "${labels[0]}" "${labels[@]}"
+for base in cac-m0.5-b8 twin-m0.5-b8 pg-s0.2-b8; do
+  [ -f "$tmp/c/$base.csv" ] || continue
+  for l in "${labels[@]}"; do
+    [ "$l" != "$base" ] && [ "${l%-g*}" = "$base" ] || continue
+    echo
+    echo "### \`$l\` against its base \`$base\` on 3471 (the same trial seeds)"
+    summarize "$tmp/c" 3471 "$base" "$base" "$l"
+  done
+done
+echo
+echo "Episodes to success of the won trials:"
+awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
+  "$csv" | sort
