@@ -55,3 +55,25 @@ echo
 echo "Episodes to success of the won trials:"
 awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
   "$csv" | sort
+# The third fresh sample of the bounded learners (docs/tuning.md, registered after the twin's
+# confirmation): the bounded CAC and PG on 3471 beside the twin's base there, then the three
+# pooled over 3451, 3461 and 3471 (60 trials each)
+t=$here/third3471-trials.csv
+[ -f "$t" ] || exit 0
+split "$t" "$tmp/t"
+s12=$here/../swing12
+split "$s12/confirm3451-trials.csv" "$tmp/c51"
+split "$s12/second3461-trials.csv" "$tmp/q61"
+echo
+echo "## The bounded learners on root seed 3471: \`cac-m0.5-b8\` and \`pg-s0.2-b8\` beside \`twin-m0.5-b8\` (the CAC and the twin on the same trial seeds), cap 2000, 20 trials each"
+"$CAC" summarize "cac-m0.5-b8=$tmp/t/cac-m0.5-b8.csv" "twin-m0.5-b8=$tmp/c/twin-m0.5-b8.csv" \
+  "pg-s0.2-b8=$tmp/t/pg-s0.2-b8.csv" --max-epochs 2000 --seed 3471 --baseline cac-m0.5-b8 | sed '1d'
+echo
+echo "## Pooled over 3451, 3461 and 3471: the bounded CAC, twin and PG (60 trials each)"
+"$CAC" summarize "bounded-cac=$tmp/c51/cac-m0.5-b8.csv" "bounded-cac=$s12/preset3461-trials.csv" \
+  "bounded-cac=$tmp/t/cac-m0.5-b8.csv" \
+  "bounded-twin=$tmp/c51/twin-m0.5-b8.csv" "bounded-twin=$tmp/q61/twin-m0.5-b8.csv" \
+  "bounded-twin=$tmp/c/twin-m0.5-b8.csv" \
+  "bounded-pg=$tmp/c51/pg-s0.2-b8.csv" "bounded-pg=$tmp/q61/pg-s0.2-b8.csv" \
+  "bounded-pg=$tmp/t/pg-s0.2-b8.csv" \
+  --max-epochs 2000 --seed 3471 --baseline bounded-cac | sed '1d'
