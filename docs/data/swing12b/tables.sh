@@ -25,33 +25,7 @@ for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8";
   for f in 0 0.25 0.5; do labels+=("$base-f$f"); done
   family "$tmp/s" "$csv" "$name" "$base" failure-step "${labels[@]}"
 done
-# the mean episode length of the lost trials, each setting's and its base's
-echo
-echo "Steps per episode over the lost trials (all their 2000 episodes; an episode ends at the"
-echo "track or at 20 s = 2000 steps):"
-echo
-echo "| setting | lost trials | steps per episode |"
-echo "|---|---:|---:|"
-awk -F, 'NR > 1 && $6 != 1 { n[$1]++; s[$1] += $9; e[$1] += $8 }
-  END { for (k in n) printf "%s|%d|%.0f\n", k, n[k], s[k] / e[k] }' "$tmp/screen.csv" |
-  LC_ALL=C sort -t'|' -k1,1 | awk -F'|' '{ printf "| `%s` | %d | %s |\n", $1, $2, $3 }'
+lost_steps "$tmp/screen.csv"
 csv=$here/confirm3471-trials.csv
 [ -f "$csv" ] || exit 0
-split "$csv" "$tmp/c"
-mapfile -t labels < <(awk -F, 'NR > 1 && !seen[$1]++ { print $1 }' "$csv")
-echo
-echo "## The confirmation: root seed 3471 (never tuned on), cap 2000, 20 trials each"
-summarize "$tmp/c" 3471 "${labels[0]}" "${labels[@]}"
-for base in cac-m0.5-b8 twin-m0.5-b8 pg-s0.2-b8; do
-  [ -f "$tmp/c/$base.csv" ] || continue
-  for l in "${labels[@]}"; do
-    [ "$l" != "$base" ] && [ "${l%-f*}" = "$base" ] || continue
-    echo
-    echo "### \`$l\` against its base \`$base\` on 3471 (the same trial seeds)"
-    summarize "$tmp/c" 3471 "$base" "$base" "$l"
-  done
-done
-echo
-echo "Episodes to success of the won trials:"
-awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
-  "$csv" | sort
+confirmation "$csv" "$tmp/c" 3471 -f

@@ -1,6 +1,6 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
-# swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh), sourced by them: `split`,
-# `summarize`, `rank` and `family`. Needs $CAC.
+# swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh, swing13/tables.sh), sourced by
+# them: `split`, `summarize`, `rank`, `family`, `lost_steps` and `confirmation`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
   mkdir -p "$2"
   awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
@@ -50,4 +50,38 @@ family() {  # family DIR CSV NAME BASE WHAT LABEL...: one family of a screen on 
   echo
   awk -F, -v labs=" ${*:2} " -v what="$what" -v word="$word" 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
     END { printf "The family'"'"'s %s %s settings: %d/%d won.\n", word, what, w, n }' "$csv"
+}
+lost_steps() {  # lost_steps CSV: the steps per episode of each setting's lost trials (label first)
+  echo
+  echo "Steps per episode over the lost trials (all their 2000 episodes; an episode ends at the"
+  echo "track or at 20 s = 2000 steps):"
+  echo
+  echo "| setting | lost trials | steps per episode |"
+  echo "|---|---:|---:|"
+  awk -F, 'NR > 1 && $6 != 1 { n[$1]++; s[$1] += $9; e[$1] += $8 }
+    END { for (k in n) printf "%s|%d|%.0f\n", k, n[k], s[k] / e[k] }' "$1" |
+    LC_ALL=C sort -t'|' -k1,1 | awk -F'|' '{ printf "| `%s` | %d | %s |\n", $1, $2, $3 }'
+}
+confirmation() {  # confirmation CSV DIR SEED SEP: a confirmation's trials (label first, split
+  # into DIR): all settings against the first, each winner against its base (a label BASE SEP
+  # ..., a base of the three bounded families), and the won trials' episodes
+  local csv=$1 dir=$2 seed=$3 sep=$4 labels base l
+  split "$csv" "$dir"
+  mapfile -t labels < <(awk -F, 'NR > 1 && !seen[$1]++ { print $1 }' "$csv")
+  echo
+  echo "## The confirmation: root seed $seed (never tuned on), cap 2000, 20 trials each"
+  summarize "$dir" "$seed" "${labels[0]}" "${labels[@]}"
+  for base in cac-m0.5-b8 twin-m0.5-b8 pg-s0.2-b8; do
+    [ -f "$dir/$base.csv" ] || continue
+    for l in "${labels[@]}"; do
+      [ "$l" != "$base" ] && [ "${l%"$sep"*}" = "$base" ] || continue
+      echo
+      echo "### \`$l\` against its base \`$base\` on $seed (the same trial seeds)"
+      summarize "$dir" "$seed" "$base" "$base" "$l"
+    done
+  done
+  echo
+  echo "Episodes to success of the won trials:"
+  awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
+    "$csv" | sort
 }
