@@ -10,9 +10,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$here/../swing31/table-lib.sh"
 csv=$tmp/screen.csv
-{ head -1 "$here/screen-trials.csv"
-  grep -E '^(cac-m0\.5|twin16-m0\.5|pg-s0\.2),' "$here/../swing31/screen-trials.csv"
-  tail -n +2 "$here/screen-trials.csv"; } > "$csv"
+with_bases "$here/screen-trials.csv" "$here/../swing31/screen-trials.csv" '^(cac-m0\.5|twin16-m0\.5|pg-s0\.2),' "$csv"
 split "$csv" "$tmp/s"
 echo "## The weight-bound screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
 echo

@@ -11,9 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$here/../swing31/table-lib.sh"
 csv=$tmp/screen.csv
-{ head -1 "$here/screen-trials.csv"
-  grep -E '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$here/../swing12/screen-trials.csv"
-  tail -n +2 "$here/screen-trials.csv"; } > "$csv"
+with_bases "$here/screen-trials.csv" "$here/../swing12/screen-trials.csv" '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$csv"
 split "$csv" "$tmp/s"
 echo "## The upright-grid screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
 echo

@@ -1,6 +1,7 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
 # swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh, swing13/tables.sh), sourced by
-# them: `split`, `summarize`, `rank`, `family`, `lost_steps` and `confirmation`. Needs $CAC.
+# them: `split`, `summarize`, `rank`, `family`, `with_bases`, `lost_steps` and
+# `confirmation`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
   mkdir -p "$2"
   awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
@@ -50,6 +51,12 @@ family() {  # family DIR CSV NAME BASE WHAT LABEL...: one family of a screen on 
   echo
   awk -F, -v labs=" ${*:2} " -v what="$what" -v word="$word" 'NR > 1 && index(labs, " " $1 " ") { n++; w += ($6 == 1 && $7 <= 2000) }
     END { printf "The family'"'"'s %s %s settings: %d/%d won.\n", word, what, w, n }' "$csv"
+}
+with_bases() {  # with_bases TRIALS BASES REGEX OUT: TRIALS (label first) after the rows of BASES
+  # whose label matches REGEX (the bases of a screen, from an earlier phase's file), into OUT
+  { head -1 "$1"
+    grep -E "$3" "$2"
+    tail -n +2 "$1"; } > "$4"
 }
 lost_steps() {  # lost_steps CSV: the steps per episode of each setting's lost trials (label first)
   echo
