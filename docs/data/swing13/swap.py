@@ -8,7 +8,8 @@
 # presets ("hand-8"); the grid's weights, which swing the pole up, stay the agent's. Prints per
 # agent and variant the episodes held (the task's test: 20 s, upright over the last 10 s) and
 # those ended at the track. The same K start states for every agent and variant.
-# Usage: PYTHONPATH=<build>/python /usr/bin/python3 swap.py K POLICY.json...
+# Usage: PYTHONPATH=<build>/python /usr/bin/python3 swap.py K [rbf.KEY=VALUE ...] POLICY.json...
+#   rbf.KEY=VALUE: the agents' task keys beyond cac-swingup-gated's (e.g. rbf.x_dot=5)
 import json
 import math
 import os
@@ -31,10 +32,9 @@ GATE_POWER = 16.0  # cac-swingup-gated's task.rbf.gate_power (policy.json keeps 
 VARIANTS = {"own": None, "hand": HAND, "hand-8": [max(-8.0, min(8.0, w)) for w in HAND]}
 
 
-def rollout(path, gate_power, k):
+def rollout(path, task, k):
     """One greedy episode from start k: (its end, |x_dot| when first within 12 deg or None)."""
-    env = cac.CartPoleEnv(task="swingup", dt=DT, **{"rbf.upright_linear": True,
-                                                   "rbf.gate_power": gate_power})
+    env = cac.CartPoleEnv(task="swingup", dt=DT, **task)
     agent = cac.load_agent(path)
     agent.set_exploration(False)
     obs, _ = env.reset(seed=1000 + k)
@@ -54,12 +54,23 @@ def rollout(path, gate_power, k):
     return ("track" if terminated else "timeout"), arrival
 
 
+def number(text):
+    try:
+        return int(text)
+    except ValueError:
+        return float(text)
+
+
 def median(values):
     return f"{statistics.median(values):.2f}" if values else "–"
 
 
 def main():
-    k_eps, paths = int(sys.argv[1]), sys.argv[2:]
+    k_eps = int(sys.argv[1])
+    task = {"rbf.upright_linear": True, "rbf.gate_power": GATE_POWER}
+    task.update(dict(a.split("=", 1) for a in sys.argv[2:] if "=" in a))
+    task = {k: (v if isinstance(v, (bool, float)) else number(v)) for k, v in task.items()}
+    paths = [a for a in sys.argv[2:] if "=" not in a]
     print("| agent | variant | upright weights | held | track, never within 12° | track, after"
           " | timeout | median arrival speed, held / not [m/s] |")
     print("|---|---|---|---:|---:|---:|---:|---|")
@@ -68,7 +79,6 @@ def main():
             with open(path) as f:
                 pol = json.load(f)
             w = pol["state"]["actor"]["output_weights"]["data"]
-            gate = GATE_POWER
             for name, up in VARIANTS.items():
                 mod = json.loads(json.dumps(pol))
                 if up is not None:
@@ -77,7 +87,7 @@ def main():
                 p = os.path.join(tmp, "p.json")
                 with open(p, "w") as f:
                     json.dump(mod, f)
-                runs = [rollout(p, gate, k) for k in range(k_eps)]
+                runs = [rollout(p, task, k) for k in range(k_eps)]
                 ends = [e for e, _ in runs]
                 never = sum(e == "track" and a is None for e, a in runs)
                 held = [a for e, a in runs if e == "held" and a is not None]
