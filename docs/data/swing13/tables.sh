@@ -10,20 +10,12 @@ CAC=${CAC:-build/apps/cac}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$here/../swing31/table-lib.sh"
-csv=$tmp/screen.csv
-with_bases "$here/screen-trials.csv" "$here/../swing12/screen-trials.csv" '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$csv"
-split "$csv" "$tmp/s"
 echo "## The upright-grid screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
 echo
 echo "g9: task.rbf.upright_grid 9 (the odd grid over theta, theta_dot: 40 inputs); g5c: 5 centres"
 echo "over all four coordinates (312 inputs); g5c-nl: that grid without the four linear upright"
 echo "features. The base: its own row, phase 5's (docs/data/swing12/screen-trials.csv)."
-for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8"; do
-  name=${fam%%:*} base=${fam#*:}
-  labels=("$base")
-  for g in g9 g5c g5c-nl; do labels+=("$base-$g"); done
-  family "$tmp/s" "$csv" "$name" "$base" upright-grid "${labels[@]}"
-done
+bounded_screen "$here" upright-grid g9 g5c g5c-nl
 lost_steps "$tmp/screen.csv"
 csv=$here/confirm3471-trials.csv
 [ -f "$csv" ] || exit 0

@@ -10,17 +10,11 @@ CAC=${CAC:-build/apps/cac}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$here/../swing31/table-lib.sh"
-csv=$tmp/screen.csv
-with_bases "$here/screen-trials.csv" "$here/../swing12/screen-trials.csv" '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$csv"
-split "$csv" "$tmp/s"
 echo "## The cart-axes screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
 echo
 echo "xd5: task.rbf.x_dot 5 (1,260 grid units); c5: task.rbf.x 5 and x_dot 5 (2,100); the base's"
 echo "grid has 3 and 3 (756 units): its own row, phase 5's (docs/data/swing12/screen-trials.csv)."
-for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8"; do
-  name=${fam%%:*} base=${fam#*:}
-  family "$tmp/s" "$csv" "$name" "$base" cart-axes "$base" "$base-xd5" "$base-c5"
-done
+bounded_screen "$here" cart-axes xd5 c5
 lost_steps "$tmp/screen.csv"
 csv=$here/confirm3481-trials.csv
 [ -f "$csv" ] || exit 0

@@ -1,7 +1,7 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
 # swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh, swing13/tables.sh), sourced by
-# them: `split`, `summarize`, `rank`, `family`, `with_bases`, `lost_steps` and
-# `confirmation`. Needs $CAC.
+# them: `split`, `summarize`, `rank`, `family`, `with_bases`, `bounded_screen`,
+# `lost_steps` and `confirmation`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
   mkdir -p "$2"
   awk -F, -v dir="$2" 'NR == 1 { sub(/^setting,/, ""); header = $0; next }
@@ -57,6 +57,21 @@ with_bases() {  # with_bases TRIALS BASES REGEX OUT: TRIALS (label first) after 
   { head -1 "$1"
     grep -E "$3" "$2"
     tail -n +2 "$1"; } > "$4"
+}
+bounded_screen() {  # bounded_screen HERE WHAT SUFFIX...: a screen of phase 5's three bounded B 8
+  # bases (labels BASE-SUFFIX; the bases' own rows from swing12's screen) into $tmp/screen.csv
+  # and $tmp/s, then each family's tables (`family`)
+  local here=$1 what=$2 fam name base labels suffix
+  shift 2
+  with_bases "$here/screen-trials.csv" "$here/../swing12/screen-trials.csv" \
+    '^(cac-m0\.5-b8|twin-m0\.5-b8|pg-s0\.2-b8),' "$tmp/screen.csv"
+  split "$tmp/screen.csv" "$tmp/s"
+  for fam in "CAC:cac-m0.5-b8" "the critic-off twin:twin-m0.5-b8" "PG:pg-s0.2-b8"; do
+    name=${fam%%:*} base=${fam#*:}
+    labels=("$base")
+    for suffix in "$@"; do labels+=("$base-$suffix"); done
+    family "$tmp/s" "$tmp/screen.csv" "$name" "$base" "$what" "${labels[@]}"
+  done
 }
 lost_steps() {  # lost_steps CSV: the steps per episode of each setting's lost trials (label first)
   echo
