@@ -87,7 +87,7 @@ int upright_grid_dim(const RbfGrid& g) {
   if (g.upright_grid == 0) return 0;
   long long units = 1;
   for (int a = 0; a < upright_grid_axes(g); ++a) units *= g.upright_grid;
-  return static_cast<int>(units / 2);
+  return static_cast<int>(g.upright_grid_odd ? units / 2 : units);
 }
 
 double upright_gate(double theta, double power) {
@@ -125,7 +125,7 @@ void upright_quadratic_features(const RbfGrid& g, double fail_x, std::span<const
 UprightGrid::UprightGrid(const RbfGrid& grid, double fail_x)
     : g_(grid),
       fail_x_(fail_x),
-      code_(upright_grid_params(grid), upright_grid_axes(grid), /*odd=*/true) {}
+      code_(upright_grid_params(grid), upright_grid_axes(grid), grid.upright_grid_odd) {}
 
 void UprightGrid::features(std::span<const double, 4> state, std::span<double> out) const {
   if (out.size() != static_cast<std::size_t>(code_.dim())) {

@@ -42,10 +42,14 @@ struct RbfGrid {
   // centres per axis over +-upright_grid_range (the actor code rbf-odd's grid), q = (theta/
   // theta_s, theta_dot/theta_dot_s), and with upright_grid_cart also (x/fail_x, x_dot/
   // x_dot_max): a local code near upright, so that one update moves the policy only where the
-  // pole was, after the linear and quadratic features.
+  // pole was, after the linear and quadratic features. With upright_grid_odd false (phase 9)
+  // f is the whole grid b(q), n^axes units summing to 1: a code in which a critic's read-out
+  // can peak (a value is even in the state; the odd part can only tilt it), for a critic that
+  // reads it while the actor reads a prefix without it (agent.actor_code.kind = prefix).
   int upright_grid = 0;             // [count] centres per axis; 0 = off, else >= 2
   double upright_grid_range = 2.0;  // [scaled units of q] outer centres at +-this
   bool upright_grid_cart = false;   // the grid also over the cart's two scaled coordinates
+  bool upright_grid_odd = true;     // f = b(q) - b(-q); false: f = b(q), the whole grid
 
   template <class V>
   void visit(V& v) {
@@ -70,6 +74,9 @@ struct RbfGrid {
       "outer centres of the upright grid at +-this [scaled units of q, > 0]");
     v("upright_grid_cart", upright_grid_cart,
       "the upright grid also over (x/fail_x, x_dot/x_dot_max): four axes instead of two");
+    v("upright_grid_odd", upright_grid_odd,
+      "the upright grid's odd part b(q) - b(-q) (n^axes / 2 units); false: the whole grid b(q) "
+      "(n^axes units), for a critic's code");
   }
 };
 
@@ -104,8 +111,9 @@ inline constexpr int kUprightFeatures = 4;
 inline constexpr int kUprightQuadraticFeatures = 1 + kUprightFeatures * (kUprightFeatures + 1) / 2;
 int rbf_code_dim(const RbfGrid& grid);
 
-// The upright grid's inputs: half of upright_grid^axes rounded down (the odd code pairs each
-// unit with its mirror image), axes 2 or 4 with upright_grid_cart; 0 when it is off.
+// The upright grid's inputs: upright_grid^axes, axes 2 or 4 with upright_grid_cart; half of
+// that rounded down with upright_grid_odd (the odd code pairs each unit with its mirror
+// image); 0 when it is off.
 int upright_grid_dim(const RbfGrid& grid);
 
 // g(theta) = ((1 + cos theta)/2)^power: 1 upright, 0 hanging, even, 2 pi-periodic, and
@@ -128,8 +136,9 @@ void upright_quadratic_features(const RbfGrid& grid, double fail_x,
                                 std::span<const double, 4> state, std::span<double> out);
 
 // The upright local grid of `grid` (grid.upright_grid > 0, validated): features(state) =
-// g(theta) (b(q) - b(-q)), with state and q as above. Odd under state -> -state, continuous
-// across +-pi and vanishing there, as the linear features. Not thread-safe (scratch).
+// g(theta) (b(q) - b(-q)), with state and q as above, odd under state -> -state; with
+// upright_grid_odd false g(theta) b(q), summing to g(theta). Continuous across +-pi and
+// vanishing there, as the linear features. Not thread-safe (scratch).
 class UprightGrid {
  public:
   UprightGrid(const RbfGrid& grid, double fail_x);

@@ -249,6 +249,52 @@ TEST(CartPoleRbf, UprightGridIsTheGatedOddGridOfTheScaledState) {
   }
 }
 
+// With upright_grid_odd false the code is g(theta) times the whole grid b(q), bit for bit: n^axes
+// units that sum to g(theta) (the grid is normalized), and mirror images of each other under
+// state -> -state (unit k at centre c takes the value of the unit at -c), so a read-out of it can
+// be even in the state and peak at upright, which the odd part cannot.
+TEST(CartPoleRbf, TheWholeUprightGridIsTheGatedNormalizedGridAndMirrorsItself) {
+  constexpr double kTrack = 2.4;
+  const std::array state{0.6, -0.9, 0.15, -1.1};
+  const std::array mirrored{-0.6, 0.9, -0.15, 1.1};
+  for (const bool cart : {false, true}) {
+    RbfGrid g;
+    g.upright_grid = 5;
+    g.upright_grid_range = 1.5;
+    g.upright_grid_cart = cart;
+    g.upright_grid_odd = false;
+    const UprightGrid grid(g, kTrack);
+    core::GridCodeParams p;
+    p.centres = 5;
+    p.range = 1.5;
+    const int axes = cart ? 4 : 2;
+    const core::GridCode whole(p, axes, /*odd=*/false);
+    ASSERT_EQ(grid.dim(), whole.dim());
+    ASSERT_EQ(grid.dim(), cart ? 625 : 25);
+    EXPECT_EQ(upright_grid_dim(g), grid.dim());
+    const std::array q{0.15 / g.upright_theta_scale, -1.1 / g.upright_theta_dot_scale, 0.6 / kTrack,
+                       -0.9 / g.x_dot_max};
+    std::vector<double> want(static_cast<std::size_t>(whole.dim()));
+    whole.encode(std::span<const double>(q).first(static_cast<std::size_t>(axes)), want);
+    std::vector<double> got(want.size());
+    grid.features(state, got);
+    const double gate = upright_gate(0.15, g.gate_power);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k], gate * want[k]) << k;
+      sum += got[k];
+    }
+    EXPECT_NEAR(sum, gate, 1e-14);
+    std::vector<double> back(want.size());
+    grid.features(mirrored, back);
+    // Unit k's digits in base 5 (first axis fastest) are its centre indices; the mirror image
+    // has every index i replaced by 4 - i, which is unit (n^axes - 1) - k.
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_NEAR(back[got.size() - 1 - k], got[k], 1e-15) << k;
+    }
+  }
+}
+
 // Odd bit for bit under state -> -state (so tanh(w.f) keeps the hand catch's mirror symmetry),
 // continuous across the wrapped angle's jump at hanging, and vanishing there.
 TEST(CartPoleRbf, UprightGridIsOddAndContinuousAcrossPi) {
@@ -318,6 +364,10 @@ TEST(CartPoleRbf, TheUprightGridAddsHalfItsUnitsLastAndRefusesBadKeys) {
   EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 40);
   g.upright_grid_cart = true;
   EXPECT_EQ(upright_grid_dim(g), 9 * 9 * 9 * 9 / 2);
+  g.upright_grid_odd = false;  // the whole grid: every unit
+  EXPECT_EQ(upright_grid_dim(g), 9 * 9 * 9 * 9);
+  g.upright_grid_cart = false;
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 81);
   auto message = [](const RbfGrid& bad) {
     try {
       validate_rbf_grid(bad);
@@ -333,6 +383,10 @@ TEST(CartPoleRbf, TheUprightGridAddsHalfItsUnitsLastAndRefusesBadKeys) {
   bad.upright_grid_cart = true;
   EXPECT_NE(message(bad).find("task.rbf.upright_grid"), std::string::npos) << message(bad);
   bad.upright_grid_cart = false;  // 144: fine on two axes
+  EXPECT_EQ(message(bad), "no error");
+  bad.upright_grid = 11;  // 11^4 = 14,641 units: the whole grid fits, as its odd half does
+  bad.upright_grid_cart = true;
+  bad.upright_grid_odd = false;
   EXPECT_EQ(message(bad), "no error");
   for (const double range : {0.0, -1.0, std::nan("")}) {
     RbfGrid r;
