@@ -64,7 +64,7 @@ def run(label, seed, writer):
     for epoch in range(1, CAP + 1):
         obs, info = env.reset(seed=seed if epoch == 1 else None)
         reward = 0.0
-        sq = np.zeros(GRID_UNITS + 4)
+        sq = np.zeros(obs.shape[0])  # the grid, the upright features and any after them
         steps = up12 = up30 = 0
         first_up30 = ""
         last_up30 = ""
@@ -102,7 +102,8 @@ def run(label, seed, writer):
         w_new = w_all[GRID_UNITS:GRID_UNITS + 4]
         # the tanh unit's slope phi'(a) = 1 - tanh(a)^2 at the episode's near-upright inputs, by
         # its weights at the episode's end: the factor in every eligibility increment there
-        slope = (float(np.mean(1.0 - np.tanh(np.array(top_obs) @ w_all[:len(obs)]) ** 2))
+        # (an actor on a prefix of the observation reads its first len(w_all) inputs)
+        slope = (float(np.mean(1.0 - np.tanh(np.array(top_obs)[:, :len(w_all)] @ w_all) ** 2))
                  if top_obs else None)
         x_end = float(env.state[0])
         grid = sq[:GRID_UNITS]

@@ -45,13 +45,16 @@ def settings(path):
                 elif key.startswith("agent."):
                     agent[key[len("agent."):]] = value if key.endswith("kind") else float(value)
                 elif key.startswith("task."):
-                    task[key[len("task."):]] = float(value)
+                    task[key[len("task."):]] = (value == "true" if value in ("true", "false")
+                                                else float(value))
             out[parts[0]] = (preset, agent, task)
     return out
 
 
-def main():
-    m.LEARNERS.update(settings(os.path.join(here, "settings.txt")))
+def main(extra=()):
+    """extra: further settings files whose labels can be run."""
+    for path in (os.path.join(here, "settings.txt"), *extra):
+        m.LEARNERS.update(settings(path))
     out, label, seeds = sys.argv[1], sys.argv[2], [int(s) for s in sys.argv[3:]]
     with gzip.open(out, "wt", newline="") as f:
         wr = csv.writer(f)

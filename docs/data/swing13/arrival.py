@@ -17,9 +17,10 @@ HOLD_STEPS = 1000
 TASK = {"rbf.upright_linear": True, "rbf.gate_power": 16.0}  # cac-swingup-gated's code
 
 
-def arrival(path, k):
-    """(V at the first step within 12 deg or None, the side theta > 0 there, held)."""
-    env = cac.CartPoleEnv(task="swingup", dt=0.01, **TASK)
+def arrival(path, k, task=None):
+    """(V at the first step within 12 deg or None, the side theta > 0 there, held); task: the
+    env's keyword options, TASK by default."""
+    env = cac.CartPoleEnv(task="swingup", dt=0.01, **(TASK if task is None else task))
     agent = cac.load_agent(path)
     agent.set_exploration(False)
     obs, _ = env.reset(seed=1000 + k)
