@@ -11,6 +11,7 @@
 #include <numbers>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../config_value.h"
@@ -299,6 +300,26 @@ TEST(Swingup, TheBoundedPresetIsTheScreenedSetting) {
             params_to_json(screened));
   EXPECT_EQ(test::value_of(preset("cac-swingup-gated", "swingup"), "agent.actor.weight_bound"),
             0.0);
+}
+
+// cac-bounded-swingup-critic-grid is exactly the setting issue 31's phase 9 screened and
+// confirmed as --set pairs on cac-swingup-gated (docs/data/swing14/confirm-settings.txt), and its
+// actor reads the bounded preset's whole observation while the critic reads 625 more inputs.
+TEST(Swingup, TheCriticGridPresetIsTheScreenedSetting) {
+  TrainConfig screened = preset("cac-swingup-gated", "swingup");
+  for (const auto& [key, value] :
+       {std::pair{"agent.signal_mix.baseline_weight", "0.5"}, {"agent.actor.weight_bound", "8"},
+        {"task.rbf.upright_grid", "5"}, {"task.rbf.upright_grid_cart", "true"},
+        {"task.rbf.upright_grid_odd", "false"}, {"agent.actor_code.kind", "prefix"},
+        {"agent.actor_code.inputs", "760"}}) {
+    set_param(screened, key, value);
+  }
+  const TrainConfig grid = preset("cac-bounded-swingup-critic-grid", "swingup");
+  EXPECT_EQ(params_to_json(grid), params_to_json(screened));
+  const CartPoleTask with(grid.task, kDt);
+  const CartPoleTask without(preset("cac-bounded-swingup-gated", "swingup").task, kDt);
+  EXPECT_EQ(test::value_of(grid, "agent.actor_code.inputs"), without.observation_dim());
+  EXPECT_EQ(with.observation_dim(), without.observation_dim() + 625);
 }
 
 // The gated code can express the hand catch: with zero weights on the grid units and the catch
