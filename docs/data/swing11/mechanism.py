@@ -116,7 +116,7 @@ def run(label, seed, writer):
                          ";".join(f"{v:.4g}" for v in w_new),
                          ";".join(f"{b - a:.4g}" for a, b in zip(w_pre, w_new)),
                          steps - last_up30 if up30 else "",
-                         ";".join(f"{v:.4g}" for v in sq[GRID_UNITS:]),
+                         ";".join(f"{v:.4g}" for v in sq[GRID_UNITS:GRID_UNITS + 4]),
                          f"{grid.mean():.4g}", f"{grid.max():.4g}"])
         streak = streak + 1 if held else 0
         if streak == STREAK:

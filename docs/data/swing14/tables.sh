@@ -31,3 +31,38 @@ lost_steps "$tmp/screen.csv"
 csv=$here/confirm3491-trials.csv
 [ -f "$csv" ] || exit 0
 confirmation "$csv" "$tmp/c" 3491 -
+# The preset's own run on 3501 beside the bounded CAC, twin and PG (docs/tuning.md, registered
+# after the confirmation), then every fresh sample of the three bounded learners pooled: phase
+# 7's pool of 3451, 3461 and 3471 with 3491 (CAC and twin) and 3501 (all three), a pool formed
+# after these samples were read
+p=$here/preset3501-trials.csv
+[ -f "$p" ] || exit 0
+split "$p" "$tmp/p"
+s12=$here/../swing12 s13=$here/../swing13
+split "$s12/confirm3451-trials.csv" "$tmp/c51"
+split "$s12/second3461-trials.csv" "$tmp/q61"
+split "$s13/third3471-trials.csv" "$tmp/t71"
+split "$s13/confirm3471-trials.csv" "$tmp/c71"
+echo
+echo "## The preset \`cac-bounded-swingup-critic-grid\` under its own name on root seed 3501, beside the bounded CAC (as the preset \`cac-bounded-swingup-gated\`), twin and PG, cap 2000, 20 trials each"
+"$CAC" summarize "cac-bounded-swingup-critic-grid=$tmp/p/cac-bounded-swingup-critic-grid.csv" \
+  "cac-bounded-swingup-gated=$tmp/p/cac-bounded-swingup-gated.csv" \
+  "twin-m0.5-b8=$tmp/p/twin-m0.5-b8.csv" "pg-s0.2-b8=$tmp/p/pg-s0.2-b8.csv" \
+  --max-epochs 2000 --seed 3501 --baseline cac-bounded-swingup-gated | sed '1d'
+echo
+echo "## The critic-only grid's two fresh samples (3491 as --set, 3501 under its name; 40 trials) against the bounded CAC's on the same root seeds"
+"$CAC" summarize "critic-grid=$tmp/c/cac-m0.5-b8-cf5c.csv" \
+  "critic-grid=$tmp/p/cac-bounded-swingup-critic-grid.csv" \
+  "bounded-cac=$tmp/c/cac-m0.5-b8.csv" "bounded-cac=$tmp/p/cac-bounded-swingup-gated.csv" \
+  --max-epochs 2000 --seed 3501 --baseline bounded-cac | sed '1d'
+echo
+echo "## Every fresh sample of the bounded learners pooled: CAC on 3451, 3461, 3471, 3491 and 3501 (100 trials), the twin on the same five (100), PG on 3451, 3461, 3471 and 3501 (80)"
+"$CAC" summarize "bounded-cac=$tmp/c51/cac-m0.5-b8.csv" "bounded-cac=$s12/preset3461-trials.csv" \
+  "bounded-cac=$tmp/t71/cac-m0.5-b8.csv" "bounded-cac=$tmp/c/cac-m0.5-b8.csv" \
+  "bounded-cac=$tmp/p/cac-bounded-swingup-gated.csv" \
+  "bounded-twin=$tmp/c51/twin-m0.5-b8.csv" "bounded-twin=$tmp/q61/twin-m0.5-b8.csv" \
+  "bounded-twin=$tmp/c71/twin-m0.5-b8.csv" "bounded-twin=$tmp/c/twin-m0.5-b8.csv" \
+  "bounded-twin=$tmp/p/twin-m0.5-b8.csv" \
+  "bounded-pg=$tmp/c51/pg-s0.2-b8.csv" "bounded-pg=$tmp/q61/pg-s0.2-b8.csv" \
+  "bounded-pg=$tmp/t71/pg-s0.2-b8.csv" "bounded-pg=$tmp/p/pg-s0.2-b8.csv" \
+  --max-epochs 2000 --seed 3501 --baseline bounded-cac | sed '1d'
