@@ -307,11 +307,13 @@ TEST(Swingup, TheBoundedPresetIsTheScreenedSetting) {
 // actor reads the bounded preset's whole observation while the critic reads 625 more inputs.
 TEST(Swingup, TheCriticGridPresetIsTheScreenedSetting) {
   TrainConfig screened = preset("cac-swingup-gated", "swingup");
-  for (const auto& [key, value] :
-       {std::pair{"agent.signal_mix.baseline_weight", "0.5"}, {"agent.actor.weight_bound", "8"},
-        {"task.rbf.upright_grid", "5"}, {"task.rbf.upright_grid_cart", "true"},
-        {"task.rbf.upright_grid_odd", "false"}, {"agent.actor_code.kind", "prefix"},
-        {"agent.actor_code.inputs", "760"}}) {
+  for (const auto& [key, value] : {std::pair{"agent.signal_mix.baseline_weight", "0.5"},
+                                   {"agent.actor.weight_bound", "8"},
+                                   {"task.rbf.upright_grid", "5"},
+                                   {"task.rbf.upright_grid_cart", "true"},
+                                   {"task.rbf.upright_grid_odd", "false"},
+                                   {"agent.actor_code.kind", "prefix"},
+                                   {"agent.actor_code.inputs", "760"}}) {
     set_param(screened, key, value);
   }
   const TrainConfig grid = preset("cac-bounded-swingup-critic-grid", "swingup");
