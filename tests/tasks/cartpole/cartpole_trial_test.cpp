@@ -298,8 +298,8 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
   EXPECT_EQ(with_critic(preset("cac-ct"), "linear"), params_to_json(preset("cac-linear-ct")));
   for (const auto& name : preset_names()) {
     // The swing-up presets (docs/swingup.md) are continuous-time too; asace has its own actor.
-    const bool continuous = name.find("-ct") != std::string::npos || name.ends_with("-swingup") ||
-                            name.ends_with("-swingup-gated") || name.ends_with("-swingup-peak");
+    const bool continuous =
+        name.find("-ct") != std::string::npos || name.find("-swingup") != std::string::npos;
     if (value_of(preset(name), "agent.algo") == "asace") continue;
     EXPECT_EQ(value_of(preset(name), "agent.actor.time_rule"),
               continuous ? "continuous" : "per-step")
@@ -309,13 +309,13 @@ TEST(CartPoleTrial, ContinuousTimePresetsAreTheirFamilysAblations) {
 
 // The local-code presets (the slow mode) are -ct presets whose actor reads the odd Gaussian
 // code; the critic is untouched (cac-rbf-ct's is cac-ct's). The -peak presets (issue 24) give
-// the critic alone the quadratic upright features: the actor reads the prefix before them. No
-// other preset uses a code.
+// the critic alone the quadratic upright features, the -critic-grid ones (issue 31) the whole
+// upright grid: the actor reads the prefix before them. No other preset uses a code.
 TEST(CartPoleTrial, LocalCodePresetsGiveOnlyTheActorTheOddCode) {
   using test::value_of;
   for (const auto& name : preset_names()) {
     const bool coded = name.find("-rbf-") != std::string::npos;
-    const bool peak = name.ends_with("-peak");
+    const bool peak = name.ends_with("-peak") || name.ends_with("-critic-grid");
     const auto asace = value_of(preset(name), "agent.algo") == "asace";
     EXPECT_EQ(value_of(preset(name), "agent.actor_code.kind"), asace   ? nlohmann::json()
                                                                : coded ? "rbf-odd"
