@@ -64,6 +64,11 @@ void validate_rbf_grid(const RbfGrid& g) {
   require_range("upright_theta_scale", g.upright_theta_scale);
   require_range("upright_theta_dot_scale", g.upright_theta_dot_scale);
   require_range("upright_grid_range", g.upright_grid_range);
+  if (g.energy != 0) require_count("energy", g.energy, kMinLineCentres);
+  if (!std::isfinite(g.energy_lo)) throw UsageError("task.rbf.energy_lo must be finite");
+  if (!(std::isfinite(g.energy_hi) && g.energy_hi > g.energy_lo)) {
+    throw UsageError("task.rbf.energy_hi must be finite and > task.rbf.energy_lo");
+  }
   if (g.upright_grid != 0) {
     require_count("upright_grid", g.upright_grid, kMinLineCentres);
     long long units = 1;
@@ -80,7 +85,7 @@ void validate_rbf_grid(const RbfGrid& g) {
 
 int rbf_code_dim(const RbfGrid& g) {
   return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0) +
-         (g.upright_quadratic ? kUprightQuadraticFeatures : 0) + upright_grid_dim(g);
+         (g.upright_quadratic ? kUprightQuadraticFeatures : 0) + upright_grid_dim(g) + g.energy;
 }
 
 int upright_grid_dim(const RbfGrid& g) {
@@ -137,6 +142,41 @@ void UprightGrid::features(std::span<const double, 4> state, std::span<double> o
                out);
   const double gate = upright_gate(state[2], g_.gate_power);
   for (double& f : out) f *= gate;
+}
+
+double scaled_pole_energy(double theta, double theta_dot, double half_length, double gravity) {
+  return half_length * theta_dot * theta_dot / (3.0 * gravity) + 0.5 * (std::cos(theta) - 1.0);
+}
+
+namespace {
+
+core::RbfCode energy_code(const RbfGrid& g) {
+  validate_rbf_grid(g);
+  if (g.energy == 0) throw std::invalid_argument("EnergyCode: energy is off");
+  core::RbfAxis e{"energy", {}, (g.energy_hi - g.energy_lo) / (g.energy - 1), 0.0};
+  for (int k = 0; k < g.energy; ++k) e.centers.push_back(g.energy_lo + k * e.width);
+  return core::RbfCode({std::move(e)});
+}
+
+}  // namespace
+
+EnergyCode::EnergyCode(const RbfGrid& grid, double half_length, double gravity)
+    : g_(grid), half_length_(half_length), gravity_(gravity), code_(energy_code(grid)) {
+  if (!(std::isfinite(half_length) && half_length > 0.0 && std::isfinite(gravity) &&
+        gravity > 0.0)) {
+    throw UsageError("task.rbf.energy needs a pole half-length and a gravity that are > 0");
+  }
+}
+
+void EnergyCode::features(std::span<const double, 4> state, std::span<double> out) const {
+  if (out.size() != static_cast<std::size_t>(code_.units())) {
+    throw std::invalid_argument("EnergyCode::features: wrong output size");
+  }
+  const double e = scaled_pole_energy(state[2], state[3], half_length_, gravity_);
+  code_.encode(std::span<const double>(&e, 1), out);
+  double phase = state[3] * std::cos(state[2]) / g_.theta_dot_max;
+  if (g_.energy_gated) phase *= 1.0 - upright_gate(state[2], g_.gate_power);
+  for (double& f : out) f *= phase;
 }
 
 core::RbfCode cartpole_rbf_code(const RbfGrid& g, double fail_x) {

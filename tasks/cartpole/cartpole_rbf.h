@@ -50,6 +50,21 @@ struct RbfGrid {
   double upright_grid_range = 2.0;  // [scaled units of q] outer centres at +-this
   bool upright_grid_cart = false;   // the grid also over the cart's two scaled coordinates
   bool upright_grid_odd = true;     // f = b(q) - b(-q); false: f = b(q), the whole grid
+  // The swing's energy code (issue 31, phase 10; docs/swingup.md): with energy = n > 0 the code
+  // gains b_k(e) theta_dot cos(theta) / theta_dot_max, b a normalized Gaussian code of n centres
+  // evenly over [energy_lo, energy_hi] (widths the spacing) and e the pole's mechanical energy
+  // about a fixed pivot, scaled so that hanging at rest is -1 and upright at rest 0:
+  // e = l theta_dot^2 / (3 g) + (cos theta - 1) / 2 (a uniform rod of half-length l). Its
+  // read-out sum_k w_k b_k(e) theta_dot cos(theta) is Astrom and Furuta's energy pump
+  // u = h(e) theta_dot cos(theta) for any h the code can draw: one update moves the swing on its
+  // whole energy level, so a swing can learn to arrive with the energy of upright. Odd under
+  // state -> -state (e even, theta_dot cos theta odd). With energy_gated the features are
+  // multiplied by 1 - g(theta), so they vanish at upright and leave the catch to the upright
+  // features.
+  int energy = 0;             // [count] centres over e; 0 = off, else >= 2
+  double energy_lo = -1.0;    // [1] the lowest centre (-1: hanging at rest)
+  double energy_hi = 0.5;     // [1] the highest centre (0: upright at rest)
+  bool energy_gated = false;  // multiply by 1 - g(theta)
 
   template <class V>
   void visit(V& v) {
@@ -77,6 +92,15 @@ struct RbfGrid {
     v("upright_grid_odd", upright_grid_odd,
       "the upright grid's odd part b(q) - b(-q) (n^axes / 2 units); false: the whole grid b(q) "
       "(n^axes units), for a critic's code");
+    v("energy", energy,
+      "append b(e) theta_dot cos(theta) / theta_dot_max, b a Gaussian code of this many centres "
+      "over the pole's scaled energy e (-1 hanging at rest, 0 upright at rest) [count; 0 = off, "
+      "else >= 2]");
+    v("energy_lo", energy_lo, "the energy code's lowest centre [scaled energy e, finite]");
+    v("energy_hi", energy_hi,
+      "the energy code's highest centre [scaled energy e, finite, > energy_lo]");
+    v("energy_gated", energy_gated,
+      "multiply the energy code by 1 - g(theta), so it vanishes at upright");
   }
 };
 
@@ -105,8 +129,8 @@ core::RbfCode cartpole_rbf_code(const RbfGrid& grid, double fail_x);
 void validate_rbf_grid(const RbfGrid& grid);
 
 // The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear, plus
-// kUprightQuadraticFeatures with grid.upright_quadratic, plus upright_grid_dim(grid) (in that
-// order).
+// kUprightQuadraticFeatures with grid.upright_quadratic, plus upright_grid_dim(grid), plus
+// grid.energy (in that order).
 inline constexpr int kUprightFeatures = 4;
 inline constexpr int kUprightQuadraticFeatures = 1 + kUprightFeatures * (kUprightFeatures + 1) / 2;
 int rbf_code_dim(const RbfGrid& grid);
@@ -151,6 +175,30 @@ class UprightGrid {
   double fail_x_;
   core::GridCode code_;
   mutable std::array<double, 4> q_{};
+};
+
+// The pole's mechanical energy about a fixed pivot, scaled: e = l theta_dot^2 / (3 g) +
+// (cos theta - 1) / 2, for a uniform rod of half-length l [m] under gravity g [m/s^2]; -1
+// hanging at rest, 0 upright at rest, even in (theta, theta_dot), constant along a swing
+// theta_ddot = 3 g sin(theta) / (4 l) about a fixed pivot.
+double scaled_pole_energy(double theta, double theta_dot, double half_length, double gravity);
+
+// The swing's energy code of `grid` (grid.energy > 0, validated): features(state) = b(e)
+// theta_dot cos(theta) / theta_dot_max, times 1 - g(theta) with energy_gated; state as above.
+// b sums to 1, so the features sum to the phase term. Not thread-safe (scratch).
+class EnergyCode {
+ public:
+  // Throws UsageError for a bad grid, std::invalid_argument when energy is off.
+  EnergyCode(const RbfGrid& grid, double half_length, double gravity);
+  int dim() const { return code_.units(); }
+  // Throws std::invalid_argument on a wrong output size.
+  void features(std::span<const double, 4> state, std::span<double> out) const;
+
+ private:
+  RbfGrid g_;
+  double half_length_;
+  double gravity_;
+  core::RbfCode code_;
 };
 
 }  // namespace cac::tasks

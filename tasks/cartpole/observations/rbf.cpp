@@ -1,6 +1,7 @@
 // The observation code rbf: a normalized Gaussian grid over (x, x_dot, wrapped theta,
 // theta_dot) (tasks/cartpole/cartpole_rbf.h), optionally with the gated upright linear and
-// quadratic features and the upright local grid; its keys are task.rbf.*.
+// quadratic features, the upright local grid and the swing's energy code; its keys are
+// task.rbf.*.
 #include <memory>
 #include <span>
 
@@ -20,6 +21,9 @@ class Rbf final : public ObservationCode {
       : p_(p), g_(rbf_grid(p)), code_(cartpole_rbf_code(g_, p.fail_x)) {
     require_start_inside_track(p);
     if (g_.upright_grid > 0) upright_grid_ = std::make_unique<UprightGrid>(g_, p.fail_x);
+    if (g_.energy > 0) {
+      energy_ = std::make_unique<EnergyCode>(g_, p.physics.pole_half_length, p.physics.gravity);
+    }
   }
   int dim() const override { return rbf_code_dim(g_); }
   void observe(const ObservationInput& in, std::span<double> out) override {
@@ -36,8 +40,11 @@ class Rbf final : public ObservationCode {
       next += kUprightQuadraticFeatures;
     }
     if (upright_grid_) {
-      upright_grid_->features(v, out.subspan(next, static_cast<std::size_t>(upright_grid_->dim())));
+      const auto n = static_cast<std::size_t>(upright_grid_->dim());
+      upright_grid_->features(v, out.subspan(next, n));
+      next += n;
     }
+    if (energy_) energy_->features(v, out.subspan(next, static_cast<std::size_t>(energy_->dim())));
   }
 
  private:
@@ -45,6 +52,7 @@ class Rbf final : public ObservationCode {
   RbfGrid g_;
   core::RbfCode code_;
   std::unique_ptr<UprightGrid> upright_grid_;  // null unless task.rbf.upright_grid > 0
+  std::unique_ptr<EnergyCode> energy_;         // null unless task.rbf.energy > 0
 };
 
 }  // namespace

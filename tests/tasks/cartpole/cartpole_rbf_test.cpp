@@ -1,10 +1,12 @@
 // Tests of the cart-pole's Gaussian grid (axis order and centres, widths, bad grids) and of the
 // upright linear and quadratic features (the gate's closed form, the products, evenness,
-// continuity across +-pi, a peak a linear read-out can form, the code's length).
+// continuity across +-pi, a peak a linear read-out can form, the code's length), the upright
+// grid, and the swing's energy code (its closed-form energy, normalization, oddness, gate).
 #include "cac/tasks/cartpole/cartpole_rbf.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -395,6 +397,122 @@ TEST(CartPoleRbf, TheUprightGridAddsHalfItsUnitsLastAndRefusesBadKeys) {
   }
   RbfGrid off;
   EXPECT_THROW(UprightGrid(off, 2.4), std::invalid_argument);
+}
+
+// The scaled energy's closed form: -1 hanging at rest, 0 upright at rest and at the bottom of the
+// swing that just reaches upright (theta_dot^2 = 3 g / l), and constant along a swing about a
+// fixed pivot, theta_ddot = 3 g sin(theta) / (4 l), integrated here by RK4.
+TEST(CartPoleRbf, ScaledPoleEnergyIsMinusOneHangingZeroUprightAndConstantAlongASwing) {
+  constexpr double kL = 0.5;
+  constexpr double kG = 9.8;
+  EXPECT_DOUBLE_EQ(scaled_pole_energy(kPi, 0.0, kL, kG), -1.0);
+  EXPECT_DOUBLE_EQ(scaled_pole_energy(-kPi, 0.0, kL, kG), -1.0);
+  EXPECT_DOUBLE_EQ(scaled_pole_energy(0.0, 0.0, kL, kG), 0.0);
+  EXPECT_NEAR(scaled_pole_energy(kPi, std::sqrt(3 * kG / kL), kL, kG), 0.0, 1e-15);
+  EXPECT_EQ(scaled_pole_energy(0.7, -2.0, kL, kG), scaled_pole_energy(-0.7, 2.0, kL, kG));
+  auto accel = [](double th) { return 3 * kG * std::sin(th) / (4 * kL); };
+  double th = 2.5;
+  double w = 1.0;
+  const double e0 = scaled_pole_energy(th, w, kL, kG);
+  constexpr double h = 1e-3;
+  double drift = 0.0;
+  for (int i = 0; i < 5000; ++i) {  // 5 s, several swings
+    const double k1t = w, k1w = accel(th);
+    const double k2t = w + 0.5 * h * k1w, k2w = accel(th + 0.5 * h * k1t);
+    const double k3t = w + 0.5 * h * k2w, k3w = accel(th + 0.5 * h * k2t);
+    const double k4t = w + h * k3w, k4w = accel(th + h * k3t);
+    th += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+    drift = std::max(drift, std::abs(scaled_pole_energy(th, w, kL, kG) - e0));
+  }
+  EXPECT_LT(drift, 1e-9);
+  EXPECT_GT(std::abs(w), 0.0);
+}
+
+// The energy code is a normalized code over e times the phase theta_dot cos(theta) /
+// theta_dot_max: its units sum to the phase, the largest is the centre nearest e, it is odd bit
+// for bit under state -> -state, and gated it vanishes at upright while equal to the ungated one
+// times 1 - g(theta) elsewhere.
+TEST(CartPoleRbf, TheEnergyCodeIsANormalizedEnergyCodeTimesThePhaseAndOdd) {
+  constexpr double kL = 0.5;
+  constexpr double kG = 9.8;
+  RbfGrid g;
+  g.energy = 7;  // centres -1, -0.75, ..., 0.5
+  const EnergyCode code(g, kL, kG);
+  ASSERT_EQ(code.dim(), 7);
+  std::vector<double> f(7);
+  std::vector<double> m(7);
+  int checked = 0;
+  for (double th = -3.1; th <= 3.1; th += 0.37) {
+    for (double w = -7.5; w <= 7.5; w += 1.1) {
+      const std::array state{0.4, -0.3, th, w};
+      code.features(state, f);
+      const double phase = w * std::cos(th) / g.theta_dot_max;
+      double sum = 0.0;
+      for (const double v : f) sum += v;
+      EXPECT_NEAR(sum, phase, 1e-14);
+      const double e = scaled_pole_energy(th, w, kL, kG);
+      if (std::abs(phase) > 1e-3 && e > -1.0 && e < 0.5) {
+        const auto nearest = static_cast<std::ptrdiff_t>(std::lround((e + 1.0) / 0.25));
+        const auto largest =
+            std::max_element(f.begin(), f.end(),
+                             [](double a, double b) { return std::abs(a) < std::abs(b); }) -
+            f.begin();
+        EXPECT_EQ(largest, nearest) << th << " " << w;
+        ++checked;
+      }
+      code.features(std::array{-0.4, 0.3, -th, -w}, m);
+      for (std::size_t k = 0; k < f.size(); ++k) EXPECT_EQ(m[k], -f[k]);
+    }
+  }
+  EXPECT_GT(checked, 50);
+  RbfGrid gated = g;
+  gated.energy_gated = true;
+  const EnergyCode gcode(gated, kL, kG);
+  gcode.features(std::array{0.0, 0.0, 0.0, 3.0}, m);
+  for (const double v : m) EXPECT_EQ(v, 0.0);
+  const std::array tilted{0.1, 0.2, 1.2, -2.5};
+  code.features(tilted, f);
+  gcode.features(tilted, m);
+  const double keep = 1.0 - upright_gate(1.2, g.gate_power);
+  for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(m[k], keep * f[k], 1e-15);
+}
+
+TEST(CartPoleRbf, TheEnergyCodeAddsItsCentresLastAndRefusesBadKeys) {
+  RbfGrid g;
+  const int grid_units = g.x * g.x_dot * g.theta * g.theta_dot;
+  EXPECT_EQ(rbf_code_dim(g), grid_units);
+  g.energy = 5;
+  g.upright_linear = true;
+  g.upright_grid = 9;
+  EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 40 + 5);
+  auto message = [](const RbfGrid& bad) {
+    try {
+      validate_rbf_grid(bad);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const int n : {1, -3}) {
+    RbfGrid bad;
+    bad.energy = n;
+    EXPECT_NE(message(bad).find("task.rbf.energy "), std::string::npos) << message(bad);
+  }
+  for (const double lo : {std::nan(""), HUGE_VAL}) {
+    RbfGrid bad;
+    bad.energy_lo = lo;
+    EXPECT_NE(message(bad).find("task.rbf.energy_lo"), std::string::npos) << message(bad);
+  }
+  for (const double hi : {-1.0, -2.0, std::nan("")}) {
+    RbfGrid bad;
+    bad.energy_hi = hi;
+    EXPECT_NE(message(bad).find("task.rbf.energy_hi"), std::string::npos) << message(bad);
+  }
+  RbfGrid off;
+  EXPECT_THROW(EnergyCode(off, 0.5, 9.8), std::invalid_argument);
+  off.energy = 3;
+  EXPECT_THROW(EnergyCode(off, 0.0, 9.8), UsageError);
 }
 
 }  // namespace

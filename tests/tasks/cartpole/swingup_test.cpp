@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -276,6 +277,65 @@ TEST(Swingup, UprightGridObservationFollowsTheGatedOne) {
   std::vector<double> f(40);
   grid.features(std::array{s.x, s.x_dot, 0.1, s.theta_dot}, f);
   for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
+}
+
+// With the energy code as well, the observation is the one without it followed by the energy
+// code of the same (wrapped) state, after the upright grid.
+TEST(Swingup, EnergyObservationFollowsTheUprightGrid) {
+  const TrainConfig gated = preset("cac-swingup-gated");
+  CartPoleTaskParams local = gated.task;
+  rbf_grid(local).upright_grid = 5;
+  CartPoleTaskParams energy = local;
+  rbf_grid(energy).energy = 6;
+  CartPoleTask a(energy, kDt);
+  CartPoleTask b(local, kDt);
+  const sim::CartPoleState s{-0.4, 0.6, 2.2 - 2 * kPi, -3.1};
+  const auto oa = a.reset_to(s);
+  const auto ob = b.reset_to(s);
+  ASSERT_EQ(oa.size(), ob.size() + 6);
+  for (std::size_t k = 0; k < ob.size(); ++k) EXPECT_EQ(oa[k], ob[k]);
+  const EnergyCode code(rbf_grid(energy), energy.physics.pole_half_length, energy.physics.gravity);
+  std::vector<double> f(6);
+  code.features(std::array{s.x, s.x_dot, 2.2, s.theta_dot}, f);
+  for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(oa[ob.size() + k], f[k], 1e-12);
+}
+
+// The energy code can express Astrom and Furuta's pump on the Bullet cart-pole: with weight K c_k
+// theta_dot_max on the unit at centre c_k (and none elsewhere) the read-out is about
+// K e theta_dot cos(theta), the push that raises the pole's energy while e < 0 (the hand
+// controller's sign), and from hanging it brings the scaled energy to within 0.1 of upright's
+// before the cart leaves its track, from five random hanging starts.
+TEST(Swingup, FixedWeightsOnTheEnergyCodePumpTheSwingToUprightsEnergy) {
+  CartPoleTaskParams p = preset("cac-swingup-gated").task;
+  RbfGrid& g = rbf_grid(p);
+  g.energy = 7;
+  CartPoleTask task(p, kDt);
+  const int n = task.observation_dim();
+  // A gentle pump: the push stays below full over the swing, so the cart wanders less than a
+  // metre (a gain of 1 saturates and drives it off the track, as the hand controller would
+  // without its centring term).
+  constexpr double kGain = 0.5;
+  std::vector<double> w(static_cast<std::size_t>(n), 0.0);
+  const double spacing = (g.energy_hi - g.energy_lo) / (g.energy - 1);
+  for (int k = 0; k < g.energy; ++k) {
+    w[static_cast<std::size_t>(n - g.energy + k)] =
+        kGain * (g.energy_lo + k * spacing) * g.theta_dot_max;
+  }
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    std::span<const double> obs = task.reset(seed);
+    double best = -1.0;
+    for (int step_no = 0; step_no < 2000 && best <= -0.1; ++step_no) {
+      const double u =
+          std::clamp(std::inner_product(w.begin(), w.end(), obs.begin(), 0.0), -1.0, 1.0);
+      const StepResult r = step(task, u);
+      ASSERT_FALSE(r.terminated) << "seed " << seed << ": left the track at step " << step_no;
+      obs = r.observation;
+      const sim::CartPoleState s = task.state();
+      best = std::max(best, scaled_pole_energy(s.theta, s.theta_dot, p.physics.pole_half_length,
+                                               p.physics.gravity));
+    }
+    EXPECT_GT(best, -0.1) << seed;
+  }
 }
 
 // The critic-only value code of cac-boot-swingup-peak: its actor reads exactly the gated
