@@ -5,18 +5,26 @@
 # first step within 12 degrees of upright it reads the pole's scaled energy e (-1 hanging at
 # rest, 0 upright at rest; tasks/cartpole/cartpole_rbf.h) and the cart's speed. Per agent: the
 # held count, the arrivals, the median |e| at arrival and the share with |e| < 0.1, the median
-# |e| over the held and the other arrivals, and the median cart speed at arrival.
+# |e| over the held and the other arrivals, the median cart speed at arrival, and, for an agent
+# with the energy code (rbf.energy = n given), the actor's weights on its n inputs (the last n)
+# beside the pump's sign pattern: Astrom and Furuta's pump has weights rising with the centre
+# (negative below upright's energy), so their correlation with the centres is +1.
 # Usage: PYTHONPATH=<build>/python /usr/bin/python3 energy.py K [KEY=VALUE ...] POLICY.json...
+import importlib.util
+import json
 import math
 import os
-import statistics
 import sys
+import statistics
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "swing13"))
-sys.path.insert(0, os.path.join(here, "..", "swing14"))
-import arrival as phase7  # noqa: E402
-from arrival import value  # noqa: E402  (phase 9's, swing14: true/false, int, float)
+# Phase 9's arrival.py (swing14) under a name of its own, as it imports phase 7's as "arrival":
+# phase 7's roll-out constants and the cac module, and phase 9's KEY=VALUE parser.
+_spec = importlib.util.spec_from_file_location(
+    "arrival9", os.path.join(here, "..", "swing14", "arrival.py"))
+phase9 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(phase9)
+phase7, value = phase9.phase7, phase9.value
 
 HALF_LENGTH = 0.5  # [m] the swing-up pole's (sim/cartpole_types.h)
 GRAVITY = 9.8      # [m/s^2]
@@ -47,14 +55,28 @@ def roll_out(path, k, task):
     return e, speed, truncated and st["steps"] - st["last_unheld_step"] >= phase7.HOLD_STEPS
 
 
+def energy_weights(path, n):
+    """The actor's output weights on the last n inputs and their correlation with the centres."""
+    if n == 0:
+        return "–"
+    with open(path, encoding="utf-8") as f:
+        w = json.load(f)["state"]["actor"]["output_weights"]["data"][-n:]
+    mean = sum(w) / n
+    c = [k - (n - 1) / 2 for k in range(n)]  # evenly spaced centres, centred
+    spread = math.sqrt(sum((x - mean) ** 2 for x in w) * sum(x * x for x in c))
+    r = sum((x - mean) * ck for x, ck in zip(w, c)) / spread if spread > 0 else 0.0
+    return " ".join(f"{x:+.2f}" for x in w) + f" (r {r:+.2f})"
+
+
 def main():
     k_eps = int(sys.argv[1])
     task = dict(phase7.TASK)
     task.update({k: value(v) for k, v in (a.split("=", 1) for a in sys.argv[2:] if "=" in a)})
     paths = [a for a in sys.argv[2:] if "=" not in a]
     print("| agent | held | arrivals | median abs(e) | abs(e) < 0.1 | median abs(e), held |"
-          " median abs(e), not held | median cart speed [m/s] |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+          " median abs(e), not held | median cart speed [m/s] | energy weights |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
+    n_energy = int(task.get("rbf.energy", 0))
 
     def med(x, fmt="{:.2f}"):
         return fmt.format(statistics.median(x)) if x else "–"
@@ -67,7 +89,7 @@ def main():
               f"{len(arrived)} | {med(size)} | {near} | "
               f"{med([abs(e) for e, _, h in arrived if h])} | "
               f"{med([abs(e) for e, _, h in arrived if not h])} | "
-              f"{med([v for _, v, _ in arrived])} |", flush=True)
+              f"{med([v for _, v, _ in arrived])} | {energy_weights(path, n_energy)} |", flush=True)
 
 
 if __name__ == "__main__":
