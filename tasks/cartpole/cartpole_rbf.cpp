@@ -58,6 +58,14 @@ void validate_rbf_grid(const RbfGrid& g) {
   require_count("x_dot", g.x_dot, kMinLineCentres);
   require_count("theta", g.theta, kMinCircleCentres);
   require_count("theta_dot", g.theta_dot, kMinLineCentres);
+  long long grid_units = 1;
+  for (const int n : {g.x, g.x_dot, g.theta, g.theta_dot}) {
+    grid_units *= n;
+    if (grid_units > kMaxRbfGridUnits) {
+      throw UsageError("task.rbf.x * x_dot * theta * theta_dot: the grid's units exceed " +
+                       std::to_string(kMaxRbfGridUnits));
+    }
+  }
   require_range("x_dot_max", g.x_dot_max);
   require_range("theta_dot_max", g.theta_dot_max);
   require_range("gate_power", g.gate_power);
@@ -65,6 +73,10 @@ void validate_rbf_grid(const RbfGrid& g) {
   require_range("upright_theta_dot_scale", g.upright_theta_dot_scale);
   require_range("upright_grid_range", g.upright_grid_range);
   if (g.energy != 0) require_count("energy", g.energy, kMinLineCentres);
+  if (g.energy > core::kMaxActorCodeUnits) {
+    throw UsageError("task.rbf.energy must be <= " + std::to_string(core::kMaxActorCodeUnits) +
+                     ", got " + std::to_string(g.energy));
+  }
   if (!std::isfinite(g.energy_lo)) throw UsageError("task.rbf.energy_lo must be finite");
   if (!(std::isfinite(g.energy_hi) && g.energy_hi > g.energy_lo)) {
     throw UsageError("task.rbf.energy_hi must be finite and > task.rbf.energy_lo");

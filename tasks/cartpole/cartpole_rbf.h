@@ -125,7 +125,12 @@ RbfGrid& rbf_grid(CartPoleTaskParams& task);
 // track origin.
 core::RbfCode cartpole_rbf_code(const RbfGrid& grid, double fail_x);
 
-// Throws UsageError "task.rbf.<key> must be ..." for counts below the minimum or bad ranges.
+// The largest grid (x * x_dot * theta * theta_dot units) an rbf observation may have.
+inline constexpr long long kMaxRbfGridUnits = 1 << 20;
+
+// Throws UsageError "task.rbf.<key> must be ..." for counts below the minimum or bad ranges,
+// a grid beyond kMaxRbfGridUnits, an upright grid or an energy code beyond
+// core::kMaxActorCodeUnits.
 void validate_rbf_grid(const RbfGrid& grid);
 
 // The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear, plus

@@ -509,10 +509,42 @@ TEST(CartPoleRbf, TheEnergyCodeAddsItsCentresLastAndRefusesBadKeys) {
     bad.energy_hi = hi;
     EXPECT_NE(message(bad).find("task.rbf.energy_hi"), std::string::npos) << message(bad);
   }
+  RbfGrid huge;
+  huge.energy = 2000000000;  // two billion inputs: refused, not allocated
+  EXPECT_NE(message(huge).find("task.rbf.energy must be <= 16384"), std::string::npos)
+      << message(huge);
+  huge.energy = 16384;
+  EXPECT_EQ(message(huge), "no error");
   RbfGrid off;
   EXPECT_THROW(EnergyCode(off, 0.5, 9.8), std::invalid_argument);
   off.energy = 3;
   EXPECT_THROW(EnergyCode(off, 0.0, 9.8), UsageError);
+}
+
+// A grid whose units would not fit in memory (or in an int) is a usage error naming the keys,
+// before anything is allocated: 10^8 centres on one axis, or four axes of 2^16 each (whose
+// product overflows 64 bits unless checked axis by axis).
+TEST(CartPoleRbf, AGridBeyondTheLimitIsRefusedBeforeItIsBuilt) {
+  auto message = [](const RbfGrid& bad) {
+    try {
+      validate_rbf_grid(bad);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  RbfGrid g;
+  g.theta = 100000000;
+  EXPECT_NE(message(g).find("task.rbf.x * x_dot * theta * theta_dot"), std::string::npos)
+      << message(g);
+  RbfGrid wide;
+  wide.x = wide.x_dot = wide.theta = wide.theta_dot = 1 << 16;
+  EXPECT_NE(message(wide).find("exceed 1048576"), std::string::npos) << message(wide);
+  RbfGrid fits;  // 2^20 exactly
+  fits.x = fits.x_dot = fits.theta = fits.theta_dot = 32;
+  EXPECT_EQ(message(fits), "no error");
+  fits.theta_dot = 33;
+  EXPECT_NE(message(fits), "no error");
 }
 
 }  // namespace
