@@ -77,6 +77,14 @@ void validate_rbf_grid(const RbfGrid& g) {
     throw UsageError("task.rbf.energy must be <= " + std::to_string(core::kMaxActorCodeUnits) +
                      ", got " + std::to_string(g.energy));
   }
+  if (g.energy_cart != 0) {
+    require_count("energy_cart", g.energy_cart, kMinLineCentres);
+    if (g.energy == 0) throw UsageError("task.rbf.energy_cart needs task.rbf.energy > 0");
+    if (static_cast<long long>(g.energy) * g.energy_cart > core::kMaxActorCodeUnits) {
+      throw UsageError("task.rbf.energy_cart: energy * energy_cart inputs exceed " +
+                       std::to_string(core::kMaxActorCodeUnits));
+    }
+  }
   if (!std::isfinite(g.energy_lo)) throw UsageError("task.rbf.energy_lo must be finite");
   if (!(std::isfinite(g.energy_hi) && g.energy_hi > g.energy_lo)) {
     throw UsageError("task.rbf.energy_hi must be finite and > task.rbf.energy_lo");
@@ -97,8 +105,11 @@ void validate_rbf_grid(const RbfGrid& g) {
 
 int rbf_code_dim(const RbfGrid& g) {
   return g.x * g.x_dot * g.theta * g.theta_dot + (g.upright_linear ? kUprightFeatures : 0) +
-         (g.upright_quadratic ? kUprightQuadraticFeatures : 0) + upright_grid_dim(g) + g.energy;
+         (g.upright_quadratic ? kUprightQuadraticFeatures : 0) + upright_grid_dim(g) +
+         energy_code_dim(g);
 }
+
+int energy_code_dim(const RbfGrid& g) { return g.energy * (g.energy_cart > 0 ? g.energy_cart : 1); }
 
 int upright_grid_dim(const RbfGrid& g) {
   if (g.upright_grid == 0) return 0;
@@ -167,7 +178,8 @@ core::RbfCode energy_code(const RbfGrid& g) {
   if (g.energy == 0) throw std::invalid_argument("EnergyCode: energy is off");
   core::RbfAxis e{"energy", {}, (g.energy_hi - g.energy_lo) / (g.energy - 1), 0.0};
   for (int k = 0; k < g.energy; ++k) e.centers.push_back(g.energy_lo + k * e.width);
-  return core::RbfCode({std::move(e)});
+  if (g.energy_cart == 0) return core::RbfCode({std::move(e)});
+  return core::RbfCode({std::move(e), line("x_dot", g.energy_cart, g.x_dot_max)});
 }
 
 }  // namespace
@@ -185,7 +197,8 @@ void EnergyCode::features(std::span<const double, 4> state, std::span<double> ou
     throw std::invalid_argument("EnergyCode::features: wrong output size");
   }
   const double e = scaled_pole_energy(state[2], state[3], half_length_, gravity_);
-  code_.encode(std::span<const double>(&e, 1), out);
+  const std::array<double, 2> in{e, state[1]};
+  code_.encode(std::span<const double>(in).first(static_cast<std::size_t>(code_.dims())), out);
   double phase = state[3] * std::cos(state[2]) / g_.theta_dot_max;
   if (g_.energy_gated) phase *= 1.0 - upright_gate(state[2], g_.gate_power);
   for (double& f : out) f *= phase;

@@ -65,6 +65,11 @@ struct RbfGrid {
   double energy_lo = -1.0;    // [1] the lowest centre (-1: hanging at rest)
   double energy_hi = 0.5;     // [1] the highest centre (0: upright at rest)
   bool energy_gated = false;  // multiply by 1 - g(theta)
+  // With energy_cart = m > 0 (issue 31, phase 11) the energy code is a grid over (e, x_dot):
+  // b_k(e) c_j(x_dot) theta_dot cos(theta) / theta_dot_max, c a normalized Gaussian code of m
+  // centres over +-x_dot_max, e fastest; n m inputs. Its read-out is a pump h(e, x_dot) theta_dot
+  // cos(theta) that can push less when the cart already runs fast.
+  int energy_cart = 0;  // [count] centres over x_dot; 0 = off, else >= 2 (needs energy > 0)
 
   template <class V>
   void visit(V& v) {
@@ -101,6 +106,9 @@ struct RbfGrid {
       "the energy code's highest centre [scaled energy e, finite, > energy_lo]");
     v("energy_gated", energy_gated,
       "multiply the energy code by 1 - g(theta), so it vanishes at upright");
+    v("energy_cart", energy_cart,
+      "the energy code over (e, x_dot): this many centres over +-x_dot_max times each energy "
+      "centre [count; 0 = off, else >= 2; needs energy > 0]");
   }
 };
 
@@ -135,10 +143,13 @@ void validate_rbf_grid(const RbfGrid& grid);
 
 // The code's length: the grid's units, plus kUprightFeatures with grid.upright_linear, plus
 // kUprightQuadraticFeatures with grid.upright_quadratic, plus upright_grid_dim(grid), plus
-// grid.energy (in that order).
+// energy_code_dim(grid) (in that order).
 inline constexpr int kUprightFeatures = 4;
 inline constexpr int kUprightQuadraticFeatures = 1 + kUprightFeatures * (kUprightFeatures + 1) / 2;
 int rbf_code_dim(const RbfGrid& grid);
+
+// The energy code's inputs: energy, times energy_cart when that is on; 0 when energy is off.
+int energy_code_dim(const RbfGrid& grid);
 
 // The upright grid's inputs: upright_grid^axes, axes 2 or 4 with upright_grid_cart; half of
 // that rounded down with upright_grid_odd (the odd code pairs each unit with its mirror
@@ -189,8 +200,9 @@ class UprightGrid {
 double scaled_pole_energy(double theta, double theta_dot, double half_length, double gravity);
 
 // The swing's energy code of `grid` (grid.energy > 0, validated): features(state) = b(e)
-// theta_dot cos(theta) / theta_dot_max, times 1 - g(theta) with energy_gated; state as above.
-// b sums to 1, so the features sum to the phase term. Not thread-safe (scratch).
+// theta_dot cos(theta) / theta_dot_max, times 1 - g(theta) with energy_gated; with energy_cart
+// b(e) c(x_dot) instead (e fastest); state as above. b (and c) sum to 1, so the features sum to
+// the phase term. Not thread-safe (scratch).
 class EnergyCode {
  public:
   // Throws UsageError for a bad grid, std::invalid_argument when energy is off.

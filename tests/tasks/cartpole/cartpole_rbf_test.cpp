@@ -521,6 +521,59 @@ TEST(CartPoleRbf, TheEnergyCodeAddsItsCentresLastAndRefusesBadKeys) {
   EXPECT_THROW(EnergyCode(off, 0.0, 9.8), UsageError);
 }
 
+// Over (e, x_dot) the code is the energy code times a normalized code of the cart's speed: summed
+// over the cart's axis it is the energy code (the factors are normalized), and under state ->
+// -state unit (k, j) takes minus the value of unit (k, m - 1 - j) (e is even, x_dot odd).
+TEST(CartPoleRbf, TheCartEnergyCodeSumsOverTheCartAxisToTheEnergyCode) {
+  constexpr double kL = 0.5;
+  constexpr double kG = 9.8;
+  RbfGrid g;
+  g.energy = 5;
+  const EnergyCode plain(g, kL, kG);
+  g.energy_cart = 3;
+  const EnergyCode cart(g, kL, kG);
+  ASSERT_EQ(cart.dim(), 15);
+  EXPECT_EQ(energy_code_dim(g), 15);
+  std::vector<double> f1(5);
+  std::vector<double> f2(15);
+  std::vector<double> m2(15);
+  for (const auto& state : {std::array{0.4, -0.3, 2.0, 3.5}, std::array{-1.0, 2.2, -0.4, -1.5},
+                            std::array{0.0, 0.7, 3.0, 6.0}}) {
+    plain.features(state, f1);
+    cart.features(state, f2);
+    cart.features(std::array{-state[0], -state[1], -state[2], -state[3]}, m2);
+    for (int k = 0; k < 5; ++k) {
+      double over_cart = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        const auto u = static_cast<std::size_t>(k + 5 * j);
+        over_cart += f2[u];
+        EXPECT_NEAR(m2[static_cast<std::size_t>(k + 5 * (2 - j))], -f2[u], 1e-15) << k << j;
+      }
+      EXPECT_NEAR(over_cart, f1[static_cast<std::size_t>(k)], 1e-15) << k;
+    }
+  }
+  auto message = [](const RbfGrid& bad) {
+    try {
+      validate_rbf_grid(bad);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  RbfGrid bad;
+  bad.energy = 5;
+  bad.energy_cart = 1;
+  EXPECT_NE(message(bad).find("task.rbf.energy_cart must be"), std::string::npos) << message(bad);
+  bad.energy = 0;
+  bad.energy_cart = 3;
+  EXPECT_NE(message(bad).find("needs task.rbf.energy > 0"), std::string::npos) << message(bad);
+  bad.energy = 200;
+  bad.energy_cart = 100;  // 20,000 inputs
+  EXPECT_NE(message(bad).find("exceed 16384"), std::string::npos) << message(bad);
+  bad.energy_cart = 80;  // 16,000
+  EXPECT_EQ(message(bad), "no error");
+}
+
 // A grid whose units would not fit in memory (or in an int) is a usage error naming the keys,
 // before anything is allocated: 10^8 centres on one axis, or four axes of 2^16 each (whose
 // product overflows 64 bits unless checked axis by axis).
