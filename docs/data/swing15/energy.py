@@ -6,9 +6,10 @@
 # rest, 0 upright at rest; tasks/cartpole/cartpole_rbf.h) and the cart's speed. Per agent: the
 # held count, the arrivals, the median |e| at arrival and the share with |e| < 0.1, the median
 # |e| over the held and the other arrivals, the median cart speed at arrival, and, for an agent
-# with the energy code (rbf.energy = n given), the actor's weights on its n inputs (the last n)
-# beside the pump's sign pattern: Astrom and Furuta's pump has weights rising with the centre
-# (negative below upright's energy), so their correlation with the centres is +1.
+# with the energy code (rbf.energy = n given, and rbf.energy_cart = m for phase 11's code over
+# (e, x_dot)), the actor's weights on its n m inputs (the last ones; with m > 1 their mean per
+# energy centre) beside the pump's sign pattern: Astrom and Furuta's pump has weights rising
+# with the energy centre (negative below upright's energy), so their correlation with it is +1.
 # Usage: PYTHONPATH=<build>/python /usr/bin/python3 energy.py K [KEY=VALUE ...] POLICY.json...
 import importlib.util
 import json
@@ -55,17 +56,20 @@ def roll_out(path, k, task):
     return e, speed, truncated and st["steps"] - st["last_unheld_step"] >= phase7.HOLD_STEPS
 
 
-def energy_weights(path, n):
-    """The actor's output weights on the last n inputs and their correlation with the centres."""
+def energy_weights(path, n, m=1):
+    """The actor's output weights on the energy code (the last n m inputs, energy fastest): per
+    energy centre their mean over the m cart-speed centres, and the correlation of all n m with
+    their energy centre."""
     if n == 0:
         return "–"
     with open(path, encoding="utf-8") as f:
-        w = json.load(f)["state"]["actor"]["output_weights"]["data"][-n:]
-    mean = sum(w) / n
-    c = [k - (n - 1) / 2 for k in range(n)]  # evenly spaced centres, centred
+        w = json.load(f)["state"]["actor"]["output_weights"]["data"][-n * m:]
+    c = [k - (n - 1) / 2 for _ in range(m) for k in range(n)]  # evenly spaced, centred
+    mean = sum(w) / len(w)
     spread = math.sqrt(sum((x - mean) ** 2 for x in w) * sum(x * x for x in c))
     r = sum((x - mean) * ck for x, ck in zip(w, c)) / spread if spread > 0 else 0.0
-    return " ".join(f"{x:+.2f}" for x in w) + f" (r {r:+.2f})"
+    per_centre = [sum(w[k + n * j] for j in range(m)) / m for k in range(n)]
+    return " ".join(f"{x:+.2f}" for x in per_centre) + f" (r {r:+.2f})"
 
 
 def main():
@@ -77,6 +81,7 @@ def main():
           " median abs(e), not held | median cart speed [m/s] | energy weights |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
     n_energy = int(task.get("rbf.energy", 0))
+    m_cart = max(1, int(task.get("rbf.energy_cart", 0)))
 
     def med(x, fmt="{:.2f}"):
         return fmt.format(statistics.median(x)) if x else "–"
@@ -89,7 +94,7 @@ def main():
               f"{len(arrived)} | {med(size)} | {near} | "
               f"{med([abs(e) for e, _, h in arrived if h])} | "
               f"{med([abs(e) for e, _, h in arrived if not h])} | "
-              f"{med([v for _, v, _ in arrived])} | {energy_weights(path, n_energy)} |", flush=True)
+              f"{med([v for _, v, _ in arrived])} | {energy_weights(path, n_energy, m_cart)} |", flush=True)
 
 
 if __name__ == "__main__":
