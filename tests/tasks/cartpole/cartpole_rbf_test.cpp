@@ -22,6 +22,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// validate_rbf_grid's message for `grid`, or "no error".
+std::string message(const RbfGrid& grid) {
+  try {
+    validate_rbf_grid(grid);
+  } catch (const UsageError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(CartPoleRbf, AxesSpanTheTrackTheCircleAndTheVelocityRanges) {
   RbfGrid g;
   g.x = 3;
@@ -370,14 +380,6 @@ TEST(CartPoleRbf, TheUprightGridAddsHalfItsUnitsLastAndRefusesBadKeys) {
   EXPECT_EQ(upright_grid_dim(g), 9 * 9 * 9 * 9);
   g.upright_grid_cart = false;
   EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 81);
-  auto message = [](const RbfGrid& bad) {
-    try {
-      validate_rbf_grid(bad);
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   RbfGrid bad;
   bad.upright_grid = 1;
   EXPECT_NE(message(bad).find("task.rbf.upright_grid"), std::string::npos) << message(bad);
@@ -414,15 +416,15 @@ TEST(CartPoleRbf, ScaledPoleEnergyIsMinusOneHangingZeroUprightAndConstantAlongAS
   double th = 2.5;
   double w = 1.0;
   const double e0 = scaled_pole_energy(th, w, kL, kG);
-  constexpr double h = 1e-3;
+  constexpr double kStep = 1e-3;  // [s]
   double drift = 0.0;
   for (int i = 0; i < 5000; ++i) {  // 5 s, several swings
     const double k1t = w, k1w = accel(th);
-    const double k2t = w + 0.5 * h * k1w, k2w = accel(th + 0.5 * h * k1t);
-    const double k3t = w + 0.5 * h * k2w, k3w = accel(th + 0.5 * h * k2t);
-    const double k4t = w + h * k3w, k4w = accel(th + h * k3t);
-    th += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
-    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+    const double k2t = w + 0.5 * kStep * k1w, k2w = accel(th + 0.5 * kStep * k1t);
+    const double k3t = w + 0.5 * kStep * k2w, k3w = accel(th + 0.5 * kStep * k2t);
+    const double k4t = w + kStep * k3w, k4w = accel(th + kStep * k3t);
+    th += kStep / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+    w += kStep / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
     drift = std::max(drift, std::abs(scaled_pole_energy(th, w, kL, kG) - e0));
   }
   EXPECT_LT(drift, 1e-9);
@@ -486,14 +488,6 @@ TEST(CartPoleRbf, TheEnergyCodeAddsItsCentresLastAndRefusesBadKeys) {
   g.upright_linear = true;
   g.upright_grid = 9;
   EXPECT_EQ(rbf_code_dim(g), grid_units + kUprightFeatures + 40 + 5);
-  auto message = [](const RbfGrid& bad) {
-    try {
-      validate_rbf_grid(bad);
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   for (const int n : {1, -3}) {
     RbfGrid bad;
     bad.energy = n;
@@ -552,14 +546,6 @@ TEST(CartPoleRbf, TheCartEnergyCodeSumsOverTheCartAxisToTheEnergyCode) {
       EXPECT_NEAR(over_cart, f1[static_cast<std::size_t>(k)], 1e-15) << k;
     }
   }
-  auto message = [](const RbfGrid& bad) {
-    try {
-      validate_rbf_grid(bad);
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   RbfGrid bad;
   bad.energy = 5;
   bad.energy_cart = 1;
@@ -578,14 +564,6 @@ TEST(CartPoleRbf, TheCartEnergyCodeSumsOverTheCartAxisToTheEnergyCode) {
 // before anything is allocated: 10^8 centres on one axis, or four axes of 2^16 each (whose
 // product overflows 64 bits unless checked axis by axis).
 TEST(CartPoleRbf, AGridBeyondTheLimitIsRefusedBeforeItIsBuilt) {
-  auto message = [](const RbfGrid& bad) {
-    try {
-      validate_rbf_grid(bad);
-    } catch (const UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   RbfGrid g;
   g.theta = 100000000;
   EXPECT_NE(message(g).find("task.rbf.x * x_dot * theta * theta_dot"), std::string::npos)

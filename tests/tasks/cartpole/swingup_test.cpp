@@ -43,8 +43,8 @@ CartPoleTaskParams swingup() {
 // initializer: under ctest each test case is a process of its own, and loading the preset
 // store before main() cost every tasks_tests case its time (2.2 s of 2.4 under ASan).
 double swingup_accel() {
-  static const double a = swingup().a_max;
-  return a;
+  static const double kAccel = swingup().a_max;
+  return kAccel;
 }
 
 StepResult step(CartPoleTask& task, double u) {
