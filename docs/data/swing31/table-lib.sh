@@ -1,6 +1,7 @@
 # The shared helpers of the swing-up screens' table scripts (swing31/screen-tables.sh,
 # swing11/tables.sh, swing12/tables.sh, swing12b/tables.sh, swing13/tables.sh,
-# swing13b/tables.sh, swing14/tables.sh, swing15/tables.sh, swing15b/tables.sh), sourced by
+# swing13b/tables.sh, swing14/tables.sh, swing15/tables.sh, swing15b/tables.sh, swing16/tables.sh,
+# swing16b/tables.sh), sourced by
 # them: `split`, `summarize`, `rank`, `family`, `with_bases`, `bounded_screen`, `lost_steps`
 # and `confirmation`. Needs $CAC.
 split() {  # split CSV DIR: one trials.csv per setting (label first in CSV) into DIR
