@@ -6,8 +6,12 @@
 # task's test: 20 s, upright over the last 10 s) the actor's step is set from 3 to EPS for the rest
 # of the trial (the agent saved, its config's actor.learning_rate changed, reloaded: its weights,
 # traces, noise stream and critic carry over). Prints one CSV row per trial seed: seed, the
-# first held episode, success, episodes, steps.
-# Usage: PYTHONPATH=<build>/python /usr/bin/python3 switch.py EPS|none SEED...
+# first held episode, success, episodes, steps. --algo and --set KEY=VALUE (agent keys without
+# the "agent." prefix) run another learner's trial the same way, as `cac train --algo NAME --set
+# agent.KEY=VALUE`; --task KEY=VALUE sets the environment's task keys the learner's preset sets
+# (without the "task." prefix; pg-swingup-gated's gate power is 4, the CAC presets' 16).
+# Usage: PYTHONPATH=<build>/python /usr/bin/python3 switch.py EPS|none [--algo NAME]
+#        [--set KEY=VALUE ...] [--task KEY=VALUE ...] SEED...
 import json
 import os
 import sys
@@ -22,10 +26,17 @@ HOLD_STEPS = 1000  # hold_s 10 s at dt 0.01
 WINS = 3           # successes_to_win
 
 
-def trial(seed, eps, tmp):
-    env = cac.CartPoleEnv(task="swingup", dt=0.01, **TASK)
-    agent = cac.Agent(ALGO, obs_dim=env.observation_space.shape[0], dt=0.01, seed=seed,
-                      task="swingup")
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def trial(seed, eps, tmp, algo, sets, task):
+    env = cac.CartPoleEnv(task="swingup", dt=0.01, **task)
+    agent = cac.Agent(algo, obs_dim=env.observation_space.shape[0], dt=0.01, seed=seed,
+                      task="swingup", **sets)
     streak = steps = 0
     first = None
     for epoch in range(1, CAP + 1):
@@ -58,10 +69,20 @@ def trial(seed, eps, tmp):
 
 def main():
     eps = None if sys.argv[1] == "none" else float(sys.argv[1])
+    algo, sets, task, seeds = ALGO, {}, dict(TASK), []
+    args = iter(sys.argv[2:])
+    for a in args:
+        if a == "--algo":
+            algo = next(args)
+        elif a in ("--set", "--task"):
+            key, value = next(args).split("=", 1)
+            (sets if a == "--set" else task)[key] = number(value)
+        else:
+            seeds.append(int(a))
     print("seed,first_held,success,episodes,steps", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
-        for s in sys.argv[2:]:
-            first, ok, ep, steps = trial(int(s), eps, tmp)
+        for s in seeds:
+            first, ok, ep, steps = trial(s, eps, tmp, algo, sets, task)
             print(f"{s},{first if first else ''},{ok},{ep},{steps}", flush=True)
 
 
