@@ -10,8 +10,10 @@ import statistics
 
 here = os.path.dirname(os.path.abspath(__file__))
 RUNS = [("switch-preset.csv", "budget3591-trials.csv", "cac-bounded-swingup-gated",
-         "under the preset name"),
-        ("switch-set.csv", "diag3591-trials.csv", "cac-m0.5-b8", "under the --set name")]
+         "bounded CAC, the preset name's"),
+        ("switch-set.csv", "diag3591-trials.csv", "cac-m0.5-b8", "bounded CAC, the --set name's")]
+OTHERS = [("switch-twin.csv", "budget3591-trials.csv", "twin-m0.5-b8", "bounded critic-off twin"),
+          ("switch-pg.csv", "budget3591-trials.csv", "pg-s0.2-b8", "bounded PG")]
 
 
 def wilson(k, n, z=1.959963984540054):
@@ -28,39 +30,46 @@ def mcnemar(b, c):  # exact two-sided: the discordant pairs as Binomial(b + c, 1
     return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
 
 
+def pairs_of(probe, sweep, label):
+    base = {}
+    with open(os.path.join(here, sweep)) as f:
+        for r in csv.DictReader(f):
+            if r["setting"] == label:
+                e = r["epochs_to_success"]
+                base[r["seed"]] = (r["success"] == "1" and int(e) <= 2000,
+                                   int(e) if r["success"] == "1" else None)
+    with open(os.path.join(here, probe)) as f:
+        return [(base[r["seed"]], (r["success"] == "1", int(r["episodes"])))
+                for r in csv.DictReader(f)]
+
+
+def row(what, pairs):
+    n = len(pairs)
+    u = sum(b[0] for b, _ in pairs)
+    p = sum(s[0] for _, s in pairs)
+    only_p = sum(s[0] and not b[0] for b, s in pairs)
+    only_u = sum(b[0] and not s[0] for b, s in pairs)
+    print(f"| {what} | {n} | {u}/{n} {wilson(u, n)} | {p}/{n} {wilson(p, n)} | {only_p} |"
+          f" {only_u} | {mcnemar(only_p, only_u):.3g} |")
+
+
 def main():
     print("| trial seeds | n | unchanged: won within 2,000 | step 3 → 1 after the first held |"
           " won by the probe only | by the unchanged only | McNemar p |")
     print("|---|---:|---|---|---:|---:|---:|")
     allp = []
-    for run in RUNS + [None]:
-        if run is None:
-            pairs = allp
-            what = "both"
-        else:
-            probe, sweep, label, what = run
-            base = {}
-            with open(os.path.join(here, sweep)) as f:
-                for r in csv.DictReader(f):
-                    if r["setting"] == label:
-                        e = r["epochs_to_success"]
-                        base[r["seed"]] = (r["success"] == "1" and int(e) <= 2000,
-                                           int(e) if r["success"] == "1" else None)
-            with open(os.path.join(here, probe)) as f:
-                pairs = [(base[r["seed"]], (r["success"] == "1", int(r["episodes"])))
-                         for r in csv.DictReader(f)]
-            allp += pairs
-        n = len(pairs)
-        u = sum(b[0] for b, _ in pairs)
-        p = sum(s[0] for _, s in pairs)
-        only_p = sum(s[0] and not b[0] for b, s in pairs)
-        only_u = sum(b[0] and not s[0] for b, s in pairs)
-        print(f"| {what} | {n} | {u}/{n} {wilson(u, n)} | {p}/{n} {wilson(p, n)} | {only_p} |"
-              f" {only_u} | {mcnemar(only_p, only_u):.3g} |")
+    for probe, sweep, label, what in RUNS:
+        pairs = pairs_of(probe, sweep, label)
+        allp += pairs
+        row(what, pairs)
+    row("bounded CAC, all 40", allp)
+    for probe, sweep, label, what in OTHERS:
+        if os.path.exists(os.path.join(here, probe)):
+            row(what, pairs_of(probe, sweep, label))
     won_p = [s[1] for _, s in allp if s[0]]
     won_u = [b[1] for b, _ in allp if b[0]]
     print()
-    print(f"Episodes of the won trials within 2,000: the probe's median {statistics.median(won_p):g}"
+    print(f"Episodes of the bounded CAC's won trials within 2,000: the probe's median {statistics.median(won_p):g}"
           f" ({min(won_p)}–{max(won_p)}), the unchanged trials' {statistics.median(won_u):g}"
           f" ({min(won_u)}–{max(won_u)}).")
 
