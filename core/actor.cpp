@@ -55,11 +55,17 @@ Actor::Actor(const ActorParams& p, int n_inputs, int n_outputs, Rng& rng)
   so_ = yo_;
 }
 
-void Actor::learn(double r_int) { apply_step(p_.learning_rate * r_int); }
+// step() is learning_rate until a catch, so the constant schedule is the old rule bit for bit.
+void Actor::learn(double r_int) { apply_step(step() * r_int); }
 
 // (epsilon_a f) r_int: with f = 1 the product is epsilon_a r_int exactly, so learn()'s step.
-void Actor::learn_at_failure(double r_int) {
-  apply_step((p_.learning_rate * p_.failure_step_scale) * r_int);
+void Actor::learn_at_failure(double r_int) { apply_step((step() * p_.failure_step_scale) * r_int); }
+
+void Actor::end_of_episode(double episode_return) {
+  if (p_.step_schedule == ActorStepSchedule::Caught && explore_ &&
+      episode_return >= p_.catch_return) {
+    caught_ = true;
+  }
 }
 
 void Actor::apply_step(double step) {
@@ -169,6 +175,7 @@ nlohmann::json Actor::to_json() const {
       {"traces", {{"hidden", matrix_to_json(eh_)}, {"output", matrix_to_json(eo_)}}},
       {"exploration", explore_},
       {"noise_rng", rng_to_json(noise_rng_)}};
+  if (p_.step_schedule == ActorStepSchedule::Caught) j["caught"] = caught_;
   if (p_.noise_correlation > 0.0) {  // the AR(1) noise's state, so that it continues exactly
     j["ar1_noise"] = {{"fresh", noise_fresh_},
                       {"hidden_noise", vector_to_json(sh_)},
@@ -195,6 +202,14 @@ void Actor::from_json(const nlohmann::json& j) {
     if (!j["exploration"].is_boolean()) throw UsageError("field 'exploration' is not a boolean");
     explore = j["exploration"].get<bool>();
   }
+  bool caught = false;  // a state without the latch (constant schedule, older files): not caught
+  if (j.contains("caught")) {
+    if (!j["caught"].is_boolean()) throw UsageError("field 'caught' is not a boolean");
+    if (p_.step_schedule != ActorStepSchedule::Caught && j["caught"].get<bool>()) {
+      throw UsageError("field 'caught' is true, but this actor's step_schedule is constant");
+    }
+    caught = j["caught"].get<bool>();
+  }
   if (j.contains("noise_rng")) noise_rng_.set_state(rng_from_json(j["noise_rng"], "noise_rng"));
   if (j.contains("ar1_noise")) read_ar1_noise(j["ar1_noise"]);
   wh_ = wh;
@@ -202,6 +217,7 @@ void Actor::from_json(const nlohmann::json& j) {
   eh_ = eh;
   eo_ = eo;
   explore_ = explore;
+  caught_ = caught;
 }
 
 void Actor::read_ar1_noise(const nlohmann::json& a) {

@@ -28,6 +28,12 @@ class Actor {
   // The same update at a failure (a terminated episode's last step), its step scaled by
   // failure_step_scale f: epsilon_a * f * r_int * e_j, then the bound. f = 1 is learn().
   void learn_at_failure(double r_int);
+  // The step schedule (actor.step_schedule): an exploring episode has ended with summed reward
+  // G. Under "caught" the first G >= catch_return latches the step to caught_learning_rate for
+  // every later update; under "constant", or with exploration off, nothing changes.
+  void end_of_episode(double episode_return);
+  bool caught() const { return caught_; }
+  double step() const { return caught_ ? p_.caught_learning_rate : p_.learning_rate; }
   // Forward: y = phi(w.z), fresh noise sigma, out = clip(y + sigma, -1, 1); then the trace
   // e <- gamma_a e + sigma * phi'(w.z) * z. Hidden units emit y + sigma unclipped.
   // With exploration off: sigma = 0 and the traces are not updated. Allocation-free.
@@ -76,6 +82,7 @@ class Actor {
   int n_inputs_;
   int n_bias_;  // 1 if bias_input else 0
   bool explore_ = true;
+  bool caught_ = false;      // the step schedule's latch (only "caught" sets it)
   bool noise_fresh_ = true;  // AR(1) noise: the next draw starts the process (stationary)
   Rng noise_rng_;
   RowMatrix wh_, eh_;  // hidden layer (0 rows if none)

@@ -49,6 +49,7 @@ void ActorCriticAgent::begin_episode() {
   actor_.reset_traces();
   first_step_ = true;
   r_int_ = 0.0;
+  episode_return_ = 0.0;
 }
 
 void ActorCriticAgent::drive(double r_int, bool failure) {
@@ -70,6 +71,7 @@ void ActorCriticAgent::drive(double r_int, bool failure) {
 // no actor state, so this is the same computation as updating it last.
 void ActorCriticAgent::act(std::span<const double> obs, double reward, std::span<double> action) {
   check_obs(obs);
+  if (!first_step_) episode_return_ += reward;
   drive(signal_->step(obs, reward, first_step_));
   if (code_) {
     code_->encode(obs, coded_);
@@ -83,8 +85,11 @@ void ActorCriticAgent::act(std::span<const double> obs, double reward, std::span
 void ActorCriticAgent::end_episode(std::span<const double> obs, double reward, EpisodeEnd end) {
   check_obs(obs);
   drive(signal_->end_episode(obs, reward, end, first_step_), end == EpisodeEnd::Terminated);
+  if (!first_step_) episode_return_ += reward;
+  actor_.end_of_episode(episode_return_);  // the step schedule: from the next update on
   actor_.reset_traces();
   first_step_ = true;
+  episode_return_ = 0.0;
 }
 
 bool ActorCriticAgent::finite() const {
@@ -103,6 +108,9 @@ nlohmann::json ActorCriticAgent::to_json() const {
                       {"state",
                        {{"actor", actor_.to_json()},
                         {"episode", {{"first_step", first_step_}, {"r_int", r_int_}}}}}};
+  if (actor_.params().step_schedule == ActorStepSchedule::Caught) {
+    j["state"]["episode"]["return"] = episode_return_;  // only where a rule reads it
+  }
   signal_->save(j);
   return j;
 }
@@ -129,6 +137,7 @@ void ActorCriticAgent::restore_state(const nlohmann::json& state) {
   first_step_ = ep["first_step"].get<bool>();
   signal_->restore_episode(ep);
   r_int_ = number_from_json(ep, "r_int");
+  episode_return_ = ep.contains("return") ? number_from_json(ep, "return") : 0.0;
 }
 
 }  // namespace cac::core

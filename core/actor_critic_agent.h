@@ -59,6 +59,9 @@ class ActorCriticAgent final : public Agent {
   Actor actor_;
   bool first_step_ = true;  // t = 0 of an episode: no r_int yet
   double r_int_ = 0.0;
+  // r(1) + ... + r(t) of this episode (the reward of t = 0, before any action, is not one):
+  // the actor's step schedule reads it at the episode's end.
+  double episode_return_ = 0.0;
 };
 
 }  // namespace cac::core

@@ -33,6 +33,13 @@ void ActorParams::validate(std::string_view prefix) const {
   require_param(
       std::isfinite(failure_step_scale) && failure_step_scale >= 0.0 && failure_step_scale <= 1.0,
       prefix, "failure_step_scale", "must be in [0, 1], got " + format_double(failure_step_scale));
+  if (step_schedule == ActorStepSchedule::Caught) {
+    require_param(std::isfinite(catch_return), prefix, "catch_return",
+                  "must be finite [reward units], got " + format_double(catch_return));
+    require_param(std::isfinite(caught_learning_rate) && caught_learning_rate >= 0.0, prefix,
+                  "caught_learning_rate",
+                  "must be finite and >= 0, got " + format_double(caught_learning_rate));
+  }
   switch (time_rule) {
     case ActorTimeRule::PerStep:
       require_param(

@@ -22,6 +22,18 @@ constexpr auto enum_names(ActorTimeRule) {
 }
 constexpr std::string_view enum_noun(ActorTimeRule) { return "rule"; }
 
+// Whether the actor's step changes once the learner has caught its task (issue 31).
+enum class ActorStepSchedule {
+  Constant,  // learning_rate throughout
+  Caught,    // learning_rate until the first exploring episode whose summed reward reaches
+             // catch_return, caught_learning_rate from the next update on (latched)
+};
+constexpr auto enum_names(ActorStepSchedule) {
+  return std::array{EnumName{ActorStepSchedule::Constant, "constant"},
+                    EnumName{ActorStepSchedule::Caught, "caught"}};
+}
+constexpr std::string_view enum_noun(ActorStepSchedule) { return "schedule"; }
+
 // Defaults are the cart-pole prototype's values (spec §5).
 struct ActorParams {
   int hidden_units = 0;            // optional hidden layer of noisy units (0 = none)
@@ -36,6 +48,12 @@ struct ActorParams {
   // f: the step at a failure (a terminated episode's last update) is scaled by f, the other
   // steps are not; 1 = the unscaled rule bit for bit (every preset), 0 = no actor step there.
   double failure_step_scale = 1.0;
+  // The step schedule: constant (every preset before it) or caught. The catch is a signal of
+  // the learner's own, its episode's return G = r(1) + ... + r(T) in the task's reward units
+  // (the swing-up's cos-theta reward: cos(theta) dt summed, at most the episode's length in s).
+  ActorStepSchedule step_schedule = ActorStepSchedule::Constant;
+  double catch_return = 8.0;          // G* [reward units, summed over an episode]
+  double caught_learning_rate = 1.0;  // epsilon_a after the catch, as learning_rate [1]
   Activation activation = Activation::Tanh;
   ActorTimeRule time_rule = ActorTimeRule::PerStep;
   // Per-step rule. rho: 0 = white noise (the paper). > 0: Gaussian AR(1) noise (an
@@ -66,6 +84,16 @@ struct ActorParams {
     v("failure_step_scale", failure_step_scale,
       "factor f in [0, 1] on the actor's step at a failure (a terminated episode's last "
       "update), 1 = as every other step [1]");
+    v.rule("step_schedule", step_schedule,
+           "the actor's step: constant (learning_rate throughout) or caught (learning_rate "
+           "until the first exploring episode whose summed reward reaches catch_return, then "
+           "caught_learning_rate for good)");
+    if (step_schedule == ActorStepSchedule::Caught) {
+      v("catch_return", catch_return,
+        "the catch: an exploring episode's summed reward G >= catch_return [reward units]");
+      v("caught_learning_rate", caught_learning_rate,
+        "actor step epsilon_a after the catch, 1/s^2 folded in, as learning_rate [1]");
+    }
     v("activation", activation, "actor activation: tanh | rational-tanh");
     v.rule("time_rule", time_rule,
            "how the constants follow dt: per-step (trace_decay, noise_correlation as given) or "

@@ -1,6 +1,7 @@
 // Tests of the actor-critic agent: the Kimura-Kobayashi identity (actor-critic update ==
 // REINFORCE with baseline V), the coupling signal at every step of the protocol, the same
-// actor whatever drives it, the failure step's scale, and a smoke test on the toy balancing task.
+// actor whatever drives it, the failure step's scale, the actor's step schedule, and a smoke test
+// on the toy balancing task.
 #include "cac/core/actor_critic_agent.h"
 
 #include <cmath>
@@ -363,6 +364,89 @@ TEST(ActorCriticAgent, LearnsTheToyBalancingTask) {
     EXPECT_TRUE(agent.finite());
   }
   EXPECT_GE(solved, 8);
+}
+
+// The step schedule "caught" (agent.actor.step_schedule) reads the learner's own signal: the
+// episode's return r(1) + ... + r(T), the rewards that came with its steps and with its end,
+// not the reward handed in with the first observation (there is no action before it). The
+// latch is set at the end of the first episode whose return reaches catch_return, so that
+// episode's every update, its last included, is the old step; from the next episode on the
+// actor's step is caught_learning_rate (w <- w + eps' r_int e). Until the catch the agent is bit
+// for bit the constant-schedule agent (all of its saved state but the latch and the return). A
+// mid-episode save carries the return, so a restored agent catches at the same end. For cac,
+// pg and the critic-off actor.
+TEST(ActorCriticAgent, TheCaughtScheduleLatchesOnTheEpisodesOwnReturn) {
+  for (const char* setting : {"critic_kind=cascade", "algo=pg", "critic_kind=none"}) {
+    AgentConfig base = test::configured(test::toy_agent_config(),
+                                        {"actor.init_weight_range=0.3", "actor.hidden_units=2",
+                                         "actor.noise_std=0.3", "actor.learning_rate=0.5"});
+    apply_setting(base, setting);
+    AgentConfig sched = base;
+    set_param(sched, "actor.step_schedule", "caught");
+    set_param(sched, "actor.catch_return", "2.5");
+    set_param(sched, "actor.caught_learning_rate", "0.125");
+    const auto a_owner = make_ac(sched, test::ToyTask::kDt, 2, 1, 77);
+    const auto r_owner = make_ac(base, test::ToyTask::kDt, 2, 1, 77);
+    ActorCriticAgent& a = *a_owner;
+    ActorCriticAgent& ref = *r_owner;
+    std::unique_ptr<Agent> restored;
+    // Per episode: the reward of every step after the first, and of the end. Returns 30 * 0.05
+    // + 0.9 = 2.4 (just short), then 2.4 with 100 at t = 0 (which is no step's reward), then
+    // 30 * 0.05 + 1.0 = 2.5 (the catch), then 0.
+    const double step_reward[] = {0.05, 0.05, 0.05, 0.0};
+    const double first_reward[] = {0.0, 100.0, 0.0, 0.0};
+    const double end_reward[] = {0.9, 0.9, 1.0, 0.0};
+    Rng draws(78);
+    double action = 0.0;
+    for (int episode = 0; episode < 4; ++episode) {
+      for (ActorCriticAgent* agent : {&a, &ref}) agent->begin_episode();
+      Rng obs_draws = draws.split();
+      for (int t = 0; t <= 30; ++t) {
+        const double x[2] = {obs_draws.uniform(-1, 1), obs_draws.uniform(-1, 1)};
+        const double r = t == 0 ? first_reward[episode] : step_reward[episode];
+        const RowMatrix wo = a.actor().output_weights(), eo = a.actor().output_trace();
+        if (episode == 2 && t == 15) {  // save mid-episode; the copy runs on beside a
+          restored = agent_from_json(a.to_json());
+        }
+        a.act(x, r, std::span<double>(&action, 1));
+        if (restored) {
+          double action2 = 0.0;
+          restored->act(x, r, std::span<double>(&action2, 1));
+          ASSERT_EQ(action2, action) << setting;
+        }
+        if (episode < 3) {
+          ref.act(x, r, std::span<double>(&action, 1));
+          ASSERT_EQ(a.actor().output_weights(), ref.actor().output_weights()) << setting;
+        } else if (t > 0) {  // after the catch: the caught step
+          ASSERT_EQ(a.actor().output_weights(), RowMatrix(wo + (0.125 * a.intrinsic_reward()) * eo))
+              << setting << " t " << t;
+        }
+      }
+      const double x_end[2] = {0.9, -0.4};
+      a.end_episode(x_end, end_reward[episode], EpisodeEnd::Truncated);
+      if (restored) restored->end_episode(x_end, end_reward[episode], EpisodeEnd::Truncated);
+      if (episode < 3) {
+        ref.end_episode(x_end, end_reward[episode], EpisodeEnd::Truncated);
+        ASSERT_EQ(a.actor().output_weights(), ref.actor().output_weights()) << setting;
+      }
+      EXPECT_EQ(a.actor().caught(), episode >= 2) << setting << " episode " << episode;
+      if (restored) {
+        EXPECT_EQ(restored->to_json().dump(), a.to_json().dump()) << setting;
+      }
+      if (episode < 2) {
+        nlohmann::json sa = a.to_json(), sr = ref.to_json();
+        sa.erase("config");
+        sr.erase("config");
+        EXPECT_FALSE(sa["state"]["actor"]["caught"].get<bool>());
+        sa["state"]["actor"].erase("caught");
+        sa["state"]["episode"].erase("return");
+        EXPECT_EQ(sa.dump(), sr.dump()) << setting;
+      }
+    }
+    EXPECT_EQ(a.actor().step(), 0.125);
+    EXPECT_FALSE(ref.to_json()["state"]["actor"].contains("caught"));
+    EXPECT_FALSE(ref.to_json()["state"]["episode"].contains("return"));
+  }
 }
 
 }  // namespace

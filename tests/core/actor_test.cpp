@@ -1,6 +1,6 @@
 // Tests of the RL-neuron actor: unbiased node-perturbation gradient, trace and update formulas,
-// exploration switch, clipping, the weight bound, the failure step's scale, save/restore,
-// validation.
+// exploration switch, clipping, the weight bound, the failure step's scale, the step schedule,
+// save/restore, validation.
 #include "cac/core/actor.h"
 
 #include <algorithm>
@@ -444,6 +444,99 @@ TEST(Actor, AFailureStepScaleOfOneIsTheOrdinaryStep) {
   EXPECT_GT(a.output_weights().cwiseAbs().maxCoeff(), 1.0);  // the weights did move
 }
 
+// The step schedule "caught" (actor.step_schedule): until an exploring episode's return
+// reaches catch_return the actor is bit for bit the constant-schedule actor of learning_rate;
+// from the latch on, every update (learn and learn_at_failure) is bit for bit that of an actor
+// whose learning rate is caught_learning_rate. A return below the threshold, or an episode with
+// exploration off, does not latch; the latch never comes undone.
+TEST(Actor, TheCaughtScheduleSwitchesTheStepAtTheFirstCatchForGood) {
+  ActorParams p;
+  p.hidden_units = 2;
+  p.bias_input = true;
+  p.init_weight_range = 0.5;
+  p.noise_std = 0.3;
+  p.learning_rate = 3.0;
+  p.weight_bound = 4.0;
+  p.failure_step_scale = 0.5;
+  ActorParams q = p;
+  q.step_schedule = ActorStepSchedule::Caught;
+  q.catch_return = 15.0;
+  q.caught_learning_rate = 1.0;
+  ActorParams slow = p;
+  slow.learning_rate = q.caught_learning_rate;
+  Rng ra(5), rb(5), rc(5), draws(6);
+  Actor a(q, 3, 1, ra);    // the schedule
+  Actor old(p, 3, 1, rb);  // learning_rate throughout
+  // caught_learning_rate throughout, from a's whole state (weights, noise) at the catch
+  Actor after(slow, 3, 1, rc);
+  // Episode returns: below, at exploration off, just below, at the threshold, below again.
+  const double returns[] = {3.0, 20.0, 14.999999, 15.0, -5.0, 2.0};
+  bool latched = false;
+  for (int episode = 0; episode < 6; ++episode) {
+    for (int t = 0; t < 40; ++t) {
+      Actor& twin = latched ? after : old;
+      const double r = act_both(a, twin, 3, draws).r;
+      if (t == 39) {
+        a.learn_at_failure(r);
+        twin.learn_at_failure(r);
+      } else {
+        a.learn(r);
+        twin.learn(r);
+      }
+      ASSERT_EQ(a.output_weights(), twin.output_weights()) << episode << " " << t;
+      ASSERT_EQ(a.hidden_weights(), twin.hidden_weights()) << episode << " " << t;
+    }
+    if (episode == 1) a.set_exploration(false);  // a greedy episode's return does not count
+    a.end_of_episode(returns[episode]);
+    old.end_of_episode(returns[episode]);  // the constant schedule ignores every return
+    if (episode == 1) a.set_exploration(true);
+    EXPECT_FALSE(old.caught());
+    EXPECT_EQ(old.step(), p.learning_rate);
+    EXPECT_EQ(a.caught(), episode >= 3) << episode;
+    EXPECT_EQ(a.step(), episode >= 3 ? 1.0 : 3.0) << episode;
+    if (a.caught() && !latched) {
+      latched = true;
+      nlohmann::json state = a.to_json();
+      state.erase("caught");  // `after` has the constant schedule
+      after.from_json(state);
+    }
+    a.reset_traces();
+    old.reset_traces();
+    after.reset_traces();
+  }
+  EXPECT_TRUE(latched);
+}
+
+// The latch is state: saved under "caught" (only by a caught-schedule actor, so the constant
+// schedule's saved state is what it was) and restored, and a malformed or impossible value is
+// refused naming the field.
+TEST(Actor, TheCatchLatchIsSavedAndRestored) {
+  ActorParams p;
+  p.step_schedule = ActorStepSchedule::Caught;
+  p.catch_return = 1.0;
+  Rng r1(3), r2(3);
+  Actor a(p, 2, 1, r1);
+  EXPECT_FALSE(a.to_json().at("caught").get<bool>());
+  a.end_of_episode(1.0);
+  ASSERT_TRUE(a.caught());
+  Actor b(p, 2, 1, r2);
+  b.from_json(a.to_json());
+  EXPECT_TRUE(b.caught());
+  EXPECT_EQ(b.to_json().dump(), a.to_json().dump());
+  nlohmann::json bad = a.to_json();
+  bad["caught"] = 1;
+  EXPECT_THROW(b.from_json(bad), UsageError);
+  ActorParams c;
+  Rng r3(3);
+  Actor constant(c, 2, 1, r3);
+  EXPECT_FALSE(constant.to_json().contains("caught"));
+  EXPECT_THROW(constant.from_json(a.to_json()), UsageError);  // caught: true, schedule constant
+  nlohmann::json off = a.to_json();
+  off["caught"] = false;
+  constant.from_json(off);
+  EXPECT_FALSE(constant.caught());
+}
+
 TEST(Actor, JsonRoundTripContinuesTheSameNoise) {
   expect_round_trip_continues(0.0);
   expect_round_trip_continues(0.8);
@@ -494,6 +587,25 @@ TEST(Actor, ValidationNamesTheField) {
     p.failure_step_scale = f;
     EXPECT_EQ(message(p), "") << f;
   }
+  for (const double g : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    p = {};
+    p.step_schedule = ActorStepSchedule::Caught;
+    p.catch_return = g;
+    EXPECT_NE(message(p).find("actor.catch_return"), std::string::npos) << g;
+    p.step_schedule = ActorStepSchedule::Constant;  // the constant schedule has no such key
+    EXPECT_EQ(message(p), "") << g;
+  }
+  for (const double e : {-1.0, std::nan(""), HUGE_VAL}) {
+    p = {};
+    p.step_schedule = ActorStepSchedule::Caught;
+    p.caught_learning_rate = e;
+    EXPECT_NE(message(p).find("actor.caught_learning_rate"), std::string::npos) << e;
+  }
+  p = {};
+  p.step_schedule = ActorStepSchedule::Caught;
+  p.catch_return = -3.0;  // a return may be negative (a task of costs)
+  p.caught_learning_rate = 0.0;
+  EXPECT_EQ(message(p), "");
 }
 
 }  // namespace
