@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+# Phase 14's confirmation read by pairs: every caught setting of a confirmation CSV (label first,
+# as docs/data/tail/gather.sh writes it) against its family's base on the same trial seeds
+# (both run under the same preset name and root seed), won within 2,000 episodes, with Wilson
+# intervals and an exact McNemar test on the pairs won by one only.
+# Usage: /usr/bin/python3 pairs.py CSV
+import csv
+import math
+import sys
+
+BASES = ("cac-m0.5-b8", "twin-m0.5-b8", "pg-s0.2-b8")
+CAP = 2000
+
+
+def wilson(k, n, z=1.959963984540054):
+    p = k / n
+    d = 1 + z * z / n
+    c = p + z * z / (2 * n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return f"[{(c - h) / d:.2f}, {(c + h) / d:.2f}]"
+
+
+def mcnemar(b, c):  # exact two-sided: the discordant pairs as Binomial(b + c, 1/2)
+    n = b + c
+    k = min(b, c)
+    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
+
+
+def main():
+    won = {}
+    with open(sys.argv[1]) as f:
+        for r in csv.DictReader(f):
+            ok = r["success"] == "1" and int(r["epochs_to_success"]) <= CAP
+            won.setdefault(r["setting"], {})[r["seed"]] = ok
+    print("| setting | its base | n | base: won within 2,000 | setting: won | by the setting only |"
+          " by the base only | McNemar p |")
+    print("|---|---|---:|---|---|---:|---:|---:|")
+    for label in won:
+        base = next((b for b in BASES if label.startswith(b + "-")), None)
+        if base is None or base not in won:
+            continue
+        seeds = [s for s in won[label] if s in won[base]]
+        if len(seeds) != len(won[label]):
+            sys.exit(f"pairs.py: {label} and {base} were not run on the same trial seeds")
+        n = len(seeds)
+        b = sum(won[base][s] for s in seeds)
+        k = sum(won[label][s] for s in seeds)
+        only_s = sum(won[label][s] and not won[base][s] for s in seeds)
+        only_b = sum(won[base][s] and not won[label][s] for s in seeds)
+        print(f"| `{label}` | `{base}` | {n} | {b}/{n} {wilson(b, n)} | {k}/{n} {wilson(k, n)} |"
+              f" {only_s} | {only_b} | {mcnemar(only_s, only_b):.3g} |")
+
+
+if __name__ == "__main__":
+    main()

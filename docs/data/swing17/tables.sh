@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Phase 14's tables (`cac summarize`): the step-schedule screen by family on the tuning root seed
+# 3411, each family's bounded B 8 base (phase 5's rows, docs/data/swing12/screen-trials.csv)
+# with its four caught settings, ranked by tuning.md's rule; then the confirmation on root seed
+# 3601 if it has run, with its pairs (pairs.py).
+# Usage: [CAC=build/apps/cac] docs/data/swing17/tables.sh > docs/data/swing17/tables.md
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+CAC=${CAC:-build/apps/cac}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$here/../swing31/table-lib.sh"
+echo "## The step-schedule screen: swing-up, dt 0.01, root seed 3411 (the tuning seed), cap 2000, 10 trials per setting"
+echo
+echo "c6, c9: the actor's step 3 until the first exploring episode with return G >= 6 (9), then 1;"
+echo "-e0.3: then 0.3. Each base's row is phase 5's (docs/data/swing12/screen-trials.csv)."
+bounded_screen "$here" "step-schedule" c6 c9 c6-e0.3 c9-e0.3
+lost_steps "$tmp/screen.csv"
+csv=$here/confirm3601-trials.csv
+[ -f "$csv" ] || exit 0
+confirmation "$csv" "$tmp/c" 3601 -c
+echo
+echo "### The pairs on 3601: each trial seed with its base and with the caught setting"
+echo
+/usr/bin/python3 "$here/pairs.py" "$csv"
