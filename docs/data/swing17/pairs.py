@@ -35,6 +35,7 @@ def main():
     print("| setting | its base | n | base: won within 2,000 | setting: won | by the setting only |"
           " by the base only | McNemar p |")
     print("|---|---|---:|---|---|---:|---:|---:|")
+    total = [0, 0, 0, 0, 0]  # n, base won, setting won, by the setting only, by the base only
     for label in won:
         base = next((b for b in BASES if label.startswith(b + "-")), None)
         if base is None or base not in won:
@@ -48,6 +49,11 @@ def main():
         only_s = sum(won[label][s] and not won[base][s] for s in seeds)
         only_b = sum(won[base][s] and not won[label][s] for s in seeds)
         print(f"| `{label}` | `{base}` | {n} | {b}/{n} {wilson(b, n)} | {k}/{n} {wilson(k, n)} |"
+              f" {only_s} | {only_b} | {mcnemar(only_s, only_b):.3g} |")
+        total = [t + x for t, x in zip(total, (n, b, k, only_s, only_b))]
+    n, b, k, only_s, only_b = total
+    if n:
+        print(f"| all of them | their bases | {n} | {b}/{n} {wilson(b, n)} | {k}/{n} {wilson(k, n)} |"
               f" {only_s} | {only_b} | {mcnemar(only_s, only_b):.3g} |")
 
 

@@ -2,7 +2,7 @@
 # Phase 14's tables (`cac summarize`): the step-schedule screen by family on the tuning root seed
 # 3411, each family's bounded B 8 base (phase 5's rows, docs/data/swing12/screen-trials.csv)
 # with its four caught settings, ranked by tuning.md's rule; then the confirmation on root seed
-# 3601 if it has run, with its pairs (pairs.py).
+# 3601 if it has run, with its pairs (pairs.py), and the preset's own run on 3611 if it has run.
 # Usage: [CAC=build/apps/cac] docs/data/swing17/tables.sh > docs/data/swing17/tables.md
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,3 +23,14 @@ echo
 echo "### The pairs on 3601: each trial seed with its base and with the caught setting"
 echo
 /usr/bin/python3 "$here/pairs.py" "$csv"
+csv=$here/run3611-trials.csv
+[ -f "$csv" ] || exit 0
+split "$csv" "$tmp/r"
+echo
+echo "## The preset's own run: root seed 3611 (never tuned on), cap 2000, 20 trials each"
+summarize "$tmp/r" 3611 cac-bounded-swingup-caught cac-bounded-swingup-caught \
+  cac-bounded-swingup-gated twin-m0.5-b8-c6 pg-s0.2-b8-c9
+echo
+echo "Episodes to success of the won trials:"
+awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
+  "$csv" | sort
