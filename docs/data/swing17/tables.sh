@@ -2,7 +2,8 @@
 # Phase 14's tables (`cac summarize`): the step-schedule screen by family on the tuning root seed
 # 3411, each family's bounded B 8 base (phase 5's rows, docs/data/swing12/screen-trials.csv)
 # with its four caught settings, ranked by tuning.md's rule; then the confirmation on root seed
-# 3601 if it has run, with its pairs (pairs.py), and the preset's own run on 3611 if it has run.
+# 3601 if it has run, with its pairs (pairs.py), the preset's own run on 3611 and the second
+# confirmation on 3621 with the pairs of both, each if it has run.
 # Usage: [CAC=build/apps/cac] docs/data/swing17/tables.sh > docs/data/swing17/tables.md
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -34,3 +35,10 @@ echo
 echo "Episodes to success of the won trials:"
 awk -F, 'NR > 1 && $6 == 1 { w[$1] = w[$1] " " $7 } END { for (s in w) print "- " s ":" w[s] }' \
   "$csv" | sort
+csv=$here/confirm3621-trials.csv
+[ -f "$csv" ] || exit 0
+confirmation "$csv" "$tmp/c2" 3621 -c
+echo
+echo "### The pairs of both confirmations, 3601 and 3621"
+echo
+/usr/bin/python3 "$here/pairs.py" <(cat "$here/confirm3601-trials.csv"; tail -n +2 "$csv")
