@@ -3,7 +3,8 @@
 # 3411, each family's bounded B 8 base (phase 5's rows, docs/data/swing12/screen-trials.csv)
 # with its four caught settings, ranked by tuning.md's rule; then the confirmation on root seed
 # 3601 if it has run, with its pairs (pairs.py), the preset's own run on 3611 and the second
-# confirmation on 3621 with the pairs of both, each if it has run.
+# confirmation on 3621 with the pairs of both, and the pools over six fresh seeds (pool.py), each
+# if it has run.
 # Usage: [CAC=build/apps/cac] docs/data/swing17/tables.sh > docs/data/swing17/tables.md
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -42,3 +43,10 @@ echo
 echo "### The pairs of both confirmations, 3601 and 3621"
 echo
 /usr/bin/python3 "$here/pairs.py" <(cat "$here/confirm3601-trials.csv"; tail -n +2 "$csv")
+[ -f "$here/more3651-trials.csv" ] || exit 0
+echo
+echo "## The caught learners on six fresh root seeds (pool.py), 20 trials per seed, cap 2000"
+echo
+/usr/bin/python3 "$here/pool.py" 3601="$here/confirm3601-trials.csv" 3611="$here/run3611-trials.csv" \
+  3621="$here/confirm3621-trials.csv" 3631="$here/more3631-trials.csv" \
+  3641="$here/more3641-trials.csv" 3651="$here/more3651-trials.csv"
