@@ -5,25 +5,12 @@
 # intervals and an exact McNemar test on the pairs won by one only.
 # Usage: /usr/bin/python3 pairs.py CSV
 import csv
-import math
 import sys
+
+from stats import wilson, mcnemar
 
 BASES = ("cac-m0.5-b8", "twin-m0.5-b8", "pg-s0.2-b8")
 CAP = 2000
-
-
-def wilson(k, n, z=1.959963984540054):
-    p = k / n
-    d = 1 + z * z / n
-    c = p + z * z / (2 * n)
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return f"[{(c - h) / d:.2f}, {(c + h) / d:.2f}]"
-
-
-def mcnemar(b, c):  # exact two-sided: the discordant pairs as Binomial(b + c, 1/2)
-    n = b + c
-    k = min(b, c)
-    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
 
 
 def main():

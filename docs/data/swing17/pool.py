@@ -5,33 +5,15 @@
 # CAC against the others. Reads the trial CSVs (label first) given as SEED=FILE.
 # Usage: /usr/bin/python3 pool.py SEED=CSV...
 import csv
-import math
 import sys
+
+from stats import wilson, fisher
 
 LEARNERS = [("CAC (`cac-bounded-swingup-caught`; on 3601 and 3621 its `--set` setting)",
              ("cac-bounded-swingup-caught", "cac-m0.5-b8-c9")),
             ("critic off (`twin-m0.5-b8-c6`)", ("twin-m0.5-b8-c6",)),
             ("PG (`pg-s0.2-b8-c9`)", ("pg-s0.2-b8-c9",))]
 CAP = 2000
-
-
-def wilson(k, n, z=1.959963984540054):
-    p = k / n
-    d = 1 + z * z / n
-    c = p + z * z / (2 * n)
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return f"[{(c - h) / d:.2f}, {(c + h) / d:.2f}]"
-
-
-def fisher(a, n1, b, n2):  # two-sided: the tables as likely as the observed one or less
-    k, n = a + b, n1 + n2
-
-    def p(x):
-        return math.comb(n1, x) * math.comb(n2, k - x) / math.comb(n, k)
-
-    p0 = p(a)
-    return min(1.0, sum(p(x) for x in range(max(0, k - n2), min(k, n1) + 1)
-                        if p(x) <= p0 * (1 + 1e-9)))
 
 
 def main():
